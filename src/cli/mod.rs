@@ -1,0 +1,85 @@
+//! The `tirevib` command line. Each model has a subcommand group in its own file; errors are
+//! printed as one line (`error: …`) and the process exits with status 1 (2 for usage errors,
+//! from clap).
+
+pub mod common;
+mod ring;
+
+use crate::output::{emit, render_rows};
+use clap::{Parser, Subcommand};
+use serde::Serialize;
+
+#[derive(Debug, Parser)]
+#[command(name = "tirevib", version, about = "Analytical tyre vibration models: natural frequencies, mode shapes, Campbell diagrams, mobilities", long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Rotating ring on an elastic foundation (Tielking 1965).
+    #[command(subcommand)]
+    Ring(ring::RingCommand),
+    /// List the built-in presets, or print one as a tyre file.
+    Presets(PresetsArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct PresetsArgs {
+    /// Print this preset's TOML (a starting point for your own tyre file).
+    #[arg(long, value_name = "NAME")]
+    pub show: Option<String>,
+}
+
+#[derive(Serialize)]
+struct PresetRow {
+    name: &'static str,
+    sections: String,
+    title: String,
+}
+
+fn presets(a: &PresetsArgs) -> crate::Result<()> {
+    if let Some(name) = &a.show {
+        return emit(crate::tyre::preset(name)?.toml, None);
+    }
+    let mut rows = Vec::new();
+    for name in crate::tyre::preset_names() {
+        let p = crate::tyre::preset(name)?;
+        let t: toml::Table = toml::from_str(p.toml).map_err(|e| crate::Error::Output(e.to_string()))?;
+        let sections: Vec<&str> = t
+            .iter()
+            .filter(|(_, v)| v.is_table())
+            .map(|(k, _)| k.as_str())
+            .collect();
+        rows.push(PresetRow {
+            name,
+            sections: sections.join(" "),
+            title: p.tyre.name,
+        });
+    }
+    emit(
+        &render_rows(&rows, "presets", None, crate::output::Format::Table)?,
+        None,
+    )
+}
+
+/// Run a parsed command.
+pub fn run(cli: &Cli) -> crate::Result<()> {
+    match &cli.command {
+        Command::Ring(c) => ring::run(c),
+        Command::Presets(a) => presets(a),
+    }
+}
+
+/// Parse the process arguments, run, print any error as one line; returns the exit status.
+pub fn main() -> i32 {
+    let cli = Cli::parse();
+    match run(&cli) {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("error: {}", e.to_string().replace('\n', " "));
+            1
+        }
+    }
+}

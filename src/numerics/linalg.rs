@@ -1,0 +1,134 @@
+//! Small dense complex linear algebra through `faer`.
+//!
+//! Matrices are `faer::Mat<C64>`. These wrappers turn faer's results into the crate's error
+//! type and add the few derived quantities the models need (null vectors with a conditioning
+//! measure, generalized eigenpairs with infinite eigenvalues removed). Hot loops may call faer
+//! directly with preallocated buffers.
+
+use super::{NumericsError, C64};
+use faer::linalg::solvers::Solve;
+use faer::Mat;
+
+/// Build an `n × m` matrix from a row-major closure.
+pub fn mat_from_fn(n: usize, m: usize, f: impl Fn(usize, usize) -> C64) -> Mat<C64> {
+    Mat::from_fn(n, m, f)
+}
+
+/// Solve `A x = b` (LU with partial pivoting). Returns an error if the result is not finite
+/// (A singular to working precision).
+pub fn solve(a: &Mat<C64>, b: &[C64]) -> Result<Vec<C64>, NumericsError> {
+    let n = a.nrows();
+    let rhs = Mat::from_fn(n, 1, |i, _| b[i]);
+    let x = a.partial_piv_lu().solve(&rhs);
+    let out: Vec<C64> = (0..n).map(|i| x[(i, 0)]).collect();
+    if out.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+        Ok(out)
+    } else {
+        Err(NumericsError::Singular { n })
+    }
+}
+
+/// Determinant.
+pub fn det(a: &Mat<C64>) -> C64 {
+    a.determinant()
+}
+
+/// A unit null vector of a (nearly) singular square matrix, from the SVD: the right singular
+/// vector of the smallest singular value. Also returns σ_min / σ_max, which is ~ε for an exact
+/// null space and measures how singular the matrix really is.
+pub fn null_vector(a: &Mat<C64>) -> Result<(Vec<C64>, f64), NumericsError> {
+    let n = a.ncols();
+    let svd = a.svd().map_err(|_| NumericsError::EigenFailed { n })?;
+    let s = svd.S().column_vector();
+    let smax = s[0].re;
+    let smin = s[n - 1].re;
+    let v = svd.V();
+    let out = (0..n).map(|i| v[(i, n - 1)]).collect();
+    Ok((out, if smax > 0.0 { smin / smax } else { 0.0 }))
+}
+
+/// A finite generalized eigenpair λ, x with A x = λ B x.
+#[derive(Debug, Clone)]
+pub struct EigenPair {
+    pub value: C64,
+    pub vector: Vec<C64>,
+}
+
+/// Finite eigenpairs of `A x = λ B x` (QZ). Eigenvalues with |β| ≤ 1e3 ε |α| are infinite and
+/// are dropped.
+pub fn generalized_eigen(a: &Mat<C64>, b: &Mat<C64>) -> Result<Vec<EigenPair>, NumericsError> {
+    let n = a.nrows();
+    let ge = a.generalized_eigen(b).map_err(|_| NumericsError::EigenFailed { n })?;
+    let (sa, sb, u) = (ge.S_a().column_vector(), ge.S_b().column_vector(), ge.U());
+    let mut out = Vec::with_capacity(n);
+    for k in 0..n {
+        if sb[k].norm() <= 1e3 * f64::EPSILON * sa[k].norm() {
+            continue;
+        }
+        out.push(EigenPair {
+            value: sa[k] / sb[k],
+            vector: (0..n).map(|i| u[(i, k)]).collect(),
+        });
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(re: f64, im: f64) -> C64 {
+        C64::new(re, im)
+    }
+
+    #[test]
+    fn solve_and_det_of_a_known_system() {
+        let a = mat_from_fn(3, 3, |i, j| match (i, j) {
+            (0, 0) => c(2.0, 0.0),
+            (0, 1) => c(0.0, 1.0),
+            (1, 1) => c(3.0, -1.0),
+            (2, 0) => c(1.0, 0.0),
+            (2, 2) => c(4.0, 0.0),
+            _ => c(0.0, 0.0),
+        });
+        let x = [c(1.0, 1.0), c(-2.0, 0.5), c(0.0, 3.0)];
+        let b: Vec<C64> = (0..3).map(|i| (0..3).map(|j| a[(i, j)] * x[j]).sum()).collect();
+        let got = solve(&a, &b).unwrap();
+        for (g, e) in got.iter().zip(&x) {
+            assert!((g - e).norm() < 1e-13);
+        }
+        // det by cofactor expansion along row 0: 2*(3-i)*4 - i*(0*4 - 0*1) = 24 - 8i
+        assert!((det(&a) - c(24.0, -8.0)).norm() < 1e-12);
+    }
+
+    #[test]
+    fn null_vector_of_rank_deficient_matrix() {
+        // Rows: r0, r1, r0 + 2 r1  => null vector orthogonal to r0, r1.
+        let r0 = [c(1.0, 0.0), c(2.0, 1.0), c(0.0, -1.0)];
+        let r1 = [c(0.0, 1.0), c(1.0, 0.0), c(3.0, 0.0)];
+        let a = mat_from_fn(3, 3, |i, j| match i {
+            0 => r0[j],
+            1 => r1[j],
+            _ => r0[j] + r1[j] * 2.0,
+        });
+        let (v, cond) = null_vector(&a).unwrap();
+        assert!(cond < 1e-14);
+        for i in 0..3 {
+            let r: C64 = (0..3).map(|j| a[(i, j)] * v[j]).sum();
+            assert!(r.norm() < 1e-13);
+        }
+        let nrm: f64 = v.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+        assert!((nrm - 1.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn generalized_eigen_drops_infinite_values() {
+        // A = diag(1, 2, 3), B = diag(1, 1, 0): eigenvalues 1, 2 and one infinite.
+        let a = mat_from_fn(3, 3, |i, j| if i == j { c((i + 1) as f64, 0.0) } else { c(0.0, 0.0) });
+        let b = mat_from_fn(3, 3, |i, j| if i == j && i < 2 { c(1.0, 0.0) } else { c(0.0, 0.0) });
+        let mut ev: Vec<f64> = generalized_eigen(&a, &b).unwrap().iter().map(|p| p.value.re).collect();
+        ev.sort_by(f64::total_cmp);
+        assert_eq!(ev.len(), 2);
+        assert!((ev[0] - 1.0).abs() < 1e-13 && (ev[1] - 2.0).abs() < 1e-13);
+    }
+}

@@ -1,0 +1,52 @@
+//! Shared numerics used by every model.
+//!
+//! * [`poly`] — complex polynomial roots (Aberth–Ehrlich via the `aberth` crate, Newton-polished),
+//!   with fixed-size front ends for the quartics and octics the models produce.
+//! * [`bracket`] — Brent's method on a real bracket, and sign-change detection on a grid with
+//!   adaptive refinement (zeros of real characteristic functions).
+//! * [`sexp`] — scaled complex exponentials `e^{z}` stored as mantissa × e^{shift}, so that
+//!   `e^{αx}` with large `|Re α|` never overflows.
+//! * [`linalg`] — small dense complex linear algebra (LU solve, determinant, null vectors,
+//!   generalized eigenproblem) through `faer`.
+//!
+//! Tolerances are relative to the size of the problem (largest coefficient, bracket width,
+//! matrix norm), never absolute.
+
+pub mod bracket;
+pub mod linalg;
+pub mod poly;
+pub mod sexp;
+
+pub use num_complex::Complex64 as C64;
+
+use thiserror::Error;
+
+/// Failures of the shared numerical kernels.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum NumericsError {
+    /// The polynomial has a zero (or non-finite) leading coefficient, so its degree is lower
+    /// than the caller expects.
+    #[error("polynomial of nominal degree {degree} has a vanishing leading coefficient ({leading:e} relative to the largest)")]
+    DegenerateLeading { degree: usize, leading: f64 },
+    /// A coefficient is NaN or infinite.
+    #[error("polynomial coefficient {index} is not finite")]
+    NonFiniteCoefficient { index: usize },
+    /// The root finder did not converge.
+    #[error("polynomial root finder did not converge for degree {degree} after {iterations} iterations")]
+    RootsNotConverged { degree: usize, iterations: u32 },
+    /// `f(a)` and `f(b)` have the same sign.
+    #[error("interval [{a}, {b}] does not bracket a zero (f(a) = {fa:e}, f(b) = {fb:e})")]
+    NoBracket { a: f64, b: f64, fa: f64, fb: f64 },
+    /// The function returned NaN or infinity inside the bracket.
+    #[error("function is not finite at x = {x}")]
+    NonFiniteValue { x: f64 },
+    /// Brent's method hit its iteration limit.
+    #[error("Brent's method did not converge in [{a}, {b}] after {iterations} iterations")]
+    BrentNotConverged { a: f64, b: f64, iterations: usize },
+    /// A linear system is singular to working precision.
+    #[error("matrix of size {n} is singular to working precision")]
+    Singular { n: usize },
+    /// An eigenvalue problem did not converge.
+    #[error("eigenvalue solver failed for a matrix of size {n}")]
+    EigenFailed { n: usize },
+}

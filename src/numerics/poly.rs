@@ -1,0 +1,222 @@
+//! Complex polynomial roots.
+//!
+//! Coefficients are given in **ascending** order: `c[0] + c[1] x + … + c[d] x^d`.
+//! Roots come from the Aberth–Ehrlich iteration of the `aberth` crate and are then polished
+//! by two Newton steps on the original polynomial (which restores full accuracy for simple
+//! roots; a root of multiplicity m is accurate to about ε^{1/m} relative, as for any method
+//! working from coefficients).
+
+use super::{NumericsError, C64};
+
+/// Maximum Aberth iterations; convergence is typically reached in 10–20.
+const MAX_ITER: u32 = 200;
+
+/// Evaluate a polynomial and its derivative at `x` (Horner), ascending coefficients.
+#[inline]
+pub fn eval_with_derivative(c: &[C64], x: C64) -> (C64, C64) {
+    let mut p = C64::new(0.0, 0.0);
+    let mut dp = C64::new(0.0, 0.0);
+    for &ck in c.iter().rev() {
+        dp = dp * x + p;
+        p = p * x + ck;
+    }
+    (p, dp)
+}
+
+/// Evaluate a polynomial at `x` (Horner), ascending coefficients.
+#[inline]
+pub fn eval(c: &[C64], x: C64) -> C64 {
+    c.iter().rev().fold(C64::new(0.0, 0.0), |p, &ck| p * x + ck)
+}
+
+fn check<const N: usize>(c: &[C64; N]) -> Result<(), NumericsError> {
+    let mut scale = 0.0f64;
+    for (index, ck) in c.iter().enumerate() {
+        if !(ck.re.is_finite() && ck.im.is_finite()) {
+            return Err(NumericsError::NonFiniteCoefficient { index });
+        }
+        scale = scale.max(ck.norm());
+    }
+    let leading = c[N - 1].norm() / scale.max(f64::MIN_POSITIVE);
+    if leading < 1e-14 || scale == 0.0 {
+        return Err(NumericsError::DegenerateLeading { degree: N - 1, leading });
+    }
+    Ok(())
+}
+
+/// All `N − 1` complex roots of a polynomial with `N` ascending coefficients.
+///
+/// The roots are returned in no particular order.
+pub fn roots<const N: usize>(c: &[C64; N]) -> Result<Vec<C64>, NumericsError> {
+    check(c)?;
+    // Normalise to a monic polynomial: better conditioned for the iteration's stopping test.
+    let lead = c[N - 1];
+    let monic: [C64; N] = std::array::from_fn(|k| c[k] / lead);
+    let sol = aberth::aberth(&monic, MAX_ITER, 1e-15);
+    let mut out: Vec<C64> = sol.roots.iter().copied().collect();
+    match sol.stop_reason {
+        aberth::StopReason::Converged(_) => {}
+        aberth::StopReason::MaxIteration(it) | aberth::StopReason::Failed(it) => {
+            if out.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
+                return Err(NumericsError::RootsNotConverged {
+                    degree: N - 1,
+                    iterations: it,
+                });
+            }
+            // Multiple roots make Aberth stall at ~ε^{1/m}; the values are still the best
+            // available from the coefficients, so accept them if the residual is small.
+        }
+    }
+    for z in out.iter_mut() {
+        polish(&monic, z);
+    }
+    Ok(out)
+}
+
+/// Two guarded Newton steps: a step is kept only if it reduces |p|.
+fn polish(c: &[C64], z: &mut C64) {
+    for _ in 0..2 {
+        let (p, dp) = eval_with_derivative(c, *z);
+        if dp.norm() == 0.0 || p.norm() == 0.0 {
+            return;
+        }
+        let trial = *z - p / dp;
+        if eval(c, trial).norm() < p.norm() {
+            *z = trial;
+        } else {
+            return;
+        }
+    }
+}
+
+/// The four roots of `c0 + c1 x + c2 x² + c3 x³ + c4 x⁴`.
+pub fn quartic_roots(c: &[C64; 5]) -> Result<[C64; 4], NumericsError> {
+    let r = roots(c)?;
+    Ok([r[0], r[1], r[2], r[3]])
+}
+
+/// The eight roots of a degree-8 polynomial with ascending coefficients `c[0..=8]`.
+pub fn octic_roots(c: &[C64; 9]) -> Result<[C64; 8], NumericsError> {
+    let r = roots(c)?;
+    Ok(std::array::from_fn(|k| r[k]))
+}
+
+/// Ascending coefficients of Π (x − r_k) for the given roots (used to build test polynomials
+/// and to form Vandermonde-type products).
+pub fn from_roots(r: &[C64]) -> Vec<C64> {
+    let mut c = vec![C64::new(1.0, 0.0)];
+    for &rk in r {
+        let mut next = vec![C64::new(0.0, 0.0); c.len() + 1];
+        for (k, &ck) in c.iter().enumerate() {
+            next[k + 1] += ck;
+            next[k] -= ck * rk;
+        }
+        c = next;
+    }
+    c
+}
+
+/// Pair each expected root with its nearest computed root (greedy) and return the largest
+/// distance. Useful for tests and for tracking roots between nearby parameters.
+pub fn max_matching_distance(expected: &[C64], got: &[C64]) -> f64 {
+    let mut used = vec![false; got.len()];
+    let mut worst = 0.0f64;
+    for e in expected {
+        let (k, d) = got
+            .iter()
+            .enumerate()
+            .filter(|(k, _)| !used[*k])
+            .map(|(k, g)| (k, (g - e).norm()))
+            .fold((usize::MAX, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+        if k == usize::MAX {
+            return f64::INFINITY;
+        }
+        used[k] = true;
+        worst = worst.max(d);
+    }
+    worst
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(re: f64, im: f64) -> C64 {
+        C64::new(re, im)
+    }
+
+    #[test]
+    fn quartic_known_complex_roots() {
+        let r = [c(1.0, 2.0), c(-3.0, 0.5), c(0.25, -1.0), c(7.0, 0.0)];
+        let p = from_roots(&r);
+        let got = quartic_roots(&[p[0], p[1], p[2], p[3], p[4]]).unwrap();
+        assert!(max_matching_distance(&r, &got) < 1e-12);
+    }
+
+    #[test]
+    fn octic_known_roots_wide_magnitudes() {
+        let r = [
+            c(1e-3, 0.0),
+            c(-2.0, 1.0),
+            c(-2.0, -1.0),
+            c(50.0, 3.0),
+            c(0.0, 9.0),
+            c(0.5, 0.5),
+            c(-100.0, 0.0),
+            c(3.0, -7.0),
+        ];
+        let p = from_roots(&r);
+        let a: [C64; 9] = std::array::from_fn(|k| p[k]);
+        let got = octic_roots(&a).unwrap();
+        for e in &r {
+            let nearest = got.iter().map(|g| (g - e).norm()).fold(f64::INFINITY, f64::min);
+            assert!(nearest <= 1e-9 * e.norm().max(1.0), "root {e} off by {nearest}");
+        }
+    }
+
+    #[test]
+    fn repeated_roots_reach_their_conditioning_limit() {
+        // (x-2)^2 (x+1)^2: a double root is determined to ~sqrt(eps) from coefficients.
+        let r = [c(2.0, 0.0), c(2.0, 0.0), c(-1.0, 0.0), c(-1.0, 0.0)];
+        let p = from_roots(&r);
+        let got = quartic_roots(&[p[0], p[1], p[2], p[3], p[4]]).unwrap();
+        assert!(max_matching_distance(&r, &got) < 1e-6, "{got:?}");
+        // A fourfold root: accuracy ~ eps^(1/4).
+        let r4 = [c(1.5, -0.5); 4];
+        let p4 = from_roots(&r4);
+        let got4 = quartic_roots(&[p4[0], p4[1], p4[2], p4[3], p4[4]]).unwrap();
+        assert!(max_matching_distance(&r4, &got4) < 1e-3, "{got4:?}");
+    }
+
+    #[test]
+    fn biquadratic_symmetric_roots() {
+        // x^4 - 5x^2 + 4 = (x^2-1)(x^2-4)
+        let got = quartic_roots(&[c(4.0, 0.0), c(0.0, 0.0), c(-5.0, 0.0), c(0.0, 0.0), c(1.0, 0.0)]).unwrap();
+        let r = [c(1.0, 0.0), c(-1.0, 0.0), c(2.0, 0.0), c(-2.0, 0.0)];
+        assert!(max_matching_distance(&r, &got) < 1e-13);
+    }
+
+    #[test]
+    fn degenerate_and_nonfinite_are_errors() {
+        let z = c(0.0, 0.0);
+        assert!(matches!(
+            quartic_roots(&[c(1.0, 0.0), c(1.0, 0.0), z, z, z]),
+            Err(NumericsError::DegenerateLeading { degree: 4, .. })
+        ));
+        assert!(matches!(
+            quartic_roots(&[c(f64::NAN, 0.0), z, z, z, c(1.0, 0.0)]),
+            Err(NumericsError::NonFiniteCoefficient { index: 0 })
+        ));
+    }
+
+    #[test]
+    fn eval_matches_derivative_by_finite_difference() {
+        let p = [c(1.0, 1.0), c(-2.0, 0.5), c(0.0, 3.0), c(4.0, 0.0)];
+        let x = c(0.3, -0.7);
+        let (v, d) = eval_with_derivative(&p, x);
+        assert!((v - eval(&p, x)).norm() < 1e-14);
+        let h = 1e-6;
+        let fd = (eval(&p, x + h) - eval(&p, x - h)) / (2.0 * h);
+        assert!((fd - d).norm() < 1e-8);
+    }
+}

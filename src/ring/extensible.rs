@@ -1,0 +1,111 @@
+//! The extensible rotating ring: the coupled Eqs (18)–(19) (with ERRATA's sign fixes:
+//! `+kw/(ρh)` in Eq 18) for harmonic motion.
+//!
+//! With `w = W e^{i(sθ+pt)}`, `v = aψ = V e^{i(sθ+pt)}` (dynamic part only; the steady
+//! terms `Ω²a` and `p0/(ρh)` balance the prestress), the equations become `M(p) [W V]ᵀ = 0`:
+//!
+//! ```text
+//! M11 = −p² − Ω² + K(s²−1)² + c_E − P + k/(ρh)      M12 = i (s(c_E − P) − 2Ωp)
+//! M21 = −i (s(c_E − P) − 2Ωp)                       M22 = −p² − Ω² + c_E s²
+//! ```
+//!
+//! with K = Eh²/(12ρa⁴), c_E = E/(ρa²), P = p0/(ρha). M is Hermitian for real p (a gyroscopic
+//! system), and det M = 0 is a real quartic in p:
+//! `p⁴ − (2Ω² + G + C) p² + 4ΩD p + Ω⁴ − (G + C)Ω² + GC − D² = 0`, G = M11 + p² + Ω²,
+//! C = c_E s², D = s(c_E − P). Its four roots form two pairs: the bending branch (nearly
+//! inextensible, `W + isV ≈ 0`) and the extensional branch. As c_E → ∞ the bending pair tends to
+//! Eq (28) of the inextensible model.
+
+use super::{RingError, RingParams};
+use crate::numerics::{poly, C64};
+
+/// Coefficients (ascending) of the quartic det M(p) for wave number `s` at speed `omega`.
+pub fn quartic(p: &RingParams, s: u32, omega: f64) -> [f64; 5] {
+    let (g, c, d) = gcd(p, s);
+    let o2 = omega * omega;
+    [
+        o2 * o2 - (g + c) * o2 + g * c - d * d,
+        4.0 * omega * d,
+        -(2.0 * o2 + g + c),
+        0.0,
+        1.0,
+    ]
+}
+
+fn gcd(p: &RingParams, s: u32) -> (f64, f64, f64) {
+    let s = s as f64;
+    let ce = p.extensional_coefficient();
+    let pp = p.pressure_coefficient();
+    let g = p.bending_coefficient() * (s * s - 1.0).powi(2) + ce - pp + p.foundation_coefficient();
+    (g, ce * s * s, s * (ce - pp))
+}
+
+/// The 2×2 matrix M(p) (rows: radial Eq 18, tangential Eq 19 × a).
+pub fn matrix(p: &RingParams, s: u32, omega: f64, freq: f64) -> [[C64; 2]; 2] {
+    let (g, c, d) = gcd(p, s);
+    let x = -freq * freq - omega * omega;
+    let off = d - 2.0 * omega * freq;
+    [
+        [C64::new(x + g, 0.0), C64::new(0.0, off)],
+        [C64::new(0.0, -off), C64::new(x + c, 0.0)],
+    ]
+}
+
+/// A root of the extensible ring's quartic with its mode shape.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExtensibleRoot {
+    /// Signed frequency p [rad/s] of `e^{i(sθ + pt)}`.
+    pub p: f64,
+    /// Radial amplitude W (normalised so max(|W|, |V|) = 1).
+    pub w: C64,
+    /// Tangential amplitude V.
+    pub v: C64,
+    /// Extensional strain measure |W + isV| / (|W| + s|V|) ∈ [0, 1]: ≈ 0 for bending.
+    pub strain_ratio: f64,
+}
+
+/// The four roots, sorted by strain ratio (the first two are the bending branch).
+pub fn roots(p: &RingParams, s: u32, omega: f64) -> Result<[ExtensibleRoot; 4], RingError> {
+    super::inextensible::check_s(s)?;
+    let q = quartic(p, s, omega);
+    let scale = q.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+    let c: [C64; 5] = std::array::from_fn(|k| C64::new(q[k] / scale, 0.0));
+    let r = poly::quartic_roots(&c)?;
+    let size = r.iter().fold(0.0f64, |m, z| m.max(z.norm()));
+    let mut out = Vec::with_capacity(4);
+    for z in r {
+        // Real roots of a real quartic come back with round-off imaginary parts.
+        if z.im.abs() > 1e-7 * size {
+            return Err(RingError::ComplexFrequency {
+                s,
+                speed_rad_s: omega,
+                growth_rate: z.im.abs(),
+            });
+        }
+        out.push(shape(p, s, omega, z.re));
+    }
+    out.sort_by(|a, b| a.strain_ratio.total_cmp(&b.strain_ratio).then(a.p.total_cmp(&b.p)));
+    Ok([out[0], out[1], out[2], out[3]])
+}
+
+/// Null vector of M(p) taken from the row of larger norm.
+fn shape(p: &RingParams, s: u32, omega: f64, freq: f64) -> ExtensibleRoot {
+    let m = matrix(p, s, omega, freq);
+    let r0 = m[0][0].norm() + m[0][1].norm();
+    let r1 = m[1][0].norm() + m[1][1].norm();
+    let (w, v) = if r0 >= r1 {
+        (m[0][1], -m[0][0])
+    } else {
+        (m[1][1], -m[1][0])
+    };
+    let nrm = w.norm().max(v.norm());
+    let (w, v) = (w / nrm, v / nrm);
+    let sf = s as f64;
+    let strain = (w + C64::new(0.0, sf) * v).norm() / (w.norm() + sf * v.norm());
+    ExtensibleRoot {
+        p: freq,
+        w,
+        v,
+        strain_ratio: strain,
+    }
+}
