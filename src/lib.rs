@@ -32,11 +32,14 @@
 //!   ([`tyre::InputError`]); no result containing NaN or infinity is ever written
 //!   ([`output::ensure_finite`]).
 
+pub mod belt;
 pub mod cli;
 pub mod error;
 pub mod numerics;
 pub mod output;
 pub mod ring;
+pub mod rolling;
+pub mod shell;
 pub mod tyre;
 
 pub use error::{Error, Result};

@@ -10,7 +10,10 @@ pub mod validate;
 
 pub use presets::{preset, preset_names, Preset};
 
+use crate::belt::{BeltParams, SidewallParams};
 use crate::ring::RingParams;
+use crate::rolling::RollingParams;
+use crate::shell::ShellParams;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use thiserror::Error;
@@ -75,6 +78,18 @@ pub struct Tyre {
     /// Rotating ring (Tielking 1965).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ring: Option<RingParams>,
+    /// Rotating free-edge shell.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shell: Option<ShellParams>,
+    /// Belt of the belt + sidewall model.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub belt: Option<BeltParams>,
+    /// Sidewalls of the belt + sidewall model.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sidewall: Option<SidewallParams>,
+    /// Loaded rolling tyre with contact patch.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rolling: Option<RollingParams>,
     /// Where the tyre came from (file path or `preset NAME`); not part of the file.
     #[serde(skip)]
     pub origin: String,
@@ -107,6 +122,18 @@ impl Tyre {
         if let Some(r) = &self.ring {
             r.validate()?;
         }
+        if let Some(s) = &self.shell {
+            s.validate()?;
+        }
+        if let Some(b) = &self.belt {
+            b.validate()?;
+        }
+        if let Some(s) = &self.sidewall {
+            s.validate()?;
+        }
+        if let Some(r) = &self.rolling {
+            r.validate()?;
+        }
         Ok(())
     }
 
@@ -121,6 +148,24 @@ impl Tyre {
     /// The ring section.
     pub fn ring(&self) -> Result<&RingParams, InputError> {
         self.require("ring", &self.ring)
+    }
+
+    /// The shell section.
+    pub fn shell(&self) -> Result<&ShellParams, InputError> {
+        self.require("shell", &self.shell)
+    }
+
+    /// The belt and sidewall sections (the belt model needs both).
+    pub fn belt(&self) -> Result<(&BeltParams, &SidewallParams), InputError> {
+        Ok((
+            self.require("belt", &self.belt)?,
+            self.require("sidewall", &self.sidewall)?,
+        ))
+    }
+
+    /// The rolling section.
+    pub fn rolling(&self) -> Result<&RollingParams, InputError> {
+        self.require("rolling", &self.rolling)
     }
 }
 

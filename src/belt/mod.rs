@@ -1,0 +1,5 @@
+//! Belt + sidewall shell model (`belt-sidewall-shell.txt`).
+
+mod params;
+
+pub use params::{BeltParams, SidewallForm, SidewallParams};

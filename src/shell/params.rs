@@ -1,0 +1,74 @@
+//! Shell parameters (the `[shell]` section of a tyre file).
+
+use crate::tyre::validate;
+use crate::tyre::InputError;
+use serde::{Deserialize, Serialize};
+
+/// Which free-edge conditions to use when an axial pre-tension N_x,i is present.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum EdgeConditions {
+    /// Eqs (26)–(29) as printed (no N_x,i terms): reproduces the paper. A follower axial load.
+    #[default]
+    Paper,
+    /// The energy's natural conditions with a dead axial load (ERRATA).
+    Natural,
+}
+
+/// Rotating cylindrical shell with free edges on an elastic foundation (Table 2 of the paper
+/// for the example shell).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ShellParams {
+    /// Mean radius a [m].
+    pub radius: f64,
+    /// Thickness h [m].
+    pub thickness: f64,
+    /// Length L [m] (edges at x = ±L/2).
+    pub length: f64,
+    /// Poisson's ratio μ, in (−1, 0.5).
+    pub poisson_ratio: f64,
+    /// Density ρ [kg/m³].
+    pub density: f64,
+    /// Young's modulus E [Pa].
+    pub youngs_modulus: f64,
+    /// Radial foundation stiffness k_z [N/m³].
+    #[serde(default)]
+    pub foundation_radial: f64,
+    /// Tangential foundation stiffness k_φ [N/m³].
+    #[serde(default)]
+    pub foundation_tangential: f64,
+    /// Inflation pressure p0 [Pa].
+    #[serde(default)]
+    pub pressure: f64,
+    /// Axial pre-tension N_x,i [N/m].
+    #[serde(default)]
+    pub axial_tension: f64,
+    /// Free-edge conditions: "paper" (default) or "natural".
+    #[serde(default)]
+    pub edge_conditions: EdgeConditions,
+}
+
+impl ShellParams {
+    /// Check every field; the error names the field, its value and the allowed range.
+    pub fn validate(&self) -> Result<(), InputError> {
+        validate::positive("shell.radius", self.radius, "m")?;
+        validate::positive("shell.thickness", self.thickness, "m")?;
+        validate::positive("shell.length", self.length, "m")?;
+        validate::open_interval("shell.poisson_ratio", self.poisson_ratio, -1.0, 0.5, "")?;
+        validate::positive("shell.density", self.density, "kg/m^3")?;
+        validate::positive("shell.youngs_modulus", self.youngs_modulus, "Pa")?;
+        validate::non_negative("shell.foundation_radial", self.foundation_radial, "N/m^3")?;
+        validate::non_negative("shell.foundation_tangential", self.foundation_tangential, "N/m^3")?;
+        validate::non_negative("shell.pressure", self.pressure, "Pa")?;
+        validate::finite("shell.axial_tension", self.axial_tension)?;
+        if self.thickness >= self.radius {
+            return Err(InputError::out_of_range(
+                "shell.thickness",
+                self.thickness,
+                format!("< shell.radius = {} m (thin shell)", self.radius),
+            ));
+        }
+        Ok(())
+    }
+}
