@@ -2,6 +2,8 @@
 //! printed as one line (`error: …`) and the process exits with status 1 (2 for usage errors,
 //! from clap).
 
+mod belt;
+mod belt_closed;
 pub mod common;
 mod ring;
 
@@ -21,6 +23,9 @@ pub enum Command {
     /// Rotating ring on an elastic foundation (Tielking 1965).
     #[command(subcommand)]
     Ring(ring::RingCommand),
+    /// Belt + sidewall shell model: forced response, mobilities, maps, closed forms.
+    #[command(subcommand)]
+    Belt(belt::BeltCommand),
     /// List the built-in presets, or print one as a tyre file.
     Presets(PresetsArgs),
 }
@@ -68,6 +73,7 @@ fn presets(a: &PresetsArgs) -> crate::Result<()> {
 pub fn run(cli: &Cli) -> crate::Result<()> {
     match &cli.command {
         Command::Ring(c) => ring::run(c),
+        Command::Belt(c) => belt::run(c),
         Command::Presets(a) => presets(a),
     }
 }
