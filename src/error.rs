@@ -19,6 +19,9 @@ pub enum Error {
     /// The ring model.
     #[error(transparent)]
     Ring(#[from] crate::ring::RingError),
+    /// The HTML report.
+    #[error(transparent)]
+    Report(#[from] crate::report::ReportError),
     /// Reading or writing a file.
     #[error("{action} {path}: {source}", path = path.display())]
     Io {

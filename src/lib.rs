@@ -6,6 +6,8 @@
 //! |---|---|---|
 //! | [`ring`] | rotating inextensible (and extensible) ring on an elastic foundation | `ring-inextensible-rotating.txt` (Tielking 1965) |
 //!
+//! The HTML report with figures and its CSV/JSON/UFF58 exports: [`report`] (`tirevib report`).
+//!
 //! Shared pieces: [`numerics`] (polynomial roots, Brent and grid scans, scaled exponentials,
 //! small complex linear algebra), [`tyre`] (TOML tyre files and built-in presets),
 //! [`output`] (tables, CSV, JSON, atomic writes), [`cli`] (the `tirevib` command line).
@@ -37,6 +39,7 @@ pub mod cli;
 pub mod error;
 pub mod numerics;
 pub mod output;
+pub mod report;
 pub mod ring;
 pub mod rolling;
 pub mod shell;

@@ -5,6 +5,7 @@
 mod belt;
 mod belt_closed;
 pub mod common;
+mod report;
 mod ring;
 
 use crate::output::{emit, render_rows};
@@ -26,6 +27,8 @@ pub enum Command {
     /// Belt + sidewall shell model: forced response, mobilities, maps, closed forms.
     #[command(subcommand)]
     Belt(belt::BeltCommand),
+    /// The HTML report with figures, CSV/JSON and UFF58 files (the main job).
+    Report(report::ReportArgs),
     /// List the built-in presets, or print one as a tyre file.
     Presets(PresetsArgs),
 }
@@ -74,6 +77,7 @@ pub fn run(cli: &Cli) -> crate::Result<()> {
     match &cli.command {
         Command::Ring(c) => ring::run(c),
         Command::Belt(c) => belt::run(c),
+        Command::Report(a) => report::run(a),
         Command::Presets(a) => presets(a),
     }
 }

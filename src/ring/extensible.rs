@@ -68,9 +68,15 @@ pub struct ExtensibleRoot {
 pub fn roots(p: &RingParams, s: u32, omega: f64) -> Result<[ExtensibleRoot; 4], RingError> {
     super::inextensible::check_s(s)?;
     let q = quartic(p, s, omega);
-    let scale = q.iter().fold(0.0f64, |m, c| m.max(c.abs()));
-    let c: [C64; 5] = std::array::from_fn(|k| C64::new(q[k] / scale, 0.0));
-    let r = poly::quartic_roots(&c)?;
+    // Balance the coefficients: p = σx with σ = max_k |q_k|^(1/(4−k)) (a bound on the root
+    // size), so the monic quartic in x has coefficients of order one. Without it the leading
+    // coefficient is ~1e-15 of the constant term for tyre-like rings at n ≥ 4.
+    let sigma = (0..4)
+        .map(|k| q[k].abs().powf(1.0 / (4 - k) as f64))
+        .fold(0.0f64, f64::max)
+        .max(f64::MIN_POSITIVE);
+    let c: [C64; 5] = std::array::from_fn(|k| C64::new(q[k] * sigma.powi(k as i32 - 4), 0.0));
+    let r = poly::quartic_roots(&c)?.map(|x| x * sigma);
     let size = r.iter().fold(0.0f64, |m, z| m.max(z.norm()));
     let mut out = Vec::with_capacity(4);
     for z in r {
@@ -107,5 +113,37 @@ fn shape(p: &RingParams, s: u32, omega: f64, freq: f64) -> ExtensibleRoot {
         w,
         v,
         strain_ratio: strain,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The Wrangler equivalent ring (presets/ring-wrangler.toml): its quartic's coefficients span
+    /// ~30 orders of magnitude at n ≥ 4; the balanced solve must still find four real roots that
+    /// zero the determinant, with the bending pair next to the inextensible p̄.
+    #[test]
+    fn badly_scaled_quartics_of_a_tyre_ring_are_solved() {
+        let p = RingParams::new(0.346, 3.0984e-3, 6196.8, 6.455e9, 2.2e5, 1.904e7).unwrap();
+        for s in 1..=16u32 {
+            for omega in [0.0, 100.0] {
+                let r = roots(&p, s, omega).unwrap();
+                let q = quartic(&p, s, omega);
+                for z in &r {
+                    let val: f64 = (0..5).map(|k| q[k] * z.p.powi(k as i32)).sum();
+                    let size: f64 = (0..5).map(|k| (q[k] * z.p.powi(k as i32)).abs()).sum();
+                    assert!(
+                        val.abs() <= 1e-9 * size,
+                        "s={s} Ω={omega}: residual {val:e} of {size:e}"
+                    );
+                }
+                if s >= 2 {
+                    let pb = crate::ring::inextensible::pbar(&p, s, omega).unwrap();
+                    let half = (r[0].p - r[1].p).abs() / 2.0;
+                    assert!((half - pb).abs() < 1e-2 * pb, "s={s} Ω={omega}: {half} vs p̄ {pb}");
+                }
+            }
+        }
     }
 }
