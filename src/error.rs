@@ -22,6 +22,9 @@ pub enum Error {
     /// The HTML report.
     #[error(transparent)]
     Report(#[from] crate::report::ReportError),
+    /// A UFF file could not be written.
+    #[error(transparent)]
+    Uff(#[from] crate::output::uff::UffError),
     /// Reading or writing a file.
     #[error("{action} {path}: {source}", path = path.display())]
     Io {

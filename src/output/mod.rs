@@ -8,6 +8,7 @@
 //! ([`write_atomic`]), so an interrupted run never leaves half a file.
 
 pub mod finite;
+pub mod uff;
 
 use crate::{Error, Result};
 use serde::Serialize;

@@ -15,7 +15,7 @@ pub mod html;
 pub mod plot;
 pub mod sections;
 
-use crate::output::{render_rows, write_atomic, Format};
+use crate::output::{render_rows, uff, write_atomic, Format};
 use crate::tyre::Tyre;
 use indicatif::{ParallelProgressIterator, ProgressBar, ProgressStyle};
 use rayon::prelude::*;
@@ -151,6 +151,44 @@ impl Ctx {
         ])
     }
 
+    /// Write FRFs as `name.csv`/`name.json` (one row per curve and frequency) and `name.uff`
+    /// (one dataset 58 per curve); returns the links.
+    pub fn frf(&mut self, name: &str, tyre: &str, curves: &[FrfCurve]) -> crate::Result<Vec<(String, String)>> {
+        let mut rows = Vec::new();
+        let date = uff::uff_date_now();
+        let mut sets = Vec::new();
+        for (k, c) in curves.iter().enumerate() {
+            rows.extend(c.frequencies_hz.iter().zip(&c.values).map(|(&f, v)| FrfRow {
+                curve: c.label.clone(),
+                f_hz: f,
+                re: v.re,
+                im: v.im,
+                magnitude: v.norm(),
+                phase_deg: v.arg().to_degrees(),
+            }));
+            sets.push(uff::Frf58 {
+                description: c.label.clone(),
+                id2: tyre.to_string(),
+                date: date.clone(),
+                function_id: k as i32 + 1,
+                response_node: c.response.0,
+                response_direction: c.response.1,
+                reference_node: c.reference.0,
+                reference_direction: c.reference.1,
+                ordinate: c.ordinate,
+                frequencies_hz: &c.frequencies_hz,
+                values: &c.values,
+            });
+        }
+        let mut text = String::new();
+        for s in &sets {
+            text.push_str(&uff::dataset58(s)?);
+        }
+        let mut links = self.data(name, "frf", &rows, Some(serde_json::json!({ "tyre": tyre })))?;
+        links.push(("UFF58".into(), self.write(&format!("{name}.uff"), text.as_bytes())?));
+        Ok(links)
+    }
+
     /// Files written so far (relative to the report root).
     pub fn files(&self) -> &[String] {
         &self.files
@@ -159,6 +197,30 @@ impl Ctx {
 
 /// A finished job: tyre index, its section (if the tyre has that model), files written.
 type JobOutput = (usize, Option<Built>, Vec<String>);
+
+/// One FRF curve for [`Ctx::frf`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrfCurve {
+    pub label: String,
+    /// (node, direction) of the response and the reference (force); directions 1..3 = +X..+Z.
+    pub response: (i32, i32),
+    pub reference: (i32, i32),
+    pub ordinate: uff::Ordinate,
+    /// Evenly spaced, with start and step of at most 6 significant digits (UFF58's E13.5).
+    pub frequencies_hz: Vec<f64>,
+    pub values: Vec<crate::numerics::C64>,
+}
+
+/// One row of an FRF's CSV/JSON.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct FrfRow {
+    pub curve: String,
+    pub f_hz: f64,
+    pub re: f64,
+    pub im: f64,
+    pub magnitude: f64,
+    pub phase_deg: f64,
+}
 
 /// What `run` did.
 #[derive(Debug, Clone)]

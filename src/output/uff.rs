@@ -1,0 +1,361 @@
+//! Universal File Format (UFF) dataset 58, ASCII: "function at nodal DOF", here always an FRF
+//! (function type 4) with a complex double-precision ordinate (data type 6) over an evenly
+//! spaced abscissa in Hz.
+//!
+//! Record layout (fixed width; the reader of pyuff slices by column):
+//!
+//! ```text
+//! "    -1"  "    58"                                    dataset delimiter and number (I6)
+//! records 1-5   80A1                                    ID lines (description, -, date, -, -)
+//! record 6      2(I5,I10),2(1X,10A1,I10,I4)             function type 4, id, version, load case,
+//!                                                        response entity/node/direction, reference …
+//! record 7      3I10,3E13.5                              data type 6, points, spacing 1 (even),
+//!                                                        abscissa minimum, increment, z value
+//! records 8-11  I10,3I5,2(1X,20A1)                       abscissa / ordinate / denominator / z axis:
+//!                                                        specific data type, length, force and
+//!                                                        temperature exponents, label, unit
+//! record 12     4E20.12                                  re, im, re, im, …
+//! "    -1"
+//! ```
+//!
+//! Directions: 1 = +X, 2 = +Y, 3 = +Z, negative for the opposite sense. The abscissa is stored
+//! as minimum and increment in E13.5 (six significant digits), so the writer refuses grids
+//! whose start or step are not exactly representable there instead of silently shifting the
+//! frequencies.
+
+use crate::numerics::C64;
+use thiserror::Error;
+
+/// Why a UFF58 dataset cannot be written.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum UffError {
+    /// Fewer than two frequencies.
+    #[error("UFF58 needs at least 2 frequencies, got {count}")]
+    TooFewPoints { count: usize },
+    /// Frequencies and values differ in number.
+    #[error("UFF58: {frequencies} frequencies but {values} values")]
+    LengthMismatch { frequencies: usize, values: usize },
+    /// The abscissa is not evenly spaced.
+    #[error("UFF58 abscissa must be evenly spaced: frequency {index} is {found} Hz, expected {expected} Hz")]
+    Uneven { index: usize, found: f64, expected: f64 },
+    /// Start or step does not fit the E13.5 field exactly.
+    #[error("UFF58 stores the abscissa {what} in an E13.5 field (6 significant digits): {value} Hz cannot be written exactly; choose a frequency grid whose start and step have at most 6 significant digits")]
+    NotRepresentable { what: &'static str, value: f64 },
+    /// NaN or infinity in the data.
+    #[error("UFF58: non-finite value at index {index}")]
+    NonFinite { index: usize },
+}
+
+/// What the ordinate is (the denominator is always force).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ordinate {
+    /// Velocity / force, m/s/N (specific data type 11 over 13).
+    Mobility,
+    /// Displacement / force, m/N (specific data type 8 over 13).
+    Receptance,
+}
+
+/// One FRF to be written as a dataset 58.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frf58<'a> {
+    /// ID line 1: what the function is.
+    pub description: String,
+    /// ID line 2: further description (tyre, model).
+    pub id2: String,
+    /// ID line 3: creation date/time "DD-MMM-YY HH:MM:SS" (use [`uff_date_now`]).
+    pub date: String,
+    /// Function identification number.
+    pub function_id: i32,
+    pub response_node: i32,
+    /// 1..3 = +X, +Y, +Z; negative for the opposite sense.
+    pub response_direction: i32,
+    pub reference_node: i32,
+    pub reference_direction: i32,
+    pub ordinate: Ordinate,
+    /// Frequencies [Hz], evenly spaced.
+    pub frequencies_hz: &'a [f64],
+    pub values: &'a [C64],
+}
+
+/// `value` in the Fortran/C `E` form with `decimals` digits after the point, right-aligned in
+/// `width` characters: `-1.23456E+02`.
+pub fn e_format(value: f64, width: usize, decimals: usize) -> String {
+    let s = format!("{value:.decimals$e}");
+    let (mant, exp) = s.split_once('e').unwrap_or((&s, "0"));
+    let exp: i32 = exp.parse().unwrap_or(0);
+    let sign = if exp < 0 { '-' } else { '+' };
+    format!("{:>width$}", format!("{mant}E{sign}{:02}", exp.abs()))
+}
+
+/// Printable ASCII only, at most 80 characters (UFF ID lines are 80A1).
+fn id_line(s: &str) -> String {
+    let t: String = s
+        .chars()
+        .map(|c| if c.is_ascii_graphic() || c == ' ' { c } else { '?' })
+        .take(80)
+        .collect();
+    if t.trim().is_empty() {
+        "NONE".into()
+    } else {
+        t
+    }
+}
+
+/// Entity name field (10A1).
+fn entity(s: &str) -> String {
+    format!("{:<10}", id_line(s).chars().take(10).collect::<String>())
+}
+
+/// Start and step of an evenly spaced grid, checked against the E13.5 field.
+pub fn even_grid(f: &[f64]) -> Result<(f64, f64), UffError> {
+    if f.len() < 2 {
+        return Err(UffError::TooFewPoints { count: f.len() });
+    }
+    let n = f.len();
+    let start = f[0];
+    let step = (f[n - 1] - f[0]) / (n - 1) as f64;
+    let scale = f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for (i, &v) in f.iter().enumerate() {
+        let expected = start + i as f64 * step;
+        if !v.is_finite() || (v - expected).abs() > 1e-10 * scale {
+            return Err(UffError::Uneven {
+                index: i,
+                found: v,
+                expected,
+            });
+        }
+    }
+    let fit = |what: &'static str, v: f64| -> Result<f64, UffError> {
+        let w: f64 = e_format(v, 13, 5).trim().parse().unwrap_or(f64::NAN);
+        if (w - v).abs() <= 1e-12 * v.abs().max(1e-300) || (v == 0.0 && w == 0.0) {
+            Ok(w)
+        } else {
+            Err(UffError::NotRepresentable { what, value: v })
+        }
+    };
+    if step <= 0.0 {
+        return Err(UffError::Uneven {
+            index: 1,
+            found: f[1],
+            expected: f[0],
+        });
+    }
+    Ok((fit("start", start)?, fit("step", step)?))
+}
+
+/// One dataset 58 as text (with its delimiters).
+pub fn dataset58(frf: &Frf58) -> Result<String, UffError> {
+    if frf.frequencies_hz.len() != frf.values.len() {
+        return Err(UffError::LengthMismatch {
+            frequencies: frf.frequencies_hz.len(),
+            values: frf.values.len(),
+        });
+    }
+    let (start, step) = even_grid(frf.frequencies_hz)?;
+    if let Some(index) = frf.values.iter().position(|v| !(v.re.is_finite() && v.im.is_finite())) {
+        return Err(UffError::NonFinite { index });
+    }
+    let mut o = String::new();
+    o.push_str("    -1\n    58\n");
+    for l in [
+        frf.description.as_str(),
+        frf.id2.as_str(),
+        frf.date.as_str(),
+        "NONE",
+        "NONE",
+    ] {
+        o.push_str(&format!("{:<80}\n", id_line(l)));
+    }
+    o.push_str(&format!(
+        "{:5}{:10}{:5}{:10} {}{:10}{:4} {}{:10}{:4}\n",
+        4,
+        frf.function_id,
+        1,
+        0,
+        entity("NONE"),
+        frf.response_node,
+        frf.response_direction,
+        entity("NONE"),
+        frf.reference_node,
+        frf.reference_direction
+    ));
+    o.push_str(&format!(
+        "{:10}{:10}{:10}{}{}{}\n",
+        6,
+        frf.values.len(),
+        1,
+        e_format(start, 13, 5),
+        e_format(step, 13, 5),
+        e_format(0.0, 13, 5)
+    ));
+    let axis = |kind: i32, len: i32, force: i32, label: &str, unit: &str| {
+        format!("{kind:10}{len:5}{force:5}{:5} {label:<20} {unit:<20}\n", 0)
+    };
+    o.push_str(&axis(18, 0, 0, "Frequency", "Hz"));
+    match frf.ordinate {
+        Ordinate::Mobility => o.push_str(&axis(11, 1, 0, "Velocity", "m/s")),
+        Ordinate::Receptance => o.push_str(&axis(8, 1, 0, "Displacement", "m")),
+    }
+    o.push_str(&axis(13, 0, 1, "Force", "N"));
+    o.push_str(&axis(0, 0, 0, "NONE", "NONE"));
+    let flat: Vec<f64> = frf.values.iter().flat_map(|v| [v.re, v.im]).collect();
+    for chunk in flat.chunks(4) {
+        for v in chunk {
+            o.push_str(&e_format(*v, 20, 12));
+        }
+        o.push('\n');
+    }
+    o.push_str("    -1\n");
+    Ok(o)
+}
+
+/// Several datasets 58 in one file, written atomically.
+pub fn write58(path: &std::path::Path, frfs: &[Frf58]) -> crate::Result<()> {
+    let mut text = String::new();
+    for f in frfs {
+        text.push_str(&dataset58(f)?);
+    }
+    super::write_atomic(path, text.as_bytes())
+}
+
+/// The current UTC date and time as UFF's "DD-MMM-YY HH:MM:SS".
+pub fn uff_date_now() -> String {
+    let secs = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_secs())
+        .unwrap_or(0);
+    uff_date(secs)
+}
+
+/// Seconds since 1970-01-01 UTC as "DD-MMM-YY HH:MM:SS".
+pub fn uff_date(secs: u64) -> String {
+    let days = (secs / 86_400) as i64;
+    let rem = secs % 86_400;
+    // Civil date from days since the epoch (H. Hinnant's algorithm).
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    const MONTHS: [&str; 12] = [
+        "JAN", "FEB", "MAR", "APR", "MAY", "JUN", "JUL", "AUG", "SEP", "OCT", "NOV", "DEC",
+    ];
+    format!(
+        "{:02}-{}-{:02} {:02}:{:02}:{:02}",
+        d,
+        MONTHS[(m - 1) as usize],
+        y.rem_euclid(100),
+        rem / 3600,
+        rem % 3600 / 60,
+        rem % 60
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sdof(f: &[f64]) -> Vec<C64> {
+        f.iter()
+            .map(|&f| {
+                let w = 2.0 * std::f64::consts::PI * f;
+                C64::new(0.0, w) / C64::new(4.0e5 - 10.0 * w * w, 30.0 * w)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn fortran_e_format() {
+        assert_eq!(e_format(123.456, 13, 5), "  1.23456E+02");
+        assert_eq!(e_format(-0.000123456789, 20, 12), " -1.234567890000E-04");
+        assert_eq!(e_format(0.0, 13, 5), "  0.00000E+00");
+        assert_eq!(e_format(-1e-300, 13, 5), "-1.00000E-300");
+        assert_eq!(e_format(-1.5e100, 20, 12), "-1.500000000000E+100");
+    }
+
+    #[test]
+    fn records_have_the_fixed_widths_of_the_format() {
+        let f: Vec<f64> = (0..7).map(|k| 10.0 + 0.5 * k as f64).collect();
+        let v = sdof(&f);
+        let frf = Frf58 {
+            description: "point mobility 0°".into(),
+            id2: "test".into(),
+            date: uff_date(0),
+            function_id: 3,
+            response_node: 1,
+            response_direction: 3,
+            reference_node: 1,
+            reference_direction: -3,
+            ordinate: Ordinate::Mobility,
+            frequencies_hz: &f,
+            values: &v,
+        };
+        let t = dataset58(&frf).unwrap();
+        let lines: Vec<&str> = t.lines().collect();
+        assert_eq!(lines[0], "    -1");
+        assert_eq!(lines[1], "    58");
+        assert_eq!(lines[2].trim_end(), "point mobility 0?");
+        assert_eq!(lines[4].trim_end(), "01-JAN-70 00:00:00");
+        let r6 = lines[7];
+        assert_eq!(&r6[0..5], "    4");
+        assert_eq!(r6[5..15].trim(), "3");
+        assert_eq!(r6[41..51].trim(), "1");
+        assert_eq!(r6[51..55].trim(), "3");
+        assert_eq!(r6[76..80].trim(), "-3");
+        let r7 = lines[8];
+        assert_eq!(
+            (r7[0..10].trim(), r7[10..20].trim(), r7[20..30].trim()),
+            ("6", "7", "1")
+        );
+        assert_eq!(r7[30..43].trim().parse::<f64>().unwrap(), 10.0);
+        assert_eq!(r7[43..56].trim().parse::<f64>().unwrap(), 0.5);
+        assert_eq!(&lines[10][0..20], "        11    1    0");
+        assert_eq!(&lines[11][0..20], "        13    0    1");
+        // 14 numbers: three full lines of 4 and one of 2, each field 20 wide.
+        assert_eq!(lines.len(), 13 + 4 + 1);
+        assert_eq!(lines[13].len(), 80);
+        assert_eq!(lines[16].len(), 40);
+        let im0: f64 = lines[13][20..40].trim().parse().unwrap();
+        assert!((im0 - v[0].im).abs() <= 1e-12 * v[0].im.abs());
+        assert_eq!(*lines.last().unwrap(), "    -1");
+    }
+
+    #[test]
+    fn grids_that_e13_5_cannot_hold_are_refused() {
+        assert_eq!(even_grid(&[1.0, 1.5, 2.0]).unwrap(), (1.0, 0.5));
+        let e = even_grid(&[0.0, 1.0 / 3.0, 2.0 / 3.0]).unwrap_err();
+        assert!(matches!(e, UffError::NotRepresentable { what: "step", .. }), "{e}");
+        assert!(matches!(
+            even_grid(&[0.0, 1.0, 3.0]),
+            Err(UffError::Uneven { index: 1, .. })
+        ));
+        assert!(matches!(even_grid(&[1.0]), Err(UffError::TooFewPoints { count: 1 })));
+        let v = [C64::new(f64::NAN, 0.0), C64::new(0.0, 0.0)];
+        let frf = Frf58 {
+            description: String::new(),
+            id2: String::new(),
+            date: String::new(),
+            function_id: 1,
+            response_node: 1,
+            response_direction: 3,
+            reference_node: 1,
+            reference_direction: 3,
+            ordinate: Ordinate::Receptance,
+            frequencies_hz: &[1.0, 2.0],
+            values: &v,
+        };
+        assert_eq!(dataset58(&frf).unwrap_err(), UffError::NonFinite { index: 0 });
+    }
+
+    #[test]
+    fn dates() {
+        assert_eq!(uff_date(0), "01-JAN-70 00:00:00");
+        // 2026-12-13 01:45:24 UTC.
+        assert_eq!(uff_date(1_797_126_324), "13-DEC-26 01:45:24");
+        assert_eq!(uff_date(951_782_400), "29-FEB-00 00:00:00");
+    }
+}
