@@ -30,13 +30,7 @@ pub fn eval(c: &[C64], x: C64) -> C64 {
 }
 
 fn check<const N: usize>(c: &[C64; N]) -> Result<(), NumericsError> {
-    let mut scale = 0.0f64;
-    for (index, ck) in c.iter().enumerate() {
-        if !(ck.re.is_finite() && ck.im.is_finite()) {
-            return Err(NumericsError::NonFiniteCoefficient { index });
-        }
-        scale = scale.max(ck.norm());
-    }
+    let scale = c.iter().fold(0.0f64, |m, z| m.max(z.norm()));
     let leading = c[N - 1].norm() / scale.max(f64::MIN_POSITIVE);
     if leading < 1e-14 || scale == 0.0 {
         return Err(NumericsError::DegenerateLeading { degree: N - 1, leading });
@@ -46,12 +40,32 @@ fn check<const N: usize>(c: &[C64; N]) -> Result<(), NumericsError> {
 
 /// All `N − 1` complex roots of a polynomial with `N` ascending coefficients.
 ///
-/// The roots are returned in no particular order.
+/// The variable is first rescaled, x = σ y with σ = (|c_j| / |c_d|)^{1/(d−j)} for the lowest
+/// non-zero coefficient c_j, so that polynomials whose roots are all large or all small (for
+/// example a quartic in a frequency of 10⁴ rad/s) are as well conditioned as ones with roots
+/// near 1. The roots are returned in no particular order.
 pub fn roots<const N: usize>(c: &[C64; N]) -> Result<Vec<C64>, NumericsError> {
-    check(c)?;
-    // Normalise to a monic polynomial: better conditioned for the iteration's stopping test.
-    let lead = c[N - 1];
-    let monic: [C64; N] = std::array::from_fn(|k| c[k] / lead);
+    for (index, ck) in c.iter().enumerate() {
+        if !(ck.re.is_finite() && ck.im.is_finite()) {
+            return Err(NumericsError::NonFiniteCoefficient { index });
+        }
+    }
+    let d = N - 1;
+    let lead = c[d].norm();
+    let sigma = match c.iter().position(|z| z.norm() > 0.0) {
+        Some(j) if j < d && lead > 0.0 => (c[j].norm() / lead).powf(1.0 / (d - j) as f64),
+        _ => 1.0,
+    };
+    // Scaled monic polynomial in y = x/σ: coefficients c_k σ^k / (c_d σ^d).
+    let mut scaled: [C64; N] = *c;
+    let mut pw = 1.0;
+    for z in scaled.iter_mut() {
+        *z *= pw;
+        pw *= sigma;
+    }
+    check(&scaled)?;
+    let l = scaled[d];
+    let monic: [C64; N] = std::array::from_fn(|k| scaled[k] / l);
     let sol = aberth::aberth(&monic, MAX_ITER, 1e-15);
     let mut out: Vec<C64> = sol.roots.iter().copied().collect();
     match sol.stop_reason {
@@ -59,16 +73,17 @@ pub fn roots<const N: usize>(c: &[C64; N]) -> Result<Vec<C64>, NumericsError> {
         aberth::StopReason::MaxIteration(it) | aberth::StopReason::Failed(it) => {
             if out.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
                 return Err(NumericsError::RootsNotConverged {
-                    degree: N - 1,
+                    degree: d,
                     iterations: it,
                 });
             }
             // Multiple roots make Aberth stall at ~ε^{1/m}; the values are still the best
-            // available from the coefficients, so accept them if the residual is small.
+            // available from the coefficients.
         }
     }
     for z in out.iter_mut() {
         polish(&monic, z);
+        *z *= sigma;
     }
     Ok(out)
 }
@@ -194,6 +209,23 @@ mod tests {
         let got = quartic_roots(&[c(4.0, 0.0), c(0.0, 0.0), c(-5.0, 0.0), c(0.0, 0.0), c(1.0, 0.0)]).unwrap();
         let r = [c(1.0, 0.0), c(-1.0, 0.0), c(2.0, 0.0), c(-2.0, 0.0)];
         assert!(max_matching_distance(&r, &got) < 1e-13);
+    }
+
+    #[test]
+    fn widely_scaled_roots() {
+        // Roots of size 1e4..1e5 (frequencies in rad/s): coefficients span 1e0..1e18.
+        let r = [c(6.6e3, 0.0), c(-6.7e3, 0.0), c(9.0e2, 0.0), c(-8.2e2, 0.0)];
+        let p = from_roots(&r);
+        let got = quartic_roots(&[p[0], p[1], p[2], p[3], p[4]]).unwrap();
+        for e in &r {
+            let nearest = got.iter().map(|g| (g - e).norm()).fold(f64::INFINITY, f64::min);
+            assert!(nearest <= 1e-12 * e.norm(), "{e}: {nearest}");
+        }
+        // Tiny roots, and a root at zero.
+        let r = [c(1e-6, 1e-6), c(-2e-6, 0.0), c(0.0, 0.0), c(3e-6, -1e-6)];
+        let p = from_roots(&r);
+        let got = quartic_roots(&[p[0], p[1], p[2], p[3], p[4]]).unwrap();
+        assert!(max_matching_distance(&r, &got) < 1e-18, "{got:?}");
     }
 
     #[test]
