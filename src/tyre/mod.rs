@@ -52,7 +52,7 @@ impl InputError {
         InputError::OutOfRange {
             field: field.to_string(),
             value,
-            allowed: allowed.into(),
+            allowed: allowed.into().trim_end().to_string(),
         }
     }
 
@@ -227,6 +227,15 @@ foundation_stiffness = 2.0e6
             .unwrap_err()
             .to_string();
         assert!(e.contains("ring.radius") && e.contains("not a finite"), "{e}");
+    }
+
+    #[test]
+    fn poisson_ratio_outside_its_range_is_rejected() {
+        let shell = "name = \"s\"\n[shell]\nradius = 0.1\nthickness = 0.002\nlength = 0.2\npoisson_ratio = 0.6\ndensity = 1452.0\nyoungs_modulus = 0.45e9\n";
+        let e = Tyre::from_toml(shell, "s.toml").unwrap_err().to_string();
+        assert_eq!(e, "shell.poisson_ratio = 0.6 is out of range: allowed in (-1, 0.5)");
+        let ok = shell.replace("0.6", "0.45");
+        assert!(Tyre::from_toml(&ok, "s.toml").unwrap().shell().is_ok());
     }
 
     #[test]
