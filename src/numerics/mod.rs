@@ -6,6 +6,7 @@
 //!   adaptive refinement (zeros of real characteristic functions).
 //! * [`sexp`] — scaled complex exponentials `e^{z}` stored as mantissa × e^{shift}, so that
 //!   `e^{αx}` with large `|Re α|` never overflows.
+//! * [`quad`] — Simpson quadrature of tabulated data on irregular grids.
 //! * [`linalg`] — small dense complex linear algebra (LU solve, determinant, null vectors,
 //!   generalized eigenproblem) through `faer`.
 //!
@@ -15,6 +16,7 @@
 pub mod bracket;
 pub mod linalg;
 pub mod poly;
+pub mod quad;
 pub mod sexp;
 
 pub use num_complex::Complex64 as C64;
