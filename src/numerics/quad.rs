@@ -123,4 +123,22 @@ mod tests {
         );
         assert_eq!(simpson(&[0.0, 2.0], &[1.0, 3.0]).unwrap(), 4.0);
     }
+
+    proptest::proptest! {
+        #[test]
+        fn prop_exact_for_random_quadratics(
+            steps in proptest::collection::vec(0.01f64..3.0, 2..30), a in -5.0f64..5.0, b in -5.0f64..5.0, c in -5.0f64..5.0,
+        ) {
+            let mut x = vec![-1.0];
+            for s in &steps {
+                x.push(x[x.len() - 1] + s);
+            }
+            let y: Vec<f64> = x.iter().map(|&t| a + b * t + c * t * t).collect();
+            let prim = |t: f64| a * t + b * t * t / 2.0 + c * t * t * t / 3.0;
+            let want = prim(x[x.len() - 1]) - prim(x[0]);
+            let got = simpson(&x, &y).unwrap();
+            let scale = (a.abs() + b.abs() + c.abs()) * (1.0 + x[x.len() - 1].powi(3));
+            proptest::prop_assert!((got - want).abs() < 1e-11 * scale, "{} vs {}", got, want);
+        }
+    }
 }

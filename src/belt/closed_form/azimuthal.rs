@@ -316,4 +316,29 @@ mod tests {
         let off = resp.displacement(TAU * f0 * 1.1, 0.0, 0.0).norm();
         assert!(near > 1e6 * off, "{near} {off}");
     }
+
+    proptest::proptest! {
+        #[test]
+        fn prop_eq85_inversion_and_reciprocity(
+            m in 5.0f64..40.0, b in 0.1f64..0.4, g in 1e5f64..5e7, k in 1e3f64..1e7,
+            l in -0.5f64..0.5, ld in -0.5f64..0.5, f in 1.0f64..2000.0,
+        ) {
+            let az = AzimuthalBelt { mass_per_area: m, width: b, stiffness: g, k_theta: k };
+            let f0 = az.symmetric_mode(0);
+            let back = az.k_theta_for_frequency(f0).unwrap();
+            proptest::prop_assert!((back - k).abs() < 1e-8 * k, "{} vs {}", back, k);
+            proptest::prop_assert!(f0 <= rigid_rotation_frequency(m, b, k) * (1.0 + 1e-12));
+            let resp = AzimuthalResponse {
+                mass_per_area: m, width: b, radius: 0.3,
+                stiffness: C64::new(g, 0.075 * g), k_theta: C64::new(k, 0.04 * k),
+            };
+            let om = TAU * f;
+            let (x, y) = (l * b, ld * b);
+            let u = resp.displacement(om, x, y);
+            let v = resp.displacement(om, y, x);
+            proptest::prop_assert!((u - v).norm() <= 1e-13 * u.norm());
+            let w = resp.displacement(om, -x, -y);
+            proptest::prop_assert!((u - w).norm() <= 1e-10 * u.norm());
+        }
+    }
 }

@@ -4,7 +4,7 @@
 //! Eq (93): M ω² = a22/R² − p_i/R − (a12/R − p_i/2)²/a11 + 2z_r/b. The paper's two numbers for
 //! the Fig. 9 set, 373 Hz (z_r = 0) and 314 Hz (all the sidewall mass added,
 //! 2z_r/b = −2M_s l_s ω²/b), come out only with the small p_i terms dropped (ERRATA); with
-//! them the values are 372.0 Hz and 313.5 Hz. Both variants are offered.
+//! them the values are 372.0 Hz and 313.4 Hz. Both variants are offered.
 
 use crate::tyre::InputError;
 use std::f64::consts::TAU;

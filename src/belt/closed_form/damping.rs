@@ -79,4 +79,13 @@ mod tests {
         assert!(loss_factor_hysteretic(10.0, 15.0).is_err());
         assert!((loss_factor_hysteretic(10.0, 10.0 * SQRT_2).unwrap() - 1.0).abs() < 1e-12);
     }
+
+    proptest::proptest! {
+        #[test]
+        fn prop_bandwidth_round_trip(eta in 1e-3f64..0.95, f0 in 1.0f64..5000.0) {
+            let r = (1.0 + eta).sqrt() - (1.0 - eta).sqrt();
+            let back = loss_factor_hysteretic(f0, r * f0).unwrap();
+            proptest::prop_assert!((back - eta).abs() < 1e-12, "{} vs {}", back, eta);
+        }
+    }
 }

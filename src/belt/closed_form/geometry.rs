@@ -194,4 +194,16 @@ mod tests {
             assert!((back - l).abs() < 1e-12 * l, "{l}: {back}");
         }
     }
+
+    proptest::proptest! {
+        #[test]
+        fn prop_geometry_and_arc_length_round_trip(h in 0.02f64..0.3, d in -0.05f64..0.05, f in 1.0001f64..20.0) {
+            let r = 0.5 * chord(h, d) * f;
+            let a = SidewallAngles::from_radius(r, h, d).unwrap();
+            let (hh, dd) = a.height_and_rim_offset(r);
+            proptest::prop_assert!((hh - h).abs() < 1e-12 && (dd - d).abs() < 1e-12);
+            let back = radius_from_arc_length(a.arc_length(r), h, d).unwrap();
+            proptest::prop_assert!((back - r).abs() < 1e-8 * r * f, "{} vs {}", back, r);
+        }
+    }
 }

@@ -195,4 +195,18 @@ mod tests {
         .radial_stiffness(2e5);
         assert!(b < a && b > 0.0);
     }
+
+    proptest::proptest! {
+        #[test]
+        fn prop_eq47_and_eq48_match_the_boundary_forces(deg in 2.0f64..85.0, stretch in 1e-4f64..0.2, p in 1e4f64..1e6) {
+            let sw = SymmetricSidewall { phi_s: deg.to_radians(), stretch };
+            let top = 2.0 * sw.phi_s;
+            let (fv, _) = junction_forces(&sw, p, &sw.vertical_shape(top));
+            let (_, fh) = junction_forces(&sw, p, &sw.horizontal_shape(top));
+            let kr = sw.radial_stiffness(p);
+            proptest::prop_assert!(kr > 0.0);
+            proptest::prop_assert!((fv - kr).abs() < 1e-7 * kr, "{} vs {}", fv, kr);
+            proptest::prop_assert!((fh - sw.axial_stiffness(p)).abs() < 1e-9 * sw.axial_stiffness(p));
+        }
+    }
 }
