@@ -164,21 +164,21 @@ impl AzimuthalResponse {
     pub fn displacement(&self, omega: f64, l: f64, l_d: f64) -> C64 {
         let (g, k, b) = (self.stiffness, self.k_theta, self.width);
         let q = self.mass_per_area * omega * omega / g; // κ²
+        let kappa = q.sqrt();
         let side = |x: f64| {
-            let (c, s) = cos_sinc(q, x);
+            let (c, s) = cos_sinc(kappa, x);
             g * c + k * s
         };
         let (lo, hi) = if l <= l_d { (l, l_d) } else { (l_d, l) };
-        let (cb, sb) = cos_sinc(q, b);
+        let (cb, sb) = cos_sinc(kappa, b);
         let w = (g * g * q - k * k) * sb - 2.0 * g * k * cb;
         -side(lo + 0.5 * b) * side(0.5 * b - hi) / (self.radius * g * w)
     }
 }
 
-/// (cos κx, sin(κx)/κ) for κ² = q: entire functions of q, evaluated with a series for small
-/// |κx| so that ω → 0 is exact.
-fn cos_sinc(q: C64, x: f64) -> (C64, C64) {
-    let kappa = q.sqrt();
+/// (cos κx, sin(κx)/κ): even in κ (so either square root of κ² will do), evaluated with a
+/// series for small |κx| so that ω → 0 is exact.
+fn cos_sinc(kappa: C64, x: f64) -> (C64, C64) {
     let z = kappa * x;
     let z2 = z * z;
     let sinc = if z.norm() < 1e-3 {
