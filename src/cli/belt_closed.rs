@@ -1,7 +1,7 @@
 //! `tirevib belt closed-form`: every closed form of the belt paper for one tyre, and the
 //! inversions of the user's measurements (parameter identification).
 
-use super::common::{check_each, parse_f64_list, parse_int_list, OutputArgs, TyreArgs};
+use super::common::{parse_f64_list, parse_int_list, OutputArgs, TyreArgs};
 use crate::belt::closed_form::{report, ReportOptions, ThicknessTable};
 use crate::output::{emit, render_rows};
 use crate::tyre::InputError;
@@ -59,16 +59,8 @@ fn positive_option(option: &str, v: Option<f64>, unit: &str) -> Result<Option<f6
 
 fn options(a: &ClosedFormArgs) -> crate::Result<ReportOptions> {
     let phi_s = match a.phi_s {
-        Some(d) => {
-            check_each(
-                "--phi-s",
-                &[d],
-                f64::MIN_POSITIVE,
-                90.0 - 1e-9,
-                "deg (exclusive of 0 and 90)",
-            )?;
-            Some(d.to_radians())
-        }
+        Some(d) if d.is_finite() && d > 0.0 && d < 90.0 => Some(d.to_radians()),
+        Some(d) => return Err(InputError::bad_option("--phi-s", d.to_string(), "must be in (0, 90) deg").into()),
         None => None,
     };
     let bandwidth = match &a.bandwidth {

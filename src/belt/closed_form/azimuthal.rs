@@ -64,6 +64,12 @@ impl AzimuthalBelt {
         omega / self.speed()
     }
 
+    /// Eq (83): the symmetric mode shape v̂(l)/V̂ = cos κ_v l at the frequency `f_hz` of a
+    /// symmetric mode.
+    pub fn symmetric_mode_shape(&self, f_hz: f64, l: f64) -> f64 {
+        (self.wavenumber(TAU * f_hz) * l).cos()
+    }
+
     /// Frequency [Hz] at which κ_v b/2 = x.
     fn frequency_at(&self, x: f64) -> f64 {
         2.0 * x / self.width * self.speed() / TAU
@@ -237,6 +243,11 @@ mod tests {
             .to_string()
             .contains("frequency"));
         // Mode ordering: S0 < A0 < S1 < A1, each in its own branch of kappa b/2.
+        // Eq (83): near-rigid rotation, the edges move almost as much as the centre.
+        let edge = az.symmetric_mode_shape(f0, 0.5 * b.width);
+        assert!(edge < 1.0 && edge > 0.998, "{edge}");
+        let edge1 = az.symmetric_mode_shape(az.symmetric_mode(1), 0.5 * b.width);
+        assert!(edge1 < 0.0, "second symmetric mode has a nodal pair: {edge1}");
         let modes = [
             az.symmetric_mode(0),
             az.antisymmetric_mode(0),

@@ -224,13 +224,22 @@ pub fn report(belt: &BeltParams, sw: &SidewallParams, opts: &ReportOptions) -> R
         "N/m",
         "",
     );
+    let f85 = az.symmetric_mode(0);
     q.push(
         "rotation_frequency_eq85",
         "rigid-rotation (first symmetric azimuthal) frequency",
         "Eq 85",
-        az.symmetric_mode(0),
+        f85,
         "Hz",
         format!("k_theta = {} N/m^2", sw.k_theta),
+    );
+    q.push(
+        "rotation_mode_edge_ratio",
+        "rigid-rotation mode shape v(b/2)/v(0) = cos(kappa_v b/2)",
+        "Eq 83",
+        az.symmetric_mode_shape(f85, 0.5 * belt.width),
+        "1",
+        "1 = rigid",
     );
     q.push(
         "rotation_frequency_eq86",
