@@ -214,4 +214,10 @@ fn uff58_files_load_in_pyuff_with_the_csv_values() {
         }
     }
     eprintln!("checked {checked} UFF58 datasets of the default report");
+    if tirevib::tyre::preset_names().contains(&"wrangler-fig13") {
+        assert!(
+            checked >= 2,
+            "the belt section writes at least two FRFs, found {checked}"
+        );
+    }
 }

@@ -47,10 +47,16 @@ pub struct SectionKind {
 }
 
 /// Every model the report can show, in page order.
-pub const SECTIONS: &[SectionKind] = &[SectionKind {
-    model: "ring",
-    build: sections::ring::build,
-}];
+pub const SECTIONS: &[SectionKind] = &[
+    SectionKind {
+        model: "ring",
+        build: sections::ring::build,
+    },
+    SectionKind {
+        model: "belt",
+        build: sections::belt::build,
+    },
+];
 
 /// One row of a tyre's inputs table.
 #[derive(Debug, Clone, Serialize, PartialEq)]

@@ -1,6 +1,7 @@
 //! One file per model: each turns a tyre's model section into tables and figures, writing the
 //! numbers behind every figure as CSV and JSON.
 
+pub mod belt;
 pub mod ring;
 
 use super::html::{Block, Figure, Table};
