@@ -282,6 +282,15 @@ fn chromium_loads_every_image_without_console_errors() {
     let control = visit(d.port, &session, &broken);
     let page = visit(d.port, &session, &rep.join("index.html"));
     let shot = http(d.port, "GET", &format!("/session/{session}/screenshot"), None).unwrap();
+    // A second view, scrolled to the first figure (the README's screenshot comes from it).
+    let _ = http(
+        d.port,
+        "POST",
+        &format!("/session/{session}/execute/sync"),
+        Some(&json!({ "script": "document.querySelector('figure').scrollIntoView(); return 0;", "args": [] })),
+    )
+    .unwrap();
+    let shot_fig = http(d.port, "GET", &format!("/session/{session}/screenshot"), None).unwrap();
     let _ = http(d.port, "DELETE", &format!("/session/{session}"), None);
     drop(d);
 
@@ -301,5 +310,8 @@ fn chromium_loads_every_image_without_console_errors() {
     let png = base64_decode(shot["value"].as_str().expect("screenshot"));
     assert_eq!(&png[1..4], b"PNG");
     std::fs::write(work.join("screenshot.png"), &png).unwrap();
+    let png = base64_decode(shot_fig["value"].as_str().expect("screenshot"));
+    assert_eq!(&png[1..4], b"PNG");
+    std::fs::write(work.join("screenshot-figures.png"), &png).unwrap();
     eprintln!("screenshot: {}", work.join("screenshot.png").display());
 }

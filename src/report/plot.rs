@@ -92,6 +92,29 @@ pub struct LinePlot {
     /// Axis ranges; `None` = from the data (with a small margin).
     pub x_range: Option<(f64, f64)>,
     pub y_range: Option<(f64, f64)>,
+    /// Corner of the legend box.
+    pub legend: Corner,
+}
+
+/// A corner of the plotting area.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Corner {
+    #[default]
+    UpperRight,
+    LowerRight,
+    UpperLeft,
+    LowerLeft,
+}
+
+impl Corner {
+    fn position(self) -> SeriesLabelPosition {
+        match self {
+            Corner::UpperRight => SeriesLabelPosition::UpperRight,
+            Corner::LowerRight => SeriesLabelPosition::LowerRight,
+            Corner::UpperLeft => SeriesLabelPosition::UpperLeft,
+            Corner::LowerLeft => SeriesLabelPosition::LowerLeft,
+        }
+    }
 }
 
 /// Bode plot: magnitude (dB) and phase (deg) of several complex curves against frequency.
@@ -296,7 +319,7 @@ fn line_on<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &LinePlot) -> R
             .label_font((FONT, 12))
             .background_style(WHITE.mix(0.85))
             .border_style(RGBColor(180, 180, 180))
-            .position(SeriesLabelPosition::UpperRight)
+            .position(p.legend.position())
             .draw()
             .map_err(|x| e(x.to_string()))?;
     }
@@ -374,6 +397,7 @@ pub fn bode_svg(b: &Bode, size: (u32, u32)) -> Result<String, ReportError> {
             .collect(),
         x_range: None,
         y_range: None,
+        legend: Corner::UpperRight,
     };
     let phase = LinePlot {
         title: "phase".into(),
@@ -394,6 +418,7 @@ pub fn bode_svg(b: &Bode, size: (u32, u32)) -> Result<String, ReportError> {
             .collect(),
         x_range: None,
         y_range: Some((-185.0, 185.0)),
+        legend: Corner::UpperRight,
     };
     svg_of(size, &b.title, |root| {
         let (top, bottom) = root.split_vertically(size.1 * 62 / 100);
@@ -627,6 +652,7 @@ mod tests {
             ],
             x_range: None,
             y_range: None,
+            legend: Corner::LowerLeft,
         };
         let svg = line_svg(&p, (640, 400)).unwrap();
         let texts = svg_texts(&svg);

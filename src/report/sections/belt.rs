@@ -8,7 +8,7 @@ use crate::belt::{BeltParams, SidewallParams};
 use crate::numerics::C64;
 use crate::output::uff::Ordinate;
 use crate::report::html::{Block, Section};
-use crate::report::plot::{self, Bode, LinePlot, Series};
+use crate::report::plot::{self, Bode, Corner, LinePlot, Series};
 use crate::report::{fmt_num, Built, Ctx, FrfCurve, InputRow};
 use crate::tyre::Tyre;
 use serde::Serialize;
@@ -249,6 +249,7 @@ fn bending_branch(b: &BeltParams, ctx: &mut Ctx) -> crate::Result<Block> {
         )],
         x_range: None,
         y_range: None,
+        legend: Corner::UpperLeft,
     };
     let data = ctx.data(
         "belt_bending_branch",

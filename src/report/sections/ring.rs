@@ -4,7 +4,7 @@
 
 use super::{png_figure, svg_figure, table};
 use crate::report::html::{Block, Section};
-use crate::report::plot::{self, ColourMap, Dash, Hue, LinePlot, PolarPanel, Series};
+use crate::report::plot::{self, ColourMap, Corner, Dash, Hue, LinePlot, PolarPanel, Series};
 use crate::report::{fmt_num, Built, Ctx, InputRow};
 use crate::ring::{self, inextensible, Direction, RingModel, RingParams};
 use crate::tyre::Tyre;
@@ -317,6 +317,12 @@ fn campbell(p: &RingParams, speeds: &[f64], ctx: &mut Ctx) -> crate::Result<Vec<
         .filter(|v| v.is_finite())
         .fold(0.0f64, f64::max)
         * 1.05;
+    let f_top_fixed = fix
+        .iter()
+        .flat_map(|s| s.points.iter().map(|q| q.1))
+        .filter(|v| v.is_finite())
+        .fold(0.0f64, f64::max)
+        * 1.05;
     for (k, s) in CAMPBELL_N.enumerate() {
         rot.push(Series {
             label: (k == 0).then(|| format!("ω = nΩ, n = {}…{}", CAMPBELL_N.start(), CAMPBELL_N.end())),
@@ -339,6 +345,7 @@ fn campbell(p: &RingParams, speeds: &[f64], ctx: &mut Ctx) -> crate::Result<Vec<
         series: rot,
         x_range: Some((0.0, om_max)),
         y_range: Some((0.0, f_top)),
+        legend: Corner::LowerRight,
     };
     let fixed = LinePlot {
         title: "Campbell diagram, fixed frame (inextensible ring)".into(),
@@ -346,7 +353,8 @@ fn campbell(p: &RingParams, speeds: &[f64], ctx: &mut Ctx) -> crate::Result<Vec<
         y_label: "frequency in space |p − nΩ|/2π [Hz]".into(),
         series: fix,
         x_range: Some((0.0, om_max)),
-        y_range: Some((0.0, f_top)),
+        y_range: Some((0.0, f_top_fixed)),
+        legend: Corner::UpperLeft,
     };
     Ok(vec![
         svg_figure(
@@ -393,6 +401,7 @@ fn models_figure(p: &RingParams, ctx: &mut Ctx) -> crate::Result<Block> {
         ],
         x_range: None,
         y_range: None,
+        legend: Corner::LowerRight,
     };
     let data = ctx.data("ring_models_at_rest", "modes", &res.modes, None)?;
     svg_figure(
