@@ -95,7 +95,14 @@ pub fn table_string<T: Serialize>(rows: &[T]) -> Result<String> {
         let line: Vec<String> = r
             .iter()
             .enumerate()
-            .map(|(j, s)| format!("{s:>w$}", w = widths[j]))
+            // Numbers right-aligned, text left-aligned.
+            .map(|(j, s)| {
+                if s.parse::<f64>().is_ok() {
+                    format!("{s:>w$}", w = widths[j])
+                } else {
+                    format!("{s:<w$}", w = widths[j])
+                }
+            })
             .collect();
         out.push_str(line.join("  ").trim_end());
         out.push('\n');
