@@ -6,6 +6,8 @@
 //!   adaptive refinement (zeros of real characteristic functions).
 //! * [`sexp`] — scaled complex exponentials `e^{z}` stored as mantissa × e^{shift}, so that
 //!   `e^{αx}` with large `|Re α|` never overflows.
+//! * [`expm`] — exponential of small complex matrices (scaling and squaring) and the second
+//!   additive compound (2×2 minors of transfer matrices without cancellation).
 //! * [`linalg`] — small dense complex linear algebra (LU solve, determinant, null vectors,
 //!   generalized eigenproblem) through `faer`.
 //!
@@ -13,6 +15,7 @@
 //! matrix norm), never absolute.
 
 pub mod bracket;
+pub mod expm;
 pub mod linalg;
 pub mod poly;
 pub mod sexp;

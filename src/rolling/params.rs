@@ -39,4 +39,27 @@ impl RollingParams {
         }
         Ok(())
     }
+
+    /// ρr³ [kg m²]: the inertia coefficient of the ODE (3.4).
+    pub fn rho_r3(&self) -> f64 {
+        self.linear_density * self.radius.powi(3)
+    }
+
+    /// Angular length of the free arc, L = 2π − Δα [rad].
+    pub fn free_arc(&self) -> f64 {
+        2.0 * std::f64::consts::PI - self.contact_angle
+    }
+
+    /// The patch edges (α1, α2) used for outputs: the patch is centred at α = −π
+    /// (α1 + α2 = −2π), the placement for which the paper's f is real or imaginary at Ω = 0
+    /// (ERRATA). Results other than the phase of f do not depend on this choice.
+    pub fn patch_edges(&self) -> (f64, f64) {
+        let pi = std::f64::consts::PI;
+        (-pi - 0.5 * self.contact_angle, -pi + 0.5 * self.contact_angle)
+    }
+
+    /// Tread speed r Ω in km/h for Ω in rad/s.
+    pub fn speed_kmh(&self, speed_rad_s: f64) -> f64 {
+        self.radius * speed_rad_s * 3.6
+    }
 }

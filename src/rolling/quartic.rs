@@ -1,0 +1,182 @@
+//! The characteristic quartic (3.6) and its discriminant.
+//!
+//! With m = ρr³, X = G e^{pα} in (3.4) gives
+//! `a0 p⁴ + 2imΩω p³ + (a1 − mω²) p² + 2imΩω p + (a2 + mω²) = 0`.
+//! For real ω the substitution p = iq makes it a real quartic in q, so the roots come in
+//! pairs p, −p̄ (the real parts are ± pairs and Σp = −2imΩω/a0 is imaginary).
+//!
+//! The discriminant D = a0⁶ Π_{i<j}(p_i − p_j)² is the paper's polynomial of degree 5 in ω²
+//! and 3 in Ω², with the D4 typo fixed (−4a0a1³, not −4a0³a1³); [`discriminant`] evaluates the
+//! closed form, [`discriminant_from_roots`] the product, and the tests check one against the
+//! other.
+
+use super::RollingParams;
+use crate::numerics::{poly, NumericsError, C64};
+
+/// Ascending coefficients of (3.6) at angular frequency ω and speed Ω (rad/s).
+pub fn coefficients(p: &RollingParams, omega: f64, speed: f64) -> [C64; 5] {
+    let m = p.rho_r3();
+    let g = C64::new(0.0, 2.0 * m * speed * omega);
+    [
+        C64::new(p.a2 + m * omega * omega, 0.0),
+        g,
+        C64::new(p.a1 - m * omega * omega, 0.0),
+        g,
+        C64::new(p.a0, 0.0),
+    ]
+}
+
+/// The four roots p_j of (3.6), in no particular order.
+pub fn roots(p: &RollingParams, omega: f64, speed: f64) -> Result<[C64; 4], NumericsError> {
+    poly::quartic_roots(&coefficients(p, omega, speed))
+}
+
+/// The coefficients D0, D2, …, D10 of D(ω, Ω) = Σ D_{2k}(Ω) ω^{2k} (the paper's closed form,
+/// D4 corrected).
+pub fn discriminant_coefficients(p: &RollingParams, speed: f64) -> [f64; 6] {
+    let (a0, a1, a2) = (p.a0, p.a1, p.a2);
+    let m = p.rho_r3();
+    let o2 = speed * speed;
+    let o4 = o2 * o2;
+    let o6 = o4 * o2;
+    let d10 = -16.0 * m.powi(5) * (m * o2 - a0);
+    let d8 = 16.0
+        * m.powi(4)
+        * (-44.0 * m * m * o4 + m * (3.0 * a1 + 55.0 * a0 - a2) * o2 + a0 * a2 - 8.0 * a0 * a0 - 4.0 * a0 * a1);
+    let d6 = -16.0
+        * m.powi(3)
+        * (-16.0 * m.powi(3) * o6
+            + m * m * (24.0 * a0 + 72.0 * a2 - 16.0 * a1) * o4
+            + m * (73.0 * a0 * a1 - 92.0 * a0 * a2 - 3.0 * a1 * a2 + 3.0 * a1 * a1 - 84.0 * a0 * a0) * o2
+            - 6.0 * a0 * a1 * a1
+            - 16.0 * a0.powi(3)
+            + 16.0 * a0 * a0 * a2
+            - 16.0 * a0 * a0 * a1
+            + 4.0 * a0 * a1 * a2);
+    let d4 = 16.0
+        * m
+        * m
+        * (m * m
+            * (a1 * a1 - 6.0 * a0 * a2 + 18.0 * a1 * a2 - 27.0 * a0 * a0 + 18.0 * a0 * a1 - 27.0 * a2 * a2)
+            * o4
+            + m * (36.0 * a0 * a2 * a2 - 3.0 * a1 * a1 * a2 + a1.powi(3) - 36.0 * a0 * a0 * a1
+                + 17.0 * a0 * a1 * a1
+                - 112.0 * a0 * a1 * a2
+                + 132.0 * a0 * a0 * a2)
+                * o2
+            + 48.0 * a0.powi(3) * a2
+            - 4.0 * a0 * a1.powi(3) // the paper prints −4a0³a1³ (dimensionally impossible)
+            - 8.0 * a0 * a0 * a2 * a2
+            + 6.0 * a0 * a1 * a1 * a2
+            + 32.0 * a0 * a0 * a1 * a2
+            - 8.0 * a0 * a0 * a1 * a1);
+    let d2 = 16.0
+        * m
+        * (m * (a1.powi(3) * a2 + a0 * a1.powi(3) + 20.0 * a0 * a1 * a1 * a2
+            - 36.0 * a0 * a1 * a2 * a2
+            - 36.0 * a0 * a0 * a1 * a2
+            + 48.0 * a0 * a0 * a2 * a2)
+            * o2
+            - 4.0 * a0 * a1.powi(3) * a2
+            + a0 * a1.powi(4)
+            + 16.0 * a0 * a0 * a1 * a2 * a2
+            - 16.0 * a0 * a0 * a1 * a1 * a2
+            + 48.0 * a0.powi(3) * a2 * a2);
+    let d0 = 16.0 * a0 * a2 * (a1 * a1 - 4.0 * a0 * a2).powi(2);
+    [d0, d2, d4, d6, d8, d10]
+}
+
+/// D(ω, Ω) from the closed form.
+pub fn discriminant(p: &RollingParams, omega: f64, speed: f64) -> f64 {
+    let w = omega * omega;
+    discriminant_coefficients(p, speed)
+        .iter()
+        .rev()
+        .fold(0.0, |acc, &d| acc * w + d)
+}
+
+/// a0⁶ Π_{i<j} (p_i − p_j)² from the roots.
+pub fn discriminant_from_roots(a0: f64, r: &[C64; 4]) -> C64 {
+    let mut prod = C64::new(a0.powi(6), 0.0);
+    for i in 0..4 {
+        for j in i + 1..4 {
+            let d = r[i] - r[j];
+            prod *= d * d;
+        }
+    }
+    prod
+}
+
+/// The positive zeros ω (rad/s, ascending, at most `omega_max`) of D(·, Ω): the frequencies at
+/// which two roots of (3.6) coincide. D is a quintic in ω²; its roots are computed in the
+/// scaled variable w̃ = mω²/|a0| and the real positive ones kept (a double real root splits
+/// into a pair with |Im w̃| ~ √ε, hence the tolerance).
+pub fn discriminant_zeros(p: &RollingParams, speed: f64, omega_max: f64) -> Result<Vec<f64>, NumericsError> {
+    let s = p.a0.abs().max(p.a1.abs()).max(p.a2.abs()) / p.rho_r3();
+    let d = discriminant_coefficients(p, speed);
+    let c: [C64; 6] = std::array::from_fn(|k| C64::new(d[k] * s.powi(k as i32), 0.0));
+    let scale = c.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let c: [C64; 6] = std::array::from_fn(|k| c[k] / scale);
+    let mut out: Vec<f64> = poly::roots(&c)?
+        .into_iter()
+        .filter(|w| w.re > 0.0 && w.im.abs() <= 1e-6 * w.norm())
+        .map(|w| (w.re * s).sqrt())
+        .filter(|&om| om <= omega_max)
+        .collect();
+    out.sort_by(f64::total_cmp);
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rolling::input_i;
+
+    #[test]
+    fn closed_form_discriminant_matches_the_root_product() {
+        let p = input_i();
+        for &speed in &[0.0, 37.0, 152.55, 190.0, -80.0] {
+            for &f in &[3.0, 50.0, 92.0, 106.5, 180.0, 400.0] {
+                let om = 2.0 * std::f64::consts::PI * f;
+                let closed = discriminant(&p, om, speed);
+                let prod = discriminant_from_roots(p.a0, &roots(&p, om, speed).unwrap());
+                // Size of the individual terms, for a relative comparison.
+                let terms: f64 = discriminant_coefficients(&p, speed)
+                    .iter()
+                    .enumerate()
+                    .map(|(k, d)| (d * om.powi(2 * k as i32)).abs())
+                    .sum();
+                assert!(prod.im.abs() <= 1e-9 * terms, "{speed} {f}: {prod}");
+                assert!(
+                    (closed - prod.re).abs() <= 1e-9 * terms,
+                    "{speed} {f}: {closed} vs {prod}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn paper_d4_typo_would_break_the_identity() {
+        // With the printed −4a0³a1³ the closed form disagrees with the root product by orders
+        // of magnitude: the correction is necessary, not cosmetic.
+        let p = input_i();
+        let (om, speed) = (2.0 * std::f64::consts::PI * 92.0, 152.55);
+        let m = p.rho_r3();
+        let printed_extra = 16.0 * m * m * (-4.0 * p.a0.powi(3) * p.a1.powi(3) + 4.0 * p.a0 * p.a1.powi(3));
+        let good = discriminant(&p, om, speed);
+        let bad = good + printed_extra * om.powi(4);
+        let prod = discriminant_from_roots(p.a0, &roots(&p, om, speed).unwrap()).re;
+        assert!((bad - prod).abs() > 1e6 * (good - prod).abs().max(1.0));
+    }
+
+    #[test]
+    fn roots_come_in_pairs_p_and_minus_conjugate() {
+        let p = input_i();
+        let r = roots(&p, 700.0, 120.0).unwrap();
+        for z in r {
+            let mirror = -z.conj();
+            let d = r.iter().map(|w| (*w - mirror).norm()).fold(f64::INFINITY, f64::min);
+            assert!(d < 1e-10 * (1.0 + z.norm()), "{z}");
+        }
+    }
+}
