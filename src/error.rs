@@ -19,6 +19,9 @@ pub enum Error {
     /// The ring model.
     #[error(transparent)]
     Ring(#[from] crate::ring::RingError),
+    /// The rolling-tyre model.
+    #[error(transparent)]
+    Rolling(#[from] crate::rolling::RollingError),
     /// Reading or writing a file.
     #[error("{action} {path}: {source}", path = path.display())]
     Io {

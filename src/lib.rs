@@ -5,6 +5,7 @@
 //! | module | model | paper |
 //! |---|---|---|
 //! | [`ring`] | rotating inextensible (and extensible) ring on an elastic foundation | `ring-inextensible-rotating.txt` (Tielking 1965) |
+//! | [`rolling`] | loaded rolling tyre with a contact patch: spectrum versus speed, discriminant, multiple roots | `rolling-contact-patch.txt` |
 //!
 //! Shared pieces: [`numerics`] (polynomial roots, Brent and grid scans, scaled exponentials,
 //! small complex linear algebra), [`tyre`] (TOML tyre files and built-in presets),

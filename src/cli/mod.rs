@@ -6,6 +6,7 @@ mod belt;
 mod belt_closed;
 pub mod common;
 mod ring;
+mod rolling;
 
 use crate::output::{emit, render_rows};
 use clap::{Parser, Subcommand};
@@ -26,6 +27,9 @@ pub enum Command {
     /// Belt + sidewall shell model: forced response, mobilities, maps, closed forms.
     #[command(subcommand)]
     Belt(belt::BeltCommand),
+    /// Loaded rolling tyre with a contact patch: spectrum versus speed, discriminant, shapes.
+    #[command(subcommand)]
+    Rolling(rolling::RollingCommand),
     /// List the built-in presets, or print one as a tyre file.
     Presets(PresetsArgs),
 }
@@ -74,6 +78,7 @@ pub fn run(cli: &Cli) -> crate::Result<()> {
     match &cli.command {
         Command::Ring(c) => ring::run(c),
         Command::Belt(c) => belt::run(c),
+        Command::Rolling(c) => rolling::run(c),
         Command::Presets(a) => presets(a),
     }
 }

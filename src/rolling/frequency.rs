@@ -145,10 +145,10 @@ pub fn char_value(p: &RollingParams, omega: f64, speed: f64) -> Result<CharValue
     })
 }
 
-/// Grid step of the natural-frequency scan [rad/s]: 0.25 Hz, well below the smallest spacing
-/// of loaded natural frequencies of tyre-like data (a few Hz); pairs closer than a cell are
-/// caught by the scan's refinement of |F| minima.
-pub const SCAN_STEP: f64 = 2.0 * std::f64::consts::PI * 0.25;
+/// Grid step of the natural-frequency scan [rad/s]: 0.5 Hz, below the smallest spacing of
+/// loaded natural frequencies of Input I (1.4 Hz, near 100 Hz); pairs closer than a cell are
+/// caught by the scan's refinement of |F| minima (checked against a 0.02 Hz grid in the tests).
+pub const SCAN_STEP: f64 = 2.0 * std::f64::consts::PI * 0.5;
 
 /// All natural frequencies ω ∈ (0, ω_max] (rad/s, ascending) of the loaded tyre at speed Ω:
 /// the zeros of F found by a grid scan plus Brent's method.

@@ -124,7 +124,36 @@ pub fn discriminant_zeros(p: &RollingParams, speed: f64, omega_max: f64) -> Resu
         .filter(|&om| om <= omega_max)
         .collect();
     out.sort_by(f64::total_cmp);
-    Ok(out)
+    // A double zero of D (e.g. at Ω = 0, where D = 16a0c0(c2² − 4a0c0)²) comes out as two
+    // close real values or a pair with tiny imaginary parts. Two close values are merged when D
+    // does not change sign between them beyond its rounding level.
+    let mut merged: Vec<f64> = Vec::with_capacity(out.len());
+    for w in out {
+        if let Some(&last) = merged.last() {
+            if w - last <= 1e-4 * w && is_double(p, speed, last, w) {
+                *merged.last_mut().unwrap_or(&mut 0.0) = 0.5 * (last + w);
+                continue;
+            }
+        }
+        merged.push(w);
+    }
+    Ok(merged)
+}
+
+/// Whether two close zeros w1 < w2 of D are one double zero: the sign of D between them equals
+/// the sign outside, or D there is at its rounding level.
+fn is_double(p: &RollingParams, speed: f64, w1: f64, w2: f64) -> bool {
+    let d = discriminant_coefficients(p, speed);
+    let terms = |om: f64| -> f64 {
+        d.iter()
+            .enumerate()
+            .map(|(k, c)| (c * om.powi(2 * k as i32)).abs())
+            .sum()
+    };
+    let mid = 0.5 * (w1 + w2);
+    let gap = (w2 - w1).max(1e-9 * w2);
+    let (dm, dl) = (discriminant(p, mid, speed), discriminant(p, w1 - 2.0 * gap, speed));
+    dm.abs() <= 1e-14 * terms(mid) || dm.signum() == dl.signum()
 }
 
 #[cfg(test)]
@@ -167,6 +196,41 @@ mod tests {
         let bad = good + printed_extra * om.powi(4);
         let prod = discriminant_from_roots(p.a0, &roots(&p, om, speed).unwrap()).re;
         assert!((bad - prod).abs() > 1e6 * (good - prod).abs().max(1.0));
+    }
+
+    #[test]
+    fn paper_discriminant_zeros() {
+        let p = input_i();
+        let hz = |v: Vec<f64>| {
+            v.into_iter()
+                .map(|w| w / (2.0 * std::f64::consts::PI))
+                .collect::<Vec<_>>()
+        };
+        let om_max = 2.0 * std::f64::consts::PI * 200.0;
+        // Fig. 3: a zero between 106 and 107 Hz at 152.55 rad/s, and the near-double pair at 92.
+        let z = hz(discriminant_zeros(&p, 152.55, om_max).unwrap());
+        assert!(z.iter().any(|&f| (106.0..107.0).contains(&f)), "{z:?}");
+        assert_eq!(z.iter().filter(|&&f| (91.9..92.1).contains(&f)).count(), 2, "{z:?}");
+        // Fig. 4b: ≈ 91.79 and 91.96 Hz at 154 rad/s.
+        let z = hz(discriminant_zeros(&p, 154.0, om_max).unwrap());
+        assert!(z.iter().any(|&f| (f - 91.79).abs() < 0.005), "{z:?}");
+        assert!(z.iter().any(|&f| (f - 91.96).abs() < 0.005), "{z:?}");
+        // Every reported zero is a zero of the root product (two roots coincide).
+        for &f in &z {
+            let om = 2.0 * std::f64::consts::PI * f;
+            let r = roots(&p, om, 154.0).unwrap();
+            let size = r.iter().map(|x| x.norm()).fold(0.0, f64::max);
+            let gap = (0..4)
+                .flat_map(|i| (i + 1..4).map(move |j| (i, j)))
+                .map(|(i, j)| (r[i] - r[j]).norm())
+                .fold(f64::INFINITY, f64::min);
+            assert!(gap < 1e-5 * size, "{f}: {gap}");
+        }
+        // At Ω = 0 the double zeros are reported once.
+        let z0 = hz(discriminant_zeros(&p, 0.0, om_max).unwrap());
+        for w in z0.windows(2) {
+            assert!(w[1] - w[0] > 1e-3, "{z0:?}");
+        }
     }
 
     #[test]
