@@ -8,6 +8,7 @@
 //!   `e^{αx}` with large `|Re α|` never overflows.
 //! * [`expm`] — exponential of small complex matrices (scaling and squaring) and the second
 //!   additive compound (2×2 minors of transfer matrices without cancellation).
+//! * [`quad`] — Simpson quadrature of tabulated data on irregular grids.
 //! * [`linalg`] — small dense complex linear algebra (LU solve, determinant, null vectors,
 //!   generalized eigenproblem) through `faer`.
 //!
@@ -18,6 +19,7 @@ pub mod bracket;
 pub mod expm;
 pub mod linalg;
 pub mod poly;
+pub mod quad;
 pub mod sexp;
 
 pub use num_complex::Complex64 as C64;
