@@ -77,8 +77,8 @@ fn natural_frequencies_agree_with_rk4_shooting() {
 #[test]
 fn scan_finds_every_zero_seen_on_a_fine_grid() {
     let p = input_i();
-    for k in 0..=10 {
-        let speed = 20.0 * k as f64;
+    // Multiples of 20 rad/s plus the closest veering of Input I (L1/L2, 0.03 Hz at 104 rad/s).
+    for speed in (0..=10).map(|k| 20.0 * k as f64).chain([104.0, 104.5]) {
         let w = frequency::natural_frequencies(&p, speed, OM200).unwrap();
         let grid = tirevib::numerics::bracket::linspace(0.0, OM200, 10_001);
         let vals: Vec<f64> = grid

@@ -71,8 +71,10 @@ impl Branch {
     }
 }
 
-/// Order-preserving tracking of sorted frequency lists (see the module docs).
-fn track(speeds: &[f64], lists: &[Vec<f64>]) -> Vec<Branch> {
+/// Order-preserving tracking of sorted frequency lists (see the module docs). Returns the
+/// branches and, for each list entry, the index of its branch.
+fn track(speeds: &[f64], lists: &[Vec<f64>]) -> (Vec<Branch>, Vec<Vec<usize>>) {
+    let mut labels: Vec<Vec<usize>> = Vec::with_capacity(lists.len());
     let mut branches: Vec<Branch> = Vec::new();
     let mut active: Vec<usize> = Vec::new(); // indices into branches, in frequency order
     for (k, ws) in lists.iter().enumerate() {
@@ -115,9 +117,10 @@ fn track(speeds: &[f64], lists: &[Vec<f64>]) -> Vec<Branch> {
             }
             branches[*slot].pts.push((k, ws[j]));
         }
+        labels.push(next.clone());
         active = next;
     }
-    branches
+    (branches, labels)
 }
 
 /// Campbell diagram over `speeds` (rad/s, ascending) up to ω_max (rad/s).
@@ -127,7 +130,7 @@ pub fn campbell(p: &RollingParams, speeds: &[f64], omega_max: f64) -> Result<Cam
         .par_iter()
         .map(|&s| frequency::natural_frequencies(p, s, omega_max))
         .collect::<Result<_, _>>()?;
-    let branches = track(speeds, &lists);
+    let (branches, labels) = track(speeds, &lists);
     let hz = |w: f64| w / (2.0 * PI);
     let mut points = Vec::new();
     for b in &branches {
@@ -149,19 +152,16 @@ pub fn campbell(p: &RollingParams, speeds: &[f64], omega_max: f64) -> Result<Cam
     for k in 1..lists.len().saturating_sub(1) {
         let gap = |kk: usize, i: usize| lists[kk].get(i + 1).zip(lists[kk].get(i)).map(|(a, b)| a - b);
         for i in 0..lists[k].len().saturating_sub(1) {
-            let name = |kk: usize, idx: usize| {
-                branches
-                    .iter()
-                    .find(|b| b.pts.iter().any(|&(s, w)| s == kk && w == lists[kk][idx]))
-                    .map(|b| b.name.clone())
-            };
+            let name = |kk: usize, idx: usize| labels[kk].get(idx).copied();
             let (lo, hi) = (name(k, i), name(k, i + 1));
             let same = |kk: usize| name(kk, i) == lo && name(kk, i + 1) == hi;
-            if let (Some(g0), Some(g1), Some(g2)) = (gap(k - 1, i), gap(k, i), gap(k + 1, i)) {
+            if let (Some(g0), Some(g1), Some(g2), Some(lo), Some(hi)) =
+                (gap(k - 1, i), gap(k, i), gap(k + 1, i), lo, hi)
+            {
                 if g1 < g0 && g1 < g2 && same(k - 1) && same(k + 1) {
                     veering.push(Veering {
-                        lower: lo.clone().unwrap_or_default(),
-                        upper: hi.clone().unwrap_or_default(),
+                        lower: branches[lo].name.clone(),
+                        upper: branches[hi].name.clone(),
                         speed_rad_s: speeds[k],
                         gap_hz: hz(g1),
                         f_mean_hz: hz(0.5 * (lists[k][i] + lists[k][i + 1])),
@@ -213,8 +213,9 @@ mod tests {
             vec![9.0, 18.0, 29.9],
             vec![8.5, 17.0, 29.0],
         ];
-        let b = track(&speeds, &lists);
+        let (b, labels) = track(&speeds, &lists);
         assert_eq!(b.len(), 3);
+        assert_eq!(labels[3], vec![0, 1, 2]);
         assert_eq!(
             b[0].pts.iter().map(|p| p.1).collect::<Vec<_>>(),
             vec![10.0, 9.5, 9.0, 8.5]
@@ -222,7 +223,7 @@ mod tests {
         assert_eq!(b[2].pts.len(), 2);
         // A branch leaving at the bottom.
         let lists = vec![vec![1.0, 20.0], vec![0.5, 19.0], vec![18.0]];
-        let b = track(&speeds[..3], &lists);
+        let (b, _) = track(&speeds[..3], &lists);
         assert_eq!(b.len(), 2);
         assert_eq!(b[1].pts.len(), 3);
     }

@@ -118,7 +118,11 @@ pub fn char_from_roots(p: &RollingParams, r: &[C64; 4]) -> (C64, f64) {
 
 /// The spurious-free frequency function F at (ω, Ω), scaled by e^{−σ}.
 pub fn char_value(p: &RollingParams, omega: f64, speed: f64) -> Result<CharValue, RollingError> {
-    let r = quartic::roots(p, omega, speed)?;
+    char_value_with(p, omega, speed, quartic::roots(p, omega, speed)?)
+}
+
+/// [`char_value`] with the roots already computed (see [`natural_frequencies`]).
+fn char_value_with(p: &RollingParams, omega: f64, speed: f64, r: [C64; 4]) -> Result<CharValue, RollingError> {
     let size = 1.0 + r.iter().map(|z| z.norm()).fold(0.0, f64::max);
     let mut gap = f64::INFINITY;
     for i in 0..4 {
@@ -156,11 +160,24 @@ pub fn natural_frequencies(p: &RollingParams, speed: f64, omega_max: f64) -> Res
     let n = ((omega_max / SCAN_STEP).ceil() as usize).max(8) + 1;
     let grid = bracket::linspace(0.0, omega_max, n);
     let err = std::cell::Cell::new(None);
-    let f = |om: f64| match char_value(p, om, speed) {
-        Ok(v) => v.value,
-        Err(e) => {
-            err.set(Some(e));
-            f64::NAN
+    // Roots of the previous evaluation: the scan moves in small steps, so they are an excellent
+    // starting point (quartic::roots_near), with a cold start whenever that is refused.
+    let last: std::cell::Cell<Option<[C64; 4]>> = std::cell::Cell::new(None);
+    let f = |om: f64| {
+        let warm = last.get().and_then(|g| quartic::roots_near(p, om, speed, &g));
+        let r = match warm {
+            Some(r) => Ok(r),
+            None => quartic::roots(p, om, speed).map_err(RollingError::from),
+        };
+        match r.and_then(|r| {
+            last.set(Some(r));
+            char_value_with(p, om, speed, r)
+        }) {
+            Ok(v) => v.value,
+            Err(e) => {
+                err.set(Some(e));
+                f64::NAN
+            }
         }
     };
     let crossings = bracket::scan(f, &grid, ScanOptions::default());
