@@ -1,4 +1,35 @@
 //! Loaded rolling tyre with a contact patch (`rolling-contact-patch.txt`).
+//!
+//! In-plane vibration of the tread about steady rolling at speed Ω, in the Eulerian angle
+//! α = φ + Ωt − π/2 (space-fixed; the material moves towards +α for Ω > 0). With
+//! V_vib = e^{iωt} X(α) and m = ρr³ the tangential displacement obeys (3.4)
+//!
+//! `a0 X⁗ + 2imΩω X‴ + (a1 − mω²) X″ + 2imΩω X′ + (a2 + mω²) X = 0`
+//!
+//! on the free arc [α2, α1 + 2π] (length L = 2π − Δα) with X = X′ = 0 at both patch edges
+//! (3.5): a clamped–clamped gyroscopic arc. Frequencies are in rad/s inside, Hz for users;
+//! only ω > 0 is reported (ω → −ω is complex conjugation of the mode).
+//!
+//! * [`quartic`] — (3.6), its roots, the discriminant D (closed form, D4 corrected) and its
+//!   zeros in ω.
+//! * [`frequency`] — the paper's f (3.9) and the spurious-free F = M e^{imΩωL/a0}, M the 2×2
+//!   minor of the transfer matrix over the free arc (real for real ω, only the true zeros);
+//!   natural frequencies below f_max.
+//! * [`shape`] — X(α) in the basis (3.7)/(3.8), or the confluent basis (3.11) at multiple
+//!   roots; radial displacement U_vib = −X′ from linearised inextensibility.
+//! * [`special`] — the special point of two double roots (3.10)–(3.14), Remarks 3 and 4.
+//! * [`unloaded`] — the free ring X = e^{inα}: forward/backward frequencies per n.
+//! * [`campbell`] — loaded and unloaded branches versus speed, tracking and veering.
+//! * [`identify`] — a0, a1, a2 from unloaded non-rotating frequencies (Remark 1).
+//!
+//! Patch placement: α1 = −π − Δα/2, α2 = −π + Δα/2 (centred at α = −π ≡ π); α1 changes only
+//! the phase of f, nothing else.
+//!
+//! Errata and notes (beyond `ERRATA.md`, all tested): with (3.13) as printed the fourth row of
+//! (3.12) gives −f e^{−(2p1+2p3)(α1+2π)} (the paper says +f…; a sign of G5*); the paper's f
+//! (3.9) equals −e^{(Σp)α2} V M, V = Π_{i<j}(p_j − p_i); the rounded ρ = 4.70584 kg/m,
+//! r = 0.3169 m of the issue give 92.019944 Hz and 174.03712 km/h, so the preset keeps the
+//! digits deduced from the special point.
 
 pub mod campbell;
 pub mod frequency;
