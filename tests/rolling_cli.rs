@@ -193,6 +193,13 @@ fn bad_input_is_reported_with_field_and_range() {
     assert!(e.contains("at least 3 distinct"), "{e}");
     let e = stderr_of_failure(&["rolling", "shape", "--speed", "0", "--f", "0"]);
     assert!(e.contains("--f"), "{e}");
+    std::fs::write(
+        &t,
+        "name = \"x\"\n[rolling]\na0 = 0.0\na1 = 55661.5\na2 = -58109.6\nradius = 0.3169\nlinear_density = 4.7\ncontact_angle = 0.3\n",
+    )
+    .unwrap();
+    let e = stderr_of_failure(&["rolling", "modes", "--tire", t.to_str().unwrap()]);
+    assert!(e.contains("rolling.a0 = 0") && e.contains("nonzero"), "{e}");
     // A tyre without the section.
     std::fs::write(&t, "name = \"x\"\n").unwrap();
     let e = stderr_of_failure(&["rolling", "special-point", "--tire", t.to_str().unwrap()]);

@@ -26,6 +26,10 @@ impl RollingParams {
     /// Check every field; the error names the field, its value and the allowed range.
     pub fn validate(&self) -> Result<(), InputError> {
         validate::finite("rolling.a0", self.a0)?;
+        if self.a0 == 0.0 {
+            // (3.4) is of fourth order only with a0 ≠ 0.
+            return Err(InputError::out_of_range("rolling.a0", self.a0, "nonzero (N m)"));
+        }
         validate::finite("rolling.a1", self.a1)?;
         validate::finite("rolling.a2", self.a2)?;
         validate::positive("rolling.radius", self.radius, "m")?;
