@@ -25,6 +25,9 @@ pub enum Error {
     /// A UFF file could not be written.
     #[error(transparent)]
     Uff(#[from] crate::output::uff::UffError),
+    /// The rolling-tyre model.
+    #[error(transparent)]
+    Rolling(#[from] crate::rolling::RollingError),
     /// Reading or writing a file.
     #[error("{action} {path}: {source}", path = path.display())]
     Io {

@@ -5,6 +5,7 @@
 //! | module | model | paper |
 //! |---|---|---|
 //! | [`ring`] | rotating inextensible (and extensible) ring on an elastic foundation | `ring-inextensible-rotating.txt` (Tielking 1965) |
+//! | [`rolling`] | loaded rolling tyre with a contact patch: spectrum versus speed, discriminant, multiple roots | `rolling-contact-patch.txt` |
 //!
 //! The HTML report with figures and its CSV/JSON/UFF58 exports: [`report`] (`tirevib report`).
 //!

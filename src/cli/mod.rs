@@ -7,6 +7,7 @@ mod belt_closed;
 pub mod common;
 mod report;
 mod ring;
+mod rolling;
 
 use crate::output::{emit, render_rows};
 use clap::{Parser, Subcommand};
@@ -29,6 +30,9 @@ pub enum Command {
     Belt(belt::BeltCommand),
     /// The HTML report with figures, CSV/JSON and UFF58 files (the main job).
     Report(report::ReportArgs),
+    /// Loaded rolling tyre with a contact patch: spectrum versus speed, discriminant, shapes.
+    #[command(subcommand)]
+    Rolling(rolling::RollingCommand),
     /// List the built-in presets, or print one as a tyre file.
     Presets(PresetsArgs),
 }
@@ -78,6 +82,7 @@ pub fn run(cli: &Cli) -> crate::Result<()> {
         Command::Ring(c) => ring::run(c),
         Command::Belt(c) => belt::run(c),
         Command::Report(a) => report::run(a),
+        Command::Rolling(c) => rolling::run(c),
         Command::Presets(a) => presets(a),
     }
 }
