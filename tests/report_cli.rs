@@ -150,3 +150,31 @@ fn tyre_without_reportable_section_is_an_error() {
         .unwrap();
     assert!(String::from_utf8_lossy(&out.stderr).contains("unknown preset 'nope'"));
 }
+
+#[test]
+fn rolling_section_shows_the_special_point_and_discriminant_zeros() {
+    if !tirevib::tyre::preset_names().contains(&"input-i") {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let (html, _) = report(&["--preset", "input-i"], dir.path());
+    check_references(&html, dir.path());
+    // The paper's special point: Ω* = 152.55167 rad/s, 174.03705 km/h, 92.019909 Hz.
+    for v in ["<td>92.0199</td>", "<td>152.552</td>", "<td>174.037</td>"] {
+        assert!(html.contains(v), "missing {v}");
+    }
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("input-i/rolling_discriminant.json")).unwrap())
+            .unwrap();
+    let zeros: Vec<f64> = serde_json::from_value(j["zeros_hz"].clone()).unwrap();
+    assert!(zeros.iter().any(|z| (106.0..107.0).contains(z)), "{zeros:?}");
+    let svg = std::fs::read_to_string(dir.path().join("input-i/rolling_campbell.svg")).unwrap();
+    let texts = svg_texts(&svg);
+    for t in [
+        "loaded (tracked branches)",
+        "unloaded (forward and backward per n)",
+        "speed Ω [rad/s]",
+    ] {
+        assert!(texts.iter().any(|x| x == t), "missing {t:?}");
+    }
+}

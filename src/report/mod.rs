@@ -56,6 +56,10 @@ pub const SECTIONS: &[SectionKind] = &[
         model: "belt",
         build: sections::belt::build,
     },
+    SectionKind {
+        model: "rolling",
+        build: sections::rolling::build,
+    },
 ];
 
 /// One row of a tyre's inputs table.

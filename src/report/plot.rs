@@ -256,8 +256,10 @@ fn draw_series<'a, DB: DrawingBackend + 'a>(
                 first = false;
             }
             if s.markers {
+                // Isolated points (marker-only series) get larger markers.
+                let r = if run.len() == 1 { 4 } else { 2 };
                 chart
-                    .draw_series(run.iter().map(|&p| Circle::new(p, 2, c.filled())))
+                    .draw_series(run.iter().map(|&p| Circle::new(p, r, c.filled())))
                     .map_err(|x| e(x.to_string()))?;
             }
         }

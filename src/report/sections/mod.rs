@@ -3,6 +3,7 @@
 
 pub mod belt;
 pub mod ring;
+pub mod rolling;
 
 use super::html::{Block, Figure, Table};
 use super::Ctx;
