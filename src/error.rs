@@ -19,6 +19,9 @@ pub enum Error {
     /// The ring model.
     #[error(transparent)]
     Ring(#[from] crate::ring::RingError),
+    /// The belt + sidewall model.
+    #[error(transparent)]
+    Belt(#[from] crate::belt::BeltError),
     /// Reading or writing a file.
     #[error("{action} {path}: {source}", path = path.display())]
     Io {

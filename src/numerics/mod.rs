@@ -16,6 +16,7 @@ pub mod bracket;
 pub mod linalg;
 pub mod poly;
 pub mod sexp;
+pub mod small;
 
 pub use num_complex::Complex64 as C64;
 

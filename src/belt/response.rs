@@ -1,0 +1,291 @@
+//! The coupled forced response for one (n, ω): Eqs (54)–(71), 24 conditions on 24 unknowns,
+//! solved in condensed form.
+//!
+//! 1. The sidewalls (8 unknowns d^±, 4 rim conditions, 4 displacement-continuity conditions)
+//!    are condensed exactly into the 2×2 junction stiffness K(ω) ([`super::sidewall`]).
+//! 2. The load jump (Eq 57, 8 conditions) is satisfied by a particular solution, the
+//!    strip's free-field Green's function
+//!    `ĝ_p(l) = Σ_{Re s_j<0} q_j φ_j e^{s_j (l − l_d)}` for l > l_d and
+//!    `ĝ_p(l) = −Σ_{Re s_j≥0} q_j φ_j e^{s_j (l − l_d)}` for l < l_d, with Φ q = Δĝ,
+//!    which decays away from the load.
+//! 3. The homogeneous part `ĝ_h(l) = Σ_j h_j φ_j e^{s_j (l − l_j)}`, l_j = +b/2 for Re s_j ≥ 0
+//!    and −b/2 otherwise (every exponential has modulus ≤ 1 on the belt), takes the eight
+//!    edge conditions ([`super::junction`]): an 8×8 system.
+//!
+//! This is algebraically the paper's 24×24 system (c^± = h + (particular), d^± eliminated),
+//! but never forms an exponential larger than one, so it stays accurate at any n and ω.
+
+#![allow(clippy::needless_range_loop)] // index-heavy small dense numerics
+
+use super::junction::{edge_rows, load_jump, Direction};
+use super::model::BeltModel;
+use super::modes::{modes, Modes};
+use super::sidewall::{junction_stiffness, sidewall_stiffness, M2};
+use super::BeltError;
+use crate::numerics::small::{self, Mat};
+use crate::numerics::C64;
+
+/// What depends on the frequency only: ω and the sidewall junction stiffness.
+#[derive(Debug, Clone, Copy)]
+pub struct FrequencyContext {
+    pub omega: f64,
+    pub k: M2,
+}
+
+impl FrequencyContext {
+    /// Condense the sidewalls at angular frequency `omega` [rad/s].
+    pub fn new(model: &BeltModel, omega: f64) -> Result<Self, BeltError> {
+        let k_s = sidewall_stiffness(&model.sidewall, omega).map_err(|source| BeltError::Solve {
+            n: 0,
+            f_hz: omega / std::f64::consts::TAU,
+            source,
+        })?;
+        Ok(Self {
+            omega,
+            k: junction_stiffness(&model.sidewall, &k_s),
+        })
+    }
+}
+
+/// The solved response to a unit point force: evaluates ĝ(n, l, ω) anywhere on the belt.
+#[derive(Debug, Clone, Copy)]
+pub struct Solution {
+    modes: Modes,
+    q: [C64; 8],
+    h: [C64; 8],
+    l_d: f64,
+    half: f64,
+}
+
+impl Solution {
+    fn particular(&self, l: f64) -> [C64; 8] {
+        let mut g = [C64::new(0.0, 0.0); 8];
+        let above = l >= self.l_d;
+        for j in 0..8 {
+            let growing = self.modes.s[j].re >= 0.0;
+            if above == growing {
+                continue;
+            }
+            let sign = if above { 1.0 } else { -1.0 };
+            let c = self.q[j] * (self.modes.s[j] * (l - self.l_d)).exp() * sign;
+            for (gi, pi) in g.iter_mut().zip(self.modes.phi[j].iter()) {
+                *gi += c * pi;
+            }
+        }
+        g
+    }
+
+    fn homogeneous_factor(&self, j: usize, l: f64) -> C64 {
+        let s = self.modes.s[j];
+        let l_ref = if s.re >= 0.0 { self.half } else { -self.half };
+        (s * (l - l_ref)).exp()
+    }
+
+    /// The state ĝ = (û, û′, v̂, v̂′, ŵ, ŵ′, ŵ″, ŵ‴) at position l (m from the belt centre).
+    /// At l = l_d the displacements are continuous; derivatives are taken from l > l_d.
+    pub fn state(&self, l: f64) -> [C64; 8] {
+        let mut g = self.particular(l);
+        for j in 0..8 {
+            let c = self.h[j] * self.homogeneous_factor(j, l);
+            for (gi, pi) in g.iter_mut().zip(self.modes.phi[j].iter()) {
+                *gi += c * pi;
+            }
+        }
+        g
+    }
+
+    /// One displacement component at l: the receptance ĝ (m/N, transform of Eq 25).
+    pub fn displacement(&self, dir: Direction, l: f64) -> C64 {
+        self.state(l)[dir.index()]
+    }
+}
+
+/// Check that a position lies on the belt.
+pub fn check_position(model: &BeltModel, what: &'static str, l: f64) -> Result<(), BeltError> {
+    let half = 0.5 * model.belt.width;
+    if !(l.is_finite() && l.abs() <= half * (1.0 + 1e-12)) {
+        return Err(BeltError::Position {
+            what,
+            value: l,
+            half_width: half,
+        });
+    }
+    Ok(())
+}
+
+/// Solve for wave number `n` at the frequency of `ctx`, for a unit point force in direction
+/// `force` at l = `l_d` (θ = 0).
+pub fn solve(
+    model: &BeltModel,
+    ctx: &FrequencyContext,
+    n: i64,
+    force: Direction,
+    l_d: f64,
+) -> Result<Solution, BeltError> {
+    check_position(model, "force position", l_d)?;
+    let nf = n as f64;
+    let err = |source| BeltError::Solve {
+        n,
+        f_hz: ctx.omega / std::f64::consts::TAU,
+        source,
+    };
+    let c = model.coefficients(nf, ctx.omega);
+    let md = modes(&c).map_err(err)?;
+    let mut phi_t: Mat<8> = [[C64::new(0.0, 0.0); 8]; 8];
+    for j in 0..8 {
+        for i in 0..8 {
+            phi_t[i][j] = md.phi[j][i];
+        }
+    }
+    let q = small::solve(phi_t, load_jump(&c, &model.belt, force)).map_err(err)?;
+    let half = 0.5 * model.belt.width;
+    let mut sol = Solution {
+        modes: md,
+        q,
+        h: [C64::new(0.0, 0.0); 8],
+        l_d,
+        half,
+    };
+    let mut a: Mat<8> = [[C64::new(0.0, 0.0); 8]; 8];
+    let mut rhs = [C64::new(0.0, 0.0); 8];
+    for (e, eps) in [-1.0f64, 1.0].into_iter().enumerate() {
+        let l = eps * half;
+        let rows = edge_rows(&model.belt, &c, nf, &ctx.k, model.sidewall.k_theta, eps);
+        let gp = sol.particular(l);
+        let f: [C64; 8] = std::array::from_fn(|j| sol.homogeneous_factor(j, l));
+        for (r, row) in rows.iter().enumerate() {
+            let i = 4 * e + r;
+            for j in 0..8 {
+                let cphi: C64 = (0..8).map(|k| row[k] * md.phi[j][k]).sum();
+                a[i][j] = cphi * f[j];
+            }
+            rhs[i] = -(0..8).map(|k| row[k] * gp[k]).sum::<C64>();
+        }
+    }
+    sol.h = small::solve(a, rhs).map_err(err)?;
+    Ok(sol)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::belt::test_support::fig13;
+    use crate::belt::transfer::transfer_state;
+    use crate::belt::SidewallForm;
+    use std::f64::consts::TAU;
+
+    fn rel(a: C64, b: C64) -> f64 {
+        (a - b).norm() / a.norm().max(b.norm())
+    }
+
+    #[test]
+    fn modal_solution_matches_transfer_matrices() {
+        let (b, mut s) = fig13();
+        let mut worst = 0.0f64;
+        for form in [SidewallForm::Paper, SidewallForm::Consistent] {
+            s.form = form;
+            for speed in [0.0, 50.0] {
+                let m = BeltModel::new(&b, &s, speed).unwrap();
+                for f in [20.0, 87.0, 250.0] {
+                    let ctx = FrequencyContext::new(&m, TAU * f).unwrap();
+                    for n in [0i64, 1, -2, 5, 12] {
+                        for force in [Direction::Radial, Direction::Circumferential, Direction::Axial] {
+                            for (ld, lr) in [(0.0, 0.0), (0.06, -0.03), (-0.02, 0.09)] {
+                                let sol = solve(&m, &ctx, n, force, ld).unwrap();
+                                let g = sol.state(lr);
+                                let t = transfer_state(&m, TAU * f, n, force, ld, lr).unwrap();
+                                let scale = [0, 2, 4].iter().map(|&i| g[i].norm()).fold(0.0, f64::max);
+                                for i in [0, 2, 4] {
+                                    let e = (g[i] - t[i]).norm() / scale;
+                                    worst = worst.max(e);
+                                    assert!(
+                                        e < 1e-8,
+                                        "{form:?} Ω={speed} f={f} n={n} {force:?} ld={ld} lr={lr} i={i}: {} vs {}",
+                                        g[i],
+                                        t[i]
+                                    );
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        eprintln!("worst relative difference modal vs transfer: {worst:e}");
+    }
+
+    #[test]
+    fn consistent_form_is_reciprocal_paper_form_is_not() {
+        let (b, mut s) = fig13();
+        let (l1, l2) = (0.0, 0.06);
+        let mut paper_worst = 0.0f64;
+        for form in [SidewallForm::Consistent, SidewallForm::Paper] {
+            s.form = form;
+            let m = BeltModel::new(&b, &s, 0.0).unwrap();
+            for f in [40.0, 87.0, 200.0, 450.0, 800.0] {
+                let ctx = FrequencyContext::new(&m, TAU * f).unwrap();
+                for n in [0i64, 1, 3, 8] {
+                    let a = solve(&m, &ctx, n, Direction::Radial, l1)
+                        .unwrap()
+                        .displacement(Direction::Radial, l2);
+                    let bb = solve(&m, &ctx, n, Direction::Radial, l2)
+                        .unwrap()
+                        .displacement(Direction::Radial, l1);
+                    match form {
+                        SidewallForm::Consistent => assert!(rel(a, bb) < 1e-8, "f={f} n={n}: {a} vs {bb}"),
+                        SidewallForm::Paper => paper_worst = paper_worst.max(rel(a, bb)),
+                    }
+                    // Cross-direction reciprocity: radial response to an axial force equals the
+                    // axial response to a radial force at mirrored n.
+                    if form == SidewallForm::Consistent {
+                        let ra = solve(&m, &ctx, n, Direction::Axial, l1)
+                            .unwrap()
+                            .displacement(Direction::Radial, l2);
+                        let ar = solve(&m, &ctx, -n, Direction::Radial, l2)
+                            .unwrap()
+                            .displacement(Direction::Axial, l1);
+                        assert!(rel(ra, ar) < 1e-8, "axial/radial f={f} n={n}: {ra} vs {ar}");
+                    }
+                }
+            }
+        }
+        eprintln!("paper form: worst reciprocity defect {paper_worst:e}");
+        assert!(
+            paper_worst > 1e-3,
+            "paper form unexpectedly reciprocal: {paper_worst:e}"
+        );
+    }
+
+    #[test]
+    fn symmetric_in_n_at_rest_and_mirror_with_rotation() {
+        let (b, s) = fig13();
+        let m0 = BeltModel::new(&b, &s, 0.0).unwrap();
+        let mp = BeltModel::new(&b, &s, 60.0).unwrap();
+        let mm = BeltModel::new(&b, &s, -60.0).unwrap();
+        for f in [30.0, 150.0, 600.0] {
+            let w = TAU * f;
+            let (c0, cp, cm) = (
+                FrequencyContext::new(&m0, w).unwrap(),
+                FrequencyContext::new(&mp, w).unwrap(),
+                FrequencyContext::new(&mm, w).unwrap(),
+            );
+            for n in [1i64, 4, 15] {
+                for (fd, rd) in [
+                    (Direction::Radial, Direction::Radial),
+                    (Direction::Radial, Direction::Circumferential),
+                    (Direction::Circumferential, Direction::Circumferential),
+                ] {
+                    let par = fd.parity() * rd.parity();
+                    let a = solve(&m0, &c0, n, fd, 0.03).unwrap().displacement(rd, -0.05);
+                    let bb = solve(&m0, &c0, -n, fd, 0.03).unwrap().displacement(rd, -0.05);
+                    assert!(rel(a, bb * par) < 1e-10, "rest f={f} n={n}: {a} vs {bb}");
+                    let a = solve(&mp, &cp, n, fd, 0.03).unwrap().displacement(rd, -0.05);
+                    let bb = solve(&mm, &cm, -n, fd, 0.03).unwrap().displacement(rd, -0.05);
+                    assert!(rel(a, bb * par) < 1e-10, "rotating f={f} n={n}: {a} vs {bb}");
+                    let c = solve(&mp, &cp, -n, fd, 0.03).unwrap().displacement(rd, -0.05);
+                    assert!(rel(a, c * par) > 1e-6, "rotation should split ±n at f={f} n={n}");
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,186 @@
+//! Fixed-size dense complex linear algebra on stack arrays: row-equilibrated Gaussian
+//! elimination with partial pivoting, and the matrix exponential by scaling and squaring.
+//!
+//! For the 4×4 and 8×8 systems assembled per (wave number, frequency) by the semi-analytical
+//! models, stack arrays avoid every allocation and are several times faster than a general
+//! dense library call. Rows are equilibrated (divided by their largest modulus) before
+//! elimination, so systems whose rows mix quantities of very different scales (displacements,
+//! forces, third derivatives) are solved to the accuracy their conditioning allows.
+
+#![allow(clippy::needless_range_loop)] // index-heavy small dense numerics
+
+use super::{NumericsError, C64};
+
+/// A square stack matrix, `m[row][col]`.
+pub type Mat<const N: usize> = [[C64; N]; N];
+
+/// Solve `a x = b` for `K` right-hand sides (`b[k]` is column k); `a` and `b` are overwritten
+/// (`b` holds the solutions). Fails when a pivot vanishes to working precision.
+pub fn solve_multi<const N: usize, const K: usize>(a: &mut Mat<N>, b: &mut [[C64; N]; K]) -> Result<(), NumericsError> {
+    // Row equilibration.
+    for i in 0..N {
+        let s = a[i].iter().fold(0.0f64, |m, z| m.max(z.re.abs().max(z.im.abs())));
+        if s == 0.0 || !s.is_finite() {
+            return Err(NumericsError::Singular { n: N });
+        }
+        let inv = 1.0 / s;
+        for z in a[i].iter_mut() {
+            *z *= inv;
+        }
+        for col in b.iter_mut() {
+            col[i] *= inv;
+        }
+    }
+    for k in 0..N {
+        let (mut p, mut best) = (k, 0.0f64);
+        for (i, row) in a.iter().enumerate().skip(k) {
+            let v = row[k].norm_sqr();
+            if v > best {
+                best = v;
+                p = i;
+            }
+        }
+        if best.sqrt() < 1e-300 || !best.is_finite() {
+            return Err(NumericsError::Singular { n: N });
+        }
+        if p != k {
+            a.swap(p, k);
+            for col in b.iter_mut() {
+                col.swap(p, k);
+            }
+        }
+        let inv = 1.0 / a[k][k];
+        for i in k + 1..N {
+            let f = a[i][k] * inv;
+            if f == C64::new(0.0, 0.0) {
+                continue;
+            }
+            for j in k + 1..N {
+                let t = a[k][j];
+                a[i][j] -= f * t;
+            }
+            for col in b.iter_mut() {
+                let t = col[k];
+                col[i] -= f * t;
+            }
+        }
+    }
+    for col in b.iter_mut() {
+        for i in (0..N).rev() {
+            let mut s = col[i];
+            for j in i + 1..N {
+                s -= a[i][j] * col[j];
+            }
+            col[i] = s / a[i][i];
+        }
+        if col.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
+            return Err(NumericsError::Singular { n: N });
+        }
+    }
+    Ok(())
+}
+
+/// Solve `a x = b` (one right-hand side); `a` is overwritten, the solution is returned.
+pub fn solve<const N: usize>(mut a: Mat<N>, b: [C64; N]) -> Result<[C64; N], NumericsError> {
+    let mut bb = [b];
+    solve_multi(&mut a, &mut bb)?;
+    Ok(bb[0])
+}
+
+/// `a · b`.
+pub fn matmul<const N: usize>(a: &Mat<N>, b: &Mat<N>) -> Mat<N> {
+    let mut c = [[C64::new(0.0, 0.0); N]; N];
+    for i in 0..N {
+        for k in 0..N {
+            let aik = a[i][k];
+            for j in 0..N {
+                c[i][j] += aik * b[k][j];
+            }
+        }
+    }
+    c
+}
+
+/// `a · x`.
+pub fn matvec<const N: usize>(a: &Mat<N>, x: &[C64; N]) -> [C64; N] {
+    std::array::from_fn(|i| (0..N).map(|j| a[i][j] * x[j]).sum())
+}
+
+/// The identity.
+pub fn identity<const N: usize>() -> Mat<N> {
+    std::array::from_fn(|i| std::array::from_fn(|j| C64::new(if i == j { 1.0 } else { 0.0 }, 0.0)))
+}
+
+/// `e^{a}` by scaling and squaring with a degree-18 Taylor polynomial on `a / 2^s`,
+/// `‖a / 2^s‖₁ ≤ 1/2` (truncation error below 1e-22 relative). The result's relative accuracy
+/// is about `ε · ‖a‖ · ‖e^{a}‖ ‖e^{-a}‖`, as for any method: fine for moderate growth, and the
+/// reason the models use it only as an independent cross-check.
+pub fn expm<const N: usize>(a: &Mat<N>) -> Mat<N> {
+    let norm = (0..N)
+        .map(|j| (0..N).map(|i| a[i][j].norm()).sum::<f64>())
+        .fold(0.0f64, f64::max);
+    let mut s = 0i32;
+    if norm > 0.5 {
+        s = (norm / 0.5).log2().ceil() as i32;
+    }
+    let scale = 0.5f64.powi(s);
+    let x: Mat<N> = std::array::from_fn(|i| std::array::from_fn(|j| a[i][j] * scale));
+    // Horner: I + x(I + x/2(I + x/3(...))).
+    let mut e = identity::<N>();
+    for k in (1..=18).rev() {
+        let mut t = matmul(&x, &e);
+        let inv = 1.0 / k as f64;
+        for (i, row) in t.iter_mut().enumerate() {
+            for (j, z) in row.iter_mut().enumerate() {
+                *z = *z * inv + if i == j { C64::new(1.0, 0.0) } else { C64::new(0.0, 0.0) };
+            }
+        }
+        e = t;
+    }
+    for _ in 0..s {
+        e = matmul(&e, &e);
+    }
+    e
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(re: f64, im: f64) -> C64 {
+        C64::new(re, im)
+    }
+
+    #[test]
+    fn solves_badly_row_scaled_system() {
+        let a: Mat<3> = [
+            [c(1e12, 0.0), c(2e12, 1e12), c(0.0, 3e12)],
+            [c(1e-6, 1e-6), c(0.0, 0.0), c(2e-6, 0.0)],
+            [c(0.0, 1.0), c(1.0, 0.0), c(1.0, 1.0)],
+        ];
+        let x = [c(1.0, -2.0), c(0.5, 0.25), c(-3.0, 1.0)];
+        let b = matvec(&a, &x);
+        let got = solve(a, b).unwrap();
+        for k in 0..3 {
+            assert!((got[k] - x[k]).norm() < 1e-12, "{got:?}");
+        }
+    }
+
+    #[test]
+    fn singular_is_reported() {
+        let a: Mat<2> = [[c(1.0, 0.0), c(2.0, 0.0)], [c(2.0, 0.0), c(4.0, 0.0)]];
+        assert!(solve(a, [c(1.0, 0.0), c(0.0, 0.0)]).is_err());
+    }
+
+    #[test]
+    fn expm_of_a_rotation_generator_and_a_diagonal() {
+        // exp([[0, t], [-t, 0]]) = [[cos t, sin t], [-sin t, cos t]].
+        let t = 7.3;
+        let e = expm(&[[c(0.0, 0.0), c(t, 0.0)], [c(-t, 0.0), c(0.0, 0.0)]]);
+        assert!((e[0][0] - c(t.cos(), 0.0)).norm() < 1e-13);
+        assert!((e[0][1] - c(t.sin(), 0.0)).norm() < 1e-13);
+        let d = expm(&[[c(3.0, 1.0), c(0.0, 0.0)], [c(0.0, 0.0), c(-2.0, 0.5)]]);
+        assert!((d[0][0] - c(3.0, 1.0).exp()).norm() < 1e-13 * c(3.0, 1.0).exp().norm());
+        assert!((d[1][1] - c(-2.0, 0.5).exp()).norm() < 1e-15);
+    }
+}
