@@ -1,0 +1,200 @@
+//! The full belt + sidewall model against the features the paper fitted (Section 4) and the
+//! closed forms of Appendix A.
+
+use num_complex::Complex64 as C64;
+use std::f64::consts::TAU;
+use tirevib::belt::peaks::{find_peaks, Peak};
+use tirevib::belt::sweep::{frequency_grid, map, Probe};
+use tirevib::belt::{solve, BeltModel, BeltParams, Direction, FrequencyContext, SidewallForm, SidewallParams};
+
+fn fig13() -> (BeltParams, SidewallParams) {
+    let t = tirevib::tyre::preset("wrangler-fig13").unwrap().tyre;
+    (t.belt.unwrap(), t.sidewall.unwrap())
+}
+
+/// The isotropic Fig. 9 set (caption): R_s = 0.104 m, unscaled sidewall mass.
+fn fig9() -> (BeltParams, SidewallParams) {
+    let (mut b, mut s) = fig13();
+    b.a11 = 15e6;
+    b.a22 = 15e6;
+    b.a12 = 6e6;
+    b.g12 = 4.5e6;
+    b.b11 = 16.0;
+    b.b22 = 16.0;
+    s.extensional_stiffness = 15e6;
+    s.radius = 0.104;
+    s.mass_scale = 1.0;
+    (b, s)
+}
+
+/// The Fig. 10 matched curve: Fig. 9 set with R_s = 0.095 m.
+fn fig10() -> (BeltParams, SidewallParams) {
+    let (b, mut s) = fig9();
+    s.radius = 0.095;
+    (b, s)
+}
+
+fn central(dir: Direction) -> Probe {
+    Probe {
+        force: dir,
+        force_at: 0.0,
+        response: dir,
+        response_at: 0.0,
+    }
+}
+
+fn mobility(m: &BeltModel, p: &Probe, n: i64, f: f64) -> C64 {
+    let w = TAU * f;
+    let ctx = FrequencyContext::new(m, w).unwrap();
+    C64::new(0.0, w)
+        * solve(m, &ctx, n, p.force, p.force_at)
+            .unwrap()
+            .displacement(p.response, p.response_at)
+}
+
+fn peaks(m: &BeltModel, p: &Probe, n: i64, fmax: f64, df: f64) -> Vec<Peak> {
+    let f = frequency_grid(fmax, df);
+    let y = map(m, p, &[n], &f, None).unwrap();
+    let v: Vec<f64> = y[0].iter().map(|z| z.norm()).collect();
+    find_peaks(|x| mobility(m, p, n, x).norm(), &f, &v)
+}
+
+fn peak_in(p: &[Peak], lo: f64, hi: f64) -> Peak {
+    let inside: Vec<&Peak> = p.iter().filter(|q| q.f_hz > lo && q.f_hz < hi).collect();
+    assert_eq!(inside.len(), 1, "expected one peak in ({lo}, {hi}) Hz: {p:?}");
+    *inside[0]
+}
+
+/// Section 4.2.1: the n = 0 circumferential (rigid-rotation) peak at 53.5 Hz, whose half-power
+/// bandwidth gives η_θ = 0.04.
+#[test]
+fn n0_circumferential_peak_at_53_5_hz_with_eta_0_04() {
+    let (b, s) = fig13();
+    let m = BeltModel::new(&b, &s, 0.0).unwrap();
+    let p = peak_in(
+        &peaks(&m, &central(Direction::Circumferential), 0, 150.0, 0.5),
+        40.0,
+        70.0,
+    );
+    assert!((p.f_hz - 53.5).abs() < 0.5, "{p:?}");
+    assert!((p.loss_factor.unwrap() - 0.04).abs() < 1e-3, "{p:?}");
+}
+
+/// Section 4.2.5 / Fig. 10: the n = 1 radial bounce at 87 Hz with R_s = 0.095 m, and higher
+/// with the original R_s = 0.104 m.
+#[test]
+fn n1_bounce_at_87_hz_with_rs_0_095() {
+    let (b, s) = fig10();
+    let m = BeltModel::new(&b, &s, 0.0).unwrap();
+    let p = peak_in(&peaks(&m, &central(Direction::Radial), 1, 150.0, 1.0), 60.0, 120.0);
+    assert!((p.f_hz - 87.0).abs() < 1.0, "{p:?}");
+    let (b, s) = fig9();
+    let m = BeltModel::new(&b, &s, 0.0).unwrap();
+    let q = peak_in(&peaks(&m, &central(Direction::Radial), 1, 150.0, 1.0), 60.0, 120.0);
+    assert!(q.f_hz > p.f_hz + 3.0, "R_s = 0.104 m: {q:?} vs {p:?}");
+}
+
+/// Section 4.2.4 / Fig. 9: breathing peak at 376 Hz, second n = 0 peak at 540 Hz.
+#[test]
+fn fig9_breathing_376_hz_and_second_n0_peak_540_hz() {
+    let (b, s) = fig9();
+    let m = BeltModel::new(&b, &s, 0.0).unwrap();
+    let p = peaks(&m, &central(Direction::Radial), 0, 700.0, 1.0);
+    let br = peak_in(&p, 300.0, 450.0);
+    let second = peak_in(&p, 450.0, 650.0);
+    assert!((br.f_hz - 376.0).abs() < 4.0, "{br:?}");
+    assert!((second.f_hz - 540.0).abs() < 4.0, "{second:?}");
+}
+
+/// Section 4.2.6 / Fig. 13: the n = 1 peak between 400 and 500 Hz sits at 450 Hz.
+#[test]
+fn fig13_n1_second_peak_450_hz() {
+    let (b, s) = fig13();
+    let m = BeltModel::new(&b, &s, 0.0).unwrap();
+    let p = peak_in(&peaks(&m, &central(Direction::Radial), 1, 600.0, 1.0), 400.0, 500.0);
+    assert!((p.f_hz - 450.0).abs() < 5.0, "{p:?}");
+}
+
+/// Section 4.2.3: for large n the first bending branch approaches the flat-plate Eq (75),
+/// M ω² = b22 (n/R)⁴ + t_i (n/R)², from above (width and sidewalls add stiffness).
+/// (A private copy of Eq 75; the closed-form module has the public one.)
+#[test]
+fn bending_branch_approaches_flat_plate_eq_75() {
+    let (b, s) = fig13();
+    let m = BeltModel::new(&b, &s, 0.0).unwrap();
+    let eq75 = |n: f64| {
+        let k = n / b.radius;
+        ((b.b22 * k.powi(4) + b.circumferential_tension.unwrap() * k * k) / b.mass_per_area).sqrt() / TAU
+    };
+    let mut last = f64::INFINITY;
+    for n in [12i64, 16, 20] {
+        let f75 = eq75(n as f64);
+        let p = peaks(&m, &central(Direction::Radial), n, 1.25 * f75, 1.0);
+        let first = p.first().expect("a bending peak");
+        let excess = first.f_hz / f75 - 1.0;
+        assert!(
+            excess > 0.0 && excess < 0.07,
+            "n={n}: {} Hz vs Eq 75 {f75} Hz",
+            first.f_hz
+        );
+        assert!(excess < last, "n={n}: excess {excess} does not decrease");
+        last = excess;
+    }
+    assert!(last < 0.03, "n = 20 still {last} above Eq 75");
+}
+
+/// Appendix A.2: at n = 0 and rest the circumferential motion decouples (Eq 77) and with the
+/// springs k_θ (Eq 68) it is a string on springs: v̂ = C v_L(l_<) v_R(l_>) with
+/// v_L = cos κ(l + b/2) + (k_θ/(B34 κ)) sin κ(l + b/2), v_R likewise from +b/2, κ² of Eq (84),
+/// C = −1/(R B34 W), W the Wronskian; W = 0 for symmetric modes is Eq (85).
+#[test]
+fn n0_circumferential_response_equals_closed_form() {
+    for form in [SidewallForm::Paper, SidewallForm::Consistent] {
+        let (b, mut s) = fig13();
+        s.form = form;
+        let m = BeltModel::new(&b, &s, 0.0).unwrap();
+        let r = b.radius;
+        let half = 0.5 * b.width;
+        let b34 = C64::new(b.g12, b.g12 * b.eta_a)
+            + C64::new(9.0 * b.h12 / (16.0 * r * r), 9.0 * b.h12 / (16.0 * r * r) * b.eta_b)
+            + m.belt.si;
+        let kt = C64::new(s.k_theta, s.k_theta * s.eta_theta);
+        for f in [10.0, 53.5, 200.0, 900.0] {
+            let w = TAU * f;
+            let kappa = (b.mass_per_area * w * w / b34).sqrt();
+            let g = kt / (b34 * kappa);
+            let vl = |l: f64| {
+                (
+                    (kappa * (l + half)).cos() + g * (kappa * (l + half)).sin(),
+                    kappa * (-(kappa * (l + half)).sin() + g * (kappa * (l + half)).cos()),
+                )
+            };
+            let vr = |l: f64| {
+                (
+                    (kappa * (half - l)).cos() + g * (kappa * (half - l)).sin(),
+                    -kappa * (-(kappa * (half - l)).sin() + g * (kappa * (half - l)).cos()),
+                )
+            };
+            let ctx = FrequencyContext::new(&m, w).unwrap();
+            for (ld, lr) in [(0.0, 0.0), (0.06, 0.0), (-0.03, 0.09), (0.1005, -0.1005)] {
+                let (l0, l0p) = vl(ld);
+                let (r0, r0p) = vr(ld);
+                let wr = l0 * r0p - l0p * r0;
+                let c = -1.0 / (r * b34 * wr);
+                let exact = if lr <= ld { c * vl(lr).0 * r0 } else { c * l0 * vr(lr).0 };
+                let got = solve(&m, &ctx, 0, Direction::Circumferential, ld)
+                    .unwrap()
+                    .displacement(Direction::Circumferential, lr);
+                assert!(
+                    (got - exact).norm() < 1e-10 * exact.norm(),
+                    "{form:?} f={f} ld={ld} lr={lr}: {got} vs {exact}"
+                );
+                // No radial or axial motion at n = 0 from a circumferential force.
+                let w_r = solve(&m, &ctx, 0, Direction::Circumferential, ld)
+                    .unwrap()
+                    .displacement(Direction::Radial, lr);
+                assert!(w_r.norm() < 1e-12 * exact.norm());
+            }
+        }
+    }
+}
