@@ -80,6 +80,16 @@ fn n0_circumferential_peak_at_53_5_hz_with_eta_0_04() {
     assert!((p.loss_factor.unwrap() - 0.04).abs() < 1e-3, "{p:?}");
 }
 
+/// Section 4.2.6: with b11 = 13.5 N m (Fig. 13 set) the second n = 0 peak moves to the
+/// measured 520 Hz.
+#[test]
+fn fig13_second_n0_peak_520_hz() {
+    let (b, s) = fig13();
+    let m = BeltModel::new(&b, &s, 0.0).unwrap();
+    let p = peak_in(&peaks(&m, &central(Direction::Radial), 0, 700.0, 1.0), 450.0, 650.0);
+    assert!((p.f_hz - 520.0).abs() < 5.0, "{p:?}");
+}
+
 /// Section 4.2.5 / Fig. 10: the n = 1 radial bounce at 87 Hz with R_s = 0.095 m, and higher
 /// with the original R_s = 0.104 m.
 #[test]

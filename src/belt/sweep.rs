@@ -177,6 +177,7 @@ pub fn deg(theta_deg: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::belt::Direction;
 
     #[test]
     fn impulse_of_a_single_oscillator_mobility() {
@@ -200,6 +201,36 @@ mod tests {
             let exact = (-z * w0 * tt).exp() * ((wd * tt).cos() - z / (1.0 - z * z).sqrt() * (wd * tt).sin()) / m;
             // The spectrum stops at 2 kHz: the 1/(mω) tail beyond it leaves ~1/(m ω_max t) ripple.
             assert!((v[idx] - exact).abs() < 1e-2, "t={tt}: {} vs {exact}", v[idx]);
+        }
+    }
+
+    /// The at-rest shortcut ĝ(−n) = ±ĝ(n) agrees with the explicit −N..N sum (taken at a
+    /// vanishing speed), for an even and an odd direction pair.
+    #[test]
+    fn rest_symmetry_shortcut_matches_full_sum() {
+        let (b, s) = crate::belt::test_support::fig13();
+        let rest = BeltModel::new(&b, &s, 0.0).unwrap();
+        let tiny = BeltModel::new(&b, &s, 1e-9).unwrap();
+        let f = [35.0, 240.0];
+        let th = [0.3, 2.0];
+        for (fd, rd) in [
+            (Direction::Radial, Direction::Radial),
+            (Direction::Radial, Direction::Circumferential),
+        ] {
+            let p = Probe {
+                force: fd,
+                force_at: 0.02,
+                response: rd,
+                response_at: -0.04,
+            };
+            let a = theta_mobility(&rest, &p, 5, &th, &f, None).unwrap();
+            let c = theta_mobility(&tiny, &p, 5, &th, &f, None).unwrap();
+            for j in 0..2 {
+                for k in 0..2 {
+                    let (x, y) = (a.mobility[j][k], c.mobility[j][k]);
+                    assert!((x - y).norm() < 1e-7 * x.norm(), "{fd:?}/{rd:?}: {x} vs {y}");
+                }
+            }
         }
     }
 

@@ -1,0 +1,146 @@
+//! `tirevib belt map | mobility | peaks | impulse`: layouts, conventions, errors.
+
+use assert_cmd::Command;
+use serde_json::Value;
+use std::f64::consts::TAU;
+
+fn run_json(args: &[&str]) -> Value {
+    let out = Command::cargo_bin("tirevib")
+        .unwrap()
+        .args(args)
+        .args(["--format", "json"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn c(v: &Value) -> (f64, f64) {
+    (v[0].as_f64().unwrap(), v[1].as_f64().unwrap())
+}
+
+#[test]
+fn map_layout_is_n_by_f_of_re_im_pairs() {
+    let j = run_json(&["belt", "map", "--nmax", "3", "--fmax", "20", "--df", "5"]);
+    assert_eq!(j["f_hz"].as_array().unwrap().len(), 4);
+    let ns: Vec<i64> = j["n"].as_array().unwrap().iter().map(|v| v.as_i64().unwrap()).collect();
+    assert_eq!(ns, vec![0, 1, 2, 3]);
+    let m = j["mobility"].as_array().unwrap();
+    assert_eq!(m.len(), 4);
+    assert_eq!(m[0].as_array().unwrap().len(), 4);
+    assert_eq!(m[0][0].as_array().unwrap().len(), 2);
+    assert!(j["convention"].as_str().unwrap().contains("Eq (25)"));
+    // Rotating: n = −N..N.
+    let j = run_json(&[
+        "belt", "map", "--nmax", "2", "--fmax", "10", "--df", "10", "--speed", "40",
+    ]);
+    let ns: Vec<i64> = j["n"].as_array().unwrap().iter().map(|v| v.as_i64().unwrap()).collect();
+    assert_eq!(ns, vec![-2, -1, 0, 1, 2]);
+}
+
+#[test]
+fn theta_mobility_is_the_inverse_dft_of_the_map() {
+    let common = ["--nmax", "6", "--fmax", "300", "--df", "100", "--response-at", "0.03"];
+    let map = run_json(&[&["belt", "map"][..], &common[..]].concat());
+    let mob = run_json(&[&["belt", "mobility", "--theta", "0,60"][..], &common[..]].concat());
+    assert_eq!(mob["theta_deg"].as_array().unwrap().len(), 2);
+    for (j, theta) in [0.0f64, 60.0].iter().enumerate() {
+        for k in 0..3 {
+            // At rest ŵ(−n) = ŵ(n): Y(θ) = (1/2π)(Y0 + 2 Σ_{n≥1} Y_n cos nθ).
+            let (mut re, mut im) = (0.0, 0.0);
+            for n in 0..=6 {
+                let (a, b) = c(&map["mobility"][n][k]);
+                let w = if n == 0 {
+                    1.0
+                } else {
+                    2.0 * (n as f64 * theta.to_radians()).cos()
+                };
+                re += w * a / TAU;
+                im += w * b / TAU;
+            }
+            let (gr, gi) = c(&mob["mobility"][j][k]);
+            assert!(
+                (gr - re).abs() + (gi - im).abs() < 1e-12 * (re.abs() + im.abs()),
+                "θ={theta} k={k}"
+            );
+        }
+    }
+    let tr = mob["truncation"]["max_relative_change"].as_array().unwrap();
+    assert_eq!(tr.len(), 2);
+    assert_eq!(mob["truncation"]["compared_nmax"], 3);
+}
+
+#[test]
+fn peaks_find_the_rigid_rotation_mode_of_the_default_preset() {
+    let j = run_json(&[
+        "belt",
+        "peaks",
+        "--n",
+        "0",
+        "--force",
+        "circumferential",
+        "--fmax",
+        "120",
+        "--df",
+        "1",
+    ]);
+    let p = &j["peaks"][0];
+    assert_eq!(p["n"], 0);
+    assert!((p["f_hz"].as_f64().unwrap() - 53.5).abs() < 0.5, "{p}");
+    assert!((p["loss_factor"].as_f64().unwrap() - 0.04).abs() < 2e-3, "{p}");
+    let out = Command::cargo_bin("tirevib")
+        .unwrap()
+        .args(["belt", "peaks", "--n", "0,1", "--fmax", "120", "--format", "csv"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.starts_with("n,f_hz,height,f_lower_hz,f_upper_hz,bandwidth_hz,loss_factor"),
+        "{text}"
+    );
+}
+
+#[test]
+fn impulse_time_grid_and_layout() {
+    let j = run_json(&[
+        "belt", "impulse", "--nmax", "4", "--fmax", "200", "--df", "2", "--theta", "0,90",
+    ]);
+    let t = j["t_s"].as_array().unwrap();
+    assert_eq!(t.len(), 200);
+    assert!((t[1].as_f64().unwrap() - 1.0 / 400.0).abs() < 1e-15);
+    let v = j["velocity"].as_array().unwrap();
+    assert_eq!(v.len(), 2);
+    assert_eq!(v[1].as_array().unwrap().len(), 200);
+    // The point response starts with a positive velocity (the force pushes outwards).
+    assert!(v[0][0].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn bad_options_are_rejected_with_names_and_ranges() {
+    for (args, needle) in [
+        (vec!["belt", "map", "--force-at", "0.2"], "--force-at"),
+        (vec!["belt", "map", "--df", "0"], "--df"),
+        (vec!["belt", "mobility", "--theta", "0,abc"], "--theta"),
+        (vec!["belt", "peaks", "--preset", "ring-wrangler"], "[belt]"),
+    ] {
+        let out = Command::cargo_bin("tirevib").unwrap().args(&args).output().unwrap();
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        let e = String::from_utf8_lossy(&out.stderr);
+        assert!(e.contains(needle), "{args:?}: {e}");
+    }
+}
+
+#[test]
+fn out_file_is_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("m.csv");
+    Command::cargo_bin("tirevib")
+        .unwrap()
+        .args(["belt", "map", "--nmax", "1", "--fmax", "2", "--format", "csv", "--out"])
+        .arg(&p)
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&p).unwrap();
+    assert!(text.starts_with("n,f_hz,mobility_re,mobility_im,mobility_abs"));
+    assert_eq!(text.lines().count(), 5);
+}
