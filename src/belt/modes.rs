@@ -23,7 +23,7 @@
 #![allow(clippy::needless_range_loop)] // index-heavy small dense numerics
 
 use super::model::Coefficients;
-use crate::numerics::{poly, NumericsError, C64};
+use crate::numerics::{quartic, NumericsError, C64};
 
 /// Exponents and eigenvectors: column j of Φ is `phi[j]`, with ĝ ∝ `phi[j]` e^{s[j] l}.
 #[derive(Debug, Clone, Copy)]
@@ -90,24 +90,25 @@ fn norm3(a: &[C64; 3]) -> f64 {
 
 /// Null vector (Ũ, V, W) of P̃(x), normalised to unit largest modulus.
 pub fn null_vector(c: &Coefficients, x: C64) -> [C64; 3] {
-    let p = ptilde(c);
-    let mut rows = [[C64::new(0.0, 0.0); 3]; 3];
+    null_vector_of(&ptilde(c), x)
+}
+
+fn null_vector_of(p: &[[P5; 3]; 3], x: C64) -> [C64; 3] {
     let xa = x.norm();
+    let mut rows = [[C64::new(0.0, 0.0); 3]; 3];
     for (i, row) in rows.iter_mut().enumerate() {
         // Scale each row by the size of its terms (not of its value: a row that vanishes to
-        // rounding at this root must stay negligible).
+        // rounding at this root must stay negligible). Entries are of degree ≤ 2 in x.
         let mut nr = 0.0f64;
         for (j, e) in row.iter_mut().enumerate() {
-            *e = poly::eval(&p[i][j], x);
-            nr += p[i][j]
-                .iter()
-                .enumerate()
-                .map(|(k, c)| c.norm() * xa.powi(k as i32))
-                .sum::<f64>();
+            let q = &p[i][j];
+            *e = q[0] + x * (q[1] + x * q[2]);
+            nr += q[0].l1_norm() + q[1].l1_norm() * xa + q[2].l1_norm() * xa * xa;
         }
         if nr > 0.0 {
+            let inv = 1.0 / nr;
             for e in row.iter_mut() {
-                *e /= nr;
+                *e *= inv;
             }
         }
     }
@@ -116,14 +117,19 @@ pub fn null_vector(c: &Coefficients, x: C64) -> [C64; 3] {
         cross(&rows[0], &rows[2]),
         cross(&rows[1], &rows[2]),
     ];
-    let best = cands
-        .iter()
-        .max_by(|a, b| norm3(a).total_cmp(&norm3(b)))
-        .copied()
-        .unwrap_or(cands[0]);
-    let m = best.iter().fold(0.0f64, |m, z| m.max(z.norm()));
+    let norms = cands.map(|v| norm3(&v));
+    let k = if norms[0] >= norms[1] && norms[0] >= norms[2] {
+        0
+    } else if norms[1] >= norms[2] {
+        1
+    } else {
+        2
+    };
+    let best = cands[k];
+    let m = best.iter().fold(0.0f64, |m, z| m.max(z.l1_norm()));
     if m > 0.0 {
-        best.map(|z| z / m)
+        let inv = 1.0 / m;
+        best.map(|z| z * inv)
     } else {
         best
     }
@@ -137,11 +143,12 @@ pub fn modes(c: &Coefficients) -> Result<Modes, NumericsError> {
     let sigma = (q[0].norm() / q[4].norm()).powf(0.25);
     let sigma = if sigma.is_finite() && sigma > 0.0 { sigma } else { 1.0 };
     let qs: P5 = std::array::from_fn(|k| q[k] * sigma.powi(k as i32));
-    let xs = poly::quartic_roots(&qs)?.map(|x| x * sigma);
+    let xs = quartic::quartic_roots(&qs)?.map(|x| x * sigma);
     let mut s = [C64::new(0.0, 0.0); 8];
     let mut phi = [[C64::new(0.0, 0.0); 8]; 8];
+    let p = ptilde(c);
     for (k, &x) in xs.iter().enumerate() {
-        let [u, v, w] = null_vector(c, x);
+        let [u, v, w] = null_vector_of(&p, x);
         let sk = x.sqrt();
         for (j, sj) in [(k, sk), (k + 4, -sk)] {
             s[j] = sj;

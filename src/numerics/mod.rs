@@ -15,6 +15,7 @@
 pub mod bracket;
 pub mod linalg;
 pub mod poly;
+pub mod quartic;
 pub mod sexp;
 pub mod small;
 
