@@ -5,7 +5,7 @@
 //! | module | model | paper |
 //! |---|---|---|
 //! | [`ring`] | rotating inextensible (and extensible) ring on an elastic foundation | `ring-inextensible-rotating.txt` (Tielking 1965) |
-| [`belt`] | orthotropic rotating belt + membrane sidewalls: forced response, maps, mobilities | `belt-sidewall-shell.txt` |
+//! | [`belt`] | orthotropic rotating belt + membrane sidewalls: forced response, maps, mobilities | `belt-sidewall-shell.txt` |
 //!
 //! Shared pieces: [`numerics`] (polynomial roots, Brent and grid scans, scaled exponentials,
 //! small complex linear algebra), [`tyre`] (TOML tyre files and built-in presets),
