@@ -208,3 +208,22 @@ fn n0_circumferential_response_equals_closed_form() {
         }
     }
 }
+
+/// Rotation (Coriolis 2MΩ∂t, MΩ² and t_i = p_iR + MΩ²R²) splits the n = ±1 bounce in the
+/// rotating frame by about 2Ω·n/(n² + 1) = Ω rad/s, as for a rotating ring (Tielking's
+/// p = 2Ωs/(s² + 1) ± p̄), the forward wave (n = −1 with e^{i(ωt + nθ)}) being the lower.
+#[test]
+fn rotation_splits_the_bounce_like_a_rotating_ring() {
+    let (mut b, s) = fig13();
+    b.circumferential_tension = None;
+    let speed = 50.0;
+    let m = BeltModel::new(&b, &s, speed).unwrap();
+    let fwd = peak_in(&peaks(&m, &central(Direction::Radial), -1, 150.0, 1.0), 60.0, 120.0);
+    let bwd = peak_in(&peaks(&m, &central(Direction::Radial), 1, 150.0, 1.0), 60.0, 120.0);
+    let split = bwd.f_hz - fwd.f_hz;
+    let ring = speed / std::f64::consts::PI;
+    assert!(
+        split > 0.0 && (split / ring - 1.0).abs() < 0.1,
+        "split {split} Hz vs ring {ring} Hz"
+    );
+}
