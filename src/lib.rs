@@ -6,6 +6,7 @@
 //! |---|---|---|
 //! | [`ring`] | rotating inextensible (and extensible) ring on an elastic foundation | `ring-inextensible-rotating.txt` (Tielking 1965) |
 //! | [`rolling`] | loaded rolling tyre with a contact patch: spectrum versus speed, discriminant, multiple roots | `rolling-contact-patch.txt` |
+//! | [`belt`] | orthotropic rotating belt + membrane sidewalls: forced response, maps, mobilities | `belt-sidewall-shell.txt` |
 //!
 //! Shared pieces: [`numerics`] (polynomial roots, Brent and grid scans, scaled exponentials,
 //! small complex linear algebra), [`tyre`] (TOML tyre files and built-in presets),
