@@ -208,3 +208,33 @@ fn spurious_free_function_is_real_and_smooth_through_a_double_root() {
         assert!((m.re - v.value).abs() < 1e-7 * m.norm(), "{k}: {} vs {}", m.re, v.value);
     }
 }
+
+mod invariants {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+        /// For random frequencies and speeds: F is real, the root formula equals the
+        /// compound-matrix minor, and the closed-form discriminant equals the root product.
+        #[test]
+        fn spurious_free_function_and_discriminant(f in 1.0f64..250.0, speed in -200.0f64..200.0) {
+            let p = input_i();
+            let om = 2.0 * PI * f;
+            let v = frequency::char_value(&p, om, speed).unwrap();
+            let m = frequency::transfer_minor(&p, om, speed) * frequency::realising_phase(&p, om, speed)
+                * (-v.log_scale).exp();
+            prop_assert!((m.re - v.value).abs() <= 1e-8 * m.norm().max(1e-300));
+            prop_assert!(m.im.abs() <= 1e-8 * m.norm().max(1e-300));
+            let r = quartic::roots(&p, om, speed).unwrap();
+            let prod = quartic::discriminant_from_roots(p.a0, &r);
+            let terms: f64 = quartic::discriminant_coefficients(&p, speed)
+                .iter()
+                .enumerate()
+                .map(|(k, d)| (d * om.powi(2 * k as i32)).abs())
+                .sum();
+            prop_assert!((quartic::discriminant(&p, om, speed) - prod.re).abs() <= 1e-9 * terms);
+        }
+    }
+}
