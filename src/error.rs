@@ -28,6 +28,9 @@ pub enum Error {
     /// The rolling-tyre model.
     #[error(transparent)]
     Rolling(#[from] crate::rolling::RollingError),
+    /// The belt + sidewall model.
+    #[error(transparent)]
+    Belt(#[from] crate::belt::BeltError),
     /// Reading or writing a file.
     #[error("{action} {path}: {source}", path = path.display())]
     Io {

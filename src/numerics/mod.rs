@@ -20,7 +20,9 @@ pub mod expm;
 pub mod linalg;
 pub mod poly;
 pub mod quad;
+pub mod quartic;
 pub mod sexp;
+pub mod small;
 
 pub use num_complex::Complex64 as C64;
 
