@@ -2,13 +2,16 @@
 //! flat-plate bending branch Eq (75), and the closed-form n = 0 circumferential mobility
 //! (Eq 77 with the sidewall condition 68) as Bode plot and UFF58 file.
 
+use super::png_figure;
 use super::{svg_figure, table};
 use crate::belt::closed_form::{self, bending_branch_frequency, AzimuthalResponse, ReportOptions, SidewallAngles};
+use crate::belt::sweep::{self, Probe};
+use crate::belt::{BeltModel, Direction};
 use crate::belt::{BeltParams, SidewallParams};
 use crate::numerics::C64;
 use crate::output::uff::Ordinate;
 use crate::report::html::{Block, Section};
-use crate::report::plot::{self, Bode, Corner, LinePlot, Series};
+use crate::report::plot::{self, Bode, ColourMap, Corner, Dash, Hue, LinePlot, Series};
 use crate::report::{fmt_num, Built, Ctx, FrfCurve, InputRow};
 use crate::tyre::Tyre;
 use serde::Serialize;
@@ -214,11 +217,14 @@ pub fn build(tyre: &Tyre, ctx: &mut Ctx) -> crate::Result<Option<Built>> {
         data,
     ));
     blocks.push(bending_branch(b, ctx)?);
+    let model = BeltModel::new(b, s, 0.0)?;
+    blocks.push(wavenumber_map(&model, b, ctx)?);
+    blocks.push(theta_mobilities(tyre, &model, ctx)?);
     blocks.push(azimuthal_mobility(tyre, b, s, ctx)?);
     Ok(Some(Built {
         section: Section {
             id: format!("{}-belt", ctx.dir()),
-            title: "Belt + sidewall shell (closed forms)".into(),
+            title: "Belt + sidewall shell".into(),
             blocks,
         },
         inputs: inputs(b, s),
@@ -320,6 +326,131 @@ fn azimuthal_mobility(tyre: &Tyre, b: &BeltParams, s: &SidewallParams, ctx: &mut
          impulse at the belt centre, with the loss factors of Eq (74): the first peak is the rigid rotation on \
          the sidewalls (Eq 86), the next ones the symmetric modes of Eq (85). v̂ is the transform of Eq (25) \
          (no 1/2π). The UFF58 file holds both curves (node 1 = forcing point, direction 2 = circumferential).",
+        data,
+    )
+}
+
+/// A radial point force at the belt centre, radial response at the belt centre.
+const RADIAL_CENTRE: Probe = Probe {
+    force: Direction::Radial,
+    force_at: 0.0,
+    response: Direction::Radial,
+    response_at: 0.0,
+};
+/// Highest order of the map and of the θ synthesis.
+const NMAX: u32 = 48;
+/// Highest frequency of the map and the mobilities [Hz].
+const FMAX: f64 = 400.0;
+
+fn wavenumber_map(model: &BeltModel, b: &BeltParams, ctx: &mut Ctx) -> crate::Result<Block> {
+    let df = 2.0;
+    let f = sweep::frequency_grid(FMAX, df);
+    let ns: Vec<i64> = (0..=i64::from(NMAX)).collect();
+    let m = sweep::map(model, &RADIAL_CENTRE, &ns, &f, None)?;
+    // Rows = n, columns = f: log10 |Y|.
+    let values: Vec<f64> = m.iter().flat_map(|row| row.iter().map(|y| y.norm().log10())).collect();
+    let t_i = tension(b);
+    let branch: Vec<(f64, f64)> = (0..=NMAX)
+        .map(|n| {
+            (
+                bending_branch_frequency(b.mass_per_area, b.b22, t_i, b.radius, n),
+                f64::from(n),
+            )
+        })
+        .collect();
+    let map = ColourMap {
+        title: "Frequency–wavenumber map: log10 |iω ŵ(n, 0, ω)| (radial point force at l = 0)".into(),
+        x_label: "frequency [Hz]".into(),
+        y_label: "circumferential order n".into(),
+        z_label: "log10 |Y| [m/(N s)]".into(),
+        x_range: (f[0] - 0.5 * df, FMAX + 0.5 * df),
+        y_range: (-0.5, f64::from(NMAX) + 0.5),
+        nx: f.len(),
+        ny: ns.len(),
+        values: values.clone(),
+        z_range: None,
+        overlays: vec![Series {
+            label: Some("flat-plate bending branch, Eq (75)".into()),
+            points: branch,
+            hue: Hue::White,
+            dash: Dash::Dashed,
+            markers: false,
+        }],
+    };
+    let png = plot::colour_map_png(&map, (860, 560))?;
+    let nsf: Vec<f64> = ns.iter().map(|&n| n as f64).collect();
+    let data = ctx.grid(
+        "belt_wavenumber_map",
+        ["f_hz", "n", "log10_mobility"],
+        &f,
+        &nsf,
+        &values,
+    )?;
+    png_figure(
+        ctx,
+        "belt_wavenumber_map",
+        &png,
+        "Frequency–wavenumber map of the radial point mobility at the belt centre (like Fig. 7 of the paper): \
+         bright ridges are the dispersion branches of the belt on its sidewalls; dashed: the flat-plate bending \
+         branch of Eq (75).",
+        data,
+    )
+}
+
+fn theta_mobilities(tyre: &Tyre, model: &BeltModel, ctx: &mut Ctx) -> crate::Result<Block> {
+    let f = sweep::frequency_grid(FMAX, 1.0);
+    let angles = [0.0, 45.0, 90.0, 180.0];
+    let th: Vec<f64> = angles.iter().map(|&a| sweep::deg(a)).collect();
+    let y = sweep::theta_mobility(model, &RADIAL_CENTRE, NMAX, &th, &f, None)?;
+    let curves: Vec<FrfCurve> = angles
+        .iter()
+        .zip(&y.mobility)
+        .enumerate()
+        .map(|(k, (a, vals))| FrfCurve {
+            label: if k == 0 {
+                "radial point mobility, theta = 0 deg".into()
+            } else {
+                format!("radial transfer mobility, theta = {a} deg")
+            },
+            response: (k as i32 + 1, 3),
+            reference: (1, 3),
+            ordinate: Ordinate::Mobility,
+            frequencies_hz: f.clone(),
+            values: vals.clone(),
+        })
+        .collect();
+    let truncation: Vec<f64> = y
+        .mobility
+        .iter()
+        .zip(&y.mobility_half)
+        .map(|(a, h)| sweep::truncation_change(a, h))
+        .collect();
+    let data = ctx.frf("belt_mobility", &tyre.name, &curves)?;
+    let bode = Bode {
+        title: "Radial point and transfer mobilities at θ = 0°, 45°, 90°, 180° (l = 0)".into(),
+        magnitude_label: "|Y| [dB re 1 m/(N s)]".into(),
+        curves: curves
+            .iter()
+            .zip(angles)
+            .map(|(c, a)| (format!("θ = {a}°"), c.frequencies_hz.clone(), c.values.clone()))
+            .collect(),
+    };
+    svg_figure(
+        ctx,
+        "belt_mobility",
+        &plot::bode_svg(&bode, (780, 640))?,
+        &format!(
+            "Radial mobilities of the belt + sidewall model at rest for a radial point force at θ = 0, l = 0, by \
+             the inverse DFT over n = −{NMAX}…{NMAX}. Truncation effect (largest change when N is halved, relative \
+             to the peak): {}. The UFF58 file holds the four FRFs (node 1 = forcing point, nodes 2–4 = 45°, 90°, \
+             180°; direction 3 = radial).",
+            angles
+                .iter()
+                .zip(&truncation)
+                .map(|(a, t)| format!("{a}°: {}", fmt_num(*t)))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
         data,
     )
 }
