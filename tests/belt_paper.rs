@@ -3,35 +3,28 @@
 
 use num_complex::Complex64 as C64;
 use std::f64::consts::TAU;
+use tirevib::belt::closed_form::bending_branch_frequency;
 use tirevib::belt::peaks::{find_peaks, Peak};
 use tirevib::belt::sweep::{frequency_grid, map, Probe};
 use tirevib::belt::{solve, BeltModel, BeltParams, Direction, FrequencyContext, SidewallForm, SidewallParams};
 
-fn fig13() -> (BeltParams, SidewallParams) {
-    let t = tirevib::tyre::preset("wrangler-fig13").unwrap().tyre;
+fn preset(name: &str) -> (BeltParams, SidewallParams) {
+    let t = tirevib::tyre::preset(name).unwrap().tyre;
     (t.belt.unwrap(), t.sidewall.unwrap())
+}
+
+fn fig13() -> (BeltParams, SidewallParams) {
+    preset("wrangler-fig13")
 }
 
 /// The isotropic Fig. 9 set (caption): R_s = 0.104 m, unscaled sidewall mass.
 fn fig9() -> (BeltParams, SidewallParams) {
-    let (mut b, mut s) = fig13();
-    b.a11 = 15e6;
-    b.a22 = 15e6;
-    b.a12 = 6e6;
-    b.g12 = 4.5e6;
-    b.b11 = 16.0;
-    b.b22 = 16.0;
-    s.extensional_stiffness = 15e6;
-    s.radius = 0.104;
-    s.mass_scale = 1.0;
-    (b, s)
+    preset("wrangler-fig9")
 }
 
 /// The Fig. 10 matched curve: Fig. 9 set with R_s = 0.095 m.
 fn fig10() -> (BeltParams, SidewallParams) {
-    let (b, mut s) = fig9();
-    s.radius = 0.095;
-    (b, s)
+    preset("wrangler-fig10")
 }
 
 fn central(dir: Direction) -> Probe {
@@ -127,19 +120,16 @@ fn fig13_n1_second_peak_450_hz() {
 
 /// Section 4.2.3: for large n the first bending branch approaches the flat-plate Eq (75),
 /// M ω² = b22 (n/R)⁴ + t_i (n/R)², from above (width and sidewalls add stiffness).
-/// (A private copy of Eq 75; the closed-form module has the public one.)
 #[test]
 fn bending_branch_approaches_flat_plate_eq_75() {
     let (b, s) = fig13();
     let m = BeltModel::new(&b, &s, 0.0).unwrap();
-    let eq75 = |n: f64| {
-        let k = n / b.radius;
-        ((b.b22 * k.powi(4) + b.circumferential_tension.unwrap() * k * k) / b.mass_per_area).sqrt() / TAU
-    };
+    let t_i = b.pressure * b.radius;
+    let eq75 = |n: u32| bending_branch_frequency(b.mass_per_area, b.b22, t_i, b.radius, n);
     let mut last = f64::INFINITY;
-    for n in [12i64, 16, 20] {
-        let f75 = eq75(n as f64);
-        let p = peaks(&m, &central(Direction::Radial), n, 1.25 * f75, 1.0);
+    for n in [12u32, 16, 20] {
+        let f75 = eq75(n);
+        let p = peaks(&m, &central(Direction::Radial), n as i64, 1.25 * f75, 1.0);
         let first = p.first().expect("a bending peak");
         let excess = first.f_hz / f75 - 1.0;
         assert!(

@@ -28,7 +28,6 @@
 //! d_s in Eqs (51), (65) is a_s; Eq (70)'s exponential is e^{∓Λb/2} at l = ±b/2.
 
 pub mod closed_form;
-mod geometry;
 pub mod junction;
 pub mod model;
 pub mod modes;
@@ -39,7 +38,6 @@ pub mod sidewall;
 pub mod sweep;
 pub mod transfer;
 
-pub use geometry::{sidewall_angles, SidewallAngles};
 pub use junction::Direction;
 pub use model::BeltModel;
 pub use params::{BeltParams, SidewallForm, SidewallParams};
@@ -51,14 +49,9 @@ use thiserror::Error;
 /// Failures of the belt model.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum BeltError {
-    /// Eq (72) has no solution: the arc is too short for the sidewall height.
-    #[error("sidewall.radius = {radius} m is too small for sidewall.height = {height} m and sidewall.rim_offset = {rim_offset} m: Eq (72) needs R_s >= {minimum_radius} m")]
-    NoSidewallArc {
-        radius: f64,
-        height: f64,
-        rim_offset: f64,
-        minimum_radius: f64,
-    },
+    /// Invalid parameters (for example a sidewall radius too small for Eq 72's arc).
+    #[error(transparent)]
+    Input(#[from] crate::tyre::InputError),
     /// A position outside the belt.
     #[error("{what} l = {value} m is off the belt: allowed [-{half_width}, {half_width}] m")]
     Position {

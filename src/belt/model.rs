@@ -1,7 +1,8 @@
 //! The assembled model: complex (damped) constants of the belt and the sidewalls at one
 //! rotation speed, and the coefficients of Eqs (29)–(33) for one (n, ω).
 
-use super::geometry::{sidewall_angles, SidewallAngles};
+use super::closed_form::geometry::{axial_tension, circumferential_tension, sidewall_tension};
+use super::closed_form::SidewallAngles;
 use super::{BeltError, BeltParams, SidewallForm, SidewallParams};
 use crate::numerics::C64;
 
@@ -82,12 +83,12 @@ impl BeltModel {
         if !speed.is_finite() {
             return Err(BeltError::Speed { speed });
         }
-        let angles = sidewall_angles(s.radius, s.height, s.rim_offset)?;
+        let angles = SidewallAngles::from_radius(s.radius, s.height, s.rim_offset)?;
         let r = b.radius;
         let ti = b
             .circumferential_tension
-            .unwrap_or(b.pressure * r + b.mass_per_area * speed * speed * r * r);
-        let si = b.pressure * s.radius * angles.phi_b.sin();
+            .unwrap_or_else(|| circumferential_tension(b.pressure, r, b.mass_per_area, speed));
+        let si = axial_tension(b.pressure, s.radius, angles.phi_b);
         let l_s = angles.arc_length(s.radius);
         let belt = BeltConstants {
             width: b.width,
@@ -112,7 +113,7 @@ impl BeltModel {
             mass: s.mass_scale * s.mass_per_length / l_s,
             pressure: b.pressure,
             a_s: damped(s.extensional_stiffness, s.eta_as),
-            t_s: damped(b.pressure * s.radius, s.eta_bs),
+            t_s: damped(sidewall_tension(b.pressure, s.radius), s.eta_bs),
             k_theta: damped(s.k_theta, s.eta_theta),
             form: s.form,
         };

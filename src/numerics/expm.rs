@@ -20,7 +20,8 @@ fn zero<const N: usize>() -> Mat<N> {
     [[C64::new(0.0, 0.0); N]; N]
 }
 
-fn identity<const N: usize>() -> Mat<N> {
+/// The identity matrix.
+pub fn identity<const N: usize>() -> Mat<N> {
     let mut m = zero::<N>();
     for (k, row) in m.iter_mut().enumerate() {
         row[k] = C64::new(1.0, 0.0);

@@ -1,5 +1,6 @@
 //! Fixed-size dense complex linear algebra on stack arrays: row-equilibrated Gaussian
-//! elimination with partial pivoting, and the matrix exponential by scaling and squaring.
+//! elimination with partial pivoting. The stack-matrix type, products and the matrix
+//! exponential live in [`super::expm`] and are re-exported here.
 //!
 //! For the 4×4 and 8×8 systems assembled per (wave number, frequency) by the semi-analytical
 //! models, stack arrays avoid every allocation and are several times faster than a general
@@ -9,10 +10,8 @@
 
 #![allow(clippy::needless_range_loop)] // index-heavy small dense numerics
 
+pub use super::expm::{expm, identity, matmul, Mat};
 use super::{NumericsError, C64};
-
-/// A square stack matrix, `m[row][col]`.
-pub type Mat<const N: usize> = [[C64; N]; N];
 
 /// Solve `a x = b` for `K` right-hand sides (`b[k]` is column k); `a` and `b` are overwritten
 /// (`b` holds the solutions). Fails when a pivot vanishes to working precision.
@@ -87,60 +86,9 @@ pub fn solve<const N: usize>(mut a: Mat<N>, b: [C64; N]) -> Result<[C64; N], Num
     Ok(bb[0])
 }
 
-/// `a · b`.
-pub fn matmul<const N: usize>(a: &Mat<N>, b: &Mat<N>) -> Mat<N> {
-    let mut c = [[C64::new(0.0, 0.0); N]; N];
-    for i in 0..N {
-        for k in 0..N {
-            let aik = a[i][k];
-            for j in 0..N {
-                c[i][j] += aik * b[k][j];
-            }
-        }
-    }
-    c
-}
-
 /// `a · x`.
 pub fn matvec<const N: usize>(a: &Mat<N>, x: &[C64; N]) -> [C64; N] {
     std::array::from_fn(|i| (0..N).map(|j| a[i][j] * x[j]).sum())
-}
-
-/// The identity.
-pub fn identity<const N: usize>() -> Mat<N> {
-    std::array::from_fn(|i| std::array::from_fn(|j| C64::new(if i == j { 1.0 } else { 0.0 }, 0.0)))
-}
-
-/// `e^{a}` by scaling and squaring with a degree-18 Taylor polynomial on `a / 2^s`,
-/// `‖a / 2^s‖₁ ≤ 1/2` (truncation error below 1e-22 relative). The result's relative accuracy
-/// is about `ε · ‖a‖ · ‖e^{a}‖ ‖e^{-a}‖`, as for any method: fine for moderate growth, and the
-/// reason the models use it only as an independent cross-check.
-pub fn expm<const N: usize>(a: &Mat<N>) -> Mat<N> {
-    let norm = (0..N)
-        .map(|j| (0..N).map(|i| a[i][j].norm()).sum::<f64>())
-        .fold(0.0f64, f64::max);
-    let mut s = 0i32;
-    if norm > 0.5 {
-        s = (norm / 0.5).log2().ceil() as i32;
-    }
-    let scale = 0.5f64.powi(s);
-    let x: Mat<N> = std::array::from_fn(|i| std::array::from_fn(|j| a[i][j] * scale));
-    // Horner: I + x(I + x/2(I + x/3(...))).
-    let mut e = identity::<N>();
-    for k in (1..=18).rev() {
-        let mut t = matmul(&x, &e);
-        let inv = 1.0 / k as f64;
-        for (i, row) in t.iter_mut().enumerate() {
-            for (j, z) in row.iter_mut().enumerate() {
-                *z = *z * inv + if i == j { C64::new(1.0, 0.0) } else { C64::new(0.0, 0.0) };
-            }
-        }
-        e = t;
-    }
-    for _ in 0..s {
-        e = matmul(&e, &e);
-    }
-    e
 }
 
 #[cfg(test)]
@@ -170,17 +118,5 @@ mod tests {
     fn singular_is_reported() {
         let a: Mat<2> = [[c(1.0, 0.0), c(2.0, 0.0)], [c(2.0, 0.0), c(4.0, 0.0)]];
         assert!(solve(a, [c(1.0, 0.0), c(0.0, 0.0)]).is_err());
-    }
-
-    #[test]
-    fn expm_of_a_rotation_generator_and_a_diagonal() {
-        // exp([[0, t], [-t, 0]]) = [[cos t, sin t], [-sin t, cos t]].
-        let t = 7.3;
-        let e = expm(&[[c(0.0, 0.0), c(t, 0.0)], [c(-t, 0.0), c(0.0, 0.0)]]);
-        assert!((e[0][0] - c(t.cos(), 0.0)).norm() < 1e-13);
-        assert!((e[0][1] - c(t.sin(), 0.0)).norm() < 1e-13);
-        let d = expm(&[[c(3.0, 1.0), c(0.0, 0.0)], [c(0.0, 0.0), c(-2.0, 0.5)]]);
-        assert!((d[0][0] - c(3.0, 1.0).exp()).norm() < 1e-13 * c(3.0, 1.0).exp().norm());
-        assert!((d[1][1] - c(-2.0, 0.5).exp()).norm() < 1e-15);
     }
 }
