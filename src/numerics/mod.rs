@@ -13,6 +13,7 @@
 //! matrix norm), never absolute.
 
 pub mod bracket;
+pub mod legendre;
 pub mod linalg;
 pub mod poly;
 pub mod sexp;
