@@ -2,7 +2,7 @@
 //! convergence, closed-form limits and invariants.
 
 use std::f64::consts::PI;
-use tirevib::shell::ritz::{omegas_at_order, spectrum, RitzMode, RitzOptions};
+use tirevib::shell::ritz::{omegas_at_order, spectra, spectrum, RitzMode, RitzOptions};
 use tirevib::shell::{EdgeConditions, ShellParams};
 
 /// Table 2 of the paper.
@@ -82,9 +82,24 @@ fn converges_with_order_to_1e7_on_the_example_shell() {
     for p in errs.windows(2) {
         assert!(p[1] < 0.2 * p[0] || p[1] < 1e-12, "not converging fast: {errs:?}");
     }
-    // Every mode up to 1.5 kHz of the adaptive solver agrees with a degree-60 solution.
-    for n in [0u32, 1, 4, 9, 13, 16] {
-        let modes = spectrum(&example(), n, 0.0, 1500.0, &opts()).unwrap();
+}
+
+#[test]
+fn adaptive_spectrum_agrees_with_degree_60_for_n_0_to_16_at_three_speeds() {
+    // Every mode up to 1.5 kHz, n = 0..16, Ω = 0, 100, 200 rad/s: the adaptive solver (two
+    // degrees agreeing to 1e-9) against a fixed degree-60 solution, same list, ≤ 1e-7.
+    let ns: Vec<u32> = (0..=16).collect();
+    for speed in [0.0, 100.0, 200.0] {
+        let all = spectra(&example(), &ns, speed, 1500.0, &opts()).unwrap();
+        for &n in &ns {
+            convergence_check(&all, n, speed);
+        }
+    }
+}
+
+fn convergence_check(all: &[RitzMode], n: u32, speed: f64) {
+    let modes: Vec<RitzMode> = all.iter().filter(|m| m.n == n).copied().collect();
+    {
         for sym in [true, false] {
             let got: Vec<f64> = {
                 let mut v: Vec<f64> = modes
@@ -95,7 +110,7 @@ fn converges_with_order_to_1e7_on_the_example_shell() {
                 v.sort_by(f64::total_cmp);
                 v
             };
-            let want: Vec<f64> = omegas_at_order(&example(), n, 0.0, 1500.0, 60, sym)
+            let want: Vec<f64> = omegas_at_order(&example(), n, speed, 1500.0, 60, sym)
                 .unwrap()
                 .into_iter()
                 .filter(|w| w.abs() > 1e-3)

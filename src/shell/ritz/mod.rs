@@ -37,6 +37,7 @@ use discretise::{assemble, Parity, System};
 use energy::Nondim;
 use faer::linalg::solvers::Solve;
 use faer::{Mat, Side};
+use rayon::prelude::*;
 use serde::Serialize;
 use std::f64::consts::PI;
 use thiserror::Error;
@@ -166,6 +167,23 @@ pub fn spectrum(
     Ok(out)
 }
 
+/// [`spectrum`] for several circumferential numbers, in parallel over n (rayon; faer runs
+/// sequentially inside). Modes sorted by n, then signed ω.
+pub fn spectra(
+    p: &ShellParams,
+    ns: &[u32],
+    speed_rad_s: f64,
+    fmax_hz: f64,
+    opts: &RitzOptions,
+) -> Result<Vec<RitzMode>, RitzError> {
+    faer::set_global_parallelism(faer::Par::Seq);
+    let per_n: Vec<Vec<RitzMode>> = ns
+        .par_iter()
+        .map(|&n| spectrum(p, n, speed_rad_s, fmax_hz, opts))
+        .collect::<Result<_, _>>()?;
+    Ok(per_n.into_iter().flatten().collect())
+}
+
 /// The eigenvalues at one fixed polynomial degree, without the convergence check: signed
 /// ω [rad/s] (real parts) of the parity class (`symmetric`: W, V even) with |ω| ≤ 2π·fmax,
 /// sorted. For convergence studies; [`spectrum`] is the verified entry point.
@@ -226,8 +244,9 @@ fn solve_class(nd: &Nondim, n: u32, order: usize, parity: Parity, wcheck: f64) -
         }
         let z = raw[i];
         // A defective double eigenvalue is split by the linearisation into a pair of width
-        // O(√ε); its mean is accurate to O(ε) and there yᵀQ′(ω)x vanishes.
-        if let Some(j) = (i + 1..raw.len()).find(|&j| !used[j] && (raw[j] - z).norm() <= 1e-3 * z.norm()) {
+        // O(√ε) (relative 1e-4 to 1e-3 here); its mean is accurate to O(ε) and there
+        // yᵀQ′(ω)x vanishes (for a simple eigenvalue it is 1/condition number).
+        if let Some(j) = (i + 1..raw.len()).find(|&j| !used[j] && (raw[j] - z).norm() <= 1e-2 * z.norm()) {
             let zc = (z + raw[j]) * 0.5;
             if zc.norm() >= ROUNDOFF_ZERO && is_defective(&sys, zc) {
                 used[j] = true;
