@@ -19,6 +19,9 @@ pub enum Error {
     /// The ring model.
     #[error(transparent)]
     Ring(#[from] crate::ring::RingError),
+    /// The free-edge shell model.
+    #[error(transparent)]
+    Shell(#[from] crate::shell::ShellError),
     /// Reading or writing a file.
     #[error("{action} {path}: {source}", path = path.display())]
     Io {

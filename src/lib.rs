@@ -5,6 +5,7 @@
 //! | module | model | paper |
 //! |---|---|---|
 //! | [`ring`] | rotating inextensible (and extensible) ring on an elastic foundation | `ring-inextensible-rotating.txt` (Tielking 1965) |
+//! | [`shell`] | rotating cylindrical shell with free edges on an elastic foundation: exact spectrum, shapes, Campbell diagrams | `shell-free-edges-rotating.txt` |
 //!
 //! Shared pieces: [`numerics`] (polynomial roots, Brent and grid scans, scaled exponentials,
 //! small complex linear algebra), [`tyre`] (TOML tyre files and built-in presets),

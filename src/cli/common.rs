@@ -101,7 +101,7 @@ pub fn parse_range(option: &str, text: &str) -> Result<Vec<f64>, InputError> {
     if !(a.is_finite() && b.is_finite()) || b < a {
         return Err(bad("need finite start <= stop"));
     }
-    if n < 2 || n > 1_000_000 {
+    if !(2..=1_000_000).contains(&n) {
         return Err(bad("count must be in [2, 1000000]"));
     }
     Ok(crate::numerics::bracket::linspace(a, b, n))

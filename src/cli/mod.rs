@@ -6,6 +6,7 @@ mod belt;
 mod belt_closed;
 pub mod common;
 mod ring;
+mod shell;
 
 use crate::output::{emit, render_rows};
 use clap::{Parser, Subcommand};
@@ -23,6 +24,9 @@ pub enum Command {
     /// Rotating ring on an elastic foundation (Tielking 1965).
     #[command(subcommand)]
     Ring(ring::RingCommand),
+    /// Rotating cylindrical shell with free edges: exact spectrum, mode shapes, Campbell diagrams.
+    #[command(subcommand)]
+    Shell(shell::ShellCommand),
     /// Belt + sidewall shell model: forced response, mobilities, maps, closed forms.
     #[command(subcommand)]
     Belt(belt::BeltCommand),
@@ -73,6 +77,7 @@ fn presets(a: &PresetsArgs) -> crate::Result<()> {
 pub fn run(cli: &Cli) -> crate::Result<()> {
     match &cli.command {
         Command::Ring(c) => ring::run(c),
+        Command::Shell(c) => shell::run(c),
         Command::Belt(c) => belt::run(c),
         Command::Presets(a) => presets(a),
     }

@@ -14,6 +14,7 @@
 
 pub mod bracket;
 pub mod linalg;
+pub mod mac;
 pub mod poly;
 pub mod sexp;
 

@@ -62,6 +62,17 @@ impl ShellParams {
         validate::non_negative("shell.foundation_tangential", self.foundation_tangential, "N/m^3")?;
         validate::non_negative("shell.pressure", self.pressure, "Pa")?;
         validate::finite("shell.axial_tension", self.axial_tension)?;
+        // Axial compression beyond this makes the ODE's leading coefficients vanish.
+        let k = self.youngs_modulus * self.thickness / (1.0 - self.poisson_ratio * self.poisson_ratio);
+        let beta = self.thickness * self.thickness / (12.0 * self.radius * self.radius);
+        let n_min = -0.5 * (1.0 - self.poisson_ratio) * (1.0 + beta) * k;
+        if self.axial_tension <= n_min {
+            return Err(InputError::out_of_range(
+                "shell.axial_tension",
+                self.axial_tension,
+                format!("> {n_min:.6e} N/m (-(1-mu)(1+h^2/12a^2) E h/(2(1-mu^2)))"),
+            ));
+        }
         if self.thickness >= self.radius {
             return Err(InputError::out_of_range(
                 "shell.thickness",

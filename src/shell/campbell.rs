@@ -1,0 +1,131 @@
+//! Campbell diagrams: natural frequencies against speed, each branch tracked by mode-shape
+//! correlation (MAC between successive speeds), not by sorting, so branches keep their identity
+//! through crossings and veering.
+
+use super::spectrum::spectrum_with_shapes;
+use super::{Direction, Kind, Parity, ShellError, ShellMode, ShellParams};
+use crate::numerics::mac::{greedy_pairs, mac};
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// Samples along the length used for the MAC.
+const MAC_POINTS: usize = 41;
+/// Smallest MAC accepted as "the same mode" between successive speeds.
+const MIN_MAC: f64 = 0.5;
+
+/// One point of a tracked branch.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct CampbellPoint {
+    /// Branch number (0, 1, …): the same value is the same physical mode at every speed.
+    pub branch: usize,
+    pub n: u32,
+    /// m of the mode at this speed (from the ordering at this speed).
+    pub m: i32,
+    /// m of the branch at its first speed.
+    pub branch_m: i32,
+    pub parity: Parity,
+    pub direction: Direction,
+    pub kind: Kind,
+    pub speed_rad_s: f64,
+    pub f_hz: f64,
+    pub f_fixed_hz: f64,
+    pub omega_rad_s: f64,
+    pub root_type: u8,
+    /// MAC with the branch's previous point (1 at its first point).
+    pub mac: f64,
+}
+
+struct Entry {
+    mode: ShellMode,
+    sig: Vec<f64>,
+}
+
+/// Track every branch over `speeds` (rad/s, ascending). At Ω = 0 each standing mode with n ≥ 1
+/// starts both a forward and a backward branch.
+pub fn campbell(p: &ShellParams, ns: &[u32], speeds: &[f64], fmax_hz: f64) -> Result<Vec<CampbellPoint>, ShellError> {
+    let sense = speeds
+        .iter()
+        .copied()
+        .fold(0.0f64, |a, b| if b.abs() > a.abs() { b } else { a });
+    let sense = if sense < 0.0 { -1.0 } else { 1.0 };
+    let per_speed: Vec<Result<Vec<Entry>, ShellError>> = speeds
+        .par_iter()
+        .map(|&speed| {
+            let modes = spectrum_with_shapes(p, ns, speed, fmax_hz)?;
+            let mut out = Vec::new();
+            for (mode, shape) in modes {
+                let sig: Vec<f64> = shape.sample(MAC_POINTS).iter().flat_map(|s| [s.u, s.v, s.w]).collect();
+                if mode.direction == Direction::Standing && mode.n > 0 && speed == 0.0 {
+                    // Split into the two travelling waves that separate as Ω grows.
+                    for (dir, sign) in [(Direction::Forward, -sense), (Direction::Backward, sense)] {
+                        let mut m = mode.clone();
+                        m.direction = dir;
+                        m.omega_rad_s = sign * mode.omega_rad_s.abs();
+                        out.push(Entry {
+                            mode: m,
+                            sig: sig.clone(),
+                        });
+                    }
+                } else {
+                    out.push(Entry { mode, sig });
+                }
+            }
+            Ok(out)
+        })
+        .collect();
+    let mut points: Vec<CampbellPoint> = Vec::new();
+    // Alive branches: (branch id, index into `points` of its last point, signature).
+    let mut alive: Vec<(usize, usize, Vec<f64>)> = Vec::new();
+    let mut next_id = 0;
+    for step in per_speed {
+        let entries = step?;
+        let group = |m: &ShellMode| (m.n, m.parity, m.direction);
+        let scores: Vec<Vec<f64>> = alive
+            .iter()
+            .map(|(_, last, sig)| {
+                let prev = &points[*last];
+                entries
+                    .iter()
+                    .map(|e| {
+                        if (prev.n, prev.parity, prev.direction) == group(&e.mode) {
+                            mac(sig, &e.sig)
+                        } else {
+                            -1.0
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let pairs = greedy_pairs(&scores, MIN_MAC);
+        let mut taken = vec![None; entries.len()];
+        for &(i, j, s) in &pairs {
+            taken[j] = Some((alive[i].0, points[alive[i].1].branch_m, s));
+        }
+        let mut new_alive = Vec::new();
+        for (j, e) in entries.into_iter().enumerate() {
+            let (branch, branch_m, score) = taken[j].unwrap_or_else(|| {
+                next_id += 1;
+                (next_id - 1, e.mode.m, 1.0)
+            });
+            points.push(CampbellPoint {
+                branch,
+                n: e.mode.n,
+                m: e.mode.m,
+                branch_m,
+                parity: e.mode.parity,
+                direction: e.mode.direction,
+                kind: e.mode.kind,
+                speed_rad_s: e.mode.speed_rad_s,
+                f_hz: e.mode.f_hz,
+                f_fixed_hz: e.mode.f_fixed_hz,
+                omega_rad_s: e.mode.omega_rad_s,
+                root_type: e.mode.root_type,
+                mac: score,
+            });
+            new_alive.push((branch, points.len() - 1, e.sig));
+        }
+        alive = new_alive;
+    }
+    points.sort_by(|a, b| a.branch.cmp(&b.branch).then(a.speed_rad_s.total_cmp(&b.speed_rad_s)));
+    Ok(points)
+}

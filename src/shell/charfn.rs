@@ -1,0 +1,237 @@
+//! The spurious-free real characteristic function of the free-edge shell.
+//!
+//! For a trial frequency the quartic det M(s) = 0 (Eq 16, s = α²) gives four roots s_r, i.e.
+//! the eight α = ±√s_r of Table 1, whatever their type. Each pair ±α_r gives one symmetric
+//! solution (W, V ∝ cosh αξ, U ∝ sinh αξ) and one antisymmetric solution (cosh ↔ sinh) with
+//! the null vector (U, V, W)_r of M(α_r). The four free-edge conditions (26)–(29) at ξ = ℓ
+//! applied to the four columns give the 4×4 boundary matrix B. Its determinant depends on the
+//! arbitrary scaling of each null vector, vanishes where a null vector or a root degenerates
+//! (α = 0 at f = n c_T/(2πa), coalescing roots) and is complex. Dividing by the determinant of
+//! the same columns' initial data at ξ = 0, Y₀ (sym: U′, V, W, W″; antisym: U, V′, W′, W‴),
+//! cancels every per-column factor exactly:
+//!
+//! F = det B / det Y₀ = det(B Φ(ℓ)) · Π_r 1/cosh(Re α_r ℓ),
+//!
+//! where Φ(ℓ) is the fundamental matrix of the ODE with unit initial data (the transfer matrix),
+//! an entire, real function of ω. Each column of B is scaled by 1/cosh(Re α_r ℓ), so no
+//! exponential overflows for long or thick shells, and this scaling is a positive factor. F is
+//! therefore real (to round-off), smooth, has no poles, and vanishes exactly at the natural
+//! frequencies of the given parity: no spurious zero at α = 0, none from degenerate null
+//! vectors, and the n = 0 torsion/axisymmetric split is automatic (the columns decouple).
+
+// Small fixed-size matrices read best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
+use super::coeffs::{null_vector, Coeffs, Freq, MatrixPoly};
+use super::{Parity, ShellError};
+use crate::numerics::{poly, C64};
+
+const ZERO: C64 = C64 { re: 0.0, im: 0.0 };
+
+/// Roots and null vectors at one trial frequency.
+#[derive(Debug, Clone, Copy)]
+pub struct RootSet {
+    /// s_r = α_r², r = 1..4.
+    pub s: [C64; 4],
+    /// α_r = √s_r with Re α_r ≥ 0.
+    pub alpha: [C64; 4],
+    /// Unit null vectors (U, V, W) of M(α_r).
+    pub vec: [[C64; 3]; 4],
+}
+
+impl RootSet {
+    /// Solve the quartic and the null vectors for wave number n.
+    pub fn new(c: &Coeffs, n: u32, f: Freq) -> Result<Self, ShellError> {
+        let m = MatrixPoly::new(c, n, f);
+        let p = m.determinant_poly();
+        // Balance the coefficients (s = σ z with σ⁴ = |A0/A8|): the raw ones span many decades
+        // (A8 ∝ β), which slows the root finder down.
+        let sigma = match (p[0].norm(), p[4].norm()) {
+            (a0, a4) if a0 > 0.0 && a4 > 0.0 => (a0 / a4).powf(0.25),
+            _ => 1.0,
+        };
+        let mut sk = 1.0;
+        let scaled: [C64; 5] = std::array::from_fn(|k| {
+            let v = p[k] * sk;
+            sk *= sigma;
+            v
+        });
+        let s = poly::quartic_roots(&scaled)?.map(|z| z * sigma);
+        let alpha = s.map(|z| z.sqrt());
+        let vec = alpha.map(|a| null_vector(&m.at(a)));
+        Ok(RootSet { s, alpha, vec })
+    }
+
+    /// Root type 1–8 of Table 1 (0 if the combination is not in the table).
+    pub fn root_type(&self) -> u8 {
+        let (mut pos, mut neg, mut cplx) = (0, 0, 0);
+        for z in &self.s {
+            if z.im.abs() <= 1e-7 * z.norm().max(1e-300) {
+                if z.re >= 0.0 {
+                    pos += 1;
+                } else {
+                    neg += 1;
+                }
+            } else {
+                cplx += 1;
+            }
+        }
+        match (pos, neg, cplx / 2) {
+            (1, 1, 1) => 1,
+            (0, 0, 2) => 2,
+            (2, 0, 1) => 3,
+            (4, 0, 0) => 4,
+            (3, 1, 0) => 5,
+            (2, 2, 0) => 6,
+            (1, 3, 0) => 7,
+            (0, 2, 1) => 8,
+            _ => 0,
+        }
+    }
+}
+
+/// cosh(αξ)/cosh(Re α ℓ) and sinh(αξ)/cosh(Re α ℓ) for |ξ| ≤ ℓ, Re α ≥ 0, without overflow.
+#[inline]
+pub fn scaled_cosh_sinh(alpha: C64, xi: f64, half_len: f64) -> (C64, C64) {
+    let t = alpha.re * half_len;
+    let ep = (alpha * xi - t).exp();
+    let em = (-alpha * xi - t).exp();
+    let den = 1.0 + (-2.0 * t).exp();
+    ((ep + em) / den, (ep - em) / den)
+}
+
+/// State (U, U′, V, V′, W, W′, W″, W‴) at ξ of the solution of one root pair, scaled by
+/// 1/cosh(Re α ℓ).
+#[inline]
+pub fn column_state(alpha: C64, v: &[C64; 3], parity: Parity, xi: f64, half_len: f64) -> [C64; 8] {
+    let (ch, sh) = scaled_cosh_sinh(alpha, xi, half_len);
+    let (even, odd) = match parity {
+        Parity::Symmetric => (ch, sh),
+        Parity::Antisymmetric => (sh, ch),
+    };
+    let [u, vv, w] = *v;
+    let a2 = alpha * alpha;
+    [
+        u * odd,
+        u * alpha * even,
+        vv * even,
+        vv * alpha * odd,
+        w * even,
+        w * alpha * odd,
+        w * a2 * even,
+        w * a2 * alpha * odd,
+    ]
+}
+
+/// The four free-edge resultants N_x, M_x, V_xz, T_xφ (Eqs 26–29, nondimensional; with the
+/// natural-condition terms when selected) of a state.
+#[inline]
+pub fn edge_resultants(c: &Coeffs, n: u32, st: &[C64; 8]) -> [C64; 4] {
+    let nn = n as f64;
+    let mu = c.mu;
+    [
+        st[1] * (1.0 + c.e1) + st[2] * (mu * nn) + st[4] * mu,
+        st[6] - st[4] * (mu * nn * nn) - st[2] * (mu * nn),
+        st[7] - st[5] * ((2.0 - mu) * nn * nn + c.e3) - st[3] * nn,
+        st[0] * nn - st[3] * (1.0 + c.beta + c.e4) - st[5] * (2.0 * c.beta * nn),
+    ]
+}
+
+/// The boundary matrix B (rows: conditions, columns: root pairs) at ξ = ℓ.
+pub fn boundary_matrix(c: &Coeffs, n: u32, parity: Parity, r: &RootSet) -> [[C64; 4]; 4] {
+    let mut b = [[ZERO; 4]; 4];
+    for k in 0..4 {
+        let st = column_state(r.alpha[k], &r.vec[k], parity, c.half_len, c.half_len);
+        let res = edge_resultants(c, n, &st);
+        for i in 0..4 {
+            b[i][k] = res[i];
+        }
+    }
+    b
+}
+
+/// Initial data of the columns at ξ = 0 (unscaled).
+fn initial_matrix(parity: Parity, r: &RootSet) -> [[C64; 4]; 4] {
+    let mut y = [[ZERO; 4]; 4];
+    for k in 0..4 {
+        let a = r.alpha[k];
+        let [u, v, w] = r.vec[k];
+        let col = match parity {
+            Parity::Symmetric => [u * a, v, w, w * a * a],
+            Parity::Antisymmetric => [u, v * a, w * a, w * a * a * a],
+        };
+        for i in 0..4 {
+            y[i][k] = col[i];
+        }
+    }
+    y
+}
+
+/// F = det B / det Y₀ as a complex number (its imaginary part is round-off) and the roots.
+pub fn characteristic(c: &Coeffs, n: u32, parity: Parity, f: Freq) -> Result<(C64, RootSet), ShellError> {
+    let r = RootSet::new(c, n, f)?;
+    let b = boundary_matrix(c, n, parity, &r);
+    let y = initial_matrix(parity, &r);
+    Ok((det4(b) / det4(y), r))
+}
+
+/// The real characteristic function.
+pub fn char_real(c: &Coeffs, n: u32, parity: Parity, f: Freq) -> Result<f64, ShellError> {
+    characteristic(c, n, parity, f).map(|(v, _)| v.re)
+}
+
+/// Determinant of a 4×4 complex matrix (Gaussian elimination, partial pivoting).
+pub fn det4(mut a: [[C64; 4]; 4]) -> C64 {
+    let mut det = C64::new(1.0, 0.0);
+    for k in 0..4 {
+        let p = (k..4)
+            .max_by(|&i, &j| a[i][k].norm_sqr().total_cmp(&a[j][k].norm_sqr()))
+            .unwrap_or(k);
+        if a[p][k].norm_sqr() == 0.0 {
+            return ZERO;
+        }
+        if p != k {
+            a.swap(p, k);
+            det = -det;
+        }
+        det *= a[k][k];
+        for i in k + 1..4 {
+            let f = a[i][k] / a[k][k];
+            for j in k..4 {
+                let t = a[k][j];
+                a[i][j] -= f * t;
+            }
+        }
+    }
+    det
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn det4_matches_a_known_value() {
+        let c = |re: f64, im: f64| C64::new(re, im);
+        let a = [
+            [c(2.0, 0.0), c(0.0, 1.0), c(1.0, 0.0), c(0.0, 0.0)],
+            [c(1.0, 0.0), c(3.0, 0.0), c(0.0, 0.0), c(1.0, -1.0)],
+            [c(0.0, 0.0), c(1.0, 0.0), c(4.0, 0.0), c(0.0, 0.0)],
+            [c(0.0, 2.0), c(0.0, 0.0), c(0.0, 0.0), c(1.0, 0.0)],
+        ];
+        let m = crate::numerics::linalg::mat_from_fn(4, 4, |i, j| a[i][j]);
+        let expected = crate::numerics::linalg::det(&m);
+        assert!((det4(a) - expected).norm() < 1e-12 * expected.norm());
+    }
+
+    #[test]
+    fn scaled_hyperbolics_match_direct_values_and_stay_bounded() {
+        let alpha = C64::new(3.0, 2.0);
+        let (ch, sh) = scaled_cosh_sinh(alpha, 0.4, 1.0);
+        let s = 3.0f64.cosh();
+        assert!((ch - (alpha * 0.4).cosh() / s).norm() < 1e-14);
+        assert!((sh - (alpha * 0.4).sinh() / s).norm() < 1e-14);
+        let (ch, sh) = scaled_cosh_sinh(C64::new(900.0, 5.0), 1.0, 1.0);
+        assert!(ch.norm() <= 1.0 + 1e-12 && sh.norm() <= 1.0 + 1e-12);
+    }
+}

@@ -1,0 +1,227 @@
+//! Nondimensional coefficients of the shell equations and the 3×3 matrix of Eq (15).
+//!
+//! Lengths are scaled by a (ξ = x/a, ′ = d/dξ), stiffnesses by K = Eh/(1−μ²), frequencies by
+//! ω_c = √(K/ρh)/a. With u = U e^{αξ} cos(nφ+ωt), v = V e^{αξ} sin(nφ+ωt),
+//! w = W e^{αξ} cos(nφ+ωt) (Eqs 12–14) the operators (2)–(10), multiplied by a²/K, give the
+//! matrix below; the x-row is negated so that the matrix is symmetric (ERRATA). Negating a row
+//! does not change the null vector, so (U, V, W) keep their physical signs.
+
+use super::params::{EdgeConditions, ShellParams};
+use crate::numerics::C64;
+
+/// The nondimensional groups of one shell at one speed.
+#[derive(Debug, Clone, Copy)]
+pub struct Coeffs {
+    /// Poisson's ratio μ.
+    pub mu: f64,
+    /// β = h²/(12a²) = D/(K a²).
+    pub beta: f64,
+    /// n_φ = N_φ,i/K with N_φ,i = ρha²Ω² + a p0 (Eq 11).
+    pub n_phi: f64,
+    /// n_x = N_x,i/K.
+    pub n_x: f64,
+    /// κ_z = k_z a²/K.
+    pub kz: f64,
+    /// κ_φ = k_φ a²/K.
+    pub kphi: f64,
+    /// ō = Ω/ω_c.
+    pub o: f64,
+    /// Half length in units of a: ℓ = L/(2a).
+    pub half_len: f64,
+    /// ω_c = √(K/ρh)/a [rad/s].
+    pub omega_c: f64,
+    /// Extra edge-condition coefficients (0 for the paper's form): e1 on U′ in N_x (added to
+    /// 1), e3 on W′ in V_xz, e4 on V′ in T_xφ.
+    pub e1: f64,
+    pub e3: f64,
+    pub e4: f64,
+}
+
+impl Coeffs {
+    /// Groups of `p` at rotation speed `speed` [rad/s].
+    pub fn new(p: &ShellParams, speed: f64) -> Self {
+        let mu = p.poisson_ratio;
+        let a = p.radius;
+        let h = p.thickness;
+        let k = p.youngs_modulus * h / (1.0 - mu * mu);
+        let rho_h = p.density * h;
+        let omega_c = (k / rho_h).sqrt() / a;
+        let beta = h * h / (12.0 * a * a);
+        let n_x = p.axial_tension / k;
+        let (e1, e3, e4) = match p.edge_conditions {
+            EdgeConditions::Paper => (0.0, 0.0, 0.0),
+            EdgeConditions::Natural => (n_x, n_x / beta, 2.0 * n_x / (1.0 - mu)),
+        };
+        Coeffs {
+            mu,
+            beta,
+            n_phi: (rho_h * a * a * speed * speed + a * p.pressure) / k,
+            n_x,
+            kz: p.foundation_radial * a * a / k,
+            kphi: p.foundation_tangential * a * a / k,
+            o: speed / omega_c,
+            half_len: p.length / (2.0 * a),
+            omega_c,
+            e1,
+            e3,
+            e4,
+        }
+    }
+}
+
+/// The frequency in the form the matrix needs: λ = w̄² and g = ō·w̄ (w̄ = ω/ω_c). Complex so
+/// that λ < 0 (imaginary ω) can be evaluated for the even problems (Ω = 0, or n = 0), where
+/// the characteristic function depends on λ only and stays real.
+#[derive(Debug, Clone, Copy)]
+pub struct Freq {
+    pub lambda: C64,
+    pub g: C64,
+}
+
+impl Freq {
+    /// Real signed w̄.
+    pub fn real(c: &Coeffs, wbar: f64) -> Self {
+        Freq {
+            lambda: C64::new(wbar * wbar, 0.0),
+            g: C64::new(c.o * wbar, 0.0),
+        }
+    }
+
+    /// From λ (possibly negative): w̄ = √λ (principal), g = ō w̄.
+    pub fn from_lambda(c: &Coeffs, lambda: f64) -> Self {
+        let w = C64::new(lambda, 0.0).sqrt();
+        Freq {
+            lambda: C64::new(lambda, 0.0),
+            g: w * c.o,
+        }
+    }
+}
+
+/// Entries of the symmetric matrix as polynomials in s = α², except k12 = c12·α, k13 = μ·α.
+#[derive(Debug, Clone, Copy)]
+pub struct MatrixPoly {
+    /// k11 = k11[0] + k11[1] s.
+    pub k11: [C64; 2],
+    /// k12 = c12 α.
+    pub c12: f64,
+    /// k13 = c13 α.
+    pub c13: f64,
+    pub k22: [C64; 2],
+    pub k23: [C64; 2],
+    /// k33 = k33[0] + k33[1] s + k33[2] s².
+    pub k33: [C64; 3],
+}
+
+impl MatrixPoly {
+    /// The matrix of Eq (15) (x-row negated) for wave number n at frequency `f`.
+    pub fn new(c: &Coeffs, n: u32, f: Freq) -> Self {
+        let nn = n as f64;
+        let n2 = nn * nn;
+        let (mu, b) = (c.mu, c.beta);
+        let np = c.n_phi - c.o * c.o; // a p0 / K: the hoop tension from pressure only
+        let re = |x: f64| C64::new(x, 0.0);
+        MatrixPoly {
+            k11: [f.lambda - re(((1.0 - mu) / 2.0 + c.n_phi) * n2), re(1.0 + c.n_x)],
+            c12: (1.0 + mu) / 2.0 * nn,
+            c13: mu,
+            k22: [
+                re((1.0 + c.n_phi + b) * n2 + c.kphi + np) - f.lambda,
+                re(-((1.0 - mu) * (1.0 + b) / 2.0 + c.n_x)),
+            ],
+            k23: [re(b * nn * n2 + (1.0 + 2.0 * c.n_phi) * nn) - f.g * 2.0, re(-b * nn)],
+            k33: [
+                re(b * n2 * n2 + c.n_phi * n2 + 1.0 + c.kz + np) - f.lambda,
+                re(-(2.0 * b * n2 + c.n_x)),
+                re(b),
+            ],
+        }
+    }
+
+    /// Coefficients (ascending powers of s) of det M = A0 + A2 s + … + A8 s⁴ (Eq 16).
+    pub fn determinant_poly(&self) -> [C64; 5] {
+        let k11 = pad(&self.k11);
+        let k22 = pad(&self.k22);
+        let k23 = pad(&self.k23);
+        let k33 = pad(&self.k33);
+        // det = k11 (k22 k33 − k23²) − k12² k33 + 2 k12 k13 k23 − k13² k22, with k12² = c12² s,
+        // k12 k13 = c12 c13 s, k13² = c13² s.
+        let minor = sub(&mul(&k22, &k33), &mul(&k23, &k23));
+        let d = mul(&k11, &minor);
+        let (c12, c13) = (self.c12, self.c13);
+        let rest = add(
+            &add(&scale(&k33, -c12 * c12), &scale(&k23, 2.0 * c12 * c13)),
+            &scale(&k22, -c13 * c13),
+        );
+        // `rest` multiplies s: shift by one power.
+        std::array::from_fn(|k| d[k] + if k > 0 { rest[k - 1] } else { C64::new(0.0, 0.0) })
+    }
+
+    /// The 3×3 matrix at one root α (row-major).
+    pub fn at(&self, alpha: C64) -> [[C64; 3]; 3] {
+        let s = alpha * alpha;
+        let k11 = self.k11[0] + self.k11[1] * s;
+        let k12 = alpha * self.c12;
+        let k13 = alpha * self.c13;
+        let k22 = self.k22[0] + self.k22[1] * s;
+        let k23 = self.k23[0] + self.k23[1] * s;
+        let k33 = self.k33[0] + (self.k33[1] + self.k33[2] * s) * s;
+        [[k11, k12, k13], [k12, k22, k23], [k13, k23, k33]]
+    }
+}
+
+/// A null vector (U, V, W) of a singular symmetric 3×3 matrix: the column of the adjugate with
+/// the largest norm (any nonzero column is a null vector when the rank is 2). Choosing the
+/// largest avoids the spurious zeros of a fixed pair of rows (ERRATA); the characteristic
+/// function does not depend on this choice (see `charfn`).
+pub fn null_vector(m: &[[C64; 3]; 3]) -> [C64; 3] {
+    let [[k11, k12, k13], [_, k22, k23], [_, _, k33]] = *m;
+    let c11 = k22 * k33 - k23 * k23;
+    let c12 = k13 * k23 - k12 * k33;
+    let c13 = k12 * k23 - k13 * k22;
+    let c22 = k11 * k33 - k13 * k13;
+    let c23 = k12 * k13 - k11 * k23;
+    let c33 = k11 * k22 - k12 * k12;
+    let cols = [[c11, c12, c13], [c12, c22, c23], [c13, c23, c33]];
+    let norm = |v: &[C64; 3]| v.iter().map(|z| z.norm_sqr()).sum::<f64>();
+    let best = cols
+        .iter()
+        .max_by(|a, b| norm(a).total_cmp(&norm(b)))
+        .copied()
+        .unwrap_or(cols[2]);
+    let nrm = norm(&best).sqrt();
+    if nrm > 0.0 {
+        best.map(|z| z / nrm)
+    } else {
+        best
+    }
+}
+
+/// Polynomials in s of degree ≤ 4, ascending powers.
+type Poly = [C64; 5];
+
+fn pad<const N: usize>(p: &[C64; N]) -> Poly {
+    std::array::from_fn(|k| if k < N { p[k] } else { C64::new(0.0, 0.0) })
+}
+
+/// Product; the callers' degrees add up to at most 4.
+fn mul(a: &Poly, b: &Poly) -> Poly {
+    let mut out = [C64::new(0.0, 0.0); 5];
+    for i in 0..5 {
+        for j in 0..5 - i {
+            out[i + j] += a[i] * b[j];
+        }
+    }
+    out
+}
+
+fn sub(a: &Poly, b: &Poly) -> Poly {
+    std::array::from_fn(|k| a[k] - b[k])
+}
+
+fn add(a: &Poly, b: &Poly) -> Poly {
+    std::array::from_fn(|k| a[k] + b[k])
+}
+
+fn scale(a: &Poly, f: f64) -> Poly {
+    a.map(|z| z * f)
+}

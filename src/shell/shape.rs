@@ -1,0 +1,253 @@
+//! Mode shapes U(x), V(x), W(x) (Eqs 30–32, 35 in their general form), the full field
+//! u, v, w(x, φ, t), energy shares, and the free-edge residuals of a shape.
+
+use super::charfn::{boundary_matrix, column_state, edge_resultants, RootSet};
+use super::coeffs::{Coeffs, Freq};
+use super::{Parity, ShellError, ShellParams};
+use crate::numerics::{linalg, C64};
+use serde::Serialize;
+
+/// Points used for normalisation and energy quadrature along the length.
+const QUAD_POINTS: usize = 201;
+
+/// A mode shape: Σ_r C_r (U_r, V_r, W_r)(ξ) over the four root pairs of one parity.
+#[derive(Debug, Clone)]
+pub struct ModeShape {
+    c: Coeffs,
+    n: u32,
+    parity: Parity,
+    roots: RootSet,
+    coef: [C64; 4],
+    radius: f64,
+    /// Signed co-rotating angular frequency ω [rad/s].
+    pub omega_rad_s: f64,
+    /// σ_min/σ_max of the boundary matrix (~1e-16 at an exact natural frequency).
+    pub boundary_conditioning: f64,
+}
+
+/// One sample of a mode shape (amplitudes of cos, sin, cos(nφ + ωt) in Eqs 12–14).
+#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+pub struct ShapePoint {
+    /// Axial position x [m], edges at ±L/2.
+    pub x_m: f64,
+    /// Axial amplitude U(x) (of cos(nφ + ωt)).
+    pub u: f64,
+    /// Tangential amplitude V(x) (of sin(nφ + ωt)).
+    pub v: f64,
+    /// Radial amplitude W(x) (of cos(nφ + ωt)).
+    pub w: f64,
+}
+
+/// One point of the full field u, v, w(x, φ, t).
+#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+pub struct FieldPoint {
+    pub x_m: f64,
+    /// Angle φ [rad] in the co-rotating frame (fixed to the shell).
+    pub phi_rad: f64,
+    /// Angle in the space-fixed frame, φ + Ωt [rad].
+    pub phi_fixed_rad: f64,
+    pub t_s: f64,
+    pub u: f64,
+    pub v: f64,
+    pub w: f64,
+}
+
+/// Energy shares of a shape (time and circumference averaged, per unit ρh).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EnergyShares {
+    /// Kinetic shares of u, v, w (sum 1).
+    pub kinetic: [f64; 3],
+    /// Bending strain energy / (bending + membrane) (Love strain measures).
+    pub bending: f64,
+    /// (membrane + bending strain energy)/kinetic energy, in units of ω_c²: ~0 for rigid motion.
+    pub strain_per_kinetic: f64,
+}
+
+impl ModeShape {
+    /// The shape of the mode of wave number `n` and `parity` at the signed co-rotating angular
+    /// frequency `omega_rad_s` (a natural frequency found by [`super::spectrum`]).
+    pub fn new(
+        p: &ShellParams,
+        n: u32,
+        parity: Parity,
+        speed_rad_s: f64,
+        omega_rad_s: f64,
+    ) -> Result<Self, ShellError> {
+        p.validate()?;
+        let c = Coeffs::new(p, speed_rad_s);
+        // A rigid mode at ω = 0 is evaluated just above 0, where the root set is regular.
+        let wbar = omega_rad_s / c.omega_c;
+        let wbar = if wbar.abs() < 1e-6 {
+            1e-6_f64.copysign(wbar)
+        } else {
+            wbar
+        };
+        let roots = RootSet::new(&c, n, Freq::real(&c, wbar))?;
+        let b = boundary_matrix(&c, n, parity, &roots);
+        let m = linalg::mat_from_fn(4, 4, |i, j| b[i][j]);
+        let (v, cond) = linalg::null_vector(&m)?;
+        let mut shape = ModeShape {
+            c,
+            n,
+            parity,
+            roots,
+            coef: [v[0], v[1], v[2], v[3]],
+            radius: p.radius,
+            omega_rad_s,
+            boundary_conditioning: cond,
+        };
+        shape.normalise();
+        Ok(shape)
+    }
+
+    /// Scale so that max_x √(U²+V²+W²) = 1 and the largest component is real and positive.
+    fn normalise(&mut self) {
+        let mut best = C64::new(0.0, 0.0);
+        let mut max_norm = 0.0f64;
+        for xi in self.grid(QUAD_POINTS) {
+            let st = self.state(xi);
+            let nrm = (st[0].norm_sqr() + st[2].norm_sqr() + st[4].norm_sqr()).sqrt();
+            max_norm = max_norm.max(nrm);
+            for z in [st[0], st[2], st[4]] {
+                if z.norm() > best.norm() {
+                    best = z;
+                }
+            }
+        }
+        if max_norm > 0.0 && best.norm() > 0.0 {
+            let f = best.conj() / best.norm() / max_norm;
+            self.coef = self.coef.map(|z| z * f);
+        }
+    }
+
+    fn grid(&self, npts: usize) -> impl Iterator<Item = f64> {
+        let l = self.c.half_len;
+        (0..npts).map(move |k| -l + 2.0 * l * k as f64 / (npts - 1) as f64)
+    }
+
+    /// State (U, U′, V, V′, W, W′, W″, W‴) at ξ = x/a (′ = a d/dx), complex.
+    pub fn state(&self, xi: f64) -> [C64; 8] {
+        let mut out = [C64::new(0.0, 0.0); 8];
+        for r in 0..4 {
+            let st = column_state(
+                self.roots.alpha[r],
+                &self.roots.vec[r],
+                self.parity,
+                xi,
+                self.c.half_len,
+            );
+            for k in 0..8 {
+                out[k] += self.coef[r] * st[k];
+            }
+        }
+        out
+    }
+
+    /// U, V, W at x [m] (real parts after normalisation).
+    pub fn at(&self, x_m: f64) -> ShapePoint {
+        let st = self.state(x_m / self.radius);
+        ShapePoint {
+            x_m,
+            u: st[0].re,
+            v: st[2].re,
+            w: st[4].re,
+        }
+    }
+
+    /// `npts` equally spaced samples from −L/2 to L/2.
+    pub fn sample(&self, npts: usize) -> Vec<ShapePoint> {
+        self.grid(npts.max(2)).map(|xi| self.at(xi * self.radius)).collect()
+    }
+
+    /// The field u, v, w(x, φ, t) = (U cos, V sin, W cos)(nφ + ωt) on a grid of `nx` axial
+    /// positions × `nphi` angles (co-rotating φ from 0 to 2π) at time t.
+    pub fn field(&self, nx: usize, nphi: usize, t_s: f64, speed_rad_s: f64) -> Vec<FieldPoint> {
+        let nphi = nphi.max(2);
+        let shape = self.sample(nx);
+        let mut out = Vec::with_capacity(shape.len() * nphi);
+        for s in &shape {
+            for k in 0..nphi {
+                let phi = 2.0 * std::f64::consts::PI * k as f64 / (nphi - 1) as f64;
+                let arg = self.n as f64 * phi + self.omega_rad_s * t_s;
+                let (sn, cs) = arg.sin_cos();
+                out.push(FieldPoint {
+                    x_m: s.x_m,
+                    phi_rad: phi,
+                    phi_fixed_rad: phi + speed_rad_s * t_s,
+                    t_s,
+                    u: s.u * cs,
+                    v: s.v * sn,
+                    w: s.w * cs,
+                });
+            }
+        }
+        out
+    }
+
+    /// Largest relative residual of the four free-edge conditions at x = ±L/2: |R| divided by
+    /// the sum of the magnitudes of the terms of R.
+    pub fn edge_residual(&self) -> f64 {
+        let l = self.c.half_len;
+        let mut worst = 0.0f64;
+        for xi in [-l, l] {
+            let st = self.state(xi);
+            let r = edge_resultants(&self.c, self.n, &st);
+            let abs_st = st.map(|z| C64::new(z.norm(), 0.0));
+            let abs_c = Coeffs {
+                mu: self.c.mu.abs(),
+                e3: self.c.e3.abs(),
+                e4: self.c.e4.abs(),
+                e1: self.c.e1.abs(),
+                ..self.c
+            };
+            let scale = term_magnitudes(&abs_c, self.n, &abs_st);
+            for k in 0..4 {
+                if scale[k] > 0.0 {
+                    worst = worst.max(r[k].norm() / scale[k]);
+                }
+            }
+        }
+        worst
+    }
+
+    /// Kinetic and strain energy shares by quadrature over the length.
+    pub fn energy_shares(&self) -> EnergyShares {
+        let (mu, b, nn) = (self.c.mu, self.c.beta, self.n as f64);
+        let (mut t, mut em, mut eb) = ([0.0f64; 3], 0.0f64, 0.0f64);
+        for (k, xi) in self.grid(QUAD_POINTS).enumerate() {
+            let wgt = if k == 0 || k == QUAD_POINTS - 1 { 0.5 } else { 1.0 };
+            let s = self.state(xi);
+            let (u, du, v, dv, w, dw, ddw) = (s[0], s[1], s[2], s[3], s[4], s[5], s[6]);
+            t[0] += wgt * u.norm_sqr();
+            t[1] += wgt * v.norm_sqr();
+            t[2] += wgt * w.norm_sqr();
+            let (ex, ep, g) = (du, v * nn + w, dv - u * nn);
+            em += wgt
+                * (ex.norm_sqr() + ep.norm_sqr() + 2.0 * mu * (ex * ep.conj()).re + 0.5 * (1.0 - mu) * g.norm_sqr());
+            let (kx, kp, tau) = (ddw, -(w * nn * nn + v * nn), dv + dw * nn);
+            eb += wgt
+                * b
+                * (kx.norm_sqr() + kp.norm_sqr() + 2.0 * mu * (kx * kp.conj()).re + 2.0 * (1.0 - mu) * tau.norm_sqr());
+        }
+        let tt = t.iter().sum::<f64>().max(f64::MIN_POSITIVE);
+        let strain = em + eb;
+        EnergyShares {
+            kinetic: t.map(|x| x / tt),
+            bending: if strain > 0.0 { eb / strain } else { 0.0 },
+            strain_per_kinetic: strain / tt,
+        }
+    }
+}
+
+/// Magnitudes Σ|term| of the four edge resultants (the same formula as
+/// [`edge_resultants`] with every term taken in absolute value).
+fn term_magnitudes(c: &Coeffs, n: u32, st: &[C64; 8]) -> [f64; 4] {
+    let nn = n as f64;
+    let a = |k: usize| st[k].re;
+    [
+        a(1) * (1.0 + c.e1) + a(2) * c.mu * nn + a(4) * c.mu,
+        a(6) + a(4) * c.mu * nn * nn + a(2) * c.mu * nn,
+        a(7) + a(5) * ((2.0 - c.mu).abs() * nn * nn + c.e3) + a(3) * nn,
+        a(0) * nn + a(3) * (1.0 + c.beta + c.e4) + a(5) * 2.0 * c.beta * nn,
+    ]
+}
