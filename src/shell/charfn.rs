@@ -44,12 +44,15 @@ impl RootSet {
     pub fn new(c: &Coeffs, n: u32, f: Freq) -> Result<Self, ShellError> {
         let m = MatrixPoly::new(c, n, f);
         let p = m.determinant_poly();
-        // Balance the coefficients (s = σ z with σ⁴ = |A0/A8|): the raw ones span many decades
-        // (A8 ∝ β), which slows the root finder down.
-        let sigma = match (p[0].norm(), p[4].norm()) {
-            (a0, a4) if a0 > 0.0 && a4 > 0.0 => (a0 / a4).powf(0.25),
-            _ => 1.0,
-        };
+        // Scale s = σ z with σ = max_k |A_k/A_8|^{1/(4−k)} (a bound on the root magnitudes): the
+        // raw coefficients span many decades (A8 ∝ β), which slows the root finder down, and
+        // the scaled leading coefficient stays the largest.
+        let a4 = p[4].norm();
+        let sigma = (0..4)
+            .map(|k| (p[k].norm() / a4).powf(1.0 / (4 - k) as f64))
+            .filter(|v| v.is_finite() && *v > 0.0)
+            .fold(0.0, f64::max);
+        let sigma = if sigma > 0.0 { sigma } else { 1.0 };
         let mut sk = 1.0;
         let scaled: [C64; 5] = std::array::from_fn(|k| {
             let v = p[k] * sk;

@@ -84,14 +84,22 @@ impl ModeShape {
         };
         let roots = RootSet::new(&c, n, Freq::real(&c, wbar))?;
         let b = boundary_matrix(&c, n, parity, &roots);
-        let m = linalg::mat_from_fn(4, 4, |i, j| b[i][j]);
+        // Equilibrate the rows (the conditions have very different magnitudes, W‴ ~ α³ W)
+        // so that the null vector satisfies each condition to relative precision.
+        // A row that vanishes identically (a decoupled condition) is left at the global scale
+        // so that its round-off is not amplified.
+        let row_abs = b.map(|r| r.iter().map(|z| z.norm()).fold(0.0, f64::max));
+        let floor = 1e-6 * row_abs.iter().copied().fold(0.0, f64::max);
+        let row_max = row_abs.map(|m| if m.max(floor) > 0.0 { 1.0 / m.max(floor) } else { 1.0 });
+        let m = linalg::mat_from_fn(4, 4, |i, j| b[i][j] * row_max[i]);
         let (v, cond) = linalg::null_vector(&m)?;
+        let v: [C64; 4] = std::array::from_fn(|j| v[j]);
         let mut shape = ModeShape {
             c,
             n,
             parity,
             roots,
-            coef: [v[0], v[1], v[2], v[3]],
+            coef: v,
             radius: p.radius,
             omega_rad_s,
             boundary_conditioning: cond,
@@ -185,7 +193,8 @@ impl ModeShape {
     }
 
     /// Largest relative residual of the four free-edge conditions at x = ±L/2: |R| divided by
-    /// the sum of the magnitudes of the terms of R.
+    /// the sum of the magnitudes of the terms of R (at least 1e-3 of the largest such sum
+    /// and of the displacement amplitude at the edge).
     pub fn edge_residual(&self) -> f64 {
         let l = self.c.half_len;
         let mut worst = 0.0f64;
@@ -201,9 +210,14 @@ impl ModeShape {
                 ..self.c
             };
             let scale = term_magnitudes(&abs_c, self.n, &abs_st);
+            // A condition whose terms all vanish identically (e.g. T_xφ of a torsion-free n = 0
+            // mode) is measured against the other conditions' scale.
+            let amplitude = [st[0], st[2], st[4]].iter().map(|z| z.norm()).fold(0.0, f64::max);
+            let floor = 1e-3 * scale.iter().copied().fold(amplitude, f64::max);
             for k in 0..4 {
-                if scale[k] > 0.0 {
-                    worst = worst.max(r[k].norm() / scale[k]);
+                let s = scale[k].max(floor);
+                if s > 0.0 {
+                    worst = worst.max(r[k].norm() / s);
                 }
             }
         }

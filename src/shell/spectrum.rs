@@ -17,7 +17,8 @@ const RIGID_WBAR: f64 = 1e-5;
 /// Strain/kinetic energy ratio (units of ω_c²) below which a mode is rigid.
 const RIGID_STRAIN: f64 = 1e-9;
 
-/// A natural frequency before labelling: signed w̄, parity, whether it is the ω = 0 rigid zero.
+/// A natural frequency before labelling: signed w̄, parity, whether it is a rigid double zero
+/// (at ω = 0, or at ω = nΩ when rotating).
 #[derive(Debug, Clone, Copy)]
 struct Root {
     wbar: f64,
@@ -62,6 +63,19 @@ fn roots_of(c: &Coeffs, n: u32, parity: Parity, wmax: f64) -> Result<Vec<Root>, 
         // An even number of points keeps ω = 0 off the grid.
         let grid = bracket::linspace(-wmax, wmax, 2 * npts);
         push_zeros(&f, &grid, opts, parity, &mut out)?;
+        // A motion fixed in space (ω = nΩ, e.g. the n = 1 rigid translation) is a double zero
+        // at any speed: F ∝ (ω − nΩ)² without a sign change. Detect it by its quadratic growth.
+        let t0 = n as f64 * c.o;
+        if t0.abs() <= wmax && out.iter().all(|r| (r.wbar - t0).abs() > 1e-6 * t0.abs()) {
+            let (f1, f2, f3) = (f(t0 * (1.0 + 1e-4)), f(t0 * (1.0 + 1e-3)), f(t0 * (1.0 - 1e-4)));
+            if f1 != 0.0 && (80.0..120.0).contains(&(f2 / f1)) && (0.8..1.2).contains(&(f3 / f1)) {
+                out.push(Root {
+                    wbar: t0,
+                    parity,
+                    at_zero: true,
+                });
+            }
+        }
     }
     Ok(out)
 }
@@ -157,10 +171,15 @@ fn describe(p: &ShellParams, c: &Coeffs, n: u32, r: Root, speed: f64) -> Result<
     } else {
         Direction::Backward
     };
-    let root_type = RootSet::new(c, n, Freq::real(c, r.wbar.abs().max(RIGID_WBAR).copysign(r.wbar)))?.root_type();
+    // Rigid double zeros sit on a degenerate root set (α = 0): classify just beside them.
+    let w_rt = if r.at_zero { r.wbar + RIGID_WBAR } else { r.wbar };
+    let root_type = RootSet::new(c, n, Freq::real(c, w_rt))?.root_type();
     let shape = ModeShape::new(p, n, r.parity, speed, omega)?;
     let e = shape.energy_shares();
-    let rigid = r.at_zero || e.strain_per_kinetic < RIGID_STRAIN;
+    let f_fixed = (omega - n as f64 * speed).abs() / (2.0 * PI);
+    // Rigid: no restoring force at all (zero strain energy and zero space-fixed frequency; a
+    // torsion mode held only by k_φ has no strain energy but a finite frequency).
+    let rigid = r.at_zero || (e.strain_per_kinetic < RIGID_STRAIN && f_fixed * 2.0 * PI < 1e-6 * c.omega_c);
     let kind = if rigid {
         Kind::Rigid
     } else if in_plane(n, &e) {
@@ -168,8 +187,6 @@ fn describe(p: &ShellParams, c: &Coeffs, n: u32, r: Root, speed: f64) -> Result<
     } else {
         Kind::Bending
     };
-    let omega = if rigid && r.at_zero { 0.0 } else { omega };
-    let f_fixed = (omega - n as f64 * speed).abs() / (2.0 * PI);
     let mode = ShellMode {
         n,
         m: 0,
@@ -177,11 +194,7 @@ fn describe(p: &ShellParams, c: &Coeffs, n: u32, r: Root, speed: f64) -> Result<
         speed_rad_s: speed,
         direction,
         f_hz: omega.abs() / (2.0 * PI),
-        f_fixed_hz: if rigid && f_fixed < 1e-6 * c.omega_c {
-            0.0
-        } else {
-            f_fixed
-        },
+        f_fixed_hz: if rigid { 0.0 } else { f_fixed },
         omega_rad_s: omega,
         root_type,
         kind,
