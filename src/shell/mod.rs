@@ -40,6 +40,7 @@ pub mod campbell;
 pub mod charfn;
 pub mod coeffs;
 mod params;
+pub mod ritz;
 pub mod shape;
 mod spectrum;
 
