@@ -15,6 +15,7 @@
 pub mod bracket;
 pub mod legendre;
 pub mod linalg;
+pub mod mac;
 pub mod poly;
 pub mod sexp;
 
