@@ -104,7 +104,7 @@ fn convergence_check(all: &[RitzMode], n: u32, speed: f64) {
             let got: Vec<f64> = {
                 let mut v: Vec<f64> = modes
                     .iter()
-                    .filter(|m| m.symmetric == sym && !m.rigid)
+                    .filter(|m| m.symmetric == sym && m.omega_rad_s.abs() > 1e-3)
                     .map(|m| m.omega_rad_s)
                     .collect();
                 v.sort_by(f64::total_cmp);
@@ -174,7 +174,7 @@ fn rotation_splits_forward_and_backward_and_keeps_space_fixed_translation() {
         .iter()
         .find(|m| (m.omega_rad_s - speed).abs() < 1e-9 * speed)
         .unwrap();
-    assert!(fixed.symmetric && fixed.multiplicity == 2);
+    assert!(fixed.symmetric && fixed.multiplicity == 2 && fixed.rigid && fixed.f_fixed_hz < 1e-6);
     // n = 2: forward (ω < 0) and backward branches differ.
     let modes = spectrum(&example(), 2, speed, 1500.0, &opts()).unwrap();
     let fwd = modes

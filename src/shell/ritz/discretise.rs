@@ -100,6 +100,8 @@ pub struct System {
     pub k: Mat<f64>,
     pub m: Mat<f64>,
     pub g: Mat<f64>,
+    /// The strain-energy part of K (no pre-stress, foundation or centrifugal terms).
+    pub strain: Mat<f64>,
     /// Field of each unknown: 0 = U, 1 = V, 2 = W (M has no coupling between fields).
     pub field: Vec<usize>,
 }
@@ -119,27 +121,35 @@ pub fn assemble(nd: &Nondim, n: u32, order: usize, parity: Parity) -> System {
     let shapes = basis(order, parity);
     let nb = shapes.len();
     let d = nd.energy_matrix(n);
+    let de = nd.strain_matrix(n);
     let l = nd.half_length;
     let (x, w) = gauss_legendre(order + 3);
     let mut k = Mat::<f64>::zeros(nb, nb);
     let mut m = Mat::<f64>::zeros(nb, nb);
     let mut g = Mat::<f64>::zeros(nb, nb);
+    let mut strain = Mat::<f64>::zeros(nb, nb);
     let two_speed = 2.0 * nd.speed;
     let mut ds = vec![[0.0; NS]; nb];
-    for (t, wq) in x.iter().zip(&w) {
-        let s = strain_vectors(&shapes, order, *t, l);
-        let wl = wq * l;
-        for (dsj, sj) in ds.iter_mut().zip(&s) {
-            for (r, drow) in dsj.iter_mut().zip(&d) {
+    let mut des = vec![[0.0; NS]; nb];
+    let apply = |dm: &[[f64; NS]; NS], s: &[[f64; NS]], out: &mut [[f64; NS]]| {
+        for (o, sj) in out.iter_mut().zip(s) {
+            for (r, drow) in o.iter_mut().zip(dm) {
                 *r = drow.iter().zip(sj).map(|(a, b)| a * b).sum();
             }
         }
+    };
+    for (t, wq) in x.iter().zip(&w) {
+        let s = strain_vectors(&shapes, order, *t, l);
+        let wl = wq * l;
+        apply(&d, &s, &mut ds);
+        apply(&de, &s, &mut des);
         for i in 0..nb {
             let si = &s[i];
             for j in 0..nb {
                 let sj = &s[j];
                 let kij: f64 = si.iter().zip(&ds[j]).map(|(a, b)| a * b).sum();
                 k[(i, j)] += wl * kij;
+                strain[(i, j)] += wl * si.iter().zip(&des[j]).map(|(a, b)| a * b).sum::<f64>();
                 m[(i, j)] += wl * (si[IU] * sj[IU] + si[IV] * sj[IV] + si[IW] * sj[IW]);
                 g[(i, j)] += wl * two_speed * (si[IV] * sj[IW] + si[IW] * sj[IV]);
             }
@@ -166,7 +176,7 @@ pub fn assemble(nd: &Nondim, n: u32, order: usize, parity: Parity) -> System {
             Field::W => 2,
         })
         .collect();
-    System { k, m, g, field }
+    System { k, m, g, strain, field }
 }
 
 #[cfg(test)]

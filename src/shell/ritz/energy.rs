@@ -93,6 +93,15 @@ impl Nondim {
 
     /// The symmetric matrix D (NS × NS) of the energy density: 2Π = ∫ sᵀ D s dξ.
     pub fn energy_matrix(&self, n: u32) -> [[f64; NS]; NS] {
+        self.matrix(n, true)
+    }
+
+    /// The elastic (membrane + bending) part of D only: the strain energy.
+    pub fn strain_matrix(&self, n: u32) -> [[f64; NS]; NS] {
+        self.matrix(n, false)
+    }
+
+    fn matrix(&self, n: u32, with_loads: bool) -> [[f64; NS]; NS] {
         let nf = n as f64;
         let (mu, b) = (self.mu, self.beta);
         let mut d = [[0.0; NS]; NS];
@@ -121,6 +130,9 @@ impl Nondim {
         add(b, &kappa, &kappa);
         add(-2.0 * b * mu, &w2, &kappa);
         add(0.5 * b * (1.0 - mu), &twist, &twist);
+        if !with_loads {
+            return d;
+        }
         // pre-stress
         for i in [IU1, IV1, IW1] {
             add(self.nx, &[(i, 1.0)], &[(i, 1.0)]);

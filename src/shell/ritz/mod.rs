@@ -76,11 +76,13 @@ pub struct RitzMode {
     /// Imaginary part of ω [rad/s]; 0 except for complex eigenvalues of the non-self-adjoint
     /// (paper, N_x,i ≠ 0) problem or an unstable shell.
     pub omega_im_rad_s: f64,
-    /// |ω|/2π [Hz].
+    /// |ω|/2π [Hz] (rotating frame).
     pub f_hz: f64,
+    /// |ω − nΩ|/2π [Hz] (space-fixed frame, φ_fixed = φ + Ωt).
+    pub f_fixed_hz: f64,
     /// Parity class: W and V even in x (U odd).
     pub symmetric: bool,
-    /// Rigid-body motion (ω = 0 to round-off).
+    /// Rigid-body motion: no strain energy, at ω = 0 or (rotating) at ω = nΩ, fixed in space.
     pub rigid: bool,
     /// Algebraic multiplicity: a defective multiple eigenvalue (a rigid-body zero, or the
     /// space-fixed n = 1 translation at ω = Ω when rotating) is listed once, with its
@@ -125,6 +127,8 @@ pub enum RitzError {
 
 /// Nondimensional |ω̄| below which an eigenvalue is a rigid-body zero.
 const RIGID: f64 = 1e-6;
+/// Strain energy / ∫|q|² (units of ω̄²) below which a space-fixed mode is rigid.
+const RIGID_STRAIN: f64 = 1e-12;
 /// |ω̄| below which a linearised eigenvalue may be a rigid-body zero split by round-off.
 const ROUNDOFF_ZERO: f64 = 1e-2;
 /// The convergence check covers |ω| ≤ CHECK_MARGIN · ω_max.
@@ -225,6 +229,8 @@ struct Eig {
     multiplicity: u32,
     /// Kinetic-energy (mass) shares of U, V, W in the eigenvector.
     shares: [f64; 3],
+    /// Strain energy / (∫|q|²) of the eigenvector (nondimensional, units of ω̄²).
+    strain: f64,
 }
 
 /// Eigenvalues ω̄ (nondimensional) of one parity class at one degree, with |ω̄| ≤ `wcheck`,
@@ -250,12 +256,13 @@ fn solve_class(nd: &Nondim, n: u32, order: usize, parity: Parity, wcheck: f64) -
             let zc = (z + raw[j]) * 0.5;
             if zc.norm() >= ROUNDOFF_ZERO && is_defective(&sys, zc) {
                 used[j] = true;
-                let (_, residual, shares) = refine_steps(&sys, zc, 0);
+                let (_, residual, shares, strain) = refine_steps(&sys, zc, 0);
                 eigs.push(Eig {
                     w: zc,
                     residual,
                     multiplicity: 2,
                     shares,
+                    strain,
                 });
                 continue;
             }
@@ -264,7 +271,7 @@ fn solve_class(nd: &Nondim, n: u32, order: usize, parity: Parity, wcheck: f64) -
         // to the nearest other linearised eigenvalue: the companion form's absolute error,
         // ~ε‖C‖, can be large relative to a small eigenvalue), or it resolved a rigid-body
         // zero (a Jordan pair at ω = 0, split into ±O(√ε)).
-        let (w, residual, shares) = refine_steps(&sys, z, 4);
+        let (w, residual, shares, strain) = refine_steps(&sys, z, 4);
         let gap = raw
             .iter()
             .enumerate()
@@ -277,6 +284,7 @@ fn solve_class(nd: &Nondim, n: u32, order: usize, parity: Parity, wcheck: f64) -
             residual,
             multiplicity: 1,
             shares,
+            strain,
         });
     }
     eigs.sort_by(|a, b| a.w.re.total_cmp(&b.w.re));
@@ -358,8 +366,13 @@ fn modes(nd: &Nondim, n: u32, parity: Parity, wmax: f64, lo: &[Eig], hi: &[Eig],
     hi.iter()
         .filter(|e| e.w.norm() <= wmax)
         .map(|e| {
-            let rigid = e.w.norm() < RIGID;
-            let w = if rigid {
+            // Rigid: no strain energy, and at rest in one frame (ω = 0, or ω = nΩ: a motion
+            // fixed in space such as the n = 1 translation of a rotating shell).
+            let at_rest = e.w.norm() < RIGID;
+            let fixed = n as f64 * nd.speed;
+            let space_fixed = fixed != 0.0 && (e.w - fixed).norm() <= 1e-6 * fixed.abs();
+            let rigid = at_rest || (space_fixed && e.strain < RIGID_STRAIN);
+            let w = if at_rest {
                 C64::new(0.0, 0.0)
             } else {
                 e.w * nd.omega_scale
@@ -369,6 +382,7 @@ fn modes(nd: &Nondim, n: u32, parity: Parity, wmax: f64, lo: &[Eig], hi: &[Eig],
                 omega_rad_s: w.re,
                 omega_im_rad_s: w.im,
                 f_hz: w.norm() / (2.0 * PI),
+                f_fixed_hz: (w - n as f64 * nd.speed * nd.omega_scale).norm() / (2.0 * PI),
                 symmetric: parity == Parity::Symmetric,
                 rigid,
                 multiplicity: e.multiplicity,
@@ -426,7 +440,7 @@ fn mass_times_unit(m: &Mat<f64>, x: &Mat<C64>) -> Mat<C64> {
 /// left vectors x, y by inverse iteration with Q(ω̄) and Q(ω̄)ᵀ, then the root of
 /// yᵀQ(ω)x = 0 nearest ω̄. Returns the refined ω̄, the backward error of (ω̄, x) and the
 /// mass shares of x.
-fn refine_steps(sys: &System, mut w: C64, steps: usize) -> (C64, f64, [f64; 3]) {
+fn refine_steps(sys: &System, mut w: C64, steps: usize) -> (C64, f64, [f64; 3], f64) {
     let b = start_vector(sys.k.nrows());
     let lu = sys.q_of(w).partial_piv_lu();
     let mut x = lu.solve(&b);
@@ -470,24 +484,28 @@ fn refine_steps(sys: &System, mut w: C64, steps: usize) -> (C64, f64, [f64; 3]) 
     } else {
         0.0
     };
-    (w, residual, mass_shares(sys, &x))
+    let (shares, strain) = energies(sys, &x);
+    (w, residual, shares, strain)
 }
 
-/// Shares of xᴴMx carried by U, V and W.
-fn mass_shares(sys: &System, x: &Mat<C64>) -> [f64; 3] {
+/// Shares of xᴴMx carried by U, V and W, and the strain energy xᴴK_εx / xᴴMx.
+fn energies(sys: &System, x: &Mat<C64>) -> ([f64; 3], f64) {
     let mut e = [0.0; 3];
+    let mut strain = 0.0;
     for i in 0..x.nrows() {
         for j in 0..x.nrows() {
+            let xx = x[(i, 0)].conj() * x[(j, 0)];
             if sys.field[i] == sys.field[j] {
-                e[sys.field[i]] += (x[(i, 0)].conj() * x[(j, 0)] * sys.m[(i, j)]).re;
+                e[sys.field[i]] += (xx * sys.m[(i, j)]).re;
             }
+            strain += (xx * sys.strain[(i, j)]).re;
         }
     }
     let t: f64 = e.iter().sum();
     if t > 0.0 && t.is_finite() {
-        e.map(|v| v / t)
+        (e.map(|v| v / t), strain / t)
     } else {
-        [0.0; 3]
+        ([0.0; 3], 0.0)
     }
 }
 
