@@ -311,3 +311,55 @@ fn bad_input_is_rejected_with_the_field_named() {
     let bad = RitzOptions { order: 3, ..opts() };
     assert!(spectrum(&example(), 2, 0.0, 100.0, &bad).is_err());
 }
+
+mod invariants {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 12, .. ProptestConfig::default() })]
+
+        /// Random valid shells with dead-load edges at rest: a self-adjoint problem, so every
+        /// eigenvalue is real, ±ω come in pairs, and each refined pair has a tiny residual.
+        #[test]
+        fn self_adjoint_rest_spectra_are_real_and_paired(
+            radius in 0.05f64..0.5,
+            h_ratio in 0.005f64..0.05,
+            l_ratio in 0.3f64..3.0,
+            mu in 0.0f64..0.49,
+            kz in 0.0f64..1e7,
+            kphi in 0.0f64..1e6,
+            p0 in 0.0f64..3e5,
+            nx_ratio in -0.002f64..0.01,
+            n in 0u32..10,
+        ) {
+            let e = 2e8;
+            let h = radius * h_ratio;
+            let p = ShellParams {
+                radius,
+                thickness: h,
+                length: radius * l_ratio,
+                poisson_ratio: mu,
+                density: 1200.0,
+                youngs_modulus: e,
+                foundation_radial: kz,
+                foundation_tangential: kphi,
+                pressure: p0,
+                axial_tension: nx_ratio * e * h,
+                edge_conditions: EdgeConditions::Natural,
+            };
+            // Up to about twice the shell's membrane ring frequency c/(2πa).
+            let fmax = 2.0 * (e / 1200.0).sqrt() / (2.0 * PI * radius);
+            let modes = spectrum(&p, n, 0.0, fmax, &opts()).unwrap();
+            for m in &modes {
+                prop_assert_eq!(m.omega_im_rad_s, 0.0);
+                prop_assert!(m.residual < 1e-10, "{:?}", m);
+                let paired = modes.iter().any(|o| {
+                    o.symmetric == m.symmetric
+                        && (o.omega_rad_s + m.omega_rad_s).abs() <= 1e-9 * m.f_hz.max(1e-3)
+                });
+                prop_assert!(paired || m.rigid, "{:?}", m);
+            }
+        }
+    }
+}
