@@ -26,6 +26,19 @@
 //! `Paper` adds the non-symmetric follower boundary term when N_x,i ≠ 0, so that the weak
 //! form's natural conditions are exactly Eqs (26)–(29) as printed. Then eigenvalues can be
 //! complex; they are reported with their imaginary part, never dropped.
+//!
+//! Multiple eigenvalues: a rigid-body motion is a defective double zero of the quadratic
+//! problem (ω² only), and a rotating shell without foundation has the n = 1 translation fixed
+//! in space as a defective double eigenvalue at ω = +Ω (Q ∝ (ω − Ω)² on that motion). The
+//! linearisation splits such a pair by O(√ε); the pair is recognised (yᵀQ′(ω)x ≈ 0 at its
+//! mean, or refinement onto ω = 0) and listed once with `multiplicity` 2. `rigid` means no
+//! strain energy with ω = 0 or ω = nΩ (at rest in the rotating or the fixed frame).
+//!
+//! Finding (not in ERRATA): in this Love-type model the n = 1 tilt (rigid rotation about a
+//! transverse axis, U = 1, V = ξ, W = −ξ) satisfies Eqs (2)–(10) but not Eq (29), which
+//! leaves T_xφ = βK/a; it is therefore a low elastic mode (2.326 Hz for the example shell at
+//! rest), not a rigid one. The rigid motions are the n = 0 axial translation and torsion
+//! (the latter only when p0 = k_φ = 0) and the n = 1 translation (k_z = k_φ = 0).
 
 pub mod discretise;
 pub mod energy;
@@ -76,9 +89,9 @@ pub struct RitzMode {
     /// Imaginary part of ω [rad/s]; 0 except for complex eigenvalues of the non-self-adjoint
     /// (paper, N_x,i ≠ 0) problem or an unstable shell.
     pub omega_im_rad_s: f64,
-    /// |ω|/2π [Hz] (rotating frame).
+    /// |ω|/2π in Hz (rotating frame).
     pub f_hz: f64,
-    /// |ω − nΩ|/2π [Hz] (space-fixed frame, φ_fixed = φ + Ωt).
+    /// |ω − nΩ|/2π in Hz (space-fixed frame, φ_fixed = φ + Ωt).
     pub f_fixed_hz: f64,
     /// Parity class: W and V even in x (U odd).
     pub symmetric: bool,
