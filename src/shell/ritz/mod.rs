@@ -474,8 +474,13 @@ fn refine_steps(sys: &System, mut w: C64, steps: usize) -> (C64, f64, [f64; 3], 
         if !(next.re.is_finite() && next.im.is_finite()) {
             break;
         }
-        let done = (next - w).norm() <= 1e-15 * w.norm().max(1e-300);
+        // The iteration converges cubically: a change this small means w is already at
+        // round-off, and x (from the previous w) is its eigenvector to working accuracy.
+        let done = (next - w).norm() <= 1e-13 * w.norm().max(1e-300);
         w = next;
+        if done {
+            break;
+        }
         let lu = sys.q_of(w).partial_piv_lu();
         let (xn, yn) = (
             lu.solve(mass_times_unit(&sys.m, &x)),
@@ -485,9 +490,6 @@ fn refine_steps(sys: &System, mut w: C64, steps: usize) -> (C64, f64, [f64; 3], 
             break;
         }
         (x, y) = (xn, yn);
-        if done {
-            break;
-        }
     }
     let q = sys.q_of(w);
     let r = &q * &x;
