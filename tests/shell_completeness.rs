@@ -64,7 +64,10 @@ fn compare(p: &ShellParams, n: u32, speed: f64, fmax: f64) -> (usize, usize, f64
         let inside = |w: &f64| w.abs() < wmax * (1.0 - 1e-6);
         let mut r: Vec<f64> = r.into_iter().filter(inside).collect();
         r.sort_by(f64::total_cmp);
-        let e: Vec<f64> = exact_omegas(p, n, speed, fmax, symmetric).into_iter().filter(inside).collect();
+        let e: Vec<f64> = exact_omegas(p, n, speed, fmax, symmetric)
+            .into_iter()
+            .filter(inside)
+            .collect();
         assert_eq!(
             e.len(),
             r.len(),
@@ -72,7 +75,10 @@ fn compare(p: &ShellParams, n: u32, speed: f64, fmax: f64) -> (usize, usize, f64
         );
         for (a, b) in e.iter().zip(&r) {
             let scale = a.abs().max(2.0 * PI);
-            assert!((a - b).abs() <= 1e-5 * scale, "n={n} speed={speed} sym={symmetric}: exact {a} ritz {b}");
+            assert!(
+                (a - b).abs() <= 1e-5 * scale,
+                "n={n} speed={speed} sym={symmetric}: exact {a} ritz {b}"
+            );
             worst = worst.max((a - b).abs() / scale);
         }
         compared += e.len();

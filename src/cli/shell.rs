@@ -32,6 +32,10 @@ pub struct ModesArgs {
     /// Highest rotating-frame frequency [Hz].
     #[arg(long, default_value_t = 1500.0)]
     pub fmax: f64,
+    /// Check the spectrum against the independent Rayleigh–Ritz solver (fails on any
+    /// missing or extra mode, or a relative difference above 1e-5).
+    #[arg(long)]
+    pub verify: bool,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -150,14 +154,33 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
             check_each("--speeds", &speeds, -1e4, 1e4, "rad/s")?;
             check_fmax(a.fmax)?;
             let mut modes = Vec::new();
+            let mut checks = Vec::new();
             for &s in &speeds {
-                modes.extend(shell::spectrum(params, &ns, s, a.fmax)?);
+                let m = shell::spectrum(params, &ns, s, a.fmax)?;
+                if a.verify {
+                    let v = shell::verify(params, &m, &ns, s, a.fmax)?;
+                    if !v.mismatches.is_empty() {
+                        return Err(ShellError::VerifyFailed {
+                            details: v.mismatches.join("; "),
+                        }
+                        .into());
+                    }
+                    eprintln!(
+                        "verified at {s} rad/s: {} modes agree with Rayleigh-Ritz (max relative difference {:.1e})",
+                        v.compared, v.max_rel_diff
+                    );
+                    checks.push(serde_json::json!({ "speed_rad_s": s, "verification": v }));
+                }
+                modes.extend(m);
             }
-            let extra = serde_json::json!({
+            let mut extra = serde_json::json!({
                 "tyre": tyre.name,
                 "edge_conditions": params.edge_conditions,
                 "fmax_hz": a.fmax,
             });
+            if a.verify {
+                extra["verify"] = serde_json::Value::Array(checks);
+            }
             emit(
                 &render_rows(&modes, "modes", Some(extra), a.output.format)?,
                 a.output.out.as_deref(),

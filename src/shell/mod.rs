@@ -43,11 +43,13 @@ mod params;
 pub mod ritz;
 pub mod shape;
 mod spectrum;
+pub mod verify;
 
 pub use campbell::{campbell, CampbellPoint};
 pub use params::{EdgeConditions, ShellParams};
 pub use shape::{EnergyShares, FieldPoint, ModeShape, ShapePoint};
 pub use spectrum::spectrum;
+pub use verify::{verify, Verification};
 
 use crate::numerics::NumericsError;
 use crate::tyre::InputError;
@@ -82,6 +84,12 @@ pub enum ShellError {
         speed_rad_s: f64,
         fmax_hz: f64,
     },
+    /// The independent solver failed during `--verify`.
+    #[error("shell verify: {message}")]
+    Verify { message: String },
+    /// `--verify` found a difference between the exact and the independent solver.
+    #[error("shell verify: exact and Ritz spectra differ: {details}")]
+    VerifyFailed { details: String },
     /// A numerical kernel failed.
     #[error("shell: {0}")]
     Numerics(#[from] NumericsError),

@@ -1,0 +1,212 @@
+//! `tirevib shell …` end to end.
+
+use assert_cmd::Command;
+use std::collections::BTreeMap;
+
+fn tirevib() -> Command {
+    Command::cargo_bin("tirevib").unwrap()
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let out = tirevib().args(args).args(["--format", "json"]).assert().success();
+    serde_json::from_slice(&out.get_output().stdout).unwrap()
+}
+
+#[test]
+fn modes_json_has_the_issue_fields_and_paper_values() {
+    let v = json(&[
+        "shell",
+        "modes",
+        "--preset",
+        "shell-example",
+        "--n",
+        "9,16",
+        "--speeds",
+        "0,100",
+    ]);
+    let modes = v["modes"].as_array().unwrap();
+    for key in [
+        "n",
+        "m",
+        "parity",
+        "speed_rad_s",
+        "direction",
+        "f_hz",
+        "f_fixed_hz",
+        "root_type",
+        "kind",
+        "omega_rad_s",
+    ] {
+        assert!(modes.iter().all(|m| m.get(key).is_some()), "missing {key}");
+    }
+    let love = modes
+        .iter()
+        .find(|m| m["n"] == 9 && m["m"] == 0 && m["speed_rad_s"] == 0.0 && m["kind"] == "bending")
+        .unwrap();
+    assert_eq!(love["parity"], "antisymmetric");
+    assert_eq!(love["direction"], "standing");
+    assert!((love["f_hz"].as_f64().unwrap() - 455.16).abs() < 0.01);
+    // At rest every mode is standing, once; rotating splits into forward and backward.
+    let at = |s: f64, d: &str| {
+        modes
+            .iter()
+            .filter(|m| m["speed_rad_s"] == s && m["direction"] == d)
+            .count()
+    };
+    assert_eq!(at(0.0, "forward") + at(0.0, "backward"), 0);
+    assert!(at(100.0, "forward") > 0 && at(100.0, "forward") == at(100.0, "backward"));
+    assert!(modes.iter().all(|m| m["f_hz"].as_f64().unwrap() >= 0.0));
+    assert!(modes
+        .iter()
+        .all(|m| (1..=8).contains(&m["root_type"].as_u64().unwrap())));
+}
+
+#[test]
+fn rigid_modes_are_listed_at_zero_hz() {
+    let v = json(&["shell", "modes", "--n", "0..1", "--fmax", "100"]);
+    let rigid: Vec<_> = v["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|m| m["kind"] == "rigid")
+        .collect();
+    assert_eq!(rigid.len(), 3);
+    assert!(rigid.iter().all(|m| m["f_hz"] == 0.0));
+}
+
+#[test]
+fn verify_agrees_with_ritz() {
+    let out = tirevib()
+        .args([
+            "shell", "modes", "--n", "3,9", "--speeds", "0,200", "--verify", "--format", "json",
+        ])
+        .assert()
+        .success();
+    let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    let checks = v["verify"].as_array().unwrap();
+    assert_eq!(checks.len(), 2);
+    for c in checks {
+        assert!(c["verification"]["mismatches"].as_array().unwrap().is_empty());
+        assert!(c["verification"]["max_rel_diff"].as_f64().unwrap() < 1e-5);
+        assert!(c["verification"]["compared"].as_u64().unwrap() > 10);
+    }
+    assert!(String::from_utf8_lossy(&out.get_output().stderr).contains("agree with Rayleigh-Ritz"));
+}
+
+#[test]
+fn shape_csv_and_field() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("shape.csv");
+    tirevib()
+        .args(["shell", "shape", "--n", "9", "--m", "0", "--points", "21", "--out"])
+        .arg(&path)
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&path).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "x_m,u,v,w");
+    assert_eq!(lines.len(), 22);
+    // Love mode: W antisymmetric, one nodal cross-section at x = 0; normalised to 1.
+    let w: Vec<f64> = lines[1..]
+        .iter()
+        .map(|l| l.split(',').nth(3).unwrap().parse().unwrap())
+        .collect();
+    assert!(w[10].abs() < 1e-9 && (w[0] + w[20]).abs() < 1e-9);
+    assert!(w.iter().all(|x| x.abs() <= 1.0 + 1e-12));
+    let v = json(&[
+        "shell",
+        "shape",
+        "--n",
+        "2",
+        "--m",
+        "-1",
+        "--speed",
+        "50",
+        "--direction",
+        "forward",
+        "--field",
+        "--points",
+        "3",
+        "--phi-points",
+        "5",
+    ]);
+    assert_eq!(v["field"].as_array().unwrap().len(), 15);
+    assert_eq!(v["mode"]["direction"], "forward");
+    fails_with(
+        &["shell", "shape", "--n", "2", "--m", "41", "--fmax", "100"],
+        "no symmetric mode n = 2, m = 41",
+    );
+}
+
+#[test]
+fn campbell_tracks_branches_by_mac() {
+    let v = json(&[
+        "shell",
+        "campbell",
+        "--n",
+        "2,9",
+        "--speed-range",
+        "0:200:11",
+        "--fmax",
+        "700",
+    ]);
+    let pts = v["branches"].as_array().unwrap();
+    let mut branches: BTreeMap<u64, Vec<&serde_json::Value>> = BTreeMap::new();
+    for p in pts {
+        branches.entry(p["branch"].as_u64().unwrap()).or_default().push(p);
+    }
+    let mut full = 0;
+    for b in branches.values() {
+        // One identity per branch: n, parity, direction never change; frequency moves smoothly.
+        assert!(b
+            .iter()
+            .all(|p| p["n"] == b[0]["n"] && p["parity"] == b[0]["parity"] && p["direction"] == b[0]["direction"]));
+        for w in b.windows(2) {
+            assert!(w[1]["speed_rad_s"].as_f64().unwrap() > w[0]["speed_rad_s"].as_f64().unwrap());
+            assert!(w[1]["mac"].as_f64().unwrap() >= 0.5);
+            assert!((w[1]["f_hz"].as_f64().unwrap() - w[0]["f_hz"].as_f64().unwrap()).abs() < 20.0);
+        }
+        if b.len() == 11 {
+            full += 1;
+        }
+    }
+    // n = 2 Rayleigh and n = 9 Love start at rest as one standing mode and split in two.
+    let starts = |n: u64, m: i64| {
+        branches
+            .values()
+            .filter(|b| b[0]["n"] == n && b[0]["branch_m"] == m && b[0]["speed_rad_s"] == 0.0 && b.len() == 11)
+            .map(|b| b[0]["direction"].as_str().unwrap().to_string())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(starts(2, -1), vec!["forward".to_string(), "backward".to_string()]);
+    assert_eq!(starts(9, 0).len(), 2);
+    assert!(full >= 10, "{full}");
+}
+
+fn fails_with(args: &[&str], needle: &str) {
+    let out = tirevib().args(args).assert().failure();
+    let err = String::from_utf8_lossy(&out.get_output().stderr).to_string();
+    assert!(err.contains(needle), "{args:?}: {err}");
+}
+
+#[test]
+fn bad_input_is_reported_with_field_value_and_range() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("t.toml");
+    let file = path.to_str().unwrap();
+    let toml = tirevib::tyre::preset("shell-example").unwrap().toml;
+    std::fs::write(&path, toml.replace("poisson_ratio = 0.45", "poisson_ratio = 0.7")).unwrap();
+    fails_with(&["shell", "modes", "--tire", file], "shell.poisson_ratio = 0.7");
+    std::fs::write(
+        &path,
+        toml.replace("edge_conditions = \"paper\"", "edge_conditions = \"dead\""),
+    )
+    .unwrap();
+    fails_with(&["shell", "modes", "--tire", file], "edge_conditions");
+    std::fs::write(&path, toml.replace("axial_tension = 0.0", "axial_tension = -1e9")).unwrap();
+    fails_with(&["shell", "modes", "--tire", file], "shell.axial_tension = -1000000000");
+    fails_with(&["shell", "modes", "--n", "300"], "--n");
+    fails_with(&["shell", "modes", "--fmax=-5"], "--fmax");
+    fails_with(&["shell", "campbell", "--speed-range", "0:200"], "--speed-range");
+    fails_with(&["shell", "modes", "--speeds", "0,inf"], "--speeds");
+}
