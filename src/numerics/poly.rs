@@ -40,8 +40,8 @@ fn check<const N: usize>(c: &[C64; N]) -> Result<(), NumericsError> {
 
 /// All `N − 1` complex roots of a polynomial with `N` ascending coefficients.
 ///
-/// The variable is first rescaled, x = σ y with σ = (|c_j| / |c_d|)^{1/(d−j)} for the lowest
-/// non-zero coefficient c_j, so that polynomials whose roots are all large or all small (for
+/// The variable is first rescaled, x = σ y with σ = max_j (|c_j| / |c_d|)^{1/(d−j)} (a bound
+/// on the root magnitudes), so that polynomials whose roots are all large or all small (for
 /// example a quartic in a frequency of 10⁴ rad/s) are as well conditioned as ones with roots
 /// near 1. The roots are returned in no particular order.
 pub fn roots<const N: usize>(c: &[C64; N]) -> Result<Vec<C64>, NumericsError> {
@@ -52,10 +52,18 @@ pub fn roots<const N: usize>(c: &[C64; N]) -> Result<Vec<C64>, NumericsError> {
     }
     let d = N - 1;
     let lead = c[d].norm();
-    let sigma = match c.iter().position(|z| z.norm() > 0.0) {
-        Some(j) if j < d && lead > 0.0 => (c[j].norm() / lead).powf(1.0 / (d - j) as f64),
-        _ => 1.0,
+    // σ = max_j (|c_j|/|c_d|)^{1/(d−j)} bounds the root magnitudes (Fujiwara-type): unlike a
+    // σ from the lowest coefficient alone it keeps the scaled leading coefficient the largest
+    // when one root is near 0 (c_0 → 0), instead of reporting a false degenerate leading term.
+    let sigma = if lead > 0.0 {
+        (0..d)
+            .map(|j| (c[j].norm() / lead).powf(1.0 / (d - j) as f64))
+            .filter(|v| v.is_finite() && *v > 0.0)
+            .fold(0.0, f64::max)
+    } else {
+        0.0
     };
+    let sigma = if sigma > 0.0 { sigma } else { 1.0 };
     // Scaled monic polynomial in y = x/σ: coefficients c_k σ^k / (c_d σ^d).
     let mut scaled: [C64; N] = *c;
     let mut pw = 1.0;
@@ -226,6 +234,14 @@ mod tests {
         let p = from_roots(&r);
         let got = quartic_roots(&[p[0], p[1], p[2], p[3], p[4]]).unwrap();
         assert!(max_matching_distance(&r, &got) < 1e-18, "{got:?}");
+    }
+
+    #[test]
+    fn a_root_near_zero_is_not_a_degenerate_leading_term() {
+        let r = [c(1e-30, 0.0), c(1.0, 0.0), c(-2.0, 0.0), c(3.0, 1.0)];
+        let p = from_roots(&r);
+        let got = quartic_roots(&[p[0], p[1], p[2], p[3], p[4]]).unwrap();
+        assert!(max_matching_distance(&r, &got) < 1e-12, "{got:?}");
     }
 
     #[test]

@@ -44,22 +44,7 @@ impl RootSet {
     pub fn new(c: &Coeffs, n: u32, f: Freq) -> Result<Self, ShellError> {
         let m = MatrixPoly::new(c, n, f);
         let p = m.determinant_poly();
-        // Scale s = σ z with σ = max_k |A_k/A_8|^{1/(4−k)} (a bound on the root magnitudes): the
-        // raw coefficients span many decades (A8 ∝ β), which slows the root finder down, and
-        // the scaled leading coefficient stays the largest.
-        let a4 = p[4].norm();
-        let sigma = (0..4)
-            .map(|k| (p[k].norm() / a4).powf(1.0 / (4 - k) as f64))
-            .filter(|v| v.is_finite() && *v > 0.0)
-            .fold(0.0, f64::max);
-        let sigma = if sigma > 0.0 { sigma } else { 1.0 };
-        let mut sk = 1.0;
-        let scaled: [C64; 5] = std::array::from_fn(|k| {
-            let v = p[k] * sk;
-            sk *= sigma;
-            v
-        });
-        let s = poly::quartic_roots(&scaled)?.map(|z| z * sigma);
+        let s = poly::quartic_roots(&p)?;
         let alpha = s.map(|z| z.sqrt());
         let vec = alpha.map(|a| null_vector(&m.at(a)));
         Ok(RootSet { s, alpha, vec })

@@ -10,7 +10,7 @@ use rayon::prelude::*;
 use std::f64::consts::PI;
 
 /// Grid points per unit of w̄ = ω/ω_c (at least [`MIN_GRID`] per scanned interval).
-const GRID_PER_UNIT: f64 = 400.0;
+const GRID_PER_UNIT: f64 = 150.0;
 const MIN_GRID: usize = 64;
 /// |w̄| below which a zero is a rigid-body mode at ω = 0 (≈ 1e-5 ω_c).
 const RIGID_WBAR: f64 = 1e-5;
