@@ -225,3 +225,69 @@ fn add(a: &Poly, b: &Poly) -> Poly {
 fn scale(a: &Poly, f: f64) -> Poly {
     a.map(|z| z * f)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn det3(m: &[[C64; 3]; 3]) -> C64 {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    }
+
+    fn shell() -> ShellParams {
+        ShellParams {
+            radius: 0.3,
+            thickness: 0.01,
+            length: 0.2,
+            poisson_ratio: 0.3,
+            density: 1100.0,
+            youngs_modulus: 1.5e8,
+            foundation_radial: 1e6,
+            foundation_tangential: 4e5,
+            pressure: 2e5,
+            axial_tension: 3e4,
+            edge_conditions: EdgeConditions::Natural,
+        }
+    }
+
+    #[test]
+    fn quartic_in_s_is_the_determinant_of_the_matrix() {
+        let c = Coeffs::new(&shell(), 120.0);
+        for n in [0u32, 1, 4, 11] {
+            let m = MatrixPoly::new(&c, n, Freq::real(&c, -0.37));
+            let p = m.determinant_poly();
+            for alpha in [C64::new(0.7, 0.2), C64::new(-2.0, 3.0), C64::new(0.0, 5.0)] {
+                let s = alpha * alpha;
+                let from_poly = crate::numerics::poly::eval(&p, s);
+                let direct = det3(&m.at(alpha));
+                assert!(
+                    (from_poly - direct).norm() <= 1e-12 * direct.norm().max(1.0),
+                    "n={n}: {from_poly} {direct}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn matrix_is_symmetric_and_null_vector_is_a_null_vector() {
+        let c = Coeffs::new(&shell(), 80.0);
+        let m = MatrixPoly::new(&c, 3, Freq::real(&c, 0.2));
+        let p = m.determinant_poly();
+        let s = crate::numerics::poly::quartic_roots(&p).unwrap();
+        for sr in s {
+            let k = m.at(sr.sqrt());
+            for i in 0..3 {
+                for j in 0..3 {
+                    assert_eq!(k[i][j], k[j][i]);
+                }
+            }
+            let v = null_vector(&k);
+            let scale: f64 = k.iter().flatten().map(|z| z.norm()).fold(0.0, f64::max);
+            for row in &k {
+                let r: C64 = (0..3).map(|j| row[j] * v[j]).sum();
+                assert!(r.norm() <= 1e-9 * scale, "{r}");
+            }
+        }
+    }
+}
