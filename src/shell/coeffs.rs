@@ -277,9 +277,9 @@ mod tests {
         let s = crate::numerics::poly::quartic_roots(&p).unwrap();
         for sr in s {
             let k = m.at(sr.sqrt());
-            for i in 0..3 {
-                for j in 0..3 {
-                    assert_eq!(k[i][j], k[j][i]);
+            for (i, row) in k.iter().enumerate() {
+                for (j, z) in row.iter().enumerate() {
+                    assert_eq!(*z, k[j][i]);
                 }
             }
             let v = null_vector(&k);
