@@ -42,9 +42,20 @@ pub struct RootSet {
 impl RootSet {
     /// Solve the quartic and the null vectors for wave number n.
     pub fn new(c: &Coeffs, n: u32, f: Freq) -> Result<Self, ShellError> {
+        Self::with_guess(c, n, f, None)
+    }
+
+    /// As [`RootSet::new`], starting Newton's method from the roots `guess` of a nearby
+    /// frequency (a scan's previous point). The guesses are accepted only if they converge to
+    /// four distinct roots, which are then the complete set; otherwise the general root finder
+    /// runs. The characteristic function does not depend on the order of the roots.
+    pub fn with_guess(c: &Coeffs, n: u32, f: Freq, guess: Option<&[C64; 4]>) -> Result<Self, ShellError> {
         let m = MatrixPoly::new(c, n, f);
         let p = m.determinant_poly();
-        let s = poly::quartic_roots(&p)?;
+        let s = match guess.and_then(|g| polish_all(&p, g)) {
+            Some(s) => s,
+            None => poly::quartic_roots(&p)?,
+        };
         let alpha = s.map(|z| z.sqrt());
         let vec = alpha.map(|a| null_vector(&m.at(a)));
         Ok(RootSet { s, alpha, vec })
@@ -76,6 +87,40 @@ impl RootSet {
             _ => 0,
         }
     }
+}
+
+/// Newton's method on the quartic from four guesses; `None` unless all converge to distinct
+/// roots.
+fn polish_all(p: &[C64; 5], guess: &[C64; 4]) -> Option<[C64; 4]> {
+    let mut out = *guess;
+    for z in out.iter_mut() {
+        let mut converged = false;
+        for _ in 0..8 {
+            let (v, d) = poly::eval_with_derivative(p, *z);
+            if d.norm() == 0.0 {
+                return None;
+            }
+            let step = v / d;
+            *z -= step;
+            if step.norm() <= 1e-14 * z.norm().max(1e-300) {
+                converged = true;
+                break;
+            }
+        }
+        let scale: f64 = p.iter().rev().fold(0.0, |acc, c| acc * z.norm() + c.norm());
+        if !converged || poly::eval(p, *z).norm() > 1e-11 * scale {
+            return None;
+        }
+    }
+    let big = out.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    for i in 0..4 {
+        for j in 0..i {
+            if (out[i] - out[j]).norm() <= 1e-6 * big {
+                return None;
+            }
+        }
+    }
+    Some(out)
 }
 
 /// cosh(αξ)/cosh(Re α ℓ) and sinh(αξ)/cosh(Re α ℓ) for |ξ| ≤ ℓ, Re α ≥ 0, without overflow.
@@ -157,15 +202,21 @@ fn initial_matrix(parity: Parity, r: &RootSet) -> [[C64; 4]; 4] {
 
 /// F = det B / det Y₀ as a complex number (its imaginary part is round-off) and the roots.
 pub fn characteristic(c: &Coeffs, n: u32, parity: Parity, f: Freq) -> Result<(C64, RootSet), ShellError> {
-    let r = RootSet::new(c, n, f)?;
+    characteristic_with_guess(c, n, parity, f, None)
+}
+
+/// [`characteristic`] with root guesses from a nearby frequency (see [`RootSet::with_guess`]).
+pub fn characteristic_with_guess(
+    c: &Coeffs,
+    n: u32,
+    parity: Parity,
+    f: Freq,
+    guess: Option<&[C64; 4]>,
+) -> Result<(C64, RootSet), ShellError> {
+    let r = RootSet::with_guess(c, n, f, guess)?;
     let b = boundary_matrix(c, n, parity, &r);
     let y = initial_matrix(parity, &r);
     Ok((det4(b) / det4(y), r))
-}
-
-/// The real characteristic function.
-pub fn char_real(c: &Coeffs, n: u32, parity: Parity, f: Freq) -> Result<f64, ShellError> {
-    characteristic(c, n, parity, f).map(|(v, _)| v.re)
 }
 
 /// Determinant of a 4×4 complex matrix (Gaussian elimination, partial pivoting).

@@ -1,12 +1,14 @@
 //! Natural frequencies: coarse sign-change scan of the real characteristic function, Brent
 //! refinement, explicit rigid-mode test at ω = 0, labels.
 
-use super::charfn::{char_real, RootSet};
+use super::charfn::{characteristic_with_guess, RootSet};
 use super::coeffs::{Coeffs, Freq};
 use super::shape::ModeShape;
 use super::{Direction, Kind, Parity, ShellError, ShellMode, ShellParams};
 use crate::numerics::bracket::{self, BrentOptions, Crossing, ScanOptions};
+use crate::numerics::C64;
 use rayon::prelude::*;
+use std::cell::Cell;
 use std::f64::consts::PI;
 
 /// Grid points per unit of w̄ = ω/ω_c (at least [`MIN_GRID`] per scanned interval).
@@ -44,10 +46,11 @@ fn roots_of(c: &Coeffs, n: u32, parity: Parity, wmax: f64) -> Result<Vec<Root>, 
     };
     let npts = ((wmax * GRID_PER_UNIT) as usize).max(MIN_GRID);
     let mut out = Vec::new();
+    let last = Cell::new(None);
     if is_even(c, n) {
         // Scan the signed variable t with λ = t|t|; a sign change across t = 0 is a zero at
         // λ = 0 (rigid-body mode: a double zero in ω, invisible to an ω scan).
-        let f = |t: f64| char_real(c, n, parity, Freq::from_lambda(c, t * t.abs())).unwrap_or(f64::NAN);
+        let f = |t: f64| continued(c, n, parity, Freq::from_lambda(c, t * t.abs()), &last);
         let (fm, fp) = (f(-RIGID_WBAR), f(RIGID_WBAR));
         if fm.is_finite() && fp.is_finite() && fm * fp < 0.0 {
             out.push(Root {
@@ -59,7 +62,7 @@ fn roots_of(c: &Coeffs, n: u32, parity: Parity, wmax: f64) -> Result<Vec<Root>, 
         let grid = bracket::linspace(RIGID_WBAR, wmax, npts);
         push_zeros(&f, &grid, opts, parity, &mut out)?;
     } else {
-        let f = |t: f64| char_real(c, n, parity, Freq::real(c, t)).unwrap_or(f64::NAN);
+        let f = |t: f64| continued(c, n, parity, Freq::real(c, t), &last);
         // An even number of points keeps ω = 0 off the grid.
         let grid = bracket::linspace(-wmax, wmax, 2 * npts);
         push_zeros(&f, &grid, opts, parity, &mut out)?;
@@ -78,6 +81,19 @@ fn roots_of(c: &Coeffs, n: u32, parity: Parity, wmax: f64) -> Result<Vec<Root>, 
         }
     }
     Ok(out)
+}
+
+/// F at `f`, with the roots of the previous evaluation as Newton guesses (NaN on failure,
+/// which the scan reports).
+fn continued(c: &Coeffs, n: u32, parity: Parity, f: Freq, last: &Cell<Option<[C64; 4]>>) -> f64 {
+    let guess = last.get();
+    match characteristic_with_guess(c, n, parity, f, guess.as_ref()) {
+        Ok((v, r)) => {
+            last.set(Some(r.s));
+            v.re
+        }
+        Err(_) => f64::NAN,
+    }
 }
 
 fn push_zeros<F: Fn(f64) -> f64>(
