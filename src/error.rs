@@ -25,6 +25,9 @@ pub enum Error {
     /// The belt + sidewall model.
     #[error(transparent)]
     Belt(#[from] crate::belt::BeltError),
+    /// The free-edge shell model.
+    #[error(transparent)]
+    Shell(#[from] crate::shell::ShellError),
     /// Reading or writing a file.
     #[error("{action} {path}: {source}", path = path.display())]
     Io {

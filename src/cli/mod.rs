@@ -7,6 +7,7 @@ mod belt_closed;
 pub mod common;
 mod ring;
 mod rolling;
+mod shell;
 
 use crate::output::{emit, render_rows};
 use clap::{Parser, Subcommand};
@@ -24,6 +25,9 @@ pub enum Command {
     /// Rotating ring on an elastic foundation (Tielking 1965).
     #[command(subcommand)]
     Ring(ring::RingCommand),
+    /// Rotating cylindrical shell with free edges: exact spectrum, mode shapes, Campbell diagrams.
+    #[command(subcommand)]
+    Shell(shell::ShellCommand),
     /// Belt + sidewall shell model: forced response, mobilities, maps, closed forms.
     #[command(subcommand)]
     Belt(belt::BeltCommand),
@@ -77,6 +81,7 @@ fn presets(a: &PresetsArgs) -> crate::Result<()> {
 pub fn run(cli: &Cli) -> crate::Result<()> {
     match &cli.command {
         Command::Ring(c) => ring::run(c),
+        Command::Shell(c) => shell::run(c),
         Command::Belt(c) => belt::run(c),
         Command::Rolling(c) => rolling::run(c),
         Command::Presets(a) => presets(a),
