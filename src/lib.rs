@@ -7,6 +7,7 @@
 //! | [`ring`] | rotating inextensible (and extensible) ring on an elastic foundation | `ring-inextensible-rotating.txt` (Tielking 1965) |
 //! | [`rolling`] | loaded rolling tyre with a contact patch: spectrum versus speed, discriminant, multiple roots | `rolling-contact-patch.txt` |
 //! | [`belt`] | orthotropic rotating belt + membrane sidewalls: forced response, maps, mobilities | `belt-sidewall-shell.txt` |
+//! | [`shell`] | rotating cylindrical shell with free edges on an elastic foundation: exact spectrum, shapes, Campbell diagrams | `shell-free-edges-rotating.txt` |
 //!
 //! The HTML report with figures and its CSV/JSON/UFF58 exports: [`report`] (`tirevib report`).
 //!

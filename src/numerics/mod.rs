@@ -17,7 +17,9 @@
 
 pub mod bracket;
 pub mod expm;
+pub mod legendre;
 pub mod linalg;
+pub mod mac;
 pub mod poly;
 pub mod quad;
 pub mod quartic;
