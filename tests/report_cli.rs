@@ -178,3 +178,25 @@ fn rolling_section_shows_the_special_point_and_discriminant_zeros() {
         assert!(texts.iter().any(|x| x == t), "missing {t:?}");
     }
 }
+
+#[test]
+fn shell_section_has_table_campbell_and_shapes() {
+    if !tirevib::tyre::preset_names().contains(&"shell-example") {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let (html, _) = report(&["--preset", "shell-example"], dir.path());
+    let refs = check_references(&html, dir.path());
+    assert!(html.contains("Natural frequencies at rest below 600 Hz"));
+    for f in ["shell_campbell.svg", "shell_edge_shapes.svg", "shell_shape_n2_m-1.png"] {
+        assert!(refs.iter().any(|r| r.ends_with(f)), "missing {f}");
+    }
+    let svg = std::fs::read_to_string(dir.path().join("shell-example/shell_campbell.svg")).unwrap();
+    let texts = svg_texts(&svg);
+    for n in 1..=5 {
+        for d in ["forward", "backward"] {
+            let t = format!("n = {n} {d}");
+            assert!(texts.contains(&t), "missing {t}");
+        }
+    }
+}

@@ -53,6 +53,10 @@ pub const SECTIONS: &[SectionKind] = &[
         build: sections::ring::build,
     },
     SectionKind {
+        model: "shell",
+        build: sections::shell::build,
+    },
+    SectionKind {
         model: "belt",
         build: sections::belt::build,
     },

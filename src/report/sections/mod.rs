@@ -4,6 +4,7 @@
 pub mod belt;
 pub mod ring;
 pub mod rolling;
+pub mod shell;
 
 use super::html::{Block, Figure, Table};
 use super::Ctx;
