@@ -221,3 +221,67 @@ fn uff58_files_load_in_pyuff_with_the_csv_values() {
         );
     }
 }
+
+#[test]
+fn belt_mobility_format_uff58_loads_in_pyuff_with_the_csv_values() {
+    let Some(py) = pyuff_python() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    let run = |format: &str, out: &Path| {
+        let st = assert_cmd::Command::cargo_bin("tirevib")
+            .unwrap()
+            .args([
+                "belt",
+                "mobility",
+                "--preset",
+                "wrangler-fig13",
+                "--fmax",
+                "120",
+                "--df",
+                "0.5",
+            ])
+            .args(["--theta", "0,45,180", "--format", format, "--out"])
+            .arg(out)
+            .output()
+            .unwrap();
+        assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
+    };
+    let (uff, csvp) = (dir.path().join("m.uff"), dir.path().join("m.csv"));
+    run("uff58", &uff);
+    run("csv", &csvp);
+    let out = Command::new(&py).arg("-c").arg(READER).arg(&uff).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let sets: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(sets.len(), 3);
+    let mut rdr = csv::Reader::from_path(&csvp).unwrap();
+    let hdr = rdr.headers().unwrap().clone();
+    let col = |name: &str| hdr.iter().position(|h| h == name).unwrap();
+    let (ct, cf, cr, ci) = (col("theta_deg"), col("f_hz"), col("mobility_re"), col("mobility_im"));
+    let rows: Vec<[f64; 4]> = rdr
+        .records()
+        .map(|r| {
+            let r = r.unwrap();
+            [ct, cf, cr, ci].map(|c| r[c].parse::<f64>().unwrap())
+        })
+        .collect();
+    for (k, (s, theta)) in sets.iter().zip([0.0, 45.0, 180.0]).enumerate() {
+        assert_eq!(
+            (s["rsp_node"].clone(), s["rsp_dir"].clone()),
+            ((k + 1).into(), 3.into())
+        );
+        assert_eq!((s["ref_node"].clone(), s["ref_dir"].clone()), (1.into(), 3.into()));
+        let mine: Vec<&[f64; 4]> = rows.iter().filter(|r| r[0] == theta).collect();
+        let x: Vec<f64> = serde_json::from_value(s["x"].clone()).unwrap();
+        let re: Vec<f64> = serde_json::from_value(s["re"].clone()).unwrap();
+        let im: Vec<f64> = serde_json::from_value(s["im"].clone()).unwrap();
+        assert_eq!(x.len(), mine.len());
+        assert_eq!(x.len(), 240);
+        for (i, r) in mine.iter().enumerate() {
+            let m = r[2].hypot(r[3]);
+            assert!((x[i] - r[1]).abs() <= 1e-9 * r[1], "f {} vs {}", x[i], r[1]);
+            assert!(
+                (re[i] - r[2]).abs() <= 1e-9 * m && (im[i] - r[3]).abs() <= 1e-9 * m,
+                "θ={theta} [{i}]"
+            );
+        }
+    }
+}

@@ -312,6 +312,9 @@ fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
             );
         }
     }
+    if c.output.format == Format::Uff58 {
+        return emit(&mobility_uff58(&s, &th, &r.mobility)?, c.output.out.as_deref());
+    }
     let text = match c.output.format {
         Format::Json => json_text(&merge(
             meta(&s, c),
@@ -345,6 +348,42 @@ fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
         }
     };
     emit(&text, c.output.out.as_deref())
+}
+
+/// UFF58 direction code of a force or response direction: axial +X, circumferential +Y,
+/// radial +Z.
+fn uff_direction(d: crate::belt::Direction) -> i32 {
+    match d {
+        crate::belt::Direction::Axial => 1,
+        crate::belt::Direction::Circumferential => 2,
+        crate::belt::Direction::Radial => 3,
+    }
+}
+
+/// One dataset 58 per angle: node 1 is the forcing point (θ = 0), node k + 1 the k-th angle.
+fn mobility_uff58(s: &Setup, theta_deg: &[f64], mobility: &[Vec<C64>]) -> crate::Result<String> {
+    let date = crate::output::uff::uff_date_now();
+    let mut text = String::new();
+    for (k, (t, y)) in theta_deg.iter().zip(mobility).enumerate() {
+        let frf = crate::output::uff::Frf58 {
+            description: format!(
+                "{:?} mobility at theta = {t} deg, l = {} m, force {:?} at l = {} m",
+                s.probe.response, s.probe.response_at, s.probe.force, s.probe.force_at
+            ),
+            id2: "tirevib belt mobility".into(),
+            date: date.clone(),
+            function_id: k as i32 + 1,
+            response_node: k as i32 + 1,
+            response_direction: uff_direction(s.probe.response),
+            reference_node: 1,
+            reference_direction: uff_direction(s.probe.force),
+            ordinate: crate::output::uff::Ordinate::Mobility,
+            frequencies_hz: &s.f_hz,
+            values: y,
+        };
+        text.push_str(&crate::output::uff::dataset58(&frf)?);
+    }
+    Ok(text)
 }
 
 fn point_mobility(s: &Setup, n: i64, f: f64) -> crate::Result<C64> {

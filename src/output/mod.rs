@@ -25,6 +25,8 @@ pub enum Format {
     Csv,
     /// A JSON object (pretty-printed).
     Json,
+    /// Universal File Format dataset 58 (FRF commands only: `tirevib belt mobility`).
+    Uff58,
 }
 
 /// Fail if any number in `value` is NaN or infinite.
@@ -55,6 +57,9 @@ pub fn render_rows<T: Serialize>(
         }
         Format::Csv => csv_string(rows),
         Format::Table => table_string(rows),
+        Format::Uff58 => Err(Error::Output(format!(
+            "--format uff58 is only available for frequency response functions (tirevib belt mobility), not for {key}"
+        ))),
     }
 }
 
