@@ -365,3 +365,26 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn long_and_thick_shells_do_not_overflow() {
+    // α L/2a reaches several hundred: unscaled cosh/sinh would overflow to infinity.
+    for (l_over_a, h_over_a) in [(400.0, 0.02), (40.0, 0.2)] {
+        let p = ShellParams {
+            length: l_over_a * 0.1,
+            thickness: h_over_a * 0.1,
+            ..example()
+        };
+        let modes = spectrum(&p, &[3, 12], 50.0, 600.0).unwrap();
+        assert!(!modes.is_empty());
+        for m in modes.iter().filter(|m| m.kind != Kind::Rigid).take(12) {
+            assert!(m.f_hz.is_finite() && m.f_fixed_hz.is_finite());
+            let s = ModeShape::new(&p, m.n, m.parity, 50.0, m.omega_rad_s).unwrap();
+            assert!(s.edge_residual() <= 1e-8, "{m:?}: {}", s.edge_residual());
+            assert!(s
+                .sample(11)
+                .iter()
+                .all(|q| q.u.is_finite() && q.v.is_finite() && q.w.is_finite()));
+        }
+    }
+}

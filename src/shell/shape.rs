@@ -8,7 +8,7 @@ use crate::numerics::{linalg, C64};
 use serde::Serialize;
 
 /// Points used for normalisation and energy quadrature along the length.
-const QUAD_POINTS: usize = 101;
+const QUAD_POINTS: usize = 51;
 
 /// A mode shape: Σ_r C_r (U_r, V_r, W_r)(ξ) over the four root pairs of one parity.
 #[derive(Debug, Clone)]
