@@ -2,7 +2,7 @@
 //! convergence, closed-form limits and invariants.
 
 use std::f64::consts::PI;
-use tirevib::shell::ritz::{omegas_at_order, spectrum, RitzMode, RitzOptions};
+use tirevib::shell::ritz::{omegas_at_order, spectra, spectrum, RitzMode, RitzOptions};
 use tirevib::shell::{EdgeConditions, ShellParams};
 
 /// Table 2 of the paper.
@@ -82,20 +82,35 @@ fn converges_with_order_to_1e7_on_the_example_shell() {
     for p in errs.windows(2) {
         assert!(p[1] < 0.2 * p[0] || p[1] < 1e-12, "not converging fast: {errs:?}");
     }
-    // Every mode up to 1.5 kHz of the adaptive solver agrees with a degree-60 solution.
-    for n in [0u32, 1, 4, 9, 13, 16] {
-        let modes = spectrum(&example(), n, 0.0, 1500.0, &opts()).unwrap();
+}
+
+#[test]
+fn adaptive_spectrum_agrees_with_degree_60_for_n_0_to_16_at_three_speeds() {
+    // Every mode up to 1.5 kHz, n = 0..16, Ω = 0, 100, 200 rad/s: the adaptive solver (two
+    // degrees agreeing to 1e-9) against a fixed degree-60 solution, same list, ≤ 1e-7.
+    let ns: Vec<u32> = (0..=16).collect();
+    for speed in [0.0, 100.0, 200.0] {
+        let all = spectra(&example(), &ns, speed, 1500.0, &opts()).unwrap();
+        for &n in &ns {
+            convergence_check(&all, n, speed);
+        }
+    }
+}
+
+fn convergence_check(all: &[RitzMode], n: u32, speed: f64) {
+    let modes: Vec<RitzMode> = all.iter().filter(|m| m.n == n).copied().collect();
+    {
         for sym in [true, false] {
             let got: Vec<f64> = {
                 let mut v: Vec<f64> = modes
                     .iter()
-                    .filter(|m| m.symmetric == sym && !m.rigid)
+                    .filter(|m| m.symmetric == sym && m.omega_rad_s.abs() > 1e-3)
                     .map(|m| m.omega_rad_s)
                     .collect();
                 v.sort_by(f64::total_cmp);
                 v
             };
-            let want: Vec<f64> = omegas_at_order(&example(), n, 0.0, 1500.0, 60, sym)
+            let want: Vec<f64> = omegas_at_order(&example(), n, speed, 1500.0, 60, sym)
                 .unwrap()
                 .into_iter()
                 .filter(|w| w.abs() > 1e-3)
@@ -159,7 +174,7 @@ fn rotation_splits_forward_and_backward_and_keeps_space_fixed_translation() {
         .iter()
         .find(|m| (m.omega_rad_s - speed).abs() < 1e-9 * speed)
         .unwrap();
-    assert!(fixed.symmetric && fixed.multiplicity == 2);
+    assert!(fixed.symmetric && fixed.multiplicity == 2 && fixed.rigid && fixed.f_fixed_hz < 1e-6);
     // n = 2: forward (ω < 0) and backward branches differ.
     let modes = spectrum(&example(), 2, speed, 1500.0, &opts()).unwrap();
     let fwd = modes
@@ -295,4 +310,56 @@ fn bad_input_is_rejected_with_the_field_named() {
     assert!(e.contains("speed_rad_s"), "{e}");
     let bad = RitzOptions { order: 3, ..opts() };
     assert!(spectrum(&example(), 2, 0.0, 100.0, &bad).is_err());
+}
+
+mod invariants {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 12, .. ProptestConfig::default() })]
+
+        /// Random valid shells with dead-load edges at rest: a self-adjoint problem, so every
+        /// eigenvalue is real, ±ω come in pairs, and each refined pair has a tiny residual.
+        #[test]
+        fn self_adjoint_rest_spectra_are_real_and_paired(
+            radius in 0.05f64..0.5,
+            h_ratio in 0.005f64..0.05,
+            l_ratio in 0.3f64..3.0,
+            mu in 0.0f64..0.49,
+            kz in 0.0f64..1e7,
+            kphi in 0.0f64..1e6,
+            p0 in 0.0f64..3e5,
+            nx_ratio in -0.002f64..0.01,
+            n in 0u32..10,
+        ) {
+            let e = 2e8;
+            let h = radius * h_ratio;
+            let p = ShellParams {
+                radius,
+                thickness: h,
+                length: radius * l_ratio,
+                poisson_ratio: mu,
+                density: 1200.0,
+                youngs_modulus: e,
+                foundation_radial: kz,
+                foundation_tangential: kphi,
+                pressure: p0,
+                axial_tension: nx_ratio * e * h,
+                edge_conditions: EdgeConditions::Natural,
+            };
+            // Up to about twice the shell's membrane ring frequency c/(2πa).
+            let fmax = 2.0 * (e / 1200.0).sqrt() / (2.0 * PI * radius);
+            let modes = spectrum(&p, n, 0.0, fmax, &opts()).unwrap();
+            for m in &modes {
+                prop_assert_eq!(m.omega_im_rad_s, 0.0);
+                prop_assert!(m.residual < 1e-10, "{:?}", m);
+                let paired = modes.iter().any(|o| {
+                    o.symmetric == m.symmetric
+                        && (o.omega_rad_s + m.omega_rad_s).abs() <= 1e-9 * m.f_hz.max(1e-3)
+                });
+                prop_assert!(paired || m.rigid, "{:?}", m);
+            }
+        }
+    }
 }

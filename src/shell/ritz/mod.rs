@@ -26,6 +26,19 @@
 //! `Paper` adds the non-symmetric follower boundary term when N_x,i ≠ 0, so that the weak
 //! form's natural conditions are exactly Eqs (26)–(29) as printed. Then eigenvalues can be
 //! complex; they are reported with their imaginary part, never dropped.
+//!
+//! Multiple eigenvalues: a rigid-body motion is a defective double zero of the quadratic
+//! problem (ω² only), and a rotating shell without foundation has the n = 1 translation fixed
+//! in space as a defective double eigenvalue at ω = +Ω (Q ∝ (ω − Ω)² on that motion). The
+//! linearisation splits such a pair by O(√ε); the pair is recognised (yᵀQ′(ω)x ≈ 0 at its
+//! mean, or refinement onto ω = 0) and listed once with `multiplicity` 2. `rigid` means no
+//! strain energy with ω = 0 or ω = nΩ (at rest in the rotating or the fixed frame).
+//!
+//! Finding (not in ERRATA): in this Love-type model the n = 1 tilt (rigid rotation about a
+//! transverse axis, U = 1, V = ξ, W = −ξ) satisfies Eqs (2)–(10) but not Eq (29), which
+//! leaves T_xφ = βK/a; it is therefore a low elastic mode (2.326 Hz for the example shell at
+//! rest), not a rigid one. The rigid motions are the n = 0 axial translation and torsion
+//! (the latter only when p0 = k_φ = 0) and the n = 1 translation (k_z = k_φ = 0).
 
 pub mod discretise;
 pub mod energy;
@@ -37,6 +50,7 @@ use discretise::{assemble, Parity, System};
 use energy::Nondim;
 use faer::linalg::solvers::Solve;
 use faer::{Mat, Side};
+use rayon::prelude::*;
 use serde::Serialize;
 use std::f64::consts::PI;
 use thiserror::Error;
@@ -75,11 +89,13 @@ pub struct RitzMode {
     /// Imaginary part of ω [rad/s]; 0 except for complex eigenvalues of the non-self-adjoint
     /// (paper, N_x,i ≠ 0) problem or an unstable shell.
     pub omega_im_rad_s: f64,
-    /// |ω|/2π [Hz].
+    /// |ω|/2π in Hz (rotating frame).
     pub f_hz: f64,
+    /// |ω − nΩ|/2π in Hz (space-fixed frame, φ_fixed = φ + Ωt).
+    pub f_fixed_hz: f64,
     /// Parity class: W and V even in x (U odd).
     pub symmetric: bool,
-    /// Rigid-body motion (ω = 0 to round-off).
+    /// Rigid-body motion: no strain energy, at ω = 0 or (rotating) at ω = nΩ, fixed in space.
     pub rigid: bool,
     /// Algebraic multiplicity: a defective multiple eigenvalue (a rigid-body zero, or the
     /// space-fixed n = 1 translation at ω = Ω when rotating) is listed once, with its
@@ -124,6 +140,8 @@ pub enum RitzError {
 
 /// Nondimensional |ω̄| below which an eigenvalue is a rigid-body zero.
 const RIGID: f64 = 1e-6;
+/// Strain energy / ∫|q|² (units of ω̄²) below which a space-fixed mode is rigid.
+const RIGID_STRAIN: f64 = 1e-12;
 /// |ω̄| below which a linearised eigenvalue may be a rigid-body zero split by round-off.
 const ROUNDOFF_ZERO: f64 = 1e-2;
 /// The convergence check covers |ω| ≤ CHECK_MARGIN · ω_max.
@@ -164,6 +182,23 @@ pub fn spectrum(
     }
     out.sort_by(|a, b| a.omega_rad_s.total_cmp(&b.omega_rad_s));
     Ok(out)
+}
+
+/// [`spectrum`] for several circumferential numbers, in parallel over n (rayon; faer runs
+/// sequentially inside). Modes sorted by n, then signed ω.
+pub fn spectra(
+    p: &ShellParams,
+    ns: &[u32],
+    speed_rad_s: f64,
+    fmax_hz: f64,
+    opts: &RitzOptions,
+) -> Result<Vec<RitzMode>, RitzError> {
+    faer::set_global_parallelism(faer::Par::Seq);
+    let per_n: Vec<Vec<RitzMode>> = ns
+        .par_iter()
+        .map(|&n| spectrum(p, n, speed_rad_s, fmax_hz, opts))
+        .collect::<Result<_, _>>()?;
+    Ok(per_n.into_iter().flatten().collect())
 }
 
 /// The eigenvalues at one fixed polynomial degree, without the convergence check: signed
@@ -207,6 +242,8 @@ struct Eig {
     multiplicity: u32,
     /// Kinetic-energy (mass) shares of U, V, W in the eigenvector.
     shares: [f64; 3],
+    /// Strain energy / (∫|q|²) of the eigenvector (nondimensional, units of ω̄²).
+    strain: f64,
 }
 
 /// Eigenvalues ω̄ (nondimensional) of one parity class at one degree, with |ω̄| ≤ `wcheck`,
@@ -226,17 +263,19 @@ fn solve_class(nd: &Nondim, n: u32, order: usize, parity: Parity, wcheck: f64) -
         }
         let z = raw[i];
         // A defective double eigenvalue is split by the linearisation into a pair of width
-        // O(√ε); its mean is accurate to O(ε) and there yᵀQ′(ω)x vanishes.
-        if let Some(j) = (i + 1..raw.len()).find(|&j| !used[j] && (raw[j] - z).norm() <= 1e-3 * z.norm()) {
+        // O(√ε) (relative 1e-4 to 1e-3 here); its mean is accurate to O(ε) and there
+        // yᵀQ′(ω)x vanishes (for a simple eigenvalue it is 1/condition number).
+        if let Some(j) = (i + 1..raw.len()).find(|&j| !used[j] && (raw[j] - z).norm() <= 1e-2 * z.norm()) {
             let zc = (z + raw[j]) * 0.5;
             if zc.norm() >= ROUNDOFF_ZERO && is_defective(&sys, zc) {
                 used[j] = true;
-                let (_, residual, shares) = refine_steps(&sys, zc, 0);
+                let (_, residual, shares, strain) = refine_steps(&sys, zc, 0);
                 eigs.push(Eig {
                     w: zc,
                     residual,
                     multiplicity: 2,
                     shares,
+                    strain,
                 });
                 continue;
             }
@@ -245,7 +284,7 @@ fn solve_class(nd: &Nondim, n: u32, order: usize, parity: Parity, wcheck: f64) -
         // to the nearest other linearised eigenvalue: the companion form's absolute error,
         // ~ε‖C‖, can be large relative to a small eigenvalue), or it resolved a rigid-body
         // zero (a Jordan pair at ω = 0, split into ±O(√ε)).
-        let (w, residual, shares) = refine_steps(&sys, z, 4);
+        let (w, residual, shares, strain) = refine_steps(&sys, z, 4);
         let gap = raw
             .iter()
             .enumerate()
@@ -258,6 +297,7 @@ fn solve_class(nd: &Nondim, n: u32, order: usize, parity: Parity, wcheck: f64) -
             residual,
             multiplicity: 1,
             shares,
+            strain,
         });
     }
     eigs.sort_by(|a, b| a.w.re.total_cmp(&b.w.re));
@@ -339,8 +379,13 @@ fn modes(nd: &Nondim, n: u32, parity: Parity, wmax: f64, lo: &[Eig], hi: &[Eig],
     hi.iter()
         .filter(|e| e.w.norm() <= wmax)
         .map(|e| {
-            let rigid = e.w.norm() < RIGID;
-            let w = if rigid {
+            // Rigid: no strain energy, and at rest in one frame (ω = 0, or ω = nΩ: a motion
+            // fixed in space such as the n = 1 translation of a rotating shell).
+            let at_rest = e.w.norm() < RIGID;
+            let fixed = n as f64 * nd.speed;
+            let space_fixed = fixed != 0.0 && (e.w - fixed).norm() <= 1e-6 * fixed.abs();
+            let rigid = at_rest || (space_fixed && e.strain < RIGID_STRAIN);
+            let w = if at_rest {
                 C64::new(0.0, 0.0)
             } else {
                 e.w * nd.omega_scale
@@ -350,6 +395,7 @@ fn modes(nd: &Nondim, n: u32, parity: Parity, wmax: f64, lo: &[Eig], hi: &[Eig],
                 omega_rad_s: w.re,
                 omega_im_rad_s: w.im,
                 f_hz: w.norm() / (2.0 * PI),
+                f_fixed_hz: (w - n as f64 * nd.speed * nd.omega_scale).norm() / (2.0 * PI),
                 symmetric: parity == Parity::Symmetric,
                 rigid,
                 multiplicity: e.multiplicity,
@@ -407,7 +453,7 @@ fn mass_times_unit(m: &Mat<f64>, x: &Mat<C64>) -> Mat<C64> {
 /// left vectors x, y by inverse iteration with Q(ω̄) and Q(ω̄)ᵀ, then the root of
 /// yᵀQ(ω)x = 0 nearest ω̄. Returns the refined ω̄, the backward error of (ω̄, x) and the
 /// mass shares of x.
-fn refine_steps(sys: &System, mut w: C64, steps: usize) -> (C64, f64, [f64; 3]) {
+fn refine_steps(sys: &System, mut w: C64, steps: usize) -> (C64, f64, [f64; 3], f64) {
     let b = start_vector(sys.k.nrows());
     let lu = sys.q_of(w).partial_piv_lu();
     let mut x = lu.solve(&b);
@@ -428,8 +474,13 @@ fn refine_steps(sys: &System, mut w: C64, steps: usize) -> (C64, f64, [f64; 3]) 
         if !(next.re.is_finite() && next.im.is_finite()) {
             break;
         }
-        let done = (next - w).norm() <= 1e-15 * w.norm().max(1e-300);
+        // The iteration converges cubically: a change this small means w is already at
+        // round-off, and x (from the previous w) is its eigenvector to working accuracy.
+        let done = (next - w).norm() <= 1e-13 * w.norm().max(1e-300);
         w = next;
+        if done {
+            break;
+        }
         let lu = sys.q_of(w).partial_piv_lu();
         let (xn, yn) = (
             lu.solve(mass_times_unit(&sys.m, &x)),
@@ -439,9 +490,6 @@ fn refine_steps(sys: &System, mut w: C64, steps: usize) -> (C64, f64, [f64; 3]) 
             break;
         }
         (x, y) = (xn, yn);
-        if done {
-            break;
-        }
     }
     let q = sys.q_of(w);
     let r = &q * &x;
@@ -451,24 +499,28 @@ fn refine_steps(sys: &System, mut w: C64, steps: usize) -> (C64, f64, [f64; 3]) 
     } else {
         0.0
     };
-    (w, residual, mass_shares(sys, &x))
+    let (shares, strain) = energies(sys, &x);
+    (w, residual, shares, strain)
 }
 
-/// Shares of xᴴMx carried by U, V and W.
-fn mass_shares(sys: &System, x: &Mat<C64>) -> [f64; 3] {
+/// Shares of xᴴMx carried by U, V and W, and the strain energy xᴴK_εx / xᴴMx.
+fn energies(sys: &System, x: &Mat<C64>) -> ([f64; 3], f64) {
     let mut e = [0.0; 3];
+    let mut strain = 0.0;
     for i in 0..x.nrows() {
         for j in 0..x.nrows() {
+            let xx = x[(i, 0)].conj() * x[(j, 0)];
             if sys.field[i] == sys.field[j] {
-                e[sys.field[i]] += (x[(i, 0)].conj() * x[(j, 0)] * sys.m[(i, j)]).re;
+                e[sys.field[i]] += (xx * sys.m[(i, j)]).re;
             }
+            strain += (xx * sys.strain[(i, j)]).re;
         }
     }
     let t: f64 = e.iter().sum();
     if t > 0.0 && t.is_finite() {
-        e.map(|v| v / t)
+        (e.map(|v| v / t), strain / t)
     } else {
-        [0.0; 3]
+        ([0.0; 3], 0.0)
     }
 }
 
