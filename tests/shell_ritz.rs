@@ -312,6 +312,67 @@ fn bad_input_is_rejected_with_the_field_named() {
     assert!(spectrum(&example(), 2, 0.0, 100.0, &bad).is_err());
 }
 
+/// Close distinct eigenvalues must not be merged into one "defective" double eigenvalue:
+/// shells found by the property test below, checked against the exact solver.
+#[test]
+fn close_distinct_eigenvalues_are_not_merged() {
+    let cases = [
+        // (radius, h/a, L/a, mu, p0, N_x,i/(E h), n, fmax)
+        (
+            0.05,
+            0.01153119485168439,
+            2.60656423373951,
+            0.0,
+            222558.12653390088,
+            0.0,
+            2u32,
+            2300.0,
+        ),
+        (
+            0.05,
+            0.022887423106960434,
+            2.955321574629619,
+            0.40792841882439845,
+            162418.4383830188,
+            0.004604349416227544,
+            9,
+            2400.0,
+        ),
+    ];
+    for (radius, h_ratio, l_ratio, mu, p0, nx_ratio, n, fmax) in cases {
+        let e = 2e8;
+        let h = radius * h_ratio;
+        let p = ShellParams {
+            radius,
+            thickness: h,
+            length: radius * l_ratio,
+            poisson_ratio: mu,
+            density: 1200.0,
+            youngs_modulus: e,
+            foundation_radial: 0.0,
+            foundation_tangential: 0.0,
+            pressure: p0,
+            axial_tension: nx_ratio * e * h,
+            edge_conditions: EdgeConditions::Natural,
+        };
+        let ritz = spectrum(&p, n, 0.0, fmax, &opts()).unwrap();
+        let exact = tirevib::shell::spectrum(&p, &[n], 0.0, fmax).unwrap();
+        for m in ritz.iter().filter(|m| !m.rigid && m.omega_rad_s > 0.0) {
+            assert_eq!(m.multiplicity, 1, "{m:?}");
+            assert!(m.residual < 1e-10, "{m:?}");
+            let nearest = exact
+                .iter()
+                .map(|x| (x.f_hz - m.f_hz).abs())
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                nearest <= 1e-6 * m.f_hz,
+                "Ritz {} Hz has no exact partner ({nearest} Hz off)",
+                m.f_hz
+            );
+        }
+    }
+}
+
 mod invariants {
     use super::*;
     use proptest::prelude::*;

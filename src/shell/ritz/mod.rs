@@ -265,11 +265,14 @@ fn solve_class(nd: &Nondim, n: u32, order: usize, parity: Parity, wcheck: f64) -
         // A defective double eigenvalue is split by the linearisation into a pair of width
         // O(√ε) (relative 1e-4 to 1e-3 here); its mean is accurate to O(ε) and there
         // yᵀQ′(ω)x vanishes (for a simple eigenvalue it is 1/condition number).
+        // Two close but distinct eigenvalues also make yᵀQ′x small at their midpoint, so a
+        // pair is merged only if the midpoint itself is an eigenvalue to round-off (backward
+        // error below MERGE_RESIDUAL); otherwise both are refined as simple eigenvalues.
         if let Some(j) = (i + 1..raw.len()).find(|&j| !used[j] && (raw[j] - z).norm() <= 1e-2 * z.norm()) {
             let zc = (z + raw[j]) * 0.5;
-            if zc.norm() >= ROUNDOFF_ZERO && is_defective(&sys, zc) {
+            let (_, residual, shares, strain) = refine_steps(&sys, zc, 0);
+            if zc.norm() >= ROUNDOFF_ZERO && residual < MERGE_RESIDUAL && is_defective(&sys, zc) {
                 used[j] = true;
-                let (_, residual, shares, strain) = refine_steps(&sys, zc, 0);
                 eigs.push(Eig {
                     w: zc,
                     residual,
@@ -313,6 +316,10 @@ fn solve_class(nd: &Nondim, n: u32, order: usize, parity: Parity, wcheck: f64) -
     }
     Ok(merged)
 }
+
+/// Largest backward error at the midpoint of a split pair for it to be one defective double
+/// eigenvalue (the accuracy every reported eigenvalue meets).
+const MERGE_RESIDUAL: f64 = 1e-10;
 
 /// Two refined eigenvalues that are one (multiple) eigenvalue.
 fn same(a: C64, b: C64) -> bool {
