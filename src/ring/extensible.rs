@@ -68,15 +68,9 @@ pub struct ExtensibleRoot {
 pub fn roots(p: &RingParams, s: u32, omega: f64) -> Result<[ExtensibleRoot; 4], RingError> {
     super::inextensible::check_s(s)?;
     let q = quartic(p, s, omega);
-    // Balance the coefficients: p = σx with σ = max_k |q_k|^(1/(4−k)) (a bound on the root
-    // size), so the monic quartic in x has coefficients of order one. Without it the leading
-    // coefficient is ~1e-15 of the constant term for tyre-like rings at n ≥ 4.
-    let sigma = (0..4)
-        .map(|k| q[k].abs().powf(1.0 / (4 - k) as f64))
-        .fold(0.0f64, f64::max)
-        .max(f64::MIN_POSITIVE);
-    let c: [C64; 5] = std::array::from_fn(|k| C64::new(q[k] * sigma.powi(k as i32 - 4), 0.0));
-    let r = poly::quartic_roots(&c)?.map(|x| x * sigma);
+    // poly::roots rescales the variable by a bound on the root size, so the quartic's
+    // coefficients (spanning ~30 orders of magnitude for tyre-like rings) are passed as they are.
+    let r = poly::quartic_roots(&q.map(|v| C64::new(v, 0.0)))?;
     let size = r.iter().fold(0.0f64, |m, z| m.max(z.norm()));
     let mut out = Vec::with_capacity(4);
     for z in r {
