@@ -3,23 +3,10 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use tirevib::shell::ritz::{spectra, spectrum, RitzOptions};
-use tirevib::shell::{EdgeConditions, ShellParams};
 
 fn bench(c: &mut Criterion) {
     // Table 2 of the paper.
-    let p = ShellParams {
-        radius: 0.1,
-        thickness: 0.002,
-        length: 0.2,
-        poisson_ratio: 0.45,
-        density: 1452.0,
-        youngs_modulus: 0.45e9,
-        foundation_radial: 0.0,
-        foundation_tangential: 0.0,
-        pressure: 0.0,
-        axial_tension: 0.0,
-        edge_conditions: EdgeConditions::Paper,
-    };
+    let p = tirevib::tyre::preset("shell-example").unwrap().tyre.shell.unwrap();
     let ns: Vec<u32> = (0..=16).collect();
     let o = RitzOptions::default();
     c.bench_function("shell ritz spectrum n=9 up to 1.5 kHz at 200 rad/s", |b| {

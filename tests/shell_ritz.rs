@@ -5,38 +5,13 @@ use std::f64::consts::PI;
 use tirevib::shell::ritz::{omegas_at_order, spectra, spectrum, RitzMode, RitzOptions};
 use tirevib::shell::{EdgeConditions, ShellParams};
 
-/// Table 2 of the paper.
+/// Table 2 of the paper (preset `shell-example`).
 fn example() -> ShellParams {
-    ShellParams {
-        radius: 0.1,
-        thickness: 0.002,
-        length: 0.2,
-        poisson_ratio: 0.45,
-        density: 1452.0,
-        youngs_modulus: 0.45e9,
-        foundation_radial: 0.0,
-        foundation_tangential: 0.0,
-        pressure: 0.0,
-        axial_tension: 0.0,
-        edge_conditions: EdgeConditions::Paper,
-    }
+    tirevib::tyre::preset("shell-example").unwrap().tyre.shell.unwrap()
 }
 
-/// A tyre-like shell with every term non-zero.
 fn tyre_like(edges: EdgeConditions) -> ShellParams {
-    ShellParams {
-        radius: 0.3,
-        thickness: 0.01,
-        length: 0.18,
-        poisson_ratio: 0.3,
-        density: 1100.0,
-        youngs_modulus: 1.5e8,
-        foundation_radial: 1.0e6,
-        foundation_tangential: 4.0e5,
-        pressure: 2.0e5,
-        axial_tension: 3.0e4,
-        edge_conditions: edges,
-    }
+    ShellParams::tyre_like(edges)
 }
 
 fn opts() -> RitzOptions {

@@ -50,6 +50,26 @@ pub struct ShellParams {
 }
 
 impl ShellParams {
+    /// A tyre-like test shell with every term non-zero (a = 0.3 m, h = 10 mm, L = 0.18 m,
+    /// μ = 0.3, ρ = 1100 kg/m³, E = 0.15 GPa, k_z = 1 MN/m³, k_φ = 0.4 MN/m³, p0 = 2 bar,
+    /// N_x,i = 30 kN/m): the problem on which the exact and the Rayleigh–Ritz solvers are
+    /// cross-checked with every term of Eqs (1)–(11) active.
+    pub fn tyre_like(edge_conditions: EdgeConditions) -> Self {
+        Self {
+            radius: 0.3,
+            thickness: 0.01,
+            length: 0.18,
+            poisson_ratio: 0.3,
+            density: 1100.0,
+            youngs_modulus: 1.5e8,
+            foundation_radial: 1.0e6,
+            foundation_tangential: 4.0e5,
+            pressure: 2.0e5,
+            axial_tension: 3.0e4,
+            edge_conditions,
+        }
+    }
+
     /// Check every field; the error names the field, its value and the allowed range.
     pub fn validate(&self) -> Result<(), InputError> {
         validate::positive("shell.radius", self.radius, "m")?;

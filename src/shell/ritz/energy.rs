@@ -329,19 +329,7 @@ mod tests {
     }
 
     fn tyre_like(edges: EdgeConditions) -> ShellParams {
-        ShellParams {
-            radius: 0.3,
-            thickness: 0.01,
-            length: 0.18,
-            poisson_ratio: 0.3,
-            density: 1100.0,
-            youngs_modulus: 1.5e8,
-            foundation_radial: 1.0e6,
-            foundation_tangential: 4.0e5,
-            pressure: 2.0e5,
-            axial_tension: 3.0e4,
-            edge_conditions: edges,
-        }
+        ShellParams::tyre_like(edges)
     }
 
     #[test]
