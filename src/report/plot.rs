@@ -355,7 +355,35 @@ fn svg_of(
         draw(&root)?;
         root.present().map_err(|x| err(name)(x.to_string()))?;
     }
-    Ok(out)
+    Ok(embed_font(&out))
+}
+
+/// Family name under which the embedded font is declared inside every SVG.
+const SVG_FONT_FAMILY: &str = "TirevibSans";
+
+/// Make an SVG render with the crate's own font on any machine: declare DejaVu Sans as an
+/// `@font-face` with a `data:` URI (an SVG shown as an image may not load other files) and
+/// point every text element at it, with the generic sans-serif only as a fallback.
+fn embed_font(svg: &str) -> String {
+    use base64::Engine;
+    static FACE: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    let face = FACE.get_or_init(|| {
+        let b64 = base64::engine::general_purpose::STANDARD.encode(FONT_BYTES);
+        format!(
+            "<defs><style>@font-face{{font-family:'{SVG_FONT_FAMILY}';src:url(data:font/ttf;base64,{b64}) format('truetype');}}</style></defs>"
+        )
+    });
+    let text = svg.replace(
+        "font-family=\"sans-serif\"",
+        &format!("font-family=\"{SVG_FONT_FAMILY}, sans-serif\""),
+    );
+    match text
+        .find("<svg")
+        .and_then(|start| text[start..].find('>').map(|end| start + end + 1))
+    {
+        Some(at) => format!("{}{}{}", &text[..at], face, &text[at..]),
+        None => text,
+    }
 }
 
 /// A line plot as SVG.
@@ -639,6 +667,24 @@ mod tests {
 
     fn sine(k: f64) -> Vec<(f64, f64)> {
         (0..50).map(|i| (i as f64, (k * i as f64 * 0.1).sin())).collect()
+    }
+
+    #[test]
+    fn svg_text_uses_the_embedded_font() {
+        let p = LinePlot {
+            title: "t".into(),
+            x_label: "x [s]".into(),
+            y_label: "y [m]".into(),
+            series: vec![Series::line("a", vec![(0.0, 0.0), (1.0, 1.0)], 0)],
+            x_range: None,
+            y_range: None,
+            legend: Corner::UpperLeft,
+        };
+        let svg = line_svg(&p, (300, 200)).unwrap();
+        assert!(svg.contains("@font-face{font-family:'TirevibSans';src:url(data:font/ttf;base64,"));
+        assert!(!svg.contains("font-family=\"sans-serif\""));
+        assert!(svg.contains("font-family=\"TirevibSans, sans-serif\""));
+        assert!(svg.find("<defs>").unwrap() < svg.find("<text").unwrap());
     }
 
     #[test]
