@@ -212,21 +212,6 @@ fn modes(a: &ModesArgs) -> crate::Result<()> {
     )
 }
 
-/// Flat form of the special point for table/CSV.
-#[derive(Debug, Serialize)]
-struct SpecialRow {
-    omega_rad_s: f64,
-    f_hz: f64,
-    speed_rad_s: f64,
-    speed_kmh: f64,
-    p1_re: f64,
-    p1_im: f64,
-    p3_re: f64,
-    p3_im: f64,
-    eq_3_14_f1: f64,
-    mode_exists: bool,
-}
-
 fn special_point(a: &SpecialArgs) -> crate::Result<()> {
     let tyre = a.tyre.load(DEFAULT_PRESET)?;
     let p = tyre.rolling()?;
@@ -258,18 +243,7 @@ fn special_point(a: &SpecialArgs) -> crate::Result<()> {
             serde_json::to_string_pretty(&v).map_err(|e| crate::Error::Output(e.to_string()))? + "\n"
         }
         f => {
-            let row = SpecialRow {
-                omega_rad_s: s.omega,
-                f_hz: s.omega / (2.0 * PI),
-                speed_rad_s: s.speed,
-                speed_kmh: p.speed_kmh(s.speed),
-                p1_re: s.p1.re,
-                p1_im: s.p1.im,
-                p3_re: s.p3.re,
-                p3_im: s.p3.im,
-                eq_3_14_f1: s.f1.re,
-                mode_exists: s.mode_exists(),
-            };
+            let row = s.row(p);
             render_rows(&[row], "special_point", None, f)?
         }
     };

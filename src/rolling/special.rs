@@ -37,7 +37,43 @@ pub struct SpecialPoint {
     pub f: C64,
 }
 
+/// The special point as one flat row (the table/CSV form of `tirevib rolling special-point`
+/// and the report's data file).
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct SpecialPointRow {
+    pub omega_rad_s: f64,
+    pub f_hz: f64,
+    pub speed_rad_s: f64,
+    pub speed_kmh: f64,
+    pub p1_re: f64,
+    pub p1_im: f64,
+    pub p3_re: f64,
+    pub p3_im: f64,
+    /// Re f1(x) of Eq (3.14).
+    pub eq_3_14_f1: f64,
+    /// |f1(x)|.
+    pub f1_abs: f64,
+    pub mode_exists: bool,
+}
+
 impl SpecialPoint {
+    /// The flat row; `params` gives the radius for the speed in km/h.
+    pub fn row(&self, params: &RollingParams) -> SpecialPointRow {
+        SpecialPointRow {
+            omega_rad_s: self.omega,
+            f_hz: self.omega / std::f64::consts::TAU,
+            speed_rad_s: self.speed,
+            speed_kmh: params.speed_kmh(self.speed),
+            p1_re: self.p1.re,
+            p1_im: self.p1.im,
+            p3_re: self.p3.re,
+            p3_im: self.p3.im,
+            eq_3_14_f1: self.f1.re,
+            f1_abs: self.f1.norm(),
+            mode_exists: self.mode_exists(),
+        }
+    }
+
     /// Whether a mode exists there: only if f1(x) = 0, i.e. x = 0 (a fourfold root).
     pub fn mode_exists(&self) -> bool {
         self.f1.norm() <= 1e-12 * (1.0 + self.x.norm_sqr())

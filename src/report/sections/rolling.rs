@@ -66,20 +66,6 @@ fn inputs(p: &RollingParams) -> Vec<InputRow> {
 }
 
 #[derive(Debug, Clone, Serialize)]
-struct SpecialRow {
-    omega_rad_s: f64,
-    f_hz: f64,
-    speed_rad_s: f64,
-    speed_kmh: f64,
-    p1_re: f64,
-    p1_im: f64,
-    p3_re: f64,
-    p3_im: f64,
-    f1_abs: f64,
-    mode_exists: bool,
-}
-
-#[derive(Debug, Clone, Serialize)]
 struct DiscriminantPoint {
     f_hz: f64,
     d: f64,
@@ -113,18 +99,7 @@ pub fn build(tyre: &Tyre, ctx: &mut Ctx) -> crate::Result<Option<Built>> {
     )];
     let sp = special::special_point(p).ok();
     if let Some(sp) = &sp {
-        let row = SpecialRow {
-            omega_rad_s: sp.omega,
-            f_hz: sp.omega / TAU,
-            speed_rad_s: sp.speed,
-            speed_kmh: p.speed_kmh(sp.speed),
-            p1_re: sp.p1.re,
-            p1_im: sp.p1.im,
-            p3_re: sp.p3.re,
-            p3_im: sp.p3.im,
-            f1_abs: sp.f1.norm(),
-            mode_exists: sp.mode_exists(),
-        };
+        let row = sp.row(p);
         let data = ctx.data(
             "rolling_special_point",
             "special_point",
