@@ -205,7 +205,19 @@ impl Default for ScanOptions {
 /// [`Crossing::Pole`] so the caller can decide; use [`zeros`] to keep only zeros.
 pub fn scan<F: Fn(f64) -> f64>(f: F, grid: &[f64], opts: ScanOptions) -> Result<Vec<Crossing>, NumericsError> {
     let vals: Vec<f64> = grid.iter().map(|&x| f(x)).collect();
-    for (x, v) in grid.iter().zip(&vals) {
+    scan_values(f, grid, &vals, opts)
+}
+
+/// [`scan`] with the values of `f` on the grid already computed (`vals[k] = f(grid[k])`), for
+/// callers that evaluate several functions from one expensive intermediate per grid point.
+pub fn scan_values<F: Fn(f64) -> f64>(
+    f: F,
+    grid: &[f64],
+    vals: &[f64],
+    opts: ScanOptions,
+) -> Result<Vec<Crossing>, NumericsError> {
+    assert_eq!(grid.len(), vals.len(), "scan_values: one value per grid point");
+    for (x, v) in grid.iter().zip(vals) {
         if !v.is_finite() {
             return Err(NumericsError::NonFiniteValue { x: *x });
         }

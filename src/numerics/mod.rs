@@ -4,6 +4,8 @@
 //!   with fixed-size front ends for the quartics and octics the models produce.
 //! * [`bracket`] — Brent's method on a real bracket, and sign-change detection on a grid with
 //!   adaptive refinement (zeros of real characteristic functions).
+//! * [`complex`] — algebraic complex square root, |·|₁ and paired exponentials for inner
+//!   loops (no polar form, no `hypot`).
 //! * [`sexp`] — scaled complex exponentials `e^{z}` stored as mantissa × e^{shift}, so that
 //!   `e^{αx}` with large `|Re α|` never overflows.
 //! * [`expm`] — exponential of small complex matrices (scaling and squaring) and the second
@@ -16,6 +18,7 @@
 //! matrix norm), never absolute.
 
 pub mod bracket;
+pub mod complex;
 pub mod expm;
 pub mod legendre;
 pub mod linalg;

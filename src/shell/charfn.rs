@@ -24,7 +24,7 @@
 
 use super::coeffs::{null_vector, Coeffs, Freq, MatrixPoly};
 use super::{Parity, ShellError};
-use crate::numerics::{poly, C64};
+use crate::numerics::{complex, poly, C64};
 
 const ZERO: C64 = C64 { re: 0.0, im: 0.0 };
 
@@ -56,7 +56,7 @@ impl RootSet {
             Some(s) => s,
             None => poly::quartic_roots(&p)?,
         };
-        let alpha = s.map(|z| z.sqrt());
+        let alpha = s.map(complex::sqrt);
         let vec = alpha.map(|a| null_vector(&m.at(a)));
         Ok(RootSet { s, alpha, vec })
     }
@@ -97,25 +97,27 @@ fn polish_all(p: &[C64; 5], guess: &[C64; 4]) -> Option<[C64; 4]> {
         let mut converged = false;
         for _ in 0..8 {
             let (v, d) = poly::eval_with_derivative(p, *z);
-            if d.norm() == 0.0 {
+            if d.norm_sqr() == 0.0 {
                 return None;
             }
             let step = v / d;
             *z -= step;
-            if step.norm() <= 1e-14 * z.norm().max(1e-300) {
+            if step.norm_sqr() <= 1e-28 * z.norm_sqr().max(1e-300) {
                 converged = true;
                 break;
             }
         }
-        let scale: f64 = p.iter().rev().fold(0.0, |acc, c| acc * z.norm() + c.norm());
-        if !converged || poly::eval(p, *z).norm() > 1e-11 * scale {
+        // |·|₁ is within √2 of the modulus: ample for this acceptance test.
+        let az = complex::abs1(*z);
+        let scale: f64 = p.iter().rev().fold(0.0, |acc, c| acc * az + complex::abs1(*c));
+        if !converged || complex::abs1(poly::eval(p, *z)) > 1e-11 * scale {
             return None;
         }
     }
-    let big = out.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let big = out.iter().map(|z| z.norm_sqr()).fold(0.0, f64::max);
     for i in 0..4 {
         for j in 0..i {
-            if (out[i] - out[j]).norm() <= 1e-6 * big {
+            if (out[i] - out[j]).norm_sqr() <= 1e-12 * big {
                 return None;
             }
         }
@@ -127,8 +129,7 @@ fn polish_all(p: &[C64; 5], guess: &[C64; 4]) -> Option<[C64; 4]> {
 #[inline]
 pub fn scaled_cosh_sinh(alpha: C64, xi: f64, half_len: f64) -> (C64, C64) {
     let t = alpha.re * half_len;
-    let ep = (alpha * xi - t).exp();
-    let em = (-alpha * xi - t).exp();
+    let (ep, em) = complex::exp_pair_scaled(alpha * xi, t);
     let den = 1.0 + (-2.0 * t).exp();
     ((ep + em) / den, (ep - em) / den)
 }
@@ -214,9 +215,13 @@ pub fn characteristic_with_guess(
     guess: Option<&[C64; 4]>,
 ) -> Result<(C64, RootSet), ShellError> {
     let r = RootSet::with_guess(c, n, f, guess)?;
-    let b = boundary_matrix(c, n, parity, &r);
-    let y = initial_matrix(parity, &r);
-    Ok((det4(b) / det4(y), r))
+    Ok((characteristic_of(c, n, parity, &r), r))
+}
+
+/// F of one parity from a root set (both parities share the roots and null vectors of one
+/// trial frequency).
+pub fn characteristic_of(c: &Coeffs, n: u32, parity: Parity, r: &RootSet) -> C64 {
+    det4(boundary_matrix(c, n, parity, r)) / det4(initial_matrix(parity, r))
 }
 
 /// Determinant of a 4×4 complex matrix (Gaussian elimination, partial pivoting).

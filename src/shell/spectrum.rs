@@ -1,7 +1,7 @@
 //! Natural frequencies: coarse sign-change scan of the real characteristic function, Brent
 //! refinement, explicit rigid-mode test at ω = 0, labels.
 
-use super::charfn::{characteristic_with_guess, RootSet};
+use super::charfn::{characteristic_of, characteristic_with_guess, RootSet};
 use super::coeffs::{Coeffs, Freq};
 use super::shape::ModeShape;
 use super::{Direction, Kind, Parity, ShellError, ShellMode, ShellParams};
@@ -34,42 +34,80 @@ fn is_even(c: &Coeffs, n: u32) -> bool {
     c.o == 0.0 || n == 0
 }
 
-/// Signed w̄ of every zero of one (n, parity) in |w̄| ≤ wmax.
-fn roots_of(c: &Coeffs, n: u32, parity: Parity, wmax: f64) -> Result<Vec<Root>, ShellError> {
+/// Signed w̄ of every zero of wave number n, both parities, in |w̄| ≤ wmax.
+///
+/// Both parities are scanned on one grid: the roots and null vectors at a grid point are
+/// computed once and serve both characteristic functions.
+fn roots_of(c: &Coeffs, n: u32, wmax: f64) -> Result<Vec<Root>, ShellError> {
     let opts = ScanOptions {
+        // Converge to round-off: mode shapes are built at these frequencies, and the edge
+        // residual of near-torsion n = 0 modes is sensitive to ω at the 1e-15 level.
         brent: BrentOptions {
-            rel_tol: 1e-14,
+            rel_tol: 2.0 * f64::EPSILON,
             abs_tol: 1e-14,
             max_iter: 200,
         },
         ..ScanOptions::default()
     };
     let npts = ((wmax * GRID_PER_UNIT) as usize).max(MIN_GRID);
-    let mut out = Vec::new();
-    let last = Cell::new(None);
-    if is_even(c, n) {
-        // Scan the signed variable t with λ = t|t|; a sign change across t = 0 is a zero at
-        // λ = 0 (rigid-body mode: a double zero in ω, invisible to an ω scan).
-        let f = |t: f64| continued(c, n, parity, Freq::from_lambda(c, t * t.abs()), &last);
-        let (fm, fp) = (f(-RIGID_WBAR), f(RIGID_WBAR));
-        if fm.is_finite() && fp.is_finite() && fm * fp < 0.0 {
-            out.push(Root {
-                wbar: 0.0,
-                parity,
-                at_zero: true,
-            });
+    let even = is_even(c, n);
+    // The even problems scan the signed variable t with λ = t|t|: a sign change across t = 0
+    // is a zero at λ = 0 (rigid-body mode: a double zero in ω, invisible to an ω scan).
+    let freq = |t: f64| {
+        if even {
+            Freq::from_lambda(c, t * t.abs())
+        } else {
+            Freq::real(c, t)
         }
-        let grid = bracket::linspace(RIGID_WBAR, wmax, npts);
-        push_zeros(&f, &grid, opts, parity, &mut out)?;
+    };
+    let grid = if even {
+        bracket::linspace(RIGID_WBAR, wmax, npts)
     } else {
-        let f = |t: f64| continued(c, n, parity, Freq::real(c, t), &last);
         // An even number of points keeps ω = 0 off the grid.
-        let grid = bracket::linspace(-wmax, wmax, 2 * npts);
-        push_zeros(&f, &grid, opts, parity, &mut out)?;
+        bracket::linspace(-wmax, wmax, 2 * npts)
+    };
+    const PARITIES: [Parity; 2] = [Parity::Symmetric, Parity::Antisymmetric];
+    let mut vals = [Vec::with_capacity(grid.len()), Vec::with_capacity(grid.len())];
+    let mut guess: Option<[C64; 4]> = None;
+    for &t in &grid {
+        match RootSet::with_guess(c, n, freq(t), guess.as_ref()) {
+            Ok(r) => {
+                for (v, parity) in vals.iter_mut().zip(PARITIES) {
+                    v.push(characteristic_of(c, n, parity, &r).re);
+                }
+                guess = Some(r.s);
+            }
+            Err(_) => vals.iter_mut().for_each(|v| v.push(f64::NAN)),
+        }
+    }
+    let mut out = Vec::new();
+    for (vals, parity) in vals.iter().zip(PARITIES) {
+        let last = Cell::new(None);
+        let f = |t: f64| continued(c, n, parity, freq(t), &last);
+        if even {
+            let (fm, fp) = (f(-RIGID_WBAR), f(RIGID_WBAR));
+            if fm.is_finite() && fp.is_finite() && fm * fp < 0.0 {
+                out.push(Root {
+                    wbar: 0.0,
+                    parity,
+                    at_zero: true,
+                });
+            }
+        }
+        let first = out.len();
+        for cr in bracket::scan_values(f, &grid, vals, opts)? {
+            if let Crossing::Zero(z) = cr {
+                out.push(Root {
+                    wbar: z.x,
+                    parity,
+                    at_zero: false,
+                });
+            }
+        }
         // A motion fixed in space (ω = nΩ, e.g. the n = 1 rigid translation) is a double zero
         // at any speed: F ∝ (ω − nΩ)² without a sign change. Detect it by its quadratic growth.
         let t0 = n as f64 * c.o;
-        if t0.abs() <= wmax && out.iter().all(|r| (r.wbar - t0).abs() > 1e-6 * t0.abs()) {
+        if !even && t0.abs() <= wmax && out[first..].iter().all(|r| (r.wbar - t0).abs() > 1e-6 * t0.abs()) {
             let (f1, f2, f3) = (f(t0 * (1.0 + 1e-4)), f(t0 * (1.0 + 1e-3)), f(t0 * (1.0 - 1e-4)));
             if f1 != 0.0 && (80.0..120.0).contains(&(f2 / f1)) && (0.8..1.2).contains(&(f3 / f1)) {
                 out.push(Root {
@@ -94,25 +132,6 @@ fn continued(c: &Coeffs, n: u32, parity: Parity, f: Freq, last: &Cell<Option<[C6
         }
         Err(_) => f64::NAN,
     }
-}
-
-fn push_zeros<F: Fn(f64) -> f64>(
-    f: &F,
-    grid: &[f64],
-    opts: ScanOptions,
-    parity: Parity,
-    out: &mut Vec<Root>,
-) -> Result<(), ShellError> {
-    for cr in bracket::scan(f, grid, opts)? {
-        if let Crossing::Zero(z) = cr {
-            out.push(Root {
-                wbar: z.x,
-                parity,
-                at_zero: false,
-            });
-        }
-    }
-    Ok(())
 }
 
 /// Validate inputs common to the spectrum functions.
@@ -150,14 +169,10 @@ pub(crate) fn spectrum_with_shapes(
     faer::set_global_parallelism(faer::Par::Seq);
     let c = Coeffs::new(p, speed_rad_s);
     let wmax = 2.0 * PI * fmax_hz / c.omega_c;
-    let jobs: Vec<(u32, Parity)> = ns
-        .iter()
-        .flat_map(|&n| [(n, Parity::Symmetric), (n, Parity::Antisymmetric)])
-        .collect();
-    let per_job: Vec<Result<Vec<(ShellMode, ModeShape)>, ShellError>> = jobs
+    let per_job: Vec<Result<Vec<(ShellMode, ModeShape)>, ShellError>> = ns
         .par_iter()
-        .map(|&(n, parity)| {
-            let roots = roots_of(&c, n, parity, wmax)?;
+        .map(|&n| {
+            let roots = roots_of(&c, n, wmax)?;
             roots.iter().map(|r| describe(p, &c, n, *r, speed_rad_s)).collect()
         })
         .collect();
