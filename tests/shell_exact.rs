@@ -356,7 +356,7 @@ proptest! {
     }
 
     #[test]
-    fn mode_shapes_satisfy_the_free_edge_conditions((p, speed) in arb_shell(), n in 1u32..10) {
+    fn mode_shapes_satisfy_the_free_edge_conditions((p, speed) in arb_shell(), n in 0u32..10) {
         let modes = spectrum(&p, &[n], speed, 800.0).unwrap();
         for m in modes.iter().filter(|m| m.kind != Kind::Rigid) {
             let s = ModeShape::new(&p, m.n, m.parity, speed, m.omega_rad_s).unwrap();

@@ -9,6 +9,9 @@ use serde::Serialize;
 
 /// Points used for normalisation and energy quadrature along the length.
 const QUAD_POINTS: usize = 51;
+/// Points along the length at which the force level of a mode is taken (see
+/// [`ModeShape::edge_residual`]).
+const FORCE_POINTS: usize = 11;
 
 /// A mode shape: Σ_r C_r (U_r, V_r, W_r)(ξ) over the four root pairs of one parity.
 #[derive(Debug, Clone)]
@@ -93,13 +96,12 @@ impl ModeShape {
         let row_max = row_abs.map(|m| if m.max(floor) > 0.0 { 1.0 / m.max(floor) } else { 1.0 });
         let m = linalg::mat_from_fn(4, 4, |i, j| b[i][j] * row_max[i]);
         let (v, cond) = linalg::null_vector(&m)?;
-        let v: [C64; 4] = std::array::from_fn(|j| v[j]);
         let mut shape = ModeShape {
             c,
             n,
             parity,
             roots,
-            coef: v,
+            coef: std::array::from_fn(|j| v[j]),
             radius: p.radius,
             omega_rad_s,
             boundary_conditioning: cond,
@@ -192,30 +194,61 @@ impl ModeShape {
         out
     }
 
-    /// Largest relative residual of the four free-edge conditions at x = ±L/2: |R| divided by
-    /// the sum of the magnitudes of the terms of R (at least 1e-3 of the largest such sum
-    /// and of the displacement amplitude at the edge).
+    /// Largest relative residual of the four free-edge conditions at x = ±L/2.
+    ///
+    /// Each residual |R_k| is divided by the size of what cancels in it: the larger of the sum
+    /// of the magnitudes of its terms and the sum of the magnitudes of the four root-pair
+    /// contributions C_r R_k(column r). The root-pair sum matters where a condition has a
+    /// single term: at n = 0 the shear condition is W‴ = 0, whose term measure is |W‴| itself,
+    /// while the pairs it cancels between are of size |α|³|W|.
+    ///
+    /// A condition can be small for the mode as a whole (the shear force of a torsion mode, or
+    /// T_xφ of a torsion-free n = 0 mode, which vanishes identically), and at a free edge every
+    /// resultant is small. Its size is therefore at least 1e-3 of the force level of the mode:
+    /// the largest term of any of the four resultants anywhere along the length, compared in
+    /// physical units — the nondimensional rows N_x, M_x, V_xz, T_xφ are forces per length in
+    /// units of K/a times 1, β, β and (1 − μ)/2 (M_x taken per radius) — and at least the
+    /// membrane force K|u|/a of the displacement amplitude, for modes whose resultants all
+    /// vanish.
     pub fn edge_residual(&self) -> f64 {
         let l = self.c.half_len;
+        let weight = [1.0, self.c.beta, self.c.beta, 0.5 * (1.0 - self.c.mu)];
+        let abs_c = Coeffs {
+            mu: self.c.mu.abs(),
+            e3: self.c.e3.abs(),
+            e4: self.c.e4.abs(),
+            e1: self.c.e1.abs(),
+            ..self.c
+        };
+        // The force level of the mode: the largest weighted term of the four resultants along
+        // the length (they all vanish at a free edge). Where every resultant vanishes
+        // identically (the α = 0 torsion mode V = const at n = 0), the membrane force K|u|/a of
+        // the displacement amplitude sets the scale.
+        let mut largest_force = 0.0f64;
+        for xi in self.grid(FORCE_POINTS) {
+            let st = self.state(xi);
+            let terms = term_magnitudes(&abs_c, self.n, &st.map(|z| C64::new(z.norm(), 0.0)));
+            let amplitude = [st[0], st[2], st[4]].iter().map(|z| z.norm()).fold(0.0, f64::max);
+            largest_force = (0..4)
+                .map(|k| weight[k] * terms[k])
+                .fold(largest_force.max(amplitude), f64::max);
+        }
         let mut worst = 0.0f64;
         for xi in [-l, l] {
             let st = self.state(xi);
             let r = edge_resultants(&self.c, self.n, &st);
-            let abs_st = st.map(|z| C64::new(z.norm(), 0.0));
-            let abs_c = Coeffs {
-                mu: self.c.mu.abs(),
-                e3: self.c.e3.abs(),
-                e4: self.c.e4.abs(),
-                e1: self.c.e1.abs(),
-                ..self.c
-            };
-            let scale = term_magnitudes(&abs_c, self.n, &abs_st);
-            // A condition whose terms all vanish identically (e.g. T_xφ of a torsion-free n = 0
-            // mode) is measured against the other conditions' scale.
-            let amplitude = [st[0], st[2], st[4]].iter().map(|z| z.norm()).fold(0.0, f64::max);
-            let floor = 1e-3 * scale.iter().copied().fold(amplitude, f64::max);
+            let mut pairs = [0.0f64; 4];
             for k in 0..4 {
-                let s = scale[k].max(floor);
+                let col =
+                    column_state(self.roots.alpha[k], &self.roots.vec[k], self.parity, xi, l).map(|z| z * self.coef[k]);
+                for (acc, z) in pairs.iter_mut().zip(edge_resultants(&self.c, self.n, &col)) {
+                    *acc += z.norm();
+                }
+            }
+            let terms = term_magnitudes(&abs_c, self.n, &st.map(|z| C64::new(z.norm(), 0.0)));
+            let size: [f64; 4] = std::array::from_fn(|k| terms[k].max(pairs[k]));
+            for k in 0..4 {
+                let s = size[k].max(1e-3 * largest_force / weight[k]);
                 if s > 0.0 {
                     worst = worst.max(r[k].norm() / s);
                 }
@@ -264,4 +297,34 @@ fn term_magnitudes(c: &Coeffs, n: u32, st: &[C64; 8]) -> [f64; 4] {
         a(7) + a(5) * ((2.0 - c.mu).abs() * nn * nn + c.e3) + a(3) * nn,
         a(0) * nn + a(3) * (1.0 + c.beta + c.e4) + a(5) * 2.0 * c.beta * nn,
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shell::{spectrum, EdgeConditions, Kind};
+
+    /// The residual measure is not blind: a shape 1e-7 away from the null vector of B (one
+    /// root-pair coefficient perturbed) fails the 1e-8 bound that the exact shapes meet with
+    /// a wide margin, for bending and in-plane modes, n = 0 (torsion and axisymmetric) and
+    /// n ≥ 1.
+    #[test]
+    fn edge_residual_detects_a_perturbed_shape() {
+        let p = ShellParams::tyre_like(EdgeConditions::Natural);
+        for (n, speed) in [(0u32, 0.0), (0, 80.0), (3, 80.0), (9, 0.0)] {
+            let modes = spectrum(&p, &[n], speed, 900.0).unwrap();
+            let modes: Vec<_> = modes.iter().filter(|m| m.kind != Kind::Rigid).collect();
+            assert!(modes.len() >= 3, "n={n}: {modes:?}");
+            for m in modes {
+                let mut s = ModeShape::new(&p, n, m.parity, speed, m.omega_rad_s).unwrap();
+                assert!(s.edge_residual() <= 1e-10, "{m:?}: {}", s.edge_residual());
+                let big = (0..4)
+                    .max_by(|&i, &j| s.coef[i].norm().total_cmp(&s.coef[j].norm()))
+                    .unwrap();
+                let small = (big + 1) % 4;
+                s.coef[small] += s.coef[big] * 1e-7;
+                assert!(s.edge_residual() > 1e-8, "{m:?}: perturbed {}", s.edge_residual());
+            }
+        }
+    }
 }
