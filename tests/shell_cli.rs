@@ -89,6 +89,7 @@ fn verify_agrees_with_ritz() {
         assert!(c["verification"]["mismatches"].as_array().unwrap().is_empty());
         assert!(c["verification"]["max_rel_diff"].as_f64().unwrap() < 1e-5);
         assert!(c["verification"]["compared"].as_u64().unwrap() > 10);
+        assert!(c["verification"]["recovered"].as_array().unwrap().is_empty());
     }
     assert!(String::from_utf8_lossy(&out.get_output().stderr).contains("agree with Rayleigh-Ritz"));
 }
@@ -209,4 +210,50 @@ fn bad_input_is_reported_with_field_value_and_range() {
     fails_with(&["shell", "modes", "--fmax=-5"], "--fmax");
     fails_with(&["shell", "campbell", "--speed-range", "0:200"], "--speed-range");
     fails_with(&["shell", "modes", "--speeds", "0,inf"], "--speeds");
+}
+
+#[test]
+fn verify_reports_complex_eigenvalues_of_the_paper_form() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("flutter.toml");
+    std::fs::write(
+        &path,
+        r#"name = "paper form with axial tension"
+[shell]
+radius = 0.3546
+thickness = 0.0011
+length = 0.8558
+poisson_ratio = 0.2074
+density = 1200.0
+youngs_modulus = 0.5e9
+foundation_radial = 66724.0
+foundation_tangential = 15751.0
+pressure = 4362.0
+axial_tension = 5115.0
+"#,
+    )
+    .unwrap();
+    let out = tirevib()
+        .args(["shell", "modes", "--tire", path.to_str().unwrap()])
+        .args(["--n", "4", "--speeds", "34.2", "--verify", "--format", "json"])
+        .assert()
+        .success();
+    let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    let check = &v["verify"][0]["verification"];
+    let cm = check["complex_modes"].as_array().unwrap();
+    assert!(!cm.is_empty(), "{check}");
+    for key in [
+        "n",
+        "parity",
+        "omega_rad_s",
+        "omega_im_rad_s",
+        "f_hz",
+        "ritz_omega_rad_s",
+        "ritz_omega_im_rad_s",
+    ] {
+        assert!(cm[0].get(key).is_some(), "{key} missing: {}", cm[0]);
+    }
+    assert!(cm.iter().any(|c| (c["f_hz"].as_f64().unwrap() - 887.48).abs() < 0.05));
+    let err = String::from_utf8_lossy(&out.get_output().stderr);
+    assert!(err.contains("complex eigenvalue pair"), "{err}");
 }

@@ -105,3 +105,119 @@ fn tyre_like_shell_same_modes_as_ritz_both_edge_forms() {
         assert!(total > 50, "{edges:?}: {total}");
     }
 }
+
+/// `verify` recovers a mode the scan did not report: remove one mode from the exact spectrum
+/// (forward, backward, and standing, bending and in-plane) and the Ritz bracket must bring it
+/// back with the same frequency, labels and place in the list.
+#[test]
+fn verify_recovers_a_removed_mode_from_its_ritz_bracket() {
+    use tirevib::shell::{verify, Kind};
+    let p = example();
+    let mut cases = 0;
+    for (ns, speed, pick) in [
+        (vec![3u32], 100.0, Direction::Forward),
+        (vec![3], 100.0, Direction::Backward),
+        (vec![0, 9], 0.0, Direction::Standing),
+        (vec![0], 150.0, Direction::Standing),
+    ] {
+        let full = spectrum(&p, &ns, speed, 1500.0).unwrap();
+        for kind in [Kind::Bending, Kind::InPlane] {
+            let Some(k) = full.iter().rposition(|m| m.direction == pick && m.kind == kind) else {
+                continue;
+            };
+            let mut modes = full.clone();
+            let removed = modes.remove(k);
+            cases += 1;
+            let v = verify(&p, &mut modes, &ns, speed, 1500.0).unwrap();
+            assert!(v.mismatches.is_empty(), "{:?}", v.mismatches);
+            assert_eq!(v.recovered.len(), 1, "{removed:?}: {:?}", v.recovered);
+            let r = &v.recovered[0];
+            assert_eq!((r.n, r.parity), (removed.n, removed.parity));
+            assert!(
+                (r.f_hz - removed.f_hz).abs() <= 1e-12 * removed.f_hz,
+                "{r:?} vs {removed:?}"
+            );
+            assert!((r.ritz_hz.abs() - removed.f_hz).abs() <= 1e-5 * removed.f_hz);
+            assert_eq!(modes.len(), full.len());
+            for (a, b) in modes.iter().zip(&full) {
+                assert_eq!(
+                    (a.n, a.m, a.parity, a.direction, a.kind),
+                    (b.n, b.m, b.parity, b.direction, b.kind)
+                );
+                assert!((a.f_hz - b.f_hz).abs() <= 1e-12 * b.f_hz.max(1.0));
+            }
+        }
+    }
+    assert!(cases >= 7, "{cases} cases");
+    // Nothing removed: nothing recovered.
+    let mut modes = spectrum(&p, &[5], 200.0, 1500.0).unwrap();
+    let v = verify(&p, &mut modes, &[5], 200.0, 1500.0).unwrap();
+    assert!(v.recovered.is_empty() && v.mismatches.is_empty() && v.compared > 10);
+    // The modes of another speed are refused rather than mislabelled.
+    let mut mixed = spectrum(&p, &[5], 0.0, 600.0).unwrap();
+    mixed.extend(spectrum(&p, &[5], 100.0, 600.0).unwrap());
+    assert!(verify(&p, &mut mixed, &[5], 100.0, 600.0).is_err());
+}
+
+/// The paper's edge conditions with N_x,i ≠ 0 are not self-adjoint: this shell has a complex
+/// pair near 887.48 ± 0.38i Hz (n = 4, antisymmetric, 34.2 rad/s). `verify` refines the Ritz
+/// estimate on the exact characteristic function: the exact zero agrees with Ritz to 1e-5,
+/// is a zero to round-off, and its conjugate is one too. The natural (self-adjoint) form of
+/// the same shell has no complex eigenvalue.
+#[test]
+fn verify_refines_complex_eigenvalues_of_the_paper_form() {
+    use tirevib::shell::charfn::characteristic;
+    use tirevib::shell::coeffs::{Coeffs, Freq};
+    use tirevib::shell::{verify, Parity};
+    let p = ShellParams {
+        radius: 0.3546,
+        thickness: 0.0011,
+        length: 0.8558,
+        poisson_ratio: 0.2074,
+        density: 1200.0,
+        youngs_modulus: 0.5e9,
+        foundation_radial: 66724.0,
+        foundation_tangential: 15751.0,
+        pressure: 4362.0,
+        axial_tension: 5115.0,
+        edge_conditions: EdgeConditions::Paper,
+    };
+    let speed = 34.2;
+    let mut modes = spectrum(&p, &[4], speed, 1500.0).unwrap();
+    let v = verify(&p, &mut modes, &[4], speed, 1500.0).unwrap();
+    assert!(v.mismatches.is_empty(), "{:?}", v.mismatches);
+    let cm: Vec<_> = v
+        .complex_modes
+        .iter()
+        .filter(|c| (c.f_hz - 887.48).abs() < 0.05)
+        .collect();
+    assert_eq!(cm.len(), 1, "{:?}", v.complex_modes);
+    let cm = cm[0];
+    assert_eq!(cm.parity, Parity::Antisymmetric);
+    assert!((cm.omega_im_rad_s / (2.0 * PI) - 0.384).abs() < 0.01, "{cm:?}");
+    let d = (cm.omega_rad_s - cm.ritz_omega_rad_s).hypot(cm.omega_im_rad_s - cm.ritz_omega_im_rad_s);
+    assert!(d <= 1e-5 * cm.omega_rad_s.abs(), "{cm:?}");
+    let c = Coeffs::new(&p, speed);
+    let f = |re: f64, im: f64| {
+        let w = tirevib::numerics::C64::new(re, im) / c.omega_c;
+        characteristic(&c, 4, Parity::Antisymmetric, Freq::complex(&c, w))
+            .unwrap()
+            .0
+            .norm()
+    };
+    let (re, im) = (cm.omega_rad_s, cm.omega_im_rad_s);
+    let nearby = f(re + 1e-3 * im, im);
+    for s in [1.0, -1.0] {
+        assert!(f(re, s * im) <= 1e-8 * nearby, "F = {} vs {nearby}", f(re, s * im));
+    }
+    let natural = ShellParams {
+        edge_conditions: EdgeConditions::Natural,
+        ..p
+    };
+    let mut modes = spectrum(&natural, &[4], speed, 1500.0).unwrap();
+    let v = verify(&natural, &mut modes, &[4], speed, 1500.0).unwrap();
+    assert!(
+        v.mismatches.is_empty() && v.complex_ritz == 0 && v.complex_modes.is_empty(),
+        "{v:?}"
+    );
+}

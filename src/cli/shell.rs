@@ -156,18 +156,32 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
             let mut modes = Vec::new();
             let mut checks = Vec::new();
             for &s in &speeds {
-                let m = shell::spectrum(params, &ns, s, a.fmax)?;
+                let mut m = shell::spectrum(params, &ns, s, a.fmax)?;
                 if a.verify {
-                    let v = shell::verify(params, &m, &ns, s, a.fmax)?;
+                    let v = shell::verify(params, &mut m, &ns, s, a.fmax)?;
                     if !v.mismatches.is_empty() {
                         return Err(ShellError::VerifyFailed {
                             details: v.mismatches.join("; "),
                         }
                         .into());
                     }
+                    for r in &v.recovered {
+                        eprintln!(
+                            "warning: n={} {} mode at {:.6} Hz was missed by the scan and recovered from the Ritz bracket at {:.6} Hz",
+                            r.n, r.parity, r.f_hz, r.ritz_hz
+                        );
+                    }
+                    for cm in &v.complex_modes {
+                        eprintln!(
+                            "warning: n={} {} has a complex eigenvalue pair {:.6} ± {:.6}i rad/s ({:.4} Hz, growth rate {:.4} 1/s): the paper's edge conditions are not self-adjoint with axial_tension != 0",
+                            cm.n, cm.parity, cm.omega_rad_s, cm.omega_im_rad_s, cm.f_hz, cm.omega_im_rad_s
+                        );
+                    }
                     eprintln!(
-                        "verified at {s} rad/s: {} modes agree with Rayleigh-Ritz (max relative difference {:.1e})",
-                        v.compared, v.max_rel_diff
+                        "verified at {s} rad/s: {} modes agree with Rayleigh-Ritz (max relative difference {:.1e}, {} recovered)",
+                        v.compared,
+                        v.max_rel_diff,
+                        v.recovered.len()
                     );
                     checks.push(serde_json::json!({ "speed_rad_s": s, "verification": v }));
                 }

@@ -87,6 +87,14 @@ impl Freq {
         }
     }
 
+    /// Complex w̄ (a complex eigenvalue of the non-self-adjoint paper form): λ = w̄², g = ō w̄.
+    pub fn complex(c: &Coeffs, wbar: C64) -> Self {
+        Freq {
+            lambda: wbar * wbar,
+            g: wbar * c.o,
+        }
+    }
+
     /// From λ (possibly negative): w̄ = √λ (principal), g = ō w̄.
     pub fn from_lambda(c: &Coeffs, lambda: f64) -> Self {
         let w = C64::new(lambda, 0.0).sqrt();

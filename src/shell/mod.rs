@@ -49,7 +49,7 @@ pub use campbell::{campbell, CampbellPoint};
 pub use params::{EdgeConditions, ShellParams};
 pub use shape::{EnergyShares, FieldPoint, ModeShape, ShapePoint};
 pub use spectrum::spectrum;
-pub use verify::{verify, Verification};
+pub use verify::{verify, ComplexMode, Recovered, Verification};
 
 use crate::numerics::NumericsError;
 use crate::tyre::InputError;

@@ -1,7 +1,7 @@
 //! Natural frequencies: coarse sign-change scan of the real characteristic function, Brent
 //! refinement, explicit rigid-mode test at ω = 0, labels.
 
-use super::charfn::{characteristic_of, characteristic_with_guess, RootSet};
+use super::charfn::{characteristic, characteristic_of, characteristic_with_guess, RootSet};
 use super::coeffs::{Coeffs, Freq};
 use super::shape::ModeShape;
 use super::{Direction, Kind, Parity, ShellError, ShellMode, ShellParams};
@@ -34,12 +34,9 @@ fn is_even(c: &Coeffs, n: u32) -> bool {
     c.o == 0.0 || n == 0
 }
 
-/// Signed w̄ of every zero of wave number n, both parities, in |w̄| ≤ wmax.
-///
-/// Both parities are scanned on one grid: the roots and null vectors at a grid point are
-/// computed once and serve both characteristic functions.
-fn roots_of(c: &Coeffs, n: u32, wmax: f64) -> Result<Vec<Root>, ShellError> {
-    let opts = ScanOptions {
+/// Scan options of the spectrum and of [`zeros_near`].
+fn scan_options() -> ScanOptions {
+    ScanOptions {
         // Converge to round-off: mode shapes are built at these frequencies, and the edge
         // residual of near-torsion n = 0 modes is sensitive to ω at the 1e-15 level.
         brent: BrentOptions {
@@ -48,18 +45,29 @@ fn roots_of(c: &Coeffs, n: u32, wmax: f64) -> Result<Vec<Root>, ShellError> {
             max_iter: 200,
         },
         ..ScanOptions::default()
-    };
+    }
+}
+
+/// The trial frequency at scan abscissa t: t = w̄, except for the even problems, which scan
+/// the signed variable t with λ = t|t| — a sign change across t = 0 is then a zero at λ = 0
+/// (rigid-body mode: a double zero in ω, invisible to an ω scan).
+fn scan_freq(c: &Coeffs, n: u32, t: f64) -> Freq {
+    if is_even(c, n) {
+        Freq::from_lambda(c, t * t.abs())
+    } else {
+        Freq::real(c, t)
+    }
+}
+
+/// Signed w̄ of every zero of wave number n, both parities, in |w̄| ≤ wmax.
+///
+/// Both parities are scanned on one grid: the roots and null vectors at a grid point are
+/// computed once and serve both characteristic functions.
+fn roots_of(c: &Coeffs, n: u32, wmax: f64) -> Result<Vec<Root>, ShellError> {
+    let opts = scan_options();
     let npts = ((wmax * GRID_PER_UNIT) as usize).max(MIN_GRID);
     let even = is_even(c, n);
-    // The even problems scan the signed variable t with λ = t|t|: a sign change across t = 0
-    // is a zero at λ = 0 (rigid-body mode: a double zero in ω, invisible to an ω scan).
-    let freq = |t: f64| {
-        if even {
-            Freq::from_lambda(c, t * t.abs())
-        } else {
-            Freq::real(c, t)
-        }
-    };
+    let freq = |t: f64| scan_freq(c, n, t);
     let grid = if even {
         bracket::linspace(RIGID_WBAR, wmax, npts)
     } else {
@@ -134,6 +142,85 @@ fn continued(c: &Coeffs, n: u32, parity: Parity, f: Freq, last: &Cell<Option<[C6
     }
 }
 
+/// Zeros of F for (n, parity) within `cells` cells of the spectrum's scan grid of w̄₀
+/// (w̄ = ω/ω_c), on a local grid [`LOCAL_GRID`] times finer, with the same refinement of
+/// hidden pairs: recovers a mode the scan missed, given an estimate w̄₀ of it (a Ritz
+/// eigenvalue). For the even problems only |w̄| matters and the zeros are returned as w̄ ≥ 0.
+pub(crate) fn zeros_near(c: &Coeffs, n: u32, parity: Parity, wbar0: f64, cells: f64) -> Result<Vec<f64>, ShellError> {
+    let half_width = cells / GRID_PER_UNIT;
+    let center = if is_even(c, n) { wbar0.abs() } else { wbar0 };
+    let (lo, hi) = (center - half_width, center + half_width);
+    let lo = if is_even(c, n) { lo.max(RIGID_WBAR) } else { lo };
+    if hi <= lo {
+        return Ok(Vec::new());
+    }
+    let last = Cell::new(None);
+    let f = |t: f64| continued(c, n, parity, scan_freq(c, n, t), &last);
+    let npts = ((hi - lo) * GRID_PER_UNIT * LOCAL_GRID as f64) as usize;
+    let grid = bracket::linspace(lo, hi, npts.clamp(MIN_GRID, 100_000));
+    Ok(bracket::zeros(&bracket::scan(f, &grid, scan_options())?))
+}
+
+/// A complex zero of F for (n, parity) — F is an entire function of ω — by the secant method
+/// from the estimate w̄₀ (a complex Ritz eigenvalue), to round-off. `None` if the iteration
+/// does not converge within 1e-3 relative of w̄₀.
+pub(crate) fn complex_zero_near(c: &Coeffs, n: u32, parity: Parity, wbar0: C64) -> Option<C64> {
+    let f = |w: C64| characteristic(c, n, parity, Freq::complex(c, w)).ok().map(|(v, _)| v);
+    let (mut w0, mut w1) = (wbar0, wbar0 * (1.0 + 1e-7));
+    let (mut f0, mut f1) = (f(w0)?, f(w1)?);
+    for _ in 0..60 {
+        if f1.norm_sqr() == 0.0 {
+            break;
+        }
+        let den = f1 - f0;
+        if den.norm_sqr() == 0.0 {
+            return None;
+        }
+        let w2 = w1 - f1 * (w1 - w0) / den;
+        (w0, f0) = (w1, f1);
+        w1 = w2;
+        f1 = f(w1)?;
+        if (w1 - w0).norm() <= 4.0 * f64::EPSILON * w1.norm() {
+            break;
+        }
+    }
+    let converged = (w1 - w0).norm() <= 1e-12 * w1.norm() || f1.norm_sqr() == 0.0;
+    (converged && (w1 - wbar0).norm() <= 1e-3 * wbar0.norm()).then_some(w1)
+}
+
+/// Refinement factor of [`zeros_near`] over the spectrum's grid.
+const LOCAL_GRID: usize = 64;
+
+/// The labelled mode (except m) at a zero w̄ of F for (n, parity) found by [`zeros_near`].
+pub(crate) fn mode_at(
+    p: &ShellParams,
+    c: &Coeffs,
+    n: u32,
+    parity: Parity,
+    wbar: f64,
+    speed: f64,
+) -> Result<ShellMode, ShellError> {
+    let root = Root {
+        wbar,
+        parity,
+        at_zero: false,
+    };
+    Ok(describe(p, c, n, root, speed)?.0)
+}
+
+/// Label m and sort a spectrum of one speed (see [`spectrum`]).
+pub(crate) fn label_and_sort(modes: &mut [ShellMode]) {
+    label_m(modes);
+    modes.sort_by(spectrum_order);
+}
+
+/// The order of a spectrum: by n, direction, parity, then frequency.
+fn spectrum_order(a: &ShellMode, b: &ShellMode) -> std::cmp::Ordering {
+    (a.n, a.direction as u8, a.parity as u8)
+        .cmp(&(b.n, b.direction as u8, b.parity as u8))
+        .then(a.f_hz.total_cmp(&b.f_hz))
+}
+
 /// Validate inputs common to the spectrum functions.
 pub(crate) fn check_inputs(p: &ShellParams, ns: &[u32], speed: f64, fmax_hz: f64) -> Result<(), ShellError> {
     p.validate()?;
@@ -183,11 +270,7 @@ pub(crate) fn spectrum_with_shapes(
     let (mut modes, shapes): (Vec<ShellMode>, Vec<ModeShape>) = all.into_iter().unzip();
     label_m(&mut modes);
     let mut out: Vec<(ShellMode, ModeShape)> = modes.into_iter().zip(shapes).collect();
-    out.sort_by(|(a, _), (b, _)| {
-        (a.n, a.direction as u8, a.parity as u8)
-            .cmp(&(b.n, b.direction as u8, b.parity as u8))
-            .then(a.f_hz.total_cmp(&b.f_hz))
-    });
+    out.sort_by(|(a, _), (b, _)| spectrum_order(a, b));
     Ok(out)
 }
 
@@ -256,7 +339,7 @@ fn bending_family(m: &ShellMode) -> bool {
 /// get −1, 1, 3, … and antisymmetric 0, 2, 4, … (the paper's convention, m + 1 axial nodes of
 /// W for the bending family). In-plane modes are numbered the same way in their own family, so
 /// the bending labels do not shift where an in-plane branch crosses.
-pub(crate) fn label_m(modes: &mut [ShellMode]) {
+fn label_m(modes: &mut [ShellMode]) {
     let mut idx: Vec<usize> = (0..modes.len()).collect();
     idx.sort_by(|&i, &j| {
         let (a, b) = (&modes[i], &modes[j]);
