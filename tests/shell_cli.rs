@@ -256,4 +256,20 @@ axial_tension = 5115.0
     assert!(cm.iter().any(|c| (c["f_hz"].as_f64().unwrap() - 887.48).abs() < 0.05));
     let err = String::from_utf8_lossy(&out.get_output().stderr);
     assert!(err.contains("complex eigenvalue pair"), "{err}");
+    // Without --verify the user is told that complex eigenvalues are not searched for.
+    let out = tirevib()
+        .args([
+            "shell",
+            "modes",
+            "--tire",
+            path.to_str().unwrap(),
+            "--n",
+            "4",
+            "--speeds",
+            "34.2",
+        ])
+        .assert()
+        .success();
+    let err = String::from_utf8_lossy(&out.get_output().stderr);
+    assert!(err.contains("not self-adjoint") && err.contains("--verify"), "{err}");
 }

@@ -144,6 +144,19 @@ pub fn find_mode(p: &ShellParams, a: &ShapeArgs) -> Result<ShellMode, ShellError
         })
 }
 
+/// The printed edge conditions with N_x,i ≠ 0 are not self-adjoint: complex eigenvalues
+/// (flutter) are possible, and only `modes --verify` finds them.
+fn note_non_self_adjoint(p: &shell::ShellParams) {
+    if p.edge_conditions == shell::EdgeConditions::Paper && p.axial_tension != 0.0 {
+        eprintln!(
+            "note: edge_conditions = \"paper\" with axial_tension = {} N/m is not self-adjoint; \
+             only real natural frequencies are listed — run `shell modes --verify` to find complex \
+             eigenvalues (flutter)",
+            p.axial_tension
+        );
+    }
+}
+
 pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
     match cmd {
         ShellCommand::Modes(a) => {
@@ -153,6 +166,9 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
             let speeds = parse_f64_list("--speeds", &a.speeds)?;
             check_each("--speeds", &speeds, -1e4, 1e4, "rad/s")?;
             check_fmax(a.fmax)?;
+            if !a.verify {
+                note_non_self_adjoint(params);
+            }
             let mut modes = Vec::new();
             let mut checks = Vec::new();
             for &s in &speeds {
@@ -249,6 +265,7 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
             let speeds = parse_range("--speed-range", &a.speed_range)?;
             check_each("--speed-range", &speeds, -1e4, 1e4, "rad/s")?;
             check_fmax(a.fmax)?;
+            note_non_self_adjoint(params);
             let pts = shell::campbell(params, &ns, &speeds, a.fmax)?;
             let extra = serde_json::json!({ "tyre": tyre.name, "edge_conditions": params.edge_conditions });
             emit(
