@@ -1,5 +1,5 @@
 //! The crate's error type. Each model has its own small error enum (for example
-//! [`crate::ring::RingError`]); they and the input/numerics errors convert into [`Error`], which
+//! [`crate::ring::RingError`]); they and the input/numerics errors convert into [`Error`](enum@Error), which
 //! the command line prints as one line.
 
 use crate::numerics::NumericsError;

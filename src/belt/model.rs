@@ -13,7 +13,7 @@ pub struct BeltConstants {
     pub radius: f64,
     pub mass: f64,
     pub pressure: f64,
-    /// Rotation speed Ω [rad/s].
+    /// Rotation speed Ω \[rad/s\].
     pub speed: f64,
     pub a11: C64,
     pub a22: C64,
@@ -77,7 +77,7 @@ fn damped(v: f64, eta: f64) -> C64 {
 }
 
 impl BeltModel {
-    /// Build the model at rotation speed `speed` [rad/s]. The parameters must have been
+    /// Build the model at rotation speed `speed` \[rad/s\]. The parameters must have been
     /// validated; the sidewall arc must exist (Eq 72).
     pub fn new(b: &BeltParams, s: &SidewallParams, speed: f64) -> Result<Self, BeltError> {
         if !speed.is_finite() {
@@ -120,7 +120,7 @@ impl BeltModel {
         Ok(Self { belt, sidewall })
     }
 
-    /// The coefficients of A and B at wave number `n` and angular frequency `w` [rad/s].
+    /// The coefficients of A and B at wave number `n` and angular frequency `w` \[rad/s\].
     pub fn coefficients(&self, n: f64, w: f64) -> Coefficients {
         let c = &self.belt;
         let r = c.radius;

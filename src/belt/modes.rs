@@ -25,7 +25,7 @@
 use super::model::Coefficients;
 use crate::numerics::{quartic, NumericsError, C64};
 
-/// Exponents and eigenvectors: column j of Φ is `phi[j]`, with ĝ ∝ `phi[j]` e^{s[j] l}.
+/// Exponents and eigenvectors: column j of Φ is `phi[j]`, with ĝ ∝ `phi[j]` e^{s\[j\] l}.
 #[derive(Debug, Clone, Copy)]
 pub struct Modes {
     pub s: [C64; 8],

@@ -8,20 +8,20 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct BeltParams {
-    /// Belt width b [m] (edges at l = ±b/2).
+    /// Belt width b \[m\] (edges at l = ±b/2).
     pub width: f64,
-    /// Belt radius R [m].
+    /// Belt radius R \[m\].
     pub radius: f64,
-    /// Mass per unit area M [kg/m²].
+    /// Mass per unit area M \[kg/m²\].
     pub mass_per_area: f64,
-    /// Inflation pressure p_i [Pa].
+    /// Inflation pressure p_i \[Pa\].
     pub pressure: f64,
-    /// Membrane stiffnesses [N/m].
+    /// Membrane stiffnesses \[N/m\].
     pub a11: f64,
     pub a22: f64,
     pub a12: f64,
     pub g12: f64,
-    /// Bending stiffnesses [N m].
+    /// Bending stiffnesses \[N m\].
     pub b11: f64,
     pub b22: f64,
     pub b12: f64,
@@ -32,7 +32,7 @@ pub struct BeltParams {
     /// Loss factor of b11, b22, b12, h12, t_i, s_i.
     #[serde(default)]
     pub eta_b: f64,
-    /// Mean circumferential tension t_i [N/m]; default p_i R + M Ω² R².
+    /// Mean circumferential tension t_i \[N/m\]; default p_i R + M Ω² R².
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub circumferential_tension: Option<f64>,
 }
@@ -53,18 +53,18 @@ pub enum SidewallForm {
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct SidewallParams {
-    /// Sidewall radius of curvature R_s [m].
+    /// Sidewall radius of curvature R_s \[m\].
     pub radius: f64,
-    /// Sidewall height H_s [m].
+    /// Sidewall height H_s \[m\].
     pub height: f64,
-    /// Rim displacement d_r [m].
+    /// Rim displacement d_r \[m\].
     pub rim_offset: f64,
-    /// Sidewall mass per unit belt circumference M_s l_s [kg/m].
+    /// Sidewall mass per unit belt circumference M_s l_s \[kg/m\].
     pub mass_per_length: f64,
     /// Scale factor on the sidewall mass (the paper uses 0.66).
     #[serde(default = "one")]
     pub mass_scale: f64,
-    /// Extensional stiffness a_s [N/m].
+    /// Extensional stiffness a_s \[N/m\].
     pub extensional_stiffness: f64,
     /// Loss factor of a_s.
     #[serde(default)]
@@ -72,7 +72,7 @@ pub struct SidewallParams {
     /// Loss factor of t_s.
     #[serde(default)]
     pub eta_bs: f64,
-    /// Circumferential stiffness k_θ [N/m²].
+    /// Circumferential stiffness k_θ \[N/m²\].
     pub k_theta: f64,
     /// Loss factor of k_θ.
     #[serde(default)]

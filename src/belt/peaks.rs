@@ -8,15 +8,15 @@ use serde::Serialize;
 /// One resonance peak.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Peak {
-    /// Frequency of the maximum of |Y| [Hz].
+    /// Frequency of the maximum of |Y| \[Hz\].
     pub f_hz: f64,
     /// |Y| at the maximum (m/s/N for a mobility).
     pub height: f64,
-    /// Lower half-power frequency [Hz], if |Y| falls below peak/√2 before the next minimum.
+    /// Lower half-power frequency \[Hz\], if |Y| falls below peak/√2 before the next minimum.
     pub f_lower_hz: Option<f64>,
-    /// Upper half-power frequency [Hz], likewise.
+    /// Upper half-power frequency \[Hz\], likewise.
     pub f_upper_hz: Option<f64>,
-    /// f_upper − f_lower [Hz].
+    /// f_upper − f_lower \[Hz\].
     pub bandwidth_hz: Option<f64>,
     /// Δf / f0.
     pub loss_factor: Option<f64>,

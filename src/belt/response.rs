@@ -33,7 +33,7 @@ pub struct FrequencyContext {
 }
 
 impl FrequencyContext {
-    /// Condense the sidewalls at angular frequency `omega` [rad/s].
+    /// Condense the sidewalls at angular frequency `omega` \[rad/s\].
     pub fn new(model: &BeltModel, omega: f64) -> Result<Self, BeltError> {
         let k_s = sidewall_stiffness(&model.sidewall, omega).map_err(|source| BeltError::Solve {
             n: 0,

@@ -32,7 +32,7 @@ impl Probe {
     }
 }
 
-/// The frequencies df, 2 df, …, ≤ fmax [Hz] (f = 0 is excluded: the mobility is 0 there).
+/// The frequencies df, 2 df, …, ≤ fmax \[Hz\] (f = 0 is excluded: the mobility is 0 there).
 pub fn frequency_grid(fmax: f64, df: f64) -> Vec<f64> {
     let k = (fmax / df + 1e-9).floor() as usize;
     (1..=k).map(|i| i as f64 * df).collect()
@@ -51,7 +51,7 @@ fn column(model: &BeltModel, probe: &Probe, ns: &[i64], f_hz: f64) -> Result<Vec
         .collect()
 }
 
-/// The frequency–wavenumber map: `map[i][k]` = iω ĝ(ns[i], l_r, 2π f[k]) in m/s/N.
+/// The frequency–wavenumber map: `map[i][k]` = iω ĝ(ns\[i\], l_r, 2π f\[k\]) in m/s/N.
 pub fn map(
     model: &BeltModel,
     probe: &Probe,

@@ -23,9 +23,9 @@ const CONVENTION: &str = "mobility = i*omega*g(n, l, omega), g the transform of 
 pub enum BeltCommand {
     /// Closed-form estimates of the paper, each with its equation number.
     ClosedForm(super::belt_closed::ClosedFormArgs),
-    /// Frequency–wavenumber map of the mobility iω ĝ(n, l, ω) [m/s/N].
+    /// Frequency–wavenumber map of the mobility iω ĝ(n, l, ω) \[m/s/N\].
     Map(MapArgs),
-    /// Transfer mobility at angles θ (inverse DFT over n = −N..N) [m/s/N].
+    /// Transfer mobility at angles θ (inverse DFT over n = −N..N) \[m/s/N\].
     Mobility(MobilityArgs),
     /// Resonance peaks of Fourier components: frequency, height, half-power loss factor.
     Peaks(PeaksArgs),
@@ -41,13 +41,13 @@ pub struct ResponseArgs {
     /// Highest Fourier order N (maps: n = 0..N at rest, −N..N when rotating; sums: −N..N).
     #[arg(long, default_value_t = 36)]
     pub nmax: u32,
-    /// Highest frequency [Hz].
+    /// Highest frequency \[Hz\].
     #[arg(long, default_value_t = 1000.0)]
     pub fmax: f64,
-    /// Frequency step [Hz]; the grid is df, 2 df, …, ≤ fmax.
+    /// Frequency step \[Hz\]; the grid is df, 2 df, …, ≤ fmax.
     #[arg(long, default_value_t = 1.0)]
     pub df: f64,
-    /// Rotation speed Ω [rad/s] (frequencies are then in the rotating frame).
+    /// Rotation speed Ω \[rad/s\] (frequencies are then in the rotating frame).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub speed: f64,
     /// Direction of the point force.
@@ -56,10 +56,10 @@ pub struct ResponseArgs {
     /// Direction of the response (default: the force direction).
     #[arg(long, value_enum)]
     pub response: Option<Direction>,
-    /// Axial position of the force [m from the belt centre].
+    /// Axial position of the force \[m from the belt centre\].
     #[arg(long = "force-at", default_value_t = 0.0, allow_hyphen_values = true)]
     pub force_at: f64,
-    /// Axial position of the response [m from the belt centre].
+    /// Axial position of the response \[m from the belt centre\].
     #[arg(long = "response-at", default_value_t = 0.0, allow_hyphen_values = true)]
     pub response_at: f64,
     #[command(flatten)]
@@ -76,7 +76,7 @@ pub struct MapArgs {
 pub struct MobilityArgs {
     #[command(flatten)]
     pub common: ResponseArgs,
-    /// Angles θ between force and response [deg], comma-separated.
+    /// Angles θ between force and response \[deg\], comma-separated.
     #[arg(long, default_value = "0,45,90,180", allow_hyphen_values = true)]
     pub theta: String,
 }
@@ -94,7 +94,7 @@ pub struct PeaksArgs {
 pub struct ImpulseArgs {
     #[command(flatten)]
     pub common: ResponseArgs,
-    /// Angles θ between force and response [deg], comma-separated.
+    /// Angles θ between force and response \[deg\], comma-separated.
     #[arg(long, default_value = "0", allow_hyphen_values = true)]
     pub theta: String,
 }

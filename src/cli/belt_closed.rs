@@ -15,7 +15,7 @@ pub const DEFAULT_PRESET: &str = "wrangler-fig13";
 pub struct ClosedFormArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
-    /// Sidewall angle φ_s [deg] for the symmetric-sidewall formulas (Eqs 43–48, 94); default
+    /// Sidewall angle φ_s \[deg\] for the symmetric-sidewall formulas (Eqs 43–48, 94); default
     /// (φ_b + φ_r)/2.
     #[arg(long = "phi-s", value_name = "DEG")]
     pub phi_s: Option<f64>,

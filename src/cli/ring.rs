@@ -23,7 +23,7 @@ pub enum RingCommand {
 pub struct ModesArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
-    /// Speeds Ω [rad/s], comma-separated.
+    /// Speeds Ω \[rad/s\], comma-separated.
     #[arg(long, default_value = "0,50,100")]
     pub speeds: String,
     /// Wave numbers: a range `2..8` (inclusive) or a list `2,3,5`.
@@ -54,10 +54,10 @@ pub struct ShapeArgs {
     /// Wave number s ≥ 1.
     #[arg(long, default_value_t = 2)]
     pub n: u32,
-    /// Speed Ω [rad/s].
+    /// Speed Ω \[rad/s\].
     #[arg(long, default_value_t = 0.0)]
     pub speed: f64,
-    /// Time t [s].
+    /// Time t \[s\].
     #[arg(long, default_value_t = 0.0)]
     pub time: f64,
     /// Number of angles from 0° to 360°.

@@ -13,9 +13,9 @@ use std::path::PathBuf;
 /// Default preset of the rolling commands.
 pub const DEFAULT_PRESET: &str = "input-i";
 
-/// Largest f_max accepted [Hz] (the exponentials of the free arc stay far from overflow).
+/// Largest f_max accepted \[Hz\] (the exponentials of the free arc stay far from overflow).
 const FMAX_LIMIT: f64 = 5000.0;
-/// Largest |speed| accepted [rad/s].
+/// Largest |speed| accepted \[rad/s\].
 const SPEED_LIMIT: f64 = 2000.0;
 
 #[derive(Debug, Subcommand)]
@@ -38,13 +38,13 @@ pub enum RollingCommand {
 pub struct ModesArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
-    /// Speeds Ω [rad/s], comma-separated.
+    /// Speeds Ω \[rad/s\], comma-separated.
     #[arg(long, default_value = "0,151,154", conflicts_with = "speeds_kmh")]
     pub speeds: String,
-    /// Speeds as tread speeds r Ω [km/h], comma-separated (instead of --speeds).
+    /// Speeds as tread speeds r Ω \[km/h\], comma-separated (instead of --speeds).
     #[arg(long, value_name = "LIST")]
     pub speeds_kmh: Option<String>,
-    /// Highest frequency [Hz].
+    /// Highest frequency \[Hz\].
     #[arg(long, default_value_t = 200.0)]
     pub fmax: f64,
     /// Which tyre states.
@@ -74,10 +74,10 @@ pub struct SpecialArgs {
 pub struct DiscriminantArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
-    /// Speed Ω [rad/s].
+    /// Speed Ω \[rad/s\].
     #[arg(long, default_value_t = 152.55)]
     pub speed: f64,
-    /// Highest frequency [Hz].
+    /// Highest frequency \[Hz\].
     #[arg(long, default_value_t = 200.0)]
     pub fmax: f64,
     #[command(flatten)]
@@ -88,10 +88,10 @@ pub struct DiscriminantArgs {
 pub struct CampbellArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
-    /// Speeds `start:stop:count` [rad/s].
+    /// Speeds `start:stop:count` \[rad/s\].
     #[arg(long, default_value = "0:200:401")]
     pub speed_range: String,
-    /// Highest frequency [Hz].
+    /// Highest frequency \[Hz\].
     #[arg(long, default_value_t = 200.0)]
     pub fmax: f64,
     #[command(flatten)]
@@ -102,10 +102,10 @@ pub struct CampbellArgs {
 pub struct ShapeArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
-    /// Speed Ω [rad/s].
+    /// Speed Ω \[rad/s\].
     #[arg(long)]
     pub speed: f64,
-    /// Frequency [Hz] (a natural frequency from `rolling modes`, or any value: then the shape
+    /// Frequency \[Hz\] (a natural frequency from `rolling modes`, or any value: then the shape
     /// is the best approximate solution and `bc_residual` says how far from a mode it is).
     #[arg(long)]
     pub f: f64,
@@ -128,7 +128,7 @@ pub struct IdentifyArgs {
     /// (wave number) and `f_hz` (frequency in Hz), one row per mode.
     #[arg(long, value_name = "FILE.csv")]
     pub frequencies: PathBuf,
-    /// ρr³ [kg m²] to use instead of the tyre's linear_density × radius³.
+    /// ρr³ \[kg m²\] to use instead of the tyre's linear_density × radius³.
     #[arg(long, value_name = "KG_M2")]
     pub rho_r3: Option<f64>,
     #[command(flatten)]

@@ -23,13 +23,13 @@ pub enum ShellCommand {
 pub struct ModesArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
-    /// Speeds Ω [rad/s], comma-separated.
+    /// Speeds Ω \[rad/s\], comma-separated.
     #[arg(long, default_value = "0")]
     pub speeds: String,
     /// Circumferential wave numbers: a range `0..16` (inclusive) or a list `2,3,5`.
     #[arg(long, default_value = "0..16")]
     pub n: String,
-    /// Highest rotating-frame frequency [Hz].
+    /// Highest rotating-frame frequency \[Hz\].
     #[arg(long, default_value_t = 1500.0)]
     pub fmax: f64,
     /// Check the spectrum against the independent Rayleigh–Ritz solver (fails on any
@@ -50,7 +50,7 @@ pub struct ShapeArgs {
     /// Axial index m (−1, 1, 3, … symmetric; 0, 2, 4, … antisymmetric).
     #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
     pub m: i32,
-    /// Speed Ω [rad/s].
+    /// Speed Ω \[rad/s\].
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub speed: f64,
     /// Direction (default: standing at Ω = 0 or n = 0, backward otherwise).
@@ -59,7 +59,7 @@ pub struct ShapeArgs {
     /// Select the in-plane family's m instead of the bending family's.
     #[arg(long)]
     pub in_plane: bool,
-    /// Search range for the mode [Hz].
+    /// Search range for the mode \[Hz\].
     #[arg(long, default_value_t = 3000.0)]
     pub fmax: f64,
     /// Number of axial points from −L/2 to L/2.
@@ -71,7 +71,7 @@ pub struct ShapeArgs {
     /// Angles from 0 to 2π for --field.
     #[arg(long, default_value_t = 73)]
     pub phi_points: usize,
-    /// Time t [s] for --field.
+    /// Time t \[s\] for --field.
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub time: f64,
     /// Output format (default CSV).
@@ -86,13 +86,13 @@ pub struct ShapeArgs {
 pub struct CampbellArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
-    /// Speed range start:stop:count [rad/s].
+    /// Speed range start:stop:count \[rad/s\].
     #[arg(long, default_value = "0:200:41")]
     pub speed_range: String,
     /// Circumferential wave numbers.
     #[arg(long, default_value = "0..16")]
     pub n: String,
-    /// Highest rotating-frame frequency [Hz].
+    /// Highest rotating-frame frequency \[Hz\].
     #[arg(long, default_value_t = 1500.0)]
     pub fmax: f64,
     #[command(flatten)]

@@ -5,10 +5,10 @@
 //!   error below 0.5^19/19! ≈ 2·10^{-23} relative), and the result is squared s times.
 //!   For the 4×4 and 6×6 matrices of the ODE models this is accurate to a few ulps of the
 //!   largest entry and needs no eigenvalues, so it stays valid at multiple eigenvalues.
-//! * [`compound2`] — the second additive compound A^{[2]} of an N×N matrix, of size
-//!   N(N−1)/2: if Y' = A Y then every 2×2 minor of Y obeys m' = A^{[2]} m, hence
-//!   C₂(e^{A t}) = e^{A^{[2]} t}. Computing a 2×2 minor of e^{A t} as an entry of
-//!   e^{A^{[2]} t} avoids the cancellation of forming the minor from exponentially large
+//! * [`compound2`] — the second additive compound A^{\[2\]} of an N×N matrix, of size
+//!   N(N−1)/2: if Y' = A Y then every 2×2 minor of Y obeys m' = A^{\[2\]} m, hence
+//!   C₂(e^{A t}) = e^{A^{\[2\]} t}. Computing a 2×2 minor of e^{A t} as an entry of
+//!   e^{A^{\[2\]} t} avoids the cancellation of forming the minor from exponentially large
 //!   entries (the compound-matrix method of stiff boundary-value problems).
 
 use super::C64;
@@ -94,7 +94,7 @@ pub fn pair_index(n: usize, i: usize, j: usize) -> usize {
     i * n - i * (i + 1) / 2 + (j - i - 1)
 }
 
-/// The second additive compound A^{[2]} of a 4×4 matrix (a 6×6 matrix on the pairs
+/// The second additive compound A^{\[2\]} of a 4×4 matrix (a 6×6 matrix on the pairs
 /// (0,1), (0,2), (0,3), (1,2), (1,3), (2,3)): column (k,l) is (A e_k) ∧ e_l + e_k ∧ (A e_l).
 pub fn compound2(a: &Mat<4>) -> Mat<6> {
     const N: usize = 4;

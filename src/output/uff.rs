@@ -72,7 +72,7 @@ pub struct Frf58<'a> {
     pub reference_node: i32,
     pub reference_direction: i32,
     pub ordinate: Ordinate,
-    /// Frequencies [Hz], evenly spaced.
+    /// Frequencies \[Hz\], evenly spaced.
     pub frequencies_hz: &'a [f64],
     pub values: &'a [C64],
 }

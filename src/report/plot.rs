@@ -123,7 +123,7 @@ pub struct Bode {
     pub title: String,
     /// Magnitude axis label, e.g. "|Y| [dB re 1 m/(N s)]".
     pub magnitude_label: String,
-    /// (label, frequencies [Hz], complex values).
+    /// (label, frequencies \[Hz\], complex values).
     pub curves: Vec<(String, Vec<f64>, Vec<crate::numerics::C64>)>,
 }
 
@@ -145,7 +145,7 @@ pub struct ColourMap {
     pub overlays: Vec<Series>,
 }
 
-/// One panel of a polar view: curves given as (φ [rad], r) pairs.
+/// One panel of a polar view: curves given as (φ \[rad\], r) pairs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PolarPanel {
     pub title: String,

@@ -54,7 +54,7 @@ pub fn matrix(p: &RingParams, s: u32, omega: f64, freq: f64) -> [[C64; 2]; 2] {
 /// A root of the extensible ring's quartic with its mode shape.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ExtensibleRoot {
-    /// Signed frequency p [rad/s] of `e^{i(sθ + pt)}`.
+    /// Signed frequency p \[rad/s\] of `e^{i(sθ + pt)}`.
     pub p: f64,
     /// Radial amplitude W (normalised so max(|W|, |V|) = 1).
     pub w: C64,

@@ -7,7 +7,7 @@
 
 use super::{RingError, RingParams};
 
-/// p̄² of Eq (30)/(40) [rad²/s²] for wave number `s` at speed `omega` [rad/s].
+/// p̄² of Eq (30)/(40) \[rad²/s²\] for wave number `s` at speed `omega` \[rad/s\].
 pub fn pbar_squared(p: &RingParams, s: u32, omega: f64) -> f64 {
     let s2 = (s as f64).powi(2);
     let k = p.bending_coefficient();
@@ -25,7 +25,7 @@ pub fn pbar_squared_eq30(p: &RingParams, s: u32, omega: f64) -> f64 {
         - omega.powi(2)
 }
 
-/// The standing-wave frequency p̄ [rad/s], or an error when p̄² < 0 (the speed is above the
+/// The standing-wave frequency p̄ \[rad/s\], or an error when p̄² < 0 (the speed is above the
 /// model's critical speed for this `s`).
 pub fn pbar(p: &RingParams, s: u32, omega: f64) -> Result<f64, RingError> {
     check_s(s)?;
@@ -74,7 +74,7 @@ pub fn eq28_residual(p: &RingParams, s: u32, omega: f64, freq: f64) -> f64 {
         + h * s2
 }
 
-/// The speed Ω_c [rad/s] at which p̄ reaches zero for wave number `s`:
+/// The speed Ω_c \[rad/s\] at which p̄ reaches zero for wave number `s`:
 /// `Ω_c² = (s²+1) [K s²(s²−1)² + H s²] / (s²−1)²`. `None` for s = 1 (p̄ does not depend on Ω).
 pub fn critical_speed(p: &RingParams, s: u32) -> Option<f64> {
     if s < 2 {
@@ -85,7 +85,7 @@ pub fn critical_speed(p: &RingParams, s: u32) -> Option<f64> {
     Some((num / (s2 - 1.0).powi(2)).sqrt())
 }
 
-/// The speed [rad/s] at which the backward wave stands still in the space-fixed frame
+/// The speed \[rad/s\] at which the backward wave stands still in the space-fixed frame
 /// (its fixed-frame frequency p̄ − sΩ(s²−1)/(s²+1) reaches zero): the classical critical
 /// (standing-wave) speed of a rolling tyre for wave number `s`. `None` for s = 1.
 pub fn standing_wave_speed(p: &RingParams, s: u32) -> Option<f64> {

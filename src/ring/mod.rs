@@ -75,21 +75,21 @@ pub struct RingMode {
     pub branch: &'static str,
     /// Circumferential wave number s.
     pub n: u32,
-    /// Ω [rad/s].
+    /// Ω \[rad/s\].
     pub speed_rad_s: f64,
     /// Direction of travel relative to the tyre (rotating frame).
     pub direction: Direction,
-    /// |p| / 2π: frequency seen on the rotating tyre [Hz].
+    /// |p| / 2π: frequency seen on the rotating tyre \[Hz\].
     pub f_rotating_hz: f64,
-    /// |p − sΩ| / 2π: frequency seen by a fixed observer [Hz].
+    /// |p − sΩ| / 2π: frequency seen by a fixed observer \[Hz\].
     pub f_fixed_hz: f64,
     /// Direction of travel in the space-fixed frame.
     pub direction_fixed: Direction,
-    /// p̄/2π [Hz]; for the extensible model half the difference of the pair's roots.
+    /// p̄/2π \[Hz\]; for the extensible model half the difference of the pair's roots.
     pub standing_hz: f64,
     /// Ω'/Ω: speed of the nodes of the standing wave (Eq 41) over the tyre speed.
     pub node_speed_ratio: f64,
-    /// Signed root p [rad/s] of `w = A sin(sθ + pt)`.
+    /// Signed root p \[rad/s\] of `w = A sin(sθ + pt)`.
     pub p_rad_s: f64,
 }
 
@@ -178,7 +178,7 @@ pub fn extensible_modes(params: &RingParams, s: u32, omega: f64) -> Result<[Ring
     ])
 }
 
-/// All modes for the wave numbers `ns` and speeds `speeds` [rad/s]. Speeds at which a model has
+/// All modes for the wave numbers `ns` and speeds `speeds` \[rad/s\]. Speeds at which a model has
 /// no real frequency are listed in `unstable` instead of producing NaN.
 pub fn modes(params: &RingParams, ns: &[u32], speeds: &[f64], model: RingModel) -> Result<RingModes, RingError> {
     let mut out = RingModes::default();
@@ -220,13 +220,13 @@ pub fn modes(params: &RingParams, ns: &[u32], speeds: &[f64], model: RingModel) 
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct CriticalSpeed {
     pub n: u32,
-    /// Speed at which p̄ = 0 (loss of stability of the inextensible model) [rad/s].
+    /// Speed at which p̄ = 0 (loss of stability of the inextensible model) \[rad/s\].
     pub instability_rad_s: f64,
-    /// Speed at which the backward wave is stationary in space [rad/s].
+    /// Speed at which the backward wave is stationary in space \[rad/s\].
     pub standing_wave_rad_s: f64,
-    /// The standing-wave speed as a tread speed a Ω [km/h].
+    /// The standing-wave speed as a tread speed a Ω \[km/h\].
     pub standing_wave_kmh: f64,
-    /// p̄ at rest [Hz].
+    /// p̄ at rest \[Hz\].
     pub f0_hz: f64,
 }
 
@@ -250,7 +250,7 @@ pub fn critical_speeds(params: &RingParams, ns: &[u32]) -> Vec<CriticalSpeed> {
 /// One point of a ring mode shape in the space-fixed frame.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ShapePoint {
-    /// φ [deg], space-fixed.
+    /// φ \[deg\], space-fixed.
     pub phi_deg: f64,
     /// Radial displacement w.
     pub w: f64,

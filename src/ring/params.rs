@@ -8,15 +8,15 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct RingParams {
-    /// Mean radius a [m].
+    /// Mean radius a \[m\].
     pub radius: f64,
-    /// Wall thickness h [m] (bending enters as E h³/12 per unit width).
+    /// Wall thickness h \[m\] (bending enters as E h³/12 per unit width).
     pub thickness: f64,
-    /// Density ρ [kg/m³].
+    /// Density ρ \[kg/m³\].
     pub density: f64,
-    /// Young's modulus E [Pa].
+    /// Young's modulus E \[Pa\].
     pub youngs_modulus: f64,
-    /// Inflation pressure p0 [Pa] (≥ 0).
+    /// Inflation pressure p0 \[Pa\] (≥ 0).
     pub pressure: f64,
     /// Foundation modulus k [N/m³]: pressure per unit radial deflection (≥ 0).
     pub foundation_stiffness: f64,
@@ -62,12 +62,12 @@ impl RingParams {
         Ok(())
     }
 
-    /// K = E h² / (12 ρ a⁴) [1/s²], Eq (26).
+    /// K = E h² / (12 ρ a⁴) \[1/s²\], Eq (26).
     pub fn bending_coefficient(&self) -> f64 {
         self.youngs_modulus * self.thickness.powi(2) / (12.0 * self.density * self.radius.powi(4))
     }
 
-    /// H = p0/(ρ h a) + k/(ρ h) [1/s²], Eq (26).
+    /// H = p0/(ρ h a) + k/(ρ h) \[1/s²\], Eq (26).
     pub fn support_coefficient(&self) -> f64 {
         self.pressure_coefficient() + self.foundation_coefficient()
     }

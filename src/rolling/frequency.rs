@@ -21,7 +21,7 @@
 //!
 //! Near coinciding roots the root formula is a removable 0/0; when two roots are closer than
 //! 10⁻³(1 + max|p|) F is computed instead from the compound-matrix exponential
-//! e^{A^{[2]}L} (whose (01),(23) entry is exactly M; no eigenvalues involved), so multiple
+//! e^{A^{\[2\]}L} (whose (01),(23) entry is exactly M; no eigenvalues involved), so multiple
 //! roots, including the special point of two double roots, are handled.
 
 use super::{quartic, RollingError, RollingParams};

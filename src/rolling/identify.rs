@@ -20,7 +20,7 @@ use std::f64::consts::PI;
 pub struct Measured {
     /// Circumferential wave number n ≥ 0.
     pub n: u32,
-    /// Frequency [Hz].
+    /// Frequency \[Hz\].
     pub f_hz: f64,
 }
 
@@ -30,21 +30,21 @@ pub struct Residual {
     pub n: u32,
     pub f_measured_hz: f64,
     pub f_fitted_hz: f64,
-    /// f_measured − f_fitted [Hz].
+    /// f_measured − f_fitted \[Hz\].
     pub residual_hz: f64,
 }
 
 /// The identified coefficients.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Identified {
-    /// a0, a1, a2 [N m] for the given ρr³.
+    /// a0, a1, a2 \[N m\] for the given ρr³.
     pub a: [f64; 3],
-    /// a_i/(ρr³) [1/s²], independent of ρr³.
+    /// a_i/(ρr³) \[1/s²\], independent of ρr³.
     pub a_over_rho_r3: [f64; 3],
-    /// ρr³ used [kg m²].
+    /// ρr³ used \[kg m²\].
     pub rho_r3: f64,
     pub residuals: Vec<Residual>,
-    /// RMS of the frequency residuals [Hz].
+    /// RMS of the frequency residuals \[Hz\].
     pub rms_hz: f64,
     /// Σ_i |A⁺_{ki}| for k = 0, 1, 2 (in units of a_i/m): |δ(a_k/m)| ≤ (2ε + ε²) × this when
     /// every frequency has a relative error of at most ε.

@@ -8,17 +8,17 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct RollingParams {
-    /// Stiffness coefficient a0 [N m].
+    /// Stiffness coefficient a0 \[N m\].
     pub a0: f64,
-    /// Stiffness coefficient a1 [N m].
+    /// Stiffness coefficient a1 \[N m\].
     pub a1: f64,
-    /// Stiffness coefficient a2 [N m].
+    /// Stiffness coefficient a2 \[N m\].
     pub a2: f64,
-    /// Tyre radius r [m].
+    /// Tyre radius r \[m\].
     pub radius: f64,
-    /// Linear density ρ [kg/m].
+    /// Linear density ρ \[kg/m\].
     pub linear_density: f64,
-    /// Contact-patch angle Δα = α2 − α1 [rad], in [0, 2π).
+    /// Contact-patch angle Δα = α2 − α1 \[rad\], in [0, 2π).
     pub contact_angle: f64,
 }
 
@@ -49,7 +49,7 @@ impl RollingParams {
         self.linear_density * self.radius.powi(3)
     }
 
-    /// Angular length of the free arc, L = 2π − Δα [rad].
+    /// Angular length of the free arc, L = 2π − Δα \[rad\].
     pub fn free_arc(&self) -> f64 {
         2.0 * std::f64::consts::PI - self.contact_angle
     }

@@ -27,9 +27,9 @@ const MERGE: f64 = 1e-6;
 /// One sample of a mode shape: a row of `tirevib rolling shape`.
 #[derive(Debug, Clone, Copy, Serialize, PartialEq)]
 pub struct ShapePoint {
-    /// α [rad], from −π to π (the patch, centred at α = ±π, is at both ends).
+    /// α \[rad\], from −π to π (the patch, centred at α = ±π, is at both ends).
     pub alpha_rad: f64,
-    /// α [deg].
+    /// α \[deg\].
     pub alpha_deg: f64,
     /// Whether α lies on the contact patch [α1, α2].
     pub contact: bool,

@@ -20,9 +20,9 @@ use std::f64::consts::PI;
 /// The special point of two double roots.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SpecialPoint {
-    /// ω* [rad/s].
+    /// ω* \[rad/s\].
     pub omega: f64,
-    /// Ω* [rad/s].
+    /// Ω* \[rad/s\].
     pub speed: f64,
     /// p1 = p2.
     pub p1: C64,
@@ -165,7 +165,7 @@ pub fn fourfold_root(p: &RollingParams) -> Option<f64> {
 /// One degenerate point of Remark 4 (p3 = −p1 at Ω = 0).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OppositePair {
-    /// ω [rad/s].
+    /// ω \[rad/s\].
     pub omega: f64,
     /// p1 (p3 = −p1; both double).
     pub p1: C64,

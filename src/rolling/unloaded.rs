@@ -31,7 +31,7 @@ pub struct UnloadedMode {
     /// Circumferential wave number n ≥ 0.
     pub n: u32,
     pub direction: Direction,
-    /// Angular frequency [rad/s], > 0.
+    /// Angular frequency \[rad/s\], > 0.
     pub omega: f64,
 }
 

@@ -28,7 +28,7 @@ pub struct Coeffs {
     pub o: f64,
     /// Half length in units of a: ℓ = L/(2a).
     pub half_len: f64,
-    /// ω_c = √(K/ρh)/a [rad/s].
+    /// ω_c = √(K/ρh)/a \[rad/s\].
     pub omega_c: f64,
     /// Extra edge-condition coefficients (0 for the paper's form): e1 on U′ in N_x (added to
     /// 1), e3 on W′ in V_xz, e4 on V′ in T_xφ.
@@ -38,7 +38,7 @@ pub struct Coeffs {
 }
 
 impl Coeffs {
-    /// Groups of `p` at rotation speed `speed` [rad/s].
+    /// Groups of `p` at rotation speed `speed` \[rad/s\].
     pub fn new(p: &ShellParams, speed: f64) -> Self {
         let mu = p.poisson_ratio;
         let a = p.radius;
@@ -108,7 +108,7 @@ impl Freq {
 /// Entries of the symmetric matrix as polynomials in s = α², except k12 = c12·α, k13 = μ·α.
 #[derive(Debug, Clone, Copy)]
 pub struct MatrixPoly {
-    /// k11 = k11[0] + k11[1] s.
+    /// k11 = k11\[0\] + k11\[1\] s.
     pub k11: [C64; 2],
     /// k12 = c12 α.
     pub c12: f64,
@@ -116,7 +116,7 @@ pub struct MatrixPoly {
     pub c13: f64,
     pub k22: [C64; 2],
     pub k23: [C64; 2],
-    /// k33 = k33[0] + k33[1] s + k33[2] s².
+    /// k33 = k33\[0\] + k33\[1\] s + k33\[2\] s².
     pub k33: [C64; 3],
 }
 

@@ -13,7 +13,10 @@
 //!   test in λ = ω², labels n, m, parity, direction, root type, kind.
 //! * [`shape`]: mode shapes U, V, W(x), the field u, v, w(x, φ, t), energy shares, edge
 //!   residuals.
-//! * [`campbell`]: frequencies against speed, branches tracked by MAC.
+//! * [`campbell`](mod@campbell): frequencies against speed, branches tracked by MAC.
+//! * [`ritz`]: an independent Legendre Rayleigh–Ritz solver of the same model.
+//! * [`verify`](mod@verify): the exact spectrum against Ritz at run time — missed modes
+//!   recovered from Ritz brackets, complex eigenvalues of the paper form refined exactly.
 //!
 //! ## Conventions
 //! Displacements are u = U(x) cos(nφ + ωt), v = V(x) sin(nφ + ωt), w = W(x) cos(nφ + ωt)
@@ -155,14 +158,14 @@ pub struct ShellMode {
     /// Axial index m (−1 lowest symmetric/Rayleigh, 0 lowest antisymmetric/Love, …).
     pub m: i32,
     pub parity: Parity,
-    /// Ω [rad/s].
+    /// Ω \[rad/s\].
     pub speed_rad_s: f64,
     pub direction: Direction,
-    /// Rotating-frame frequency |ω|/2π [Hz].
+    /// Rotating-frame frequency |ω|/2π \[Hz\].
     pub f_hz: f64,
-    /// Space-fixed frequency |ω − nΩ|/2π [Hz].
+    /// Space-fixed frequency |ω − nΩ|/2π \[Hz\].
     pub f_fixed_hz: f64,
-    /// Signed co-rotating angular frequency ω [rad/s] of Eqs (12)–(14).
+    /// Signed co-rotating angular frequency ω \[rad/s\] of Eqs (12)–(14).
     pub omega_rad_s: f64,
     /// Root type 1–8 of Table 1 at this frequency (0: a combination not in the table).
     pub root_type: u8,

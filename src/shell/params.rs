@@ -20,28 +20,28 @@ pub enum EdgeConditions {
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ShellParams {
-    /// Mean radius a [m].
+    /// Mean radius a \[m\].
     pub radius: f64,
-    /// Thickness h [m].
+    /// Thickness h \[m\].
     pub thickness: f64,
-    /// Length L [m] (edges at x = ±L/2).
+    /// Length L \[m\] (edges at x = ±L/2).
     pub length: f64,
     /// Poisson's ratio μ, in (−1, 0.5).
     pub poisson_ratio: f64,
-    /// Density ρ [kg/m³].
+    /// Density ρ \[kg/m³\].
     pub density: f64,
-    /// Young's modulus E [Pa].
+    /// Young's modulus E \[Pa\].
     pub youngs_modulus: f64,
-    /// Radial foundation stiffness k_z [N/m³].
+    /// Radial foundation stiffness k_z \[N/m³\].
     #[serde(default)]
     pub foundation_radial: f64,
-    /// Tangential foundation stiffness k_φ [N/m³].
+    /// Tangential foundation stiffness k_φ \[N/m³\].
     #[serde(default)]
     pub foundation_tangential: f64,
-    /// Inflation pressure p0 [Pa].
+    /// Inflation pressure p0 \[Pa\].
     #[serde(default)]
     pub pressure: f64,
-    /// Axial pre-tension N_x,i [N/m].
+    /// Axial pre-tension N_x,i \[N/m\].
     #[serde(default)]
     pub axial_tension: f64,
     /// Free-edge conditions: "paper" (default) or "natural".

@@ -22,7 +22,7 @@ pub struct ModeShape {
     roots: RootSet,
     coef: [C64; 4],
     radius: f64,
-    /// Signed co-rotating angular frequency ω [rad/s].
+    /// Signed co-rotating angular frequency ω \[rad/s\].
     pub omega_rad_s: f64,
     /// σ_min/σ_max of the boundary matrix (~1e-16 at an exact natural frequency).
     pub boundary_conditioning: f64,
@@ -31,7 +31,7 @@ pub struct ModeShape {
 /// One sample of a mode shape (amplitudes of cos, sin, cos(nφ + ωt) in Eqs 12–14).
 #[derive(Debug, Clone, Copy, Serialize, PartialEq)]
 pub struct ShapePoint {
-    /// Axial position x [m], edges at ±L/2.
+    /// Axial position x \[m\], edges at ±L/2.
     pub x_m: f64,
     /// Axial amplitude U(x) (of cos(nφ + ωt)).
     pub u: f64,
@@ -45,9 +45,9 @@ pub struct ShapePoint {
 #[derive(Debug, Clone, Copy, Serialize, PartialEq)]
 pub struct FieldPoint {
     pub x_m: f64,
-    /// Angle φ [rad] in the co-rotating frame (fixed to the shell).
+    /// Angle φ \[rad\] in the co-rotating frame (fixed to the shell).
     pub phi_rad: f64,
-    /// Angle in the space-fixed frame, φ + Ωt [rad].
+    /// Angle in the space-fixed frame, φ + Ωt \[rad\].
     pub phi_fixed_rad: f64,
     pub t_s: f64,
     pub u: f64,
@@ -153,7 +153,7 @@ impl ModeShape {
         out
     }
 
-    /// U, V, W at x [m] (real parts after normalisation).
+    /// U, V, W at x \[m\] (real parts after normalisation).
     pub fn at(&self, x_m: f64) -> ShapePoint {
         let st = self.state(x_m / self.radius);
         ShapePoint {

@@ -31,9 +31,9 @@ const RECOVERY_CELLS: f64 = 2.0;
 pub struct Recovered {
     pub n: u32,
     pub parity: Parity,
-    /// Signed co-rotating ω of the exact zero [rad/s].
+    /// Signed co-rotating ω of the exact zero \[rad/s\].
     pub omega_rad_s: f64,
-    /// Rotating-frame frequency of the exact zero [Hz].
+    /// Rotating-frame frequency of the exact zero \[Hz\].
     pub f_hz: f64,
     /// The Ritz eigenvalue that bracketed it [Hz, signed like ω].
     pub ritz_hz: f64,
@@ -47,13 +47,13 @@ pub struct Recovered {
 pub struct ComplexMode {
     pub n: u32,
     pub parity: Parity,
-    /// Real part ω_r of the exact zero [rad/s] (signed like a real ω).
+    /// Real part ω_r of the exact zero \[rad/s\] (signed like a real ω).
     pub omega_rad_s: f64,
     /// |Im ω| of the exact zero [rad/s]: the growth rate of the unstable member.
     pub omega_im_rad_s: f64,
-    /// |ω_r|/2π [Hz].
+    /// |ω_r|/2π \[Hz\].
     pub f_hz: f64,
-    /// The Ritz eigenvalue that seeded it (real part, |imaginary part|) [rad/s].
+    /// The Ritz eigenvalue that seeded it (real part, |imaginary part|) \[rad/s\].
     pub ritz_omega_rad_s: f64,
     pub ritz_omega_im_rad_s: f64,
 }
@@ -72,7 +72,7 @@ pub struct Verification {
     pub complex_modes: Vec<ComplexMode>,
     /// Modes added to the spectrum from Ritz brackets (empty when the scan missed none).
     pub recovered: Vec<Recovered>,
-    /// Mismatches as text ("n=3 symmetric: exact [..] ritz [..]"); empty when verified.
+    /// Mismatches as text ("n=3 symmetric: exact \[..\] ritz \[..\]"); empty when verified.
     pub mismatches: Vec<String>,
 }
 

@@ -14,17 +14,17 @@ use crate::numerics::C64;
 use crate::tyre::InputError;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
-/// The azimuthal wave stiffness G = g12 + 9h12/(16R²) + s_i [N/m] of Eqs (77), (80), (84).
+/// The azimuthal wave stiffness G = g12 + 9h12/(16R²) + s_i \[N/m\] of Eqs (77), (80), (84).
 pub fn wave_stiffness(g12: f64, h12: f64, radius: f64, s_i: f64) -> f64 {
     g12 + 9.0 * h12 / (16.0 * radius * radius) + s_i
 }
 
-/// Eq (86): the rigid-rotation frequency f = √(2k_θ/(M b))/2π [Hz].
+/// Eq (86): the rigid-rotation frequency f = √(2k_θ/(M b))/2π \[Hz\].
 pub fn rigid_rotation_frequency(mass_per_area: f64, width: f64, k_theta: f64) -> f64 {
     (2.0 * k_theta / (mass_per_area * width)).sqrt() / TAU
 }
 
-/// Eq (86) inverted: k_θ = M ω² b/2 [N/m²] for a measured rigid-rotation frequency [Hz].
+/// Eq (86) inverted: k_θ = M ω² b/2 \[N/m²\] for a measured rigid-rotation frequency \[Hz\].
 pub fn rigid_rotation_k_theta(mass_per_area: f64, width: f64, f_hz: f64) -> f64 {
     let w = TAU * f_hz;
     0.5 * mass_per_area * w * w * width
@@ -33,13 +33,13 @@ pub fn rigid_rotation_k_theta(mass_per_area: f64, width: f64, f_hz: f64) -> f64 
 /// The undamped n = 0 azimuthal problem: M, b, G and k_θ.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AzimuthalBelt {
-    /// Belt mass per area M [kg/m²].
+    /// Belt mass per area M \[kg/m²\].
     pub mass_per_area: f64,
-    /// Belt width b [m].
+    /// Belt width b \[m\].
     pub width: f64,
-    /// G = g12 + 9h12/(16R²) + s_i [N/m].
+    /// G = g12 + 9h12/(16R²) + s_i \[N/m\].
     pub stiffness: f64,
-    /// Sidewall circumferential stiffness k_θ [N/m²].
+    /// Sidewall circumferential stiffness k_θ \[N/m²\].
     pub k_theta: f64,
 }
 
@@ -54,12 +54,12 @@ impl AzimuthalBelt {
         }
     }
 
-    /// Shear wave speed √(G/M) [m/s].
+    /// Shear wave speed √(G/M) \[m/s\].
     fn speed(&self) -> f64 {
         (self.stiffness / self.mass_per_area).sqrt()
     }
 
-    /// Eq (84): κ_v = ω √(M/G) [1/m] for ω in rad/s.
+    /// Eq (84): κ_v = ω √(M/G) \[1/m\] for ω in rad/s.
     pub fn wavenumber(&self, omega: f64) -> f64 {
         omega / self.speed()
     }
@@ -70,18 +70,18 @@ impl AzimuthalBelt {
         (self.wavenumber(TAU * f_hz) * l).cos()
     }
 
-    /// Frequency [Hz] at which κ_v b/2 = x.
+    /// Frequency \[Hz\] at which κ_v b/2 = x.
     fn frequency_at(&self, x: f64) -> f64 {
         2.0 * x / self.width * self.speed() / TAU
     }
 
-    /// The frequency [Hz] at which κ_v b/2 = π/2, above which no first symmetric mode can
+    /// The frequency \[Hz\] at which κ_v b/2 = π/2, above which no first symmetric mode can
     /// lie (Eq 85 with k_θ → ∞).
     pub fn first_mode_limit(&self) -> f64 {
         self.frequency_at(FRAC_PI_2)
     }
 
-    /// Eq (85): the `index`-th symmetric azimuthal mode [Hz] (0 = the near-rigid rotation),
+    /// Eq (85): the `index`-th symmetric azimuthal mode \[Hz\] (0 = the near-rigid rotation),
     /// the root of G κ_v tan(κ_v b/2) = k_θ with κ_v b/2 in [index·π, index·π + π/2).
     /// Solved as G κ_v sin x − k_θ cos x = 0 (no poles) by Brent's method.
     pub fn symmetric_mode(&self, index: u32) -> f64 {
@@ -89,14 +89,14 @@ impl AzimuthalBelt {
         self.root(lo, lo + FRAC_PI_2, |x, g| g * x.sin() - self.k_theta * x.cos())
     }
 
-    /// The `index`-th antisymmetric azimuthal mode [Hz], v̂ ∝ sin κ_v l (derived like
+    /// The `index`-th antisymmetric azimuthal mode \[Hz\], v̂ ∝ sin κ_v l (derived like
     /// Eq 85): G κ_v cot(κ_v b/2) = −k_θ, κ_v b/2 in (index·π + π/2, (index + 1)π].
     pub fn antisymmetric_mode(&self, index: u32) -> f64 {
         let lo = PI * f64::from(index) + FRAC_PI_2;
         self.root(lo, lo + FRAC_PI_2, |x, g| g * x.cos() + self.k_theta * x.sin())
     }
 
-    /// Zero of h(x, Gκ) on [lo, hi]; the end values always have opposite signs (or vanish).
+    /// Zero of h(x, Gκ) on \[lo, hi\]; the end values always have opposite signs (or vanish).
     fn root(&self, lo: f64, hi: f64, h: impl Fn(f64, f64) -> f64) -> f64 {
         let f = |x: f64| h(x, self.stiffness * 2.0 * x / self.width);
         let (fa, fb) = (f(lo), f(hi));
@@ -112,7 +112,7 @@ impl AzimuthalBelt {
         self.frequency_at(x)
     }
 
-    /// Parameter identification (Section 4.2.1): the k_θ [N/m²] for which the first symmetric
+    /// Parameter identification (Section 4.2.1): the k_θ \[N/m²\] for which the first symmetric
     /// mode (Eq 85) lies at the measured frequency `f_hz`: κ_v from Eq (84), then
     /// k_θ = G κ_v tan(κ_v b/2). Needs 0 < f < [`Self::first_mode_limit`].
     pub fn k_theta_for_frequency(&self, f_hz: f64) -> Result<f64, InputError> {
@@ -165,7 +165,7 @@ impl AzimuthalResponse {
         }
     }
 
-    /// v̂(n = 0, l, ω) [m/N] at the response position `l` for the
+    /// v̂(n = 0, l, ω) \[m/N\] at the response position `l` for the
     /// impulse at `l_d` (both in [−b/2, b/2], metres from the belt centre), ω in rad/s.
     pub fn displacement(&self, omega: f64, l: f64, l_d: f64) -> C64 {
         let (g, k, b) = (self.stiffness, self.k_theta, self.width);

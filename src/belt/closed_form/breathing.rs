@@ -22,20 +22,20 @@ pub enum PressureTerms {
 /// The belt data of Eq (93).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BreathingBelt {
-    /// R [m].
+    /// R \[m\].
     pub radius: f64,
-    /// M [kg/m²].
+    /// M \[kg/m²\].
     pub mass_per_area: f64,
-    /// p_i [Pa].
+    /// p_i \[Pa\].
     pub pressure: f64,
-    /// a11, a12, a22 [N/m].
+    /// a11, a12, a22 \[N/m\].
     pub a11: f64,
     pub a12: f64,
     pub a22: f64,
 }
 
 impl BreathingBelt {
-    /// The stiffness per area on the right of Eq (93) without the sidewall term [N/m³].
+    /// The stiffness per area on the right of Eq (93) without the sidewall term \[N/m³\].
     pub fn stiffness(&self, terms: PressureTerms) -> f64 {
         let r = self.radius;
         match terms {
@@ -47,7 +47,7 @@ impl BreathingBelt {
         }
     }
 
-    /// Eq (93) [Hz] with the sidewalls represented as the added mass per belt area
+    /// Eq (93) \[Hz\] with the sidewalls represented as the added mass per belt area
     /// `added_mass` = −2z_r/(bω²) [kg/m²]: 0 for "sidewall impedance neglected",
     /// 2M_s l_s/b for "the full sidewall mass". Fails if the stiffness is not positive.
     pub fn frequency(&self, terms: PressureTerms, added_mass: f64) -> Result<f64, InputError> {
@@ -64,7 +64,7 @@ impl BreathingBelt {
         Ok((k / (self.mass_per_area + added_mass)).sqrt() / TAU)
     }
 
-    /// Parameter identification (Section 4.2.4): the a22 [N/m] that puts the Eq (93) estimate
+    /// Parameter identification (Section 4.2.4): the a22 \[N/m\] that puts the Eq (93) estimate
     /// (pressure terms kept, sidewall impedance neglected) at the measured breathing frequency,
     /// a22 = R² [M ω² + p_i/R + (a12/R − p_i/2)²/a11], with a11 and a12 held.
     pub fn a22_for_frequency(&self, f_hz: f64) -> f64 {
@@ -74,14 +74,14 @@ impl BreathingBelt {
         r * r * (self.mass_per_area * w * w + self.pressure / r + c * c / self.a11)
     }
 
-    /// The combination a22 − a12²/a11 [N/m] that the paper holds fixed to keep the breathing
+    /// The combination a22 − a12²/a11 \[N/m\] that the paper holds fixed to keep the breathing
     /// frequency (Sections 4.2.5–4.2.6: 12.4×10⁶ N/m for the Wrangler).
     pub fn breathing_combination(&self) -> f64 {
         self.a22 - self.a12 * self.a12 / self.a11
     }
 }
 
-/// Eq (75), the flat-plate bending branch: f = √([b22 (n/R)⁴ + t_i (n/R)²]/M)/2π [Hz].
+/// Eq (75), the flat-plate bending branch: f = √([b22 (n/R)⁴ + t_i (n/R)²]/M)/2π \[Hz\].
 pub fn bending_branch_frequency(mass_per_area: f64, b22: f64, t_i: f64, radius: f64, n: u32) -> f64 {
     let k = f64::from(n) / radius;
     let k2 = k * k;

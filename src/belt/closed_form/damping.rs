@@ -40,7 +40,7 @@ mod tests {
     use super::*;
     use crate::numerics::bracket::{brent, BrentOptions};
 
-    /// Half-power bandwidth [Hz] of 1/|k(1 + iη) − mω²| found numerically.
+    /// Half-power bandwidth \[Hz\] of 1/|k(1 + iη) − mω²| found numerically.
     fn measured_bandwidth(f0: f64, eta: f64) -> f64 {
         let w0 = std::f64::consts::TAU * f0;
         let (m, k) = (1.3, 1.3 * w0 * w0);

@@ -112,8 +112,8 @@ impl ThicknessTable {
     }
 }
 
-/// Eq (94) by Simpson's rule on the table's grid, for belt radius `belt_radius` = R [m],
-/// sidewall radius `r_s` [m] and the symmetric sidewall `sidewall` (φ_s, p_iR_s/a_s).
+/// Eq (94) by Simpson's rule on the table's grid, for belt radius `belt_radius` = R \[m\],
+/// sidewall radius `r_s` \[m\] and the symmetric sidewall `sidewall` (φ_s, p_iR_s/a_s).
 pub fn effective_mass_ratio(table: &ThicknessTable, belt_radius: f64, r_s: f64, sidewall: &SymmetricSidewall) -> f64 {
     let phi_s = sidewall.phi_s;
     let l0 = table.arc_length[0];

@@ -9,15 +9,15 @@ use std::f64::consts::FRAC_PI_2;
 /// end at φ = φ_b.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SidewallAngles {
-    /// Belt-end angle φ_b [rad].
+    /// Belt-end angle φ_b \[rad\].
     pub phi_b: f64,
-    /// Rim-end angle φ_r [rad].
+    /// Rim-end angle φ_r \[rad\].
     pub phi_r: f64,
 }
 
 impl SidewallAngles {
-    /// Eq (72) inverted: the angles of an arc of radius `r_s` [m] spanning the height `h_s`
-    /// and the rim inwards displacement `d_r` [m],
+    /// Eq (72) inverted: the angles of an arc of radius `r_s` \[m\] spanning the height `h_s`
+    /// and the rim inwards displacement `d_r` \[m\],
     /// H_s = R_s (sin φ_b + sin φ_r), d_r = R_s (cos φ_b − cos φ_r).
     ///
     /// Sum-to-product: with the chord c = √(H_s² + d_r²), sin((φ_b + φ_r)/2) = c/(2R_s) and
@@ -40,12 +40,12 @@ impl SidewallAngles {
         })
     }
 
-    /// The symmetric-sidewall angle φ_s = (φ_b + φ_r)/2 [rad] used by Eqs (43)–(48).
+    /// The symmetric-sidewall angle φ_s = (φ_b + φ_r)/2 \[rad\] used by Eqs (43)–(48).
     pub fn phi_s(&self) -> f64 {
         0.5 * (self.phi_b + self.phi_r)
     }
 
-    /// Eq (72) forward: (H_s, d_r) [m] for an arc of radius `r_s`.
+    /// Eq (72) forward: (H_s, d_r) \[m\] for an arc of radius `r_s`.
     pub fn height_and_rim_offset(&self, r_s: f64) -> (f64, f64) {
         (
             r_s * (self.phi_b.sin() + self.phi_r.sin()),
@@ -53,13 +53,13 @@ impl SidewallAngles {
         )
     }
 
-    /// Arc length l_s = R_s (φ_b + φ_r) [m] (Section 4.1.2).
+    /// Arc length l_s = R_s (φ_b + φ_r) \[m\] (Section 4.1.2).
     pub fn arc_length(&self, r_s: f64) -> f64 {
         r_s * (self.phi_b + self.phi_r)
     }
 }
 
-/// Chord from rim end to belt end, √(H_s² + d_r²) [m].
+/// Chord from rim end to belt end, √(H_s² + d_r²) \[m\].
 pub fn chord(h_s: f64, d_r: f64) -> f64 {
     h_s.hypot(d_r)
 }
@@ -71,8 +71,8 @@ pub fn arc_length_range(h_s: f64, d_r: f64) -> (f64, f64) {
     (c, FRAC_PI_2 * c)
 }
 
-/// Parameter identification (Appendix B): the sidewall radius R_s [m] whose arc through the
-/// measured H_s and d_r has the measured length `l_s` [m]; the angles follow from
+/// Parameter identification (Appendix B): the sidewall radius R_s \[m\] whose arc through the
+/// measured H_s and d_r has the measured length `l_s` \[m\]; the angles follow from
 /// [`SidewallAngles::from_radius`].
 ///
 /// With σ = (φ_b + φ_r)/2 and the chord c, R_s = c/(2 sin σ) and l_s = 2R_sσ = c σ/sin σ,
@@ -110,17 +110,17 @@ pub fn radius_from_arc_length(l_s: f64, h_s: f64, d_r: f64) -> Result<f64, Input
     Ok(c / (2.0 * sigma.sin()))
 }
 
-/// Sidewall mean tension t_s = p_i R_s [N/m] (Section 2.2.1 and Eq 73).
+/// Sidewall mean tension t_s = p_i R_s \[N/m\] (Section 2.2.1 and Eq 73).
 pub fn sidewall_tension(pressure: f64, r_s: f64) -> f64 {
     pressure * r_s
 }
 
-/// Belt mean axial tension s_i = t_s sin φ_b = p_i R_s sin φ_b [N/m] (Eq 73).
+/// Belt mean axial tension s_i = t_s sin φ_b = p_i R_s sin φ_b \[N/m\] (Eq 73).
 pub fn axial_tension(pressure: f64, r_s: f64, phi_b: f64) -> f64 {
     pressure * r_s * phi_b.sin()
 }
 
-/// Belt mean circumferential tension t_i = p_i R + M Ω² R² [N/m] (Section 2.1.4; Ω in rad/s).
+/// Belt mean circumferential tension t_i = p_i R + M Ω² R² \[N/m\] (Section 2.1.4; Ω in rad/s).
 pub fn circumferential_tension(pressure: f64, radius: f64, mass_per_area: f64, omega: f64) -> f64 {
     pressure * radius + mass_per_area * omega * omega * radius * radius
 }

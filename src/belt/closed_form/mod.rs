@@ -9,7 +9,7 @@
 //! | [`breathing`] | Eq (93) breathing frequency (p_i terms kept or dropped, with or without sidewall mass), a22 from a measured breathing frequency, Eq (75) flat-plate bending branch |
 //! | [`effective_mass`] | Eqs (94)–(95) effective sidewall mass ratio from a thickness table (Table 2 shipped) |
 //! | [`damping`] | Section 4.2.2 loss factor from a half-power bandwidth |
-//! | [`report`] | every quantity above for a tyre, as rows for `tirevib belt closed-form` |
+//! | [`report`](fn@report) | every quantity above for a tyre, as rows for `tirevib belt closed-form` |
 //!
 //! Conventions: SI units, angles in radians inside (degrees in the report), frequencies in Hz
 //! at the interface and rad/s inside. All closed forms are for the tyre at rest (Ω = 0) and,

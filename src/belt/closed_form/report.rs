@@ -33,15 +33,15 @@ pub struct Quantity {
 /// Optional inputs: the symmetric-sidewall angle and the user's measurements to invert.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ReportOptions {
-    /// φ_s [rad] for Eqs (43)–(48) and (94); default (φ_b + φ_r)/2.
+    /// φ_s \[rad\] for Eqs (43)–(48) and (94); default (φ_b + φ_r)/2.
     pub phi_s: Option<f64>,
-    /// A measured rigid-rotation (n = 0 circumferential) frequency [Hz] → k_θ (Eqs 85, 86).
+    /// A measured rigid-rotation (n = 0 circumferential) frequency \[Hz\] → k_θ (Eqs 85, 86).
     pub rotation_frequency: Option<f64>,
-    /// A measured sidewall arc length [m] → R_s, φ_b, φ_r (Eq 72, Appendix B).
+    /// A measured sidewall arc length \[m\] → R_s, φ_b, φ_r (Eq 72, Appendix B).
     pub arc_length: Option<f64>,
-    /// A resonance (f_0, Δf) [Hz] → loss factor (Section 4.2.2).
+    /// A resonance (f_0, Δf) \[Hz\] → loss factor (Section 4.2.2).
     pub bandwidth: Option<(f64, f64)>,
-    /// A measured breathing (n = 0 radial) frequency [Hz] → a22 (Eq 93, Section 4.2.4).
+    /// A measured breathing (n = 0 radial) frequency \[Hz\] → a22 (Eq 93, Section 4.2.4).
     pub breathing_frequency: Option<f64>,
     /// Circumferential orders for the flat-plate bending branch (Eq 75).
     pub bending_orders: Vec<u32>,

@@ -14,7 +14,7 @@
 /// A symmetric sidewall in the static limit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SymmetricSidewall {
-    /// Sidewall angle φ_s [rad], in (0, π/2).
+    /// Sidewall angle φ_s \[rad\], in (0, π/2).
     pub phi_s: f64,
     /// Mean sidewall strain p_i R_s / a_s (0 = inextensible).
     pub stretch: f64,
@@ -85,12 +85,12 @@ impl SymmetricSidewall {
         0.5 * pressure * (p.cos() + self.k() * p * p.sin()) / self.denominator()
     }
 
-    /// Eq (48) corrected (ERRATA): the axial static stiffness F/δ = (p_i/2) cot φ_s [Pa].
+    /// Eq (48) corrected (ERRATA): the axial static stiffness F/δ = (p_i/2) cot φ_s \[Pa\].
     pub fn axial_stiffness(&self, pressure: f64) -> f64 {
         0.5 * pressure / self.phi_s.tan()
     }
 
-    /// Eq (48) as printed, p_i cot φ_s [Pa] — twice the correct value; kept to show the
+    /// Eq (48) as printed, p_i cot φ_s \[Pa\] — twice the correct value; kept to show the
     /// erratum.
     pub fn axial_stiffness_as_printed(&self, pressure: f64) -> f64 {
         pressure / self.phi_s.tan()

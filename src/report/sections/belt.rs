@@ -339,7 +339,7 @@ const RADIAL_CENTRE: Probe = Probe {
 };
 /// Highest order of the map and of the θ synthesis.
 const NMAX: u32 = 48;
-/// Highest frequency of the map and the mobilities [Hz].
+/// Highest frequency of the map and the mobilities \[Hz\].
 const FMAX: f64 = 400.0;
 
 fn wavenumber_map(model: &BeltModel, b: &BeltParams, ctx: &mut Ctx) -> crate::Result<Block> {

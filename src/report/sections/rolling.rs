@@ -11,9 +11,9 @@ use serde::Serialize;
 use std::f64::consts::TAU;
 
 const LINE: (u32, u32) = (780, 500);
-/// Upper frequency of every rolling figure [Hz].
+/// Upper frequency of every rolling figure \[Hz\].
 const F_MAX_HZ: f64 = 200.0;
-/// Upper speed of the sweeps [rad/s].
+/// Upper speed of the sweeps \[rad/s\].
 const SPEED_MAX: f64 = 200.0;
 
 fn inputs(p: &RollingParams) -> Vec<InputRow> {

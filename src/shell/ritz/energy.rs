@@ -62,7 +62,7 @@ pub struct Nondim {
     pub kphi: f64,
     /// Ω̄ = Ω a √(ρh/K).
     pub speed: f64,
-    /// ω = ω̄ · `omega_scale` [rad/s], `omega_scale` = √(K/(ρh))/a.
+    /// ω = ω̄ · `omega_scale` \[rad/s\], `omega_scale` = √(K/(ρh))/a.
     pub omega_scale: f64,
     /// Edge-condition form.
     pub edges: EdgeConditions,
@@ -161,7 +161,7 @@ impl Nondim {
 #[cfg(test)]
 mod tests {
     //! The energy is checked against an independent transcription of the paper: Green's
-    //! identity  2Π(q, q̂) = ∫ q̂·L q dξ + [boundary terms]  must hold for arbitrary
+    //! identity  2Π(q, q̂) = ∫ q̂·L q dξ + \[boundary terms\]  must hold for arbitrary
     //! polynomial fields, with L read from Eqs (2)–(10) and the boundary terms from
     //! Eqs (26)–(29) (plus the ERRATA's n_x terms for the natural form).
     use super::*;

@@ -84,9 +84,9 @@ impl Default for RitzOptions {
 pub struct RitzMode {
     /// Circumferential number n.
     pub n: u32,
-    /// Signed angular frequency in the co-rotating frame [rad/s] (real part).
+    /// Signed angular frequency in the co-rotating frame \[rad/s\] (real part).
     pub omega_rad_s: f64,
-    /// Imaginary part of ω [rad/s]; 0 except for complex eigenvalues of the non-self-adjoint
+    /// Imaginary part of ω \[rad/s\]; 0 except for complex eigenvalues of the non-self-adjoint
     /// (paper, N_x,i ≠ 0) problem or an unstable shell.
     pub omega_im_rad_s: f64,
     /// |ω|/2π in Hz (rotating frame).
@@ -202,7 +202,7 @@ pub fn spectra(
 }
 
 /// The eigenvalues at one fixed polynomial degree, without the convergence check: signed
-/// ω [rad/s] (real parts) of the parity class (`symmetric`: W, V even) with |ω| ≤ 2π·fmax,
+/// ω \[rad/s\] (real parts) of the parity class (`symmetric`: W, V even) with |ω| ≤ 2π·fmax,
 /// sorted. For convergence studies; [`spectrum`] is the verified entry point.
 pub fn omegas_at_order(
     p: &ShellParams,
@@ -418,7 +418,7 @@ fn modes(nd: &Nondim, n: u32, parity: Parity, wmax: f64, lo: &[Eig], hi: &[Eig],
 }
 
 /// All eigenvalues ω̄ of K − ω̄²M − ω̄G from the balanced companion form
-/// C = [[0, sI], [M⁻¹K/s, −M⁻¹G]], s = √‖M⁻¹K‖ (z = [q; ω̄q/s]).
+/// C = [\[0, sI\], [M⁻¹K/s, −M⁻¹G]], s = √‖M⁻¹K‖ (z = [q; ω̄q/s]).
 fn linearised_eigenvalues(sys: &System, n: u32, order: usize) -> Result<Vec<C64>, RitzError> {
     let nb = sys.k.nrows();
     let llt = sys.m.llt(Side::Lower).map_err(|_| RitzError::Mass { n, order })?;
