@@ -266,23 +266,26 @@ fn run_map(a: &MapArgs) -> crate::Result<()> {
             serde_json::json!({ "f_hz": s.f_hz, "n": ns, "mobility": m }),
         ))?,
         f => {
-            let rows: Vec<MapRow> = ns
-                .iter()
-                .zip(&m)
-                .flat_map(|(&n, row)| {
-                    s.f_hz.iter().zip(row).map(move |(&f, y)| MapRow {
-                        n,
-                        f_hz: f,
-                        mobility_re: y.re,
-                        mobility_im: y.im,
-                        mobility_abs: y.norm(),
-                    })
-                })
-                .collect();
+            let rows = flatten(&ns, &s.f_hz, &m, |n, f_hz, y| MapRow {
+                n,
+                f_hz,
+                mobility_re: y.re,
+                mobility_im: y.im,
+                mobility_abs: y.norm(),
+            });
             render_rows(&rows, "map", None, f)?
         }
     };
     emit(&text, c.output.out.as_deref())
+}
+
+/// Rows of a (key × frequency) table of complex values, key-major, for CSV and table output.
+fn flatten<K: Copy, R>(keys: &[K], f_hz: &[f64], values: &[Vec<C64>], row: impl Fn(K, f64, C64) -> R) -> Vec<R> {
+    keys.iter()
+        .zip(values)
+        .flat_map(|(&k, vals)| f_hz.iter().zip(vals).map(move |(&f, &y)| (k, f, y)))
+        .map(|(k, f, y)| row(k, f, y))
+        .collect()
 }
 
 fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
@@ -331,19 +334,13 @@ fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
             }),
         ))?,
         f => {
-            let rows: Vec<ThetaRow> = th
-                .iter()
-                .zip(&r.mobility)
-                .flat_map(|(&t, row)| {
-                    s.f_hz.iter().zip(row).map(move |(&f, y)| ThetaRow {
-                        theta_deg: t,
-                        f_hz: f,
-                        mobility_re: y.re,
-                        mobility_im: y.im,
-                        mobility_abs: y.norm(),
-                    })
-                })
-                .collect();
+            let rows = flatten(&th, &s.f_hz, &r.mobility, |theta_deg, f_hz, y| ThetaRow {
+                theta_deg,
+                f_hz,
+                mobility_re: y.re,
+                mobility_im: y.im,
+                mobility_abs: y.norm(),
+            });
             render_rows(&rows, "mobility", None, f)?
         }
     };

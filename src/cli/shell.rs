@@ -32,8 +32,10 @@ pub struct ModesArgs {
     /// Highest rotating-frame frequency \[Hz\].
     #[arg(long, default_value_t = 1500.0)]
     pub fmax: f64,
-    /// Check the spectrum against the independent Rayleigh–Ritz solver (fails on any
-    /// missing or extra mode, or a relative difference above 1e-5).
+    /// Check the spectrum against the independent Rayleigh–Ritz solver: recover modes the
+    /// scan missed from Ritz brackets, refine complex eigenvalues (paper form with axial
+    /// tension), and fail on any remaining missing or extra mode or a relative difference
+    /// above 1e-5.
     #[arg(long)]
     pub verify: bool,
     #[command(flatten)]

@@ -78,6 +78,18 @@ pub struct InputRow {
     pub enters: String,
 }
 
+impl InputRow {
+    pub fn new(key: &str, symbol: &str, value: f64, unit: &str, enters: &str) -> Self {
+        InputRow {
+            key: key.into(),
+            symbol: symbol.into(),
+            value,
+            unit: unit.into(),
+            enters: enters.into(),
+        }
+    }
+}
+
 /// A built model section: its part of the page and its rows of the inputs table.
 pub struct Built {
     pub section: html::Section,

@@ -11,6 +11,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::colors::colormaps::ViridisRGB;
 use plotters::style::FontStyle;
+use std::f64::consts::TAU;
 use std::sync::Once;
 
 /// The embedded DejaVu Sans font.
@@ -150,6 +151,38 @@ pub struct ColourMap {
 pub struct PolarPanel {
     pub title: String,
     pub curves: Vec<Series>,
+}
+
+impl PolarPanel {
+    /// A deformed ring drawn over the dotted undeformed unit circle: each sample (φ [rad], w, v)
+    /// puts the material point at (1 + a w) e_r + a v e_φ, drawn with palette colour `hue`.
+    pub fn deformed_ring(title: String, samples: &[(f64, f64, f64)], a: f64, hue: usize) -> Self {
+        let deformed = samples
+            .iter()
+            .map(|&(phi, w, v)| {
+                let x = (1.0 + a * w) * phi.cos() - a * v * phi.sin();
+                let y = (1.0 + a * w) * phi.sin() + a * v * phi.cos();
+                (y.atan2(x), x.hypot(y))
+            })
+            .collect();
+        let circle = (0..=120).map(|k| (TAU * k as f64 / 120.0, 1.0)).collect();
+        PolarPanel {
+            title,
+            curves: vec![
+                Series {
+                    label: None,
+                    points: circle,
+                    hue: Hue::Grey,
+                    dash: Dash::Dotted,
+                    markers: false,
+                },
+                Series {
+                    label: None,
+                    ..Series::line("", deformed, hue)
+                },
+            ],
+        }
+    }
 }
 
 /// Qualitative palette (Tableau 10).
@@ -305,25 +338,35 @@ fn line_on<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &LinePlot) -> R
         .bold_line_style(RGBColor(215, 215, 215))
         .draw()
         .map_err(|x| e(x.to_string()))?;
-    // Clip: plotters draws outside the plotting area otherwise when x/y ranges are given.
-    let clipped: Vec<Series> = p
-        .series
+    draw_clipped(&mut chart, &p.series, (xr, yr), p.legend.position(), &p.title)
+}
+
+/// Draw `series` clipped to the ranges (plotters draws outside the plotting area otherwise
+/// when x/y ranges are given), with a legend at `legend` when any series has a label.
+fn draw_clipped<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+    series: &[Series],
+    (xr, yr): ((f64, f64), (f64, f64)),
+    legend: SeriesLabelPosition,
+    name: &str,
+) -> Result<(), ReportError> {
+    let clipped: Vec<Series> = series
         .iter()
         .map(|s| Series {
             points: clip(&s.points, xr, yr),
             ..s.clone()
         })
         .collect();
-    draw_series(&mut chart, &clipped, &p.title)?;
+    draw_series(chart, &clipped, name)?;
     if has_labels(&clipped) {
         chart
             .configure_series_labels()
             .label_font((FONT, 12))
             .background_style(WHITE.mix(0.85))
             .border_style(RGBColor(180, 180, 180))
-            .position(p.legend.position())
+            .position(legend)
             .draw()
-            .map_err(|x| e(x.to_string()))?;
+            .map_err(|x| err(name)(x.to_string()))?;
     }
     Ok(())
 }
@@ -575,25 +618,14 @@ pub fn colour_map_png(m: &ColourMap, size: (u32, u32)) -> Result<Vec<u8>, Report
             .axis_desc_style((FONT, 14))
             .draw()
             .map_err(|x| e(x.to_string()))?;
-        let clipped: Vec<Series> = m
-            .overlays
-            .iter()
-            .map(|s| Series {
-                points: clip(&s.points, (x0.min(x1), x0.max(x1)), (y0.min(y1), y0.max(y1))),
-                ..s.clone()
-            })
-            .collect();
-        draw_series(&mut chart, &clipped, &m.title)?;
-        if has_labels(&clipped) {
-            chart
-                .configure_series_labels()
-                .label_font((FONT, 12))
-                .background_style(WHITE.mix(0.85))
-                .border_style(RGBColor(180, 180, 180))
-                .position(SeriesLabelPosition::UpperLeft)
-                .draw()
-                .map_err(|x| e(x.to_string()))?;
-        }
+        let ranges = ((x0.min(x1), x0.max(x1)), (y0.min(y1), y0.max(y1)));
+        draw_clipped(
+            &mut chart,
+            &m.overlays,
+            ranges,
+            SeriesLabelPosition::UpperLeft,
+            &m.title,
+        )?;
         // Colour bar.
         let mut cb = ChartBuilder::on(&bar)
             .margin_top(40)

@@ -20,13 +20,7 @@ use std::f64::consts::TAU;
 const LINE: (u32, u32) = (780, 500);
 
 fn inputs(b: &BeltParams, s: &SidewallParams) -> Vec<InputRow> {
-    let row = |key: &str, symbol: &str, value: f64, unit: &str, enters: &str| InputRow {
-        key: key.into(),
-        symbol: symbol.into(),
-        value,
-        unit: unit.into(),
-        enters: enters.into(),
-    };
+    let row = InputRow::new;
     let mut v = vec![
         row(
             "belt.width",

@@ -20,13 +20,7 @@ const SPEEDS: usize = 121;
 const LINE: (u32, u32) = (780, 500);
 
 fn inputs(p: &RingParams) -> Vec<InputRow> {
-    let row = |key: &str, symbol: &str, value: f64, unit: &str, enters: &str| InputRow {
-        key: key.into(),
-        symbol: symbol.into(),
-        value,
-        unit: unit.into(),
-        enters: enters.into(),
-    };
+    let row = InputRow::new;
     vec![
         row(
             "ring.radius",
@@ -422,39 +416,19 @@ fn polar_figure(p: &RingParams, ctx: &mut Ctx) -> crate::Result<Block> {
     for s in 2..=5u32 {
         let shape = ring::standing_shape(p, s, 0.0, 0.0, points)?;
         let f = inextensible::pbar(p, s, 0.0)? / (2.0 * PI);
-        let deformed: Vec<(f64, f64)> = shape
-            .iter()
-            .map(|q| {
-                let phi = q.phi_deg.to_radians();
-                // Position of the material point: (1 + ε w) e_r + ε v e_θ.
-                let x = (1.0 + amp * q.w) * phi.cos() - amp * q.v * phi.sin();
-                let y = (1.0 + amp * q.w) * phi.sin() + amp * q.v * phi.cos();
-                (y.atan2(x), x.hypot(y))
-            })
-            .collect();
+        let samples: Vec<(f64, f64, f64)> = shape.iter().map(|q| (q.phi_deg.to_radians(), q.w, q.v)).collect();
         rows.extend(shape.iter().map(|q| PolarPoint {
             n: s,
             phi_deg: q.phi_deg,
             w: q.w,
             v: q.v,
         }));
-        let circle: Vec<(f64, f64)> = (0..=120).map(|k| (2.0 * PI * k as f64 / 120.0, 1.0)).collect();
-        panels.push(PolarPanel {
-            title: format!("n = {s}, {} Hz", fmt_num(f)),
-            curves: vec![
-                Series {
-                    label: None,
-                    points: circle,
-                    hue: Hue::Grey,
-                    dash: Dash::Dotted,
-                    markers: false,
-                },
-                Series {
-                    label: None,
-                    ..Series::line("", deformed, s as usize - 2)
-                },
-            ],
-        });
+        panels.push(PolarPanel::deformed_ring(
+            format!("n = {s}, {} Hz", fmt_num(f)),
+            &samples,
+            amp,
+            s as usize - 2,
+        ));
     }
     let svg = plot::polar_svg(
         "Ring mode shapes at rest (Eq 39 at t = 0, radial and tangential)",

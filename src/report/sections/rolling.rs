@@ -17,13 +17,7 @@ const F_MAX_HZ: f64 = 200.0;
 const SPEED_MAX: f64 = 200.0;
 
 fn inputs(p: &RollingParams) -> Vec<InputRow> {
-    let row = |key: &str, symbol: &str, value: f64, unit: &str, enters: &str| InputRow {
-        key: key.into(),
-        symbol: symbol.into(),
-        value,
-        unit: unit.into(),
-        enters: enters.into(),
-    };
+    let row = InputRow::new;
     vec![
         row(
             "rolling.a0",

@@ -15,13 +15,7 @@ const F_MAX_HZ: f64 = 600.0;
 const NS: std::ops::RangeInclusive<u32> = 0..=6;
 
 fn inputs(p: &ShellParams) -> Vec<InputRow> {
-    let row = |key: &str, symbol: &str, value: f64, unit: &str, enters: &str| InputRow {
-        key: key.into(),
-        symbol: symbol.into(),
-        value,
-        unit: unit.into(),
-        enters: enters.into(),
-    };
+    let row = InputRow::new;
     vec![
         row("shell.radius", "a", p.radius, "m", "Eqs (1)–(11), (15)"),
         row(
@@ -266,7 +260,7 @@ fn shape_figures(p: &ShellParams, modes: &[ShellMode], ctx: &mut Ctx) -> crate::
         // Polar view of the edge ring x = L/2.
         let edge = shape.at(0.5 * p.length);
         let amp = 0.12 / edge.w.abs().max(edge.v.abs()).max(f64::MIN_POSITIVE);
-        let pts: Vec<(f64, f64)> = (0..=180)
+        let samples: Vec<(f64, f64, f64)> = (0..=180)
             .map(|j| {
                 let phi = TAU * j as f64 / 180.0;
                 let (s, c) = (m.n as f64 * phi).sin_cos();
@@ -278,28 +272,15 @@ fn shape_figures(p: &ShellParams, modes: &[ShellMode], ctx: &mut Ctx) -> crate::
                     w,
                     v,
                 });
-                let x = (1.0 + amp * w) * phi.cos() - amp * v * phi.sin();
-                let y = (1.0 + amp * w) * phi.sin() + amp * v * phi.cos();
-                (y.atan2(x), x.hypot(y))
+                (phi, w, v)
             })
             .collect();
-        let circle: Vec<(f64, f64)> = (0..=120).map(|j| (TAU * j as f64 / 120.0, 1.0)).collect();
-        panels.push(PolarPanel {
-            title: format!("n = {}, m = {}, {} Hz", m.n, m.m, fmt_num(m.f_hz)),
-            curves: vec![
-                Series {
-                    label: None,
-                    points: circle,
-                    hue: Hue::Grey,
-                    dash: Dash::Dotted,
-                    markers: false,
-                },
-                Series {
-                    label: None,
-                    ..Series::line("", pts, k)
-                },
-            ],
-        });
+        panels.push(PolarPanel::deformed_ring(
+            format!("n = {}, m = {}, {} Hz", m.n, m.m, fmt_num(m.f_hz)),
+            &samples,
+            amp,
+            k,
+        ));
     }
     if !panels.is_empty() {
         let svg = plot::polar_svg("Shell edge ring x = L/2 (radial and tangential)", &panels, (900, 320))?;
