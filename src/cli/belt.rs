@@ -288,10 +288,11 @@ fn flatten<K: Copy, R>(keys: &[K], f_hz: &[f64], values: &[Vec<C64>], row: impl 
         .collect()
 }
 
-fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
-    let c = &a.common;
+/// The set-up, the angles θ \[deg\] of `--theta` and the mobility synthesised at them (with a
+/// progress bar on a terminal): the common part of `belt mobility` and `belt impulse`.
+fn theta_sweep(c: &ResponseArgs, theta: &str) -> crate::Result<(Setup, Vec<f64>, sweep::ThetaMobility)> {
     let s = setup(c)?;
-    let th = angles(&a.theta)?;
+    let th = angles(theta)?;
     let rad: Vec<f64> = th.iter().map(|&t| deg(t)).collect();
     let solves = (c.nmax as usize + 1) * s.f_hz.len();
     let pb = progress(solves, s.f_hz.len());
@@ -299,6 +300,12 @@ fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
     if let Some(pb) = pb {
         pb.finish_and_clear();
     }
+    Ok((s, th, r))
+}
+
+fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
+    let c = &a.common;
+    let (s, th, r) = theta_sweep(c, &a.theta)?;
     let change: Vec<f64> = r
         .mobility
         .iter()
@@ -414,15 +421,7 @@ fn run_peaks(a: &PeaksArgs) -> crate::Result<()> {
 
 fn run_impulse(a: &ImpulseArgs) -> crate::Result<()> {
     let c = &a.common;
-    let s = setup(c)?;
-    let th = angles(&a.theta)?;
-    let rad: Vec<f64> = th.iter().map(|&t| deg(t)).collect();
-    let solves = (c.nmax as usize + 1) * s.f_hz.len();
-    let pb = progress(solves, s.f_hz.len());
-    let r = sweep::theta_mobility(&s.model, &s.probe, c.nmax, &rad, &s.f_hz, pb.as_ref())?;
-    if let Some(pb) = pb {
-        pb.finish_and_clear();
-    }
+    let (s, th, r) = theta_sweep(c, &a.theta)?;
     let mut t_s = Vec::new();
     let mut vel = Vec::new();
     for y in &r.mobility {
