@@ -221,3 +221,145 @@ fn verify_refines_complex_eigenvalues_of_the_paper_form() {
         "{v:?}"
     );
 }
+
+/// Regression: a close pair of zeros (3.4 Hz apart, one scan cell is 8.2 Hz here) in the last
+/// cell below fmax was missed, because the hidden-pair test looks for a minimum of |F| at an
+/// interior grid point and the grid ended at fmax. The scan now runs two cells past fmax;
+/// `verify` (which found the pair from its Ritz brackets) now has nothing to recover.
+#[test]
+fn a_close_pair_just_below_fmax_is_found_by_the_scan() {
+    use tirevib::shell::{verify, Parity};
+    let p = ShellParams {
+        radius: 0.09456860605890538,
+        thickness: 0.002490781270718103,
+        length: 0.09977329776654065,
+        poisson_ratio: 0.4623954549932364,
+        density: 1200.0,
+        youngs_modulus: 0.5e9,
+        foundation_radial: 231828.53562448814,
+        foundation_tangential: 32271.09721685738,
+        pressure: 169081.70810222,
+        axial_tension: 47.07418560378818,
+        edge_conditions: EdgeConditions::Natural,
+    };
+    let speed = 162.83244629700346;
+    let mut modes = spectrum(&p, &[1], speed, 1500.0).unwrap();
+    for f in [1495.6937713164295, 1499.0711994828616] {
+        assert!(
+            modes
+                .iter()
+                .any(|m| m.parity == Parity::Symmetric && (m.f_hz - f).abs() <= 1e-9 * f),
+            "{f} Hz missing"
+        );
+    }
+    let v = verify(&p, &mut modes, &[1], speed, 1500.0).unwrap();
+    assert!(v.recovered.is_empty() && v.mismatches.is_empty(), "{v:?}");
+}
+
+/// The paper form can also diverge: at rest this shell (N_x,i = 14 349 N/m) has a purely
+/// imaginary pair ω = ±202.60i rad/s (32.245 Hz) for n = 2, antisymmetric. The secant
+/// refinement, which used to stop with an error when two values in F's round-off noise were
+/// equal, now settles on it.
+#[test]
+fn verify_refines_a_divergence_of_the_paper_form_at_rest() {
+    use tirevib::shell::{verify, Parity};
+    let p = ShellParams {
+        radius: 0.06603344524342554,
+        thickness: 0.0008424245147857813,
+        length: 0.12349560201226685,
+        poisson_ratio: 0.45149341203641824,
+        density: 1200.0,
+        youngs_modulus: 0.5e9,
+        foundation_radial: 586141.0385117915,
+        foundation_tangential: 39886.59797137102,
+        pressure: 32270.52356068023,
+        axial_tension: 14348.837894612441,
+        edge_conditions: EdgeConditions::Paper,
+    };
+    let mut modes = spectrum(&p, &[2], 0.0, 1500.0).unwrap();
+    let v = verify(&p, &mut modes, &[2], 0.0, 1500.0).unwrap();
+    assert!(v.mismatches.is_empty(), "{:?}", v.mismatches);
+    let d: Vec<_> = v
+        .complex_modes
+        .iter()
+        .filter(|c| c.parity == Parity::Antisymmetric && c.omega_rad_s.abs() <= 1e-6 * c.omega_im_rad_s)
+        .collect();
+    assert_eq!(d.len(), 1, "{:?}", v.complex_modes);
+    assert!(
+        (d[0].omega_im_rad_s - 202.60266725645468).abs() <= 1e-6 * 202.6,
+        "{:?}",
+        d[0]
+    );
+}
+
+/// Random shells (a fixed sequence, so the run is reproducible), every term present and both
+/// edge forms, n = 0..16 up to 1.5 kHz: the scan alone must give the Ritz list — nothing for
+/// `verify` to recover, no mismatch. (Two sweeps of 60 such shells, 25 434 and 25 158 signed
+/// frequencies, were run the same way when the scan was last changed.)
+#[test]
+fn random_shells_need_no_recovery() {
+    use tirevib::shell::verify;
+    let mut seed = 20261213u64;
+    let mut rnd = move || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let ns: Vec<u32> = (0..=16).collect();
+    let mut compared = 0;
+    for k in 0..6 {
+        let a = 0.05 + 0.35 * rnd();
+        let p = ShellParams {
+            radius: a,
+            thickness: (0.003 + 0.027 * rnd()) * a,
+            length: (0.5 + 2.5 * rnd()) * a,
+            poisson_ratio: 0.2 + 0.29 * rnd(),
+            density: 1200.0,
+            youngs_modulus: 0.5e9,
+            foundation_radial: 1e6 * rnd(),
+            foundation_tangential: 1e5 * rnd(),
+            pressure: 2e5 * rnd(),
+            axial_tension: 2e4 * rnd(),
+            edge_conditions: if k % 2 == 0 {
+                EdgeConditions::Natural
+            } else {
+                EdgeConditions::Paper
+            },
+        };
+        let speed = if k < 2 { 0.0 } else { 200.0 * rnd() };
+        let mut modes = spectrum(&p, &ns, speed, 1500.0).unwrap();
+        let v = verify(&p, &mut modes, &ns, speed, 1500.0).unwrap();
+        assert!(
+            v.recovered.is_empty() && v.mismatches.is_empty(),
+            "{p:?} at {speed}: {v:?}"
+        );
+        assert!(v.max_rel_diff <= 1e-8, "{p:?}: {}", v.max_rel_diff);
+        compared += v.compared;
+    }
+    assert!(compared > 1500, "{compared}");
+}
+
+/// A long shell (L = 20a) has dense axial spectra: its axial modes of one n crowd together
+/// near the bottom of each branch. With the grid density of a short shell the scan missed
+/// 28 of 443 modes at rest and 62 of 426 at 100 rad/s (n = 1..12, 500 Hz); the grid is now
+/// refined by L/2a, and the scan alone gives the Ritz list.
+#[test]
+fn long_shell_dense_spectrum_needs_no_recovery() {
+    use tirevib::shell::verify;
+    let p = ShellParams {
+        length: 2.0,
+        ..example()
+    };
+    let ns: Vec<u32> = (2..=8).collect();
+    for speed in [0.0, 100.0] {
+        let mut modes = spectrum(&p, &ns, speed, 400.0).unwrap();
+        let v = verify(&p, &mut modes, &ns, speed, 400.0).unwrap();
+        assert!(v.mismatches.is_empty(), "{:?}", v.mismatches);
+        assert!(
+            v.recovered.is_empty(),
+            "{} recovered: {:?}",
+            v.recovered.len(),
+            v.recovered
+        );
+        assert!(v.compared > 150, "{}", v.compared);
+    }
+}

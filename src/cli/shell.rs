@@ -191,7 +191,7 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
                     }
                     for cm in &v.complex_modes {
                         eprintln!(
-                            "warning: n={} {} has a complex eigenvalue pair {:.6} ± {:.6}i rad/s ({:.4} Hz, growth rate {:.4} 1/s): the paper's edge conditions are not self-adjoint with axial_tension != 0",
+                            "warning: n={} {} has a complex eigenvalue pair {:.6} ± {:.6}i rad/s ({:.4} Hz, growth rate {:.4} 1/s; flutter, or divergence if the real part is 0): the paper's edge conditions are not self-adjoint with axial_tension != 0",
                             cm.n, cm.parity, cm.omega_rad_s, cm.omega_im_rad_s, cm.f_hz, cm.omega_im_rad_s
                         );
                     }

@@ -154,7 +154,7 @@ pub struct PolarPanel {
 }
 
 impl PolarPanel {
-    /// A deformed ring drawn over the dotted undeformed unit circle: each sample (φ [rad], w, v)
+    /// A deformed ring drawn over the dotted undeformed unit circle: each sample (φ \[rad\], w, v)
     /// puts the material point at (1 + a w) e_r + a v e_φ, drawn with palette colour `hue`.
     pub fn deformed_ring(title: String, samples: &[(f64, f64, f64)], a: f64, hue: usize) -> Self {
         let deformed = samples

@@ -158,7 +158,10 @@ pub const SCAN_STEP: f64 = 2.0 * std::f64::consts::PI * 0.5;
 /// the zeros of F found by a grid scan plus Brent's method.
 pub fn natural_frequencies(p: &RollingParams, speed: f64, omega_max: f64) -> Result<Vec<f64>, RollingError> {
     let n = ((omega_max / SCAN_STEP).ceil() as usize).max(8) + 1;
-    let grid = bracket::linspace(0.0, omega_max, n);
+    // Two cells past ω_max, so that a close pair just below ω_max still shows as a minimum of
+    // |F| at an interior grid point (the scan's hidden-pair test); zeros above are dropped.
+    let step = omega_max / (n - 1) as f64;
+    let grid = bracket::linspace(0.0, omega_max + 2.0 * step, n + 2);
     let err = std::cell::Cell::new(None);
     // Roots of the previous evaluation: the scan moves in small steps, so they are an excellent
     // starting point (quartic::roots_near), with a cold start whenever that is refused.

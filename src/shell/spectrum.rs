@@ -11,8 +11,22 @@ use rayon::prelude::*;
 use std::cell::Cell;
 use std::f64::consts::PI;
 
-/// Grid points per unit of w̄ = ω/ω_c (at least [`MIN_GRID`] per scanned interval).
+/// Grid points per unit of w̄ = ω/ω_c for a shell with L ≤ 2a (at least [`MIN_GRID`] per
+/// scanned interval); see [`grid_per_unit`].
 const GRID_PER_UNIT: f64 = 150.0;
+/// Cap of the density factor L/2a of longer shells.
+const MAX_LENGTH_FACTOR: f64 = 100.0;
+
+/// Grid density of the scan. The axial modes of one n crowd together near the bottom of each
+/// branch as the shell gets longer, so the grid is refined by L/2a (capped at
+/// [`MAX_LENGTH_FACTOR`]). Checked against the Ritz solver: with the short-shell density a
+/// shell of L = 20a lost 28 of 443 modes at rest (n = 1..12, 500 Hz), with this one none, and
+/// none for L = 6a and 10a (at rest and at 100 rad/s). At L = 40a the Ritz solver itself did
+/// not converge (degree 120), so `--verify` reports that rather than a check.
+fn grid_per_unit(c: &Coeffs) -> f64 {
+    GRID_PER_UNIT * c.half_len.clamp(1.0, MAX_LENGTH_FACTOR)
+}
+
 const MIN_GRID: usize = 64;
 /// |w̄| below which a zero is a rigid-body mode at ω = 0 (≈ 1e-5 ω_c).
 const RIGID_WBAR: f64 = 1e-5;
@@ -65,14 +79,18 @@ fn scan_freq(c: &Coeffs, n: u32, t: f64) -> Freq {
 /// computed once and serve both characteristic functions.
 fn roots_of(c: &Coeffs, n: u32, wmax: f64) -> Result<Vec<Root>, ShellError> {
     let opts = scan_options();
-    let npts = ((wmax * GRID_PER_UNIT) as usize).max(MIN_GRID);
+    let npts = ((wmax * grid_per_unit(c)) as usize).max(MIN_GRID);
     let even = is_even(c, n);
     let freq = |t: f64| scan_freq(c, n, t);
+    // The grid runs two cells past ±wmax, so that a close pair of zeros just inside the range
+    // still shows as a local minimum of |F| at an interior grid point (the hidden-pair test);
+    // zeros beyond wmax are dropped below.
+    let reach = wmax * (1.0 + 2.0 / npts as f64);
     let grid = if even {
-        bracket::linspace(RIGID_WBAR, wmax, npts)
+        bracket::linspace(RIGID_WBAR, reach, npts + 2)
     } else {
         // An even number of points keeps ω = 0 off the grid.
-        bracket::linspace(-wmax, wmax, 2 * npts)
+        bracket::linspace(-reach, reach, 2 * npts + 4)
     };
     const PARITIES: [Parity; 2] = [Parity::Symmetric, Parity::Antisymmetric];
     let mut vals = [Vec::with_capacity(grid.len()), Vec::with_capacity(grid.len())];
@@ -105,6 +123,9 @@ fn roots_of(c: &Coeffs, n: u32, wmax: f64) -> Result<Vec<Root>, ShellError> {
         let first = out.len();
         for cr in bracket::scan_values(f, &grid, vals, opts)? {
             if let Crossing::Zero(z) = cr {
+                if z.x.abs() > wmax {
+                    continue;
+                }
                 out.push(Root {
                     wbar: z.x,
                     parity,
@@ -147,7 +168,7 @@ fn continued(c: &Coeffs, n: u32, parity: Parity, f: Freq, last: &Cell<Option<[C6
 /// hidden pairs: recovers a mode the scan missed, given an estimate w̄₀ of it (a Ritz
 /// eigenvalue). For the even problems only |w̄| matters and the zeros are returned as w̄ ≥ 0.
 pub(crate) fn zeros_near(c: &Coeffs, n: u32, parity: Parity, wbar0: f64, cells: f64) -> Result<Vec<f64>, ShellError> {
-    let half_width = cells / GRID_PER_UNIT;
+    let half_width = cells / grid_per_unit(c);
     let center = if is_even(c, n) { wbar0.abs() } else { wbar0 };
     let (lo, hi) = (center - half_width, center + half_width);
     let lo = if is_even(c, n) { lo.max(RIGID_WBAR) } else { lo };
@@ -156,36 +177,37 @@ pub(crate) fn zeros_near(c: &Coeffs, n: u32, parity: Parity, wbar0: f64, cells: 
     }
     let last = Cell::new(None);
     let f = |t: f64| continued(c, n, parity, scan_freq(c, n, t), &last);
-    let npts = ((hi - lo) * GRID_PER_UNIT * LOCAL_GRID as f64) as usize;
+    let npts = ((hi - lo) * grid_per_unit(c) * LOCAL_GRID as f64) as usize;
     let grid = bracket::linspace(lo, hi, npts.clamp(MIN_GRID, 100_000));
     Ok(bracket::zeros(&bracket::scan(f, &grid, scan_options())?))
 }
 
 /// A complex zero of F for (n, parity) — F is an entire function of ω — by the secant method
 /// from the estimate w̄₀ (a complex Ritz eigenvalue), to round-off. `None` if the iteration
-/// does not converge within 1e-3 relative of w̄₀.
+/// does not settle (steps below 1e-10 |w̄|) within 1e-3 relative of w̄₀.
 pub(crate) fn complex_zero_near(c: &Coeffs, n: u32, parity: Parity, wbar0: C64) -> Option<C64> {
     let f = |w: C64| characteristic(c, n, parity, Freq::complex(c, w)).ok().map(|(v, _)| v);
     let (mut w0, mut w1) = (wbar0, wbar0 * (1.0 + 1e-7));
     let (mut f0, mut f1) = (f(w0)?, f(w1)?);
+    let mut step = (w1 - w0).norm();
     for _ in 0..60 {
-        if f1.norm_sqr() == 0.0 {
+        let den = f1 - f0;
+        // An exact zero, or two equal values in the round-off noise of F: settled.
+        if f1.norm_sqr() == 0.0 || den.norm_sqr() == 0.0 {
             break;
         }
-        let den = f1 - f0;
-        if den.norm_sqr() == 0.0 {
-            return None;
-        }
         let w2 = w1 - f1 * (w1 - w0) / den;
+        step = (w2 - w1).norm();
         (w0, f0) = (w1, f1);
         w1 = w2;
         f1 = f(w1)?;
-        if (w1 - w0).norm() <= 4.0 * f64::EPSILON * w1.norm() {
+        // Past 1e-13 the steps only wander in the noise of F.
+        if step <= 1e-13 * w1.norm() {
             break;
         }
     }
-    let converged = (w1 - w0).norm() <= 1e-12 * w1.norm() || f1.norm_sqr() == 0.0;
-    (converged && (w1 - wbar0).norm() <= 1e-3 * wbar0.norm()).then_some(w1)
+    let settled = step <= 1e-10 * w1.norm() || f1.norm_sqr() == 0.0;
+    (settled && (w1 - wbar0).norm() <= 1e-3 * wbar0.norm()).then_some(w1)
 }
 
 /// Refinement factor of [`zeros_near`] over the spectrum's grid.

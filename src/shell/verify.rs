@@ -42,7 +42,8 @@ pub struct Recovered {
 /// A complex eigenvalue ω = ω_r ± iω_i (a conjugate pair) of the non-self-adjoint paper
 /// form (N_x,i ≠ 0 with `edge_conditions = "paper"`): a zero of the exact characteristic
 /// function, found from the Ritz estimate. With the e^{+iωt} convention the member with
-/// Im ω < 0 grows as e^{ω_i t}: the paper's edge conditions predict flutter there.
+/// Im ω < 0 grows as e^{ω_i t}: the paper's edge conditions predict flutter there (or
+/// divergence, a static instability, when ω_r = 0 — seen at rest).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ComplexMode {
     pub n: u32,
