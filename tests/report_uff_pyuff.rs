@@ -10,7 +10,16 @@ use tirevib::output::uff::Ordinate;
 use tirevib::report::{Ctx, FrfCurve};
 
 /// The venv's python with pyuff importable, or `None` when there is no python3 at all.
+///
+/// The tests of this file run as threads of one process: the first to get here creates the
+/// venv and the others wait for it (two `python3 -m venv` on one directory race and fail with
+/// "File exists" on a fresh clone).
 fn pyuff_python() -> Option<PathBuf> {
+    static VENV: std::sync::OnceLock<Option<PathBuf>> = std::sync::OnceLock::new();
+    VENV.get_or_init(make_pyuff_venv).clone()
+}
+
+fn make_pyuff_venv() -> Option<PathBuf> {
     if Command::new("python3").arg("--version").output().is_err() {
         eprintln!("SKIPPED UFF58 pyuff round trip: python3 is not installed");
         return None;
