@@ -363,3 +363,23 @@ fn long_shell_dense_spectrum_needs_no_recovery() {
         assert!(v.compared > 150, "{}", v.compared);
     }
 }
+
+/// At low speed the space-fixed n = 1 translation (a defective double eigenvalue at ω = Ω) is
+/// split by the Ritz linearisation into a pair wider than 1 % of Ω (0.45 Ω at 1 rad/s), which
+/// the Ritz solver did not recognise as one eigenvalue: its convergence check then failed and
+/// `--verify` stopped with an error for n = 1 at 0 < Ω ≲ 60 rad/s. Now the pair is merged.
+#[test]
+fn verify_works_for_the_n1_translation_at_low_speed() {
+    use tirevib::shell::verify;
+    let p = example();
+    for speed in [1.0, 10.0, 30.0, 50.0] {
+        let mut modes = spectrum(&p, &[1], speed, 1500.0).unwrap();
+        let v = verify(&p, &mut modes, &[1], speed, 1500.0).unwrap();
+        assert!(v.mismatches.is_empty() && v.recovered.is_empty(), "{speed}: {v:?}");
+        let r = ritz::spectrum(&p, 1, speed, 1500.0, &RitzOptions::default()).unwrap();
+        let t: Vec<_> = r.iter().filter(|m| m.rigid && m.omega_rad_s != 0.0).collect();
+        assert_eq!(t.len(), 1, "{speed}: {t:?}");
+        assert!((t[0].omega_rad_s - speed).abs() <= 1e-8 * speed, "{:?}", t[0]);
+        assert_eq!(t[0].multiplicity, 2);
+    }
+}

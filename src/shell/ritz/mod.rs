@@ -139,6 +139,9 @@ pub enum RitzError {
 }
 
 /// Nondimensional |ω̄| below which an eigenvalue is a rigid-body zero.
+/// Absolute half-width (ω̄ = ω/ω_c) within which two eigenvalues are tried as the split pair
+/// of one defective eigenvalue (merged only if the midpoint is an eigenvalue to round-off).
+const DEFECTIVE_WINDOW: f64 = 1e-3;
 const RIGID: f64 = 1e-6;
 /// Strain energy / ∫|q|² (units of ω̄²) below which a space-fixed mode is rigid.
 const RIGID_STRAIN: f64 = 1e-12;
@@ -263,15 +266,20 @@ fn solve_class(nd: &Nondim, n: u32, order: usize, parity: Parity, wcheck: f64) -
         }
         let z = raw[i];
         // A defective double eigenvalue is split by the linearisation into a pair of width
-        // O(√ε) (relative 1e-4 to 1e-3 here); its mean is accurate to O(ε) and there
+        // O(√ε) (relative 1e-4 to 1e-3 here, but up to 0.45 of ω = Ω for the space-fixed n = 1
+        // translation at Ω = 1 rad/s, hence the absolute floor of the search window); its mean
+        // is accurate to O(ε) and there
         // yᵀQ′(ω)x vanishes (for a simple eigenvalue it is 1/condition number).
         // Two close but distinct eigenvalues also make yᵀQ′x small at their midpoint, so a
         // pair is merged only if the midpoint itself is an eigenvalue to round-off (backward
         // error below MERGE_RESIDUAL); otherwise both are refined as simple eigenvalues.
-        if let Some(j) = (i + 1..raw.len()).find(|&j| !used[j] && (raw[j] - z).norm() <= 1e-2 * z.norm()) {
+        let window = (1e-2 * z.norm()).max(DEFECTIVE_WINDOW);
+        if let Some(j) = (i + 1..raw.len()).find(|&j| !used[j] && (raw[j] - z).norm() <= window) {
             let zc = (z + raw[j]) * 0.5;
             let (_, residual, shares, strain) = refine_steps(&sys, zc, 0);
-            if zc.norm() >= ROUNDOFF_ZERO && residual < MERGE_RESIDUAL && is_defective(&sys, zc) {
+            // Not a rigid-body zero split into ±O(√ε) (those are refined one by one below).
+            let off_zero = zc.norm() > (raw[j] - z).norm();
+            if off_zero && residual < MERGE_RESIDUAL && is_defective(&sys, zc) {
                 used[j] = true;
                 eigs.push(Eig {
                     w: zc,
