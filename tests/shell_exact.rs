@@ -307,6 +307,44 @@ fn rotating_n1_translation_is_rigid_in_the_fixed_frame() {
     assert_eq!(rigid[0].f_fixed_hz, 0.0);
 }
 
+#[test]
+fn reversing_the_spin_mirrors_the_spectrum() {
+    // Ω → −Ω with ω → −ω (and φ → −φ) maps the equations onto themselves: the same modes with
+    // the same labels, the signed frequency negated. Every term present, both edge forms.
+    for edge in [EdgeConditions::Paper, EdgeConditions::Natural] {
+        let mut p = example();
+        p.foundation_radial = 2.0e6;
+        p.foundation_tangential = 5.0e5;
+        p.pressure = 2.0e5;
+        p.axial_tension = 800.0;
+        p.edge_conditions = edge;
+        let ns: Vec<u32> = (0..=6).collect();
+        let plus = spectrum(&p, &ns, 120.0, 1200.0).unwrap();
+        let minus = spectrum(&p, &ns, -120.0, 1200.0).unwrap();
+        assert_eq!(plus.len(), minus.len(), "{edge:?}");
+        assert!(plus.len() > 50, "{}", plus.len());
+        for (a, b) in plus.iter().zip(&minus) {
+            let same = (a.n, a.m, a.parity, a.direction, a.kind, a.root_type)
+                == (b.n, b.m, b.parity, b.direction, b.kind, b.root_type);
+            assert!(same, "{edge:?}: {a:?} vs {b:?}");
+            // Standing (n = 0) modes are listed with ω ≥ 0 at either spin.
+            let mirrored = if a.direction == Direction::Standing {
+                b.omega_rad_s
+            } else {
+                -b.omega_rad_s
+            };
+            assert!(
+                (a.omega_rad_s - mirrored).abs() <= 1e-9 * a.omega_rad_s.abs().max(1.0),
+                "{a:?} vs {b:?}"
+            );
+            assert!(
+                (a.f_fixed_hz - b.f_fixed_hz).abs() <= 1e-9 * a.f_fixed_hz.max(1.0),
+                "{a:?} vs {b:?}"
+            );
+        }
+    }
+}
+
 fn arb_shell() -> impl Strategy<Value = (ShellParams, f64)> {
     (
         0.05f64..0.4,
