@@ -19,12 +19,12 @@
 //!
 //! * **Units**: SI throughout (m, kg, s, N, Pa). Frequencies shown to users are in **Hz**;
 //!   internally every angular frequency and speed is in **rad/s**. Rotation speeds Ω are in
-//!   rad/s on the command line too (the tread speed is a·Ω).
+//!   rad/s on the command line too (the tread speed is a·Ω); Ω < 0 spins the other way.
 //! * **Time convention**: harmonic quantities vary as **e^{+iωt}**. A Fourier component in the
 //!   circumferential angle θ is e^{+inθ}, so a field ∝ e^{i(ωt + nθ)}; with ω > 0 it travels
 //!   towards −θ when n > 0. Models that follow a paper's real form (the ring's
 //!   `sin(sθ + pt)`) use the same sign structure.
-//! * **Forward / backward**: relative to the sense of rotation (+θ for Ω > 0). A wave
+//! * **Forward / backward**: relative to the sense of rotation (+θ for Ω > 0, −θ for Ω < 0). A wave
 //!   travelling in +θ is *forward*. In the co-rotating frame the forward wave of a gyroscopic
 //!   model appears at negative ω (a root p < 0 of `sin(sθ + pt)`), the backward one at ω > 0.
 //! * **Frames**: θ is attached to the tyre (rotating frame), φ is fixed in space, θ = φ − Ωt.

@@ -260,3 +260,27 @@ fn presets_are_listed_and_shown() {
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(text.contains("[ring]") && text.contains("radius = 0.346"));
 }
+
+#[test]
+fn negative_speeds_may_follow_the_option_as_a_separate_argument() {
+    // `--speeds -50,50` (not only `--speeds=-50,50`): a negative list is a value, not a flag.
+    for args in [
+        &["ring", "modes", "--speeds", "-50,50", "--n", "2", "--format", "json"][..],
+        &["ring", "shape", "--speed", "-50", "--time", "-0.01"][..],
+    ] {
+        let out = tirevib().args(args).assert().success();
+        assert!(!out.get_output().stdout.is_empty(), "{args:?}");
+    }
+    let out = tirevib()
+        .args(["ring", "modes", "--speeds", "-50,50", "--n", "2", "--format", "json"])
+        .assert()
+        .success();
+    let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    let speeds: Vec<f64> = v["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["speed_rad_s"].as_f64().unwrap())
+        .collect();
+    assert!(speeds.contains(&-50.0) && speeds.contains(&50.0), "{speeds:?}");
+}

@@ -229,6 +229,35 @@ proptest! {
         }
     }
 
+    /// Ω → −Ω keeps each wave's labels: the forward wave (travelling with the spin) has the same
+    /// rotating and fixed frequencies and the same directions at either spin.
+    #[test]
+    fn speed_reversal_keeps_directions(s in 1u32..12, om in 1.0f64..150.0, kf in 0.0f64..5e7) {
+        let mut p = wrangler();
+        p.foundation_stiffness = kf;
+        let mut both = Vec::new();
+        if let (Ok(a), Ok(b)) = (ring::inextensible_modes(&p, s, om), ring::inextensible_modes(&p, s, -om)) {
+            both.push((a.to_vec(), b.to_vec()));
+        }
+        if let (Ok(a), Ok(b)) = (ring::extensible_modes(&p, s, om), ring::extensible_modes(&p, s, -om)) {
+            both.push((a.to_vec(), b.to_vec()));
+        }
+        for (plus, minus) in both {
+            for a in &plus {
+                let twin = minus.iter().find(|b| {
+                    b.branch == a.branch
+                        && b.direction == a.direction
+                        && (b.f_rotating_hz - a.f_rotating_hz).abs() <= 1e-9 * a.f_rotating_hz.max(1.0)
+                });
+                prop_assert!(twin.is_some(), "{:?} has no twin in {:?}", a, minus);
+                let b = twin.unwrap();
+                prop_assert_eq!(b.direction_fixed, a.direction_fixed);
+                prop_assert!((b.f_fixed_hz - a.f_fixed_hz).abs() <= 1e-9 * a.f_fixed_hz.max(1.0));
+                prop_assert!((b.p_rad_s + a.p_rad_s).abs() <= 1e-9 * a.p_rad_s.abs().max(1.0));
+            }
+        }
+    }
+
     /// The quartic's bending pair brackets the same centre as the inextensible one for stiff rings.
     #[test]
     fn extensible_quartic_roots_are_roots(s in 1u32..10, om in -150.0f64..150.0) {

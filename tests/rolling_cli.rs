@@ -205,3 +205,22 @@ fn bad_input_is_reported_with_field_and_range() {
     let e = stderr_of_failure(&["rolling", "special-point", "--tire", t.to_str().unwrap()]);
     assert!(e.contains("no [rolling] section"), "{e}");
 }
+
+#[test]
+fn negative_speeds_may_follow_the_option_as_a_separate_argument() {
+    // Spinning the other way gives the same frequencies; the value may be a separate argument.
+    let f = |speeds: &str| -> Vec<f64> {
+        let v = json(&["rolling", "modes", "--speeds", speeds, "--fmax", "120"]);
+        v["modes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|m| m["f_hz"].as_f64().unwrap())
+            .collect()
+    };
+    let (minus, plus) = (f("-100"), f("100"));
+    assert!(!plus.is_empty());
+    assert_eq!(minus, plus);
+    json(&["rolling", "campbell", "--speed-range", "-20:20:3", "--fmax", "120"]);
+    json(&["rolling", "modes", "--speeds-kmh", "-50", "--fmax", "120"]);
+}

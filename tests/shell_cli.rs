@@ -273,3 +273,22 @@ axial_tension = 5115.0
     let err = String::from_utf8_lossy(&out.get_output().stderr);
     assert!(err.contains("not self-adjoint") && err.contains("--verify"), "{err}");
 }
+
+#[test]
+fn negative_speeds_may_follow_the_option_as_a_separate_argument() {
+    let v = json(&["shell", "modes", "--speeds", "-120,120", "--n", "2", "--fmax", "100"]);
+    let modes = v["modes"].as_array().unwrap();
+    let at = |s: f64| modes.iter().filter(|m| m["speed_rad_s"] == s).count();
+    assert!(at(-120.0) > 0 && at(-120.0) == at(120.0), "{v}");
+    let v = json(&[
+        "shell",
+        "campbell",
+        "--n",
+        "2",
+        "--speed-range",
+        "-50:50:3",
+        "--fmax",
+        "100",
+    ]);
+    assert!(v["branches"].as_array().is_some_and(|b| !b.is_empty()), "{v}");
+}

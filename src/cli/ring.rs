@@ -24,7 +24,7 @@ pub struct ModesArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
     /// Speeds Ω \[rad/s\], comma-separated.
-    #[arg(long, default_value = "0,50,100")]
+    #[arg(long, default_value = "0,50,100", allow_hyphen_values = true)]
     pub speeds: String,
     /// Wave numbers: a range `2..8` (inclusive) or a list `2,3,5`.
     #[arg(long, default_value = "2..8")]
@@ -55,10 +55,10 @@ pub struct ShapeArgs {
     #[arg(long, default_value_t = 2)]
     pub n: u32,
     /// Speed Ω \[rad/s\].
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub speed: f64,
     /// Time t \[s\].
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub time: f64,
     /// Number of angles from 0° to 360°.
     #[arg(long, default_value_t = 361)]

@@ -39,10 +39,15 @@ pub struct ModesArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
     /// Speeds Ω \[rad/s\], comma-separated.
-    #[arg(long, default_value = "0,151,154", conflicts_with = "speeds_kmh")]
+    #[arg(
+        long,
+        default_value = "0,151,154",
+        conflicts_with = "speeds_kmh",
+        allow_hyphen_values = true
+    )]
     pub speeds: String,
     /// Speeds as tread speeds r Ω \[km/h\], comma-separated (instead of --speeds).
-    #[arg(long, value_name = "LIST")]
+    #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
     pub speeds_kmh: Option<String>,
     /// Highest frequency \[Hz\].
     #[arg(long, default_value_t = 200.0)]
@@ -75,7 +80,7 @@ pub struct DiscriminantArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
     /// Speed Ω \[rad/s\].
-    #[arg(long, default_value_t = 152.55)]
+    #[arg(long, default_value_t = 152.55, allow_hyphen_values = true)]
     pub speed: f64,
     /// Highest frequency \[Hz\].
     #[arg(long, default_value_t = 200.0)]
@@ -89,7 +94,7 @@ pub struct CampbellArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
     /// Speeds `start:stop:count` \[rad/s\].
-    #[arg(long, default_value = "0:200:401")]
+    #[arg(long, default_value = "0:200:401", allow_hyphen_values = true)]
     pub speed_range: String,
     /// Highest frequency \[Hz\].
     #[arg(long, default_value_t = 200.0)]
@@ -103,7 +108,7 @@ pub struct ShapeArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
     /// Speed Ω \[rad/s\].
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub speed: f64,
     /// Frequency \[Hz\] (a natural frequency from `rolling modes`, or any value: then the shape
     /// is the best approximate solution and `bc_residual` says how far from a mode it is).

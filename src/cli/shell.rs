@@ -24,7 +24,7 @@ pub struct ModesArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
     /// Speeds Ω \[rad/s\], comma-separated.
-    #[arg(long, default_value = "0")]
+    #[arg(long, default_value = "0", allow_hyphen_values = true)]
     pub speeds: String,
     /// Circumferential wave numbers: a range `0..16` (inclusive) or a list `2,3,5`.
     #[arg(long, default_value = "0..16")]
@@ -89,7 +89,7 @@ pub struct CampbellArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
     /// Speed range start:stop:count \[rad/s\].
-    #[arg(long, default_value = "0:200:41")]
+    #[arg(long, default_value = "0:200:41", allow_hyphen_values = true)]
     pub speed_range: String,
     /// Circumferential wave numbers.
     #[arg(long, default_value = "0..16")]

@@ -77,13 +77,13 @@ pub struct RingMode {
     pub n: u32,
     /// Ω \[rad/s\].
     pub speed_rad_s: f64,
-    /// Direction of travel relative to the tyre (rotating frame).
+    /// Direction of travel on the tyre (rotating frame), relative to the sense of rotation.
     pub direction: Direction,
     /// |p| / 2π: frequency seen on the rotating tyre \[Hz\].
     pub f_rotating_hz: f64,
     /// |p − sΩ| / 2π: frequency seen by a fixed observer \[Hz\].
     pub f_fixed_hz: f64,
-    /// Direction of travel in the space-fixed frame.
+    /// Direction of travel in the space-fixed frame, relative to the sense of rotation.
     pub direction_fixed: Direction,
     /// p̄/2π \[Hz\]; for the extensible model half the difference of the pair's roots.
     pub standing_hz: f64,
@@ -112,8 +112,11 @@ pub struct RingModes {
 
 fn mode(model: &'static str, branch: &'static str, s: u32, omega: f64, p: f64, pair: [f64; 2], ratio: f64) -> RingMode {
     let fixed = p - s as f64 * omega;
+    // sin(sθ + pt) travels towards −θ for p > 0: backward when the tyre spins towards +θ
+    // (Ω ≥ 0), forward when it spins towards −θ (Ω < 0).
+    let spin = if omega < 0.0 { -1.0 } else { 1.0 };
     let dir = |x: f64| {
-        if x > 0.0 {
+        if spin * x > 0.0 {
             Direction::Backward
         } else {
             Direction::Forward
@@ -134,7 +137,8 @@ fn mode(model: &'static str, branch: &'static str, s: u32, omega: f64, p: f64, p
     }
 }
 
-/// The two inextensible modes (backward p₊ first, then forward p₋) of wave number `s` at `omega`.
+/// The two inextensible modes (p₊ first, then p₋; backward then forward for Ω ≥ 0, forward then
+/// backward for Ω < 0) of wave number `s` at `omega`.
 pub fn inextensible_modes(params: &RingParams, s: u32, omega: f64) -> Result<[RingMode; 2], RingError> {
     let r = inextensible::roots(params, s, omega)?;
     let ratio = inextensible::node_speed_ratio(s);
