@@ -24,9 +24,10 @@
 //!   circumferential angle θ is e^{+inθ}, so a field ∝ e^{i(ωt + nθ)}; with ω > 0 it travels
 //!   towards −θ when n > 0. Models that follow a paper's real form (the ring's
 //!   `sin(sθ + pt)`) use the same sign structure.
-//! * **Forward / backward**: relative to the sense of rotation (+θ for Ω > 0, −θ for Ω < 0). A wave
-//!   travelling in +θ is *forward*. In the co-rotating frame the forward wave of a gyroscopic
-//!   model appears at negative ω (a root p < 0 of `sin(sθ + pt)`), the backward one at ω > 0.
+//! * **Forward / backward**: relative to the sense of rotation: a *forward* wave travels with
+//!   the spin (towards +θ for Ω > 0, towards −θ for Ω < 0). For Ω > 0, in the co-rotating
+//!   frame the forward wave of a gyroscopic model appears at negative ω (a root p < 0 of
+//!   `sin(sθ + pt)`), the backward one at ω > 0; for Ω < 0 the signs swap.
 //! * **Frames**: θ is attached to the tyre (rotating frame), φ is fixed in space, θ = φ − Ωt.
 //!   A component e^{i(ωt + nθ)} is e^{i((ω − nΩ)t + nφ)} in the fixed frame, so the fixed-frame
 //!   frequency is |ω − nΩ|. Each result says which frame a frequency belongs to

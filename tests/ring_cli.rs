@@ -264,13 +264,11 @@ fn presets_are_listed_and_shown() {
 #[test]
 fn negative_speeds_may_follow_the_option_as_a_separate_argument() {
     // `--speeds -50,50` (not only `--speeds=-50,50`): a negative list is a value, not a flag.
-    for args in [
-        &["ring", "modes", "--speeds", "-50,50", "--n", "2", "--format", "json"][..],
-        &["ring", "shape", "--speed", "-50", "--time", "-0.01"][..],
-    ] {
-        let out = tirevib().args(args).assert().success();
-        assert!(!out.get_output().stdout.is_empty(), "{args:?}");
-    }
+    let out = tirevib()
+        .args(["ring", "shape", "--speed", "-50", "--time", "-0.01"])
+        .assert()
+        .success();
+    assert!(!out.get_output().stdout.is_empty());
     let out = tirevib()
         .args(["ring", "modes", "--speeds", "-50,50", "--n", "2", "--format", "json"])
         .assert()
