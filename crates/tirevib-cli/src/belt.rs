@@ -1,0 +1,475 @@
+//! `tirevib belt …`
+
+use super::common::{check_each, choice, parse_f64_list, parse_int_list, OutputArgs, TyreArgs};
+use crate::common::emit;
+use crate::progress::Bar;
+use clap::{Args, Subcommand};
+use serde::Serialize;
+use std::f64::consts::TAU;
+use tirevib::belt::peaks::{find_peaks, Peak};
+use tirevib::belt::sweep::{self, deg, frequency_grid, impulse_response, truncation_change, Probe};
+use tirevib::belt::{solve, BeltModel, Direction, FrequencyContext};
+use tirevib::numerics::C64;
+use tirevib::output::{ensure_finite, render_rows, Format};
+use tirevib::progress::Progress;
+use tirevib::tyre::InputError;
+
+/// Default preset of the belt commands.
+pub const DEFAULT_PRESET: &str = "wrangler-fig13";
+
+/// Statement of the transform convention, added to every JSON result.
+const CONVENTION: &str = "mobility = i*omega*g(n, l, omega), g the transform of Eq (25) without 1/(2 pi): the response at angle theta is (1/2 pi) sum_n mobility(n) exp(i n theta); e^{+i omega t}; m/s/N";
+
+#[derive(Debug, Subcommand)]
+pub enum BeltCommand {
+    /// Closed-form estimates of the paper, each with its equation number.
+    ClosedForm(super::belt_closed::ClosedFormArgs),
+    /// Frequency–wavenumber map of the mobility iω ĝ(n, l, ω) [m/s/N].
+    Map(MapArgs),
+    /// Transfer mobility at angles θ (inverse DFT over n = −N..N) [m/s/N].
+    Mobility(MobilityArgs),
+    /// Resonance peaks of Fourier components: frequency, height, half-power loss factor.
+    Peaks(PeaksArgs),
+    /// Velocity impulse response in time at angles θ (inverse FFT of the mobility).
+    Impulse(ImpulseArgs),
+}
+
+/// Options shared by the belt response commands.
+#[derive(Debug, Args)]
+pub struct ResponseArgs {
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+    /// Highest Fourier order N (maps: n = 0..N at rest, −N..N when rotating; sums: −N..N).
+    #[arg(long, default_value_t = 36)]
+    pub nmax: u32,
+    /// Highest frequency [Hz].
+    #[arg(long, default_value_t = 1000.0)]
+    pub fmax: f64,
+    /// Frequency step [Hz]; the grid is df, 2 df, …, ≤ fmax.
+    #[arg(long, default_value_t = 1.0)]
+    pub df: f64,
+    /// Rotation speed Ω [rad/s] (frequencies are then in the rotating frame).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub speed: f64,
+    /// Direction of the point force.
+    #[arg(long, value_parser = choice::<Direction>(), default_value_t = Direction::Radial)]
+    pub force: Direction,
+    /// Direction of the response (default: the force direction).
+    #[arg(long, value_parser = choice::<Direction>())]
+    pub response: Option<Direction>,
+    /// Axial position of the force [m from the belt centre].
+    #[arg(long = "force-at", default_value_t = 0.0, allow_hyphen_values = true)]
+    pub force_at: f64,
+    /// Axial position of the response [m from the belt centre].
+    #[arg(long = "response-at", default_value_t = 0.0, allow_hyphen_values = true)]
+    pub response_at: f64,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct MapArgs {
+    #[command(flatten)]
+    pub common: ResponseArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct MobilityArgs {
+    #[command(flatten)]
+    pub common: ResponseArgs,
+    /// Angles θ between force and response [deg], comma-separated.
+    #[arg(long, default_value = "0,45,90,180", allow_hyphen_values = true)]
+    pub theta: String,
+}
+
+#[derive(Debug, Args)]
+pub struct PeaksArgs {
+    #[command(flatten)]
+    pub common: ResponseArgs,
+    /// Fourier orders: `0`, a list `0,1,2` or a range `0..4`.
+    #[arg(long, default_value = "0", allow_hyphen_values = true)]
+    pub n: String,
+}
+
+#[derive(Debug, Args)]
+pub struct ImpulseArgs {
+    #[command(flatten)]
+    pub common: ResponseArgs,
+    /// Angles θ between force and response [deg], comma-separated.
+    #[arg(long, default_value = "0", allow_hyphen_values = true)]
+    pub theta: String,
+}
+
+struct Setup {
+    tyre_name: String,
+    model: BeltModel,
+    probe: Probe,
+    f_hz: Vec<f64>,
+}
+
+fn setup(a: &ResponseArgs) -> crate::Result<Setup> {
+    let tyre = a.tyre.load(DEFAULT_PRESET)?;
+    let (b, s) = tyre.belt()?;
+    if a.nmax > 2000 {
+        return Err(InputError::bad_option("--nmax", a.nmax.to_string(), "allowed range [0, 2000]").into());
+    }
+    check_each("--fmax", &[a.fmax], 1e-6, 1e6, "Hz")?;
+    check_each("--df", &[a.df], 1e-6, a.fmax, "Hz (and <= --fmax)")?;
+    if a.fmax / a.df > 1e6 {
+        return Err(
+            InputError::bad_option("--df", a.df.to_string(), "more than 1000000 frequencies: increase --df").into(),
+        );
+    }
+    check_each("--speed", &[a.speed], -1e4, 1e4, "rad/s")?;
+    let half = 0.5 * b.width;
+    check_each(
+        "--force-at",
+        &[a.force_at],
+        -half,
+        half,
+        "m (the belt is b = belt.width wide)",
+    )?;
+    check_each(
+        "--response-at",
+        &[a.response_at],
+        -half,
+        half,
+        "m (the belt is b = belt.width wide)",
+    )?;
+    let model = BeltModel::new(b, s, a.speed)?;
+    Ok(Setup {
+        tyre_name: tyre.name.clone(),
+        model,
+        probe: Probe {
+            force: a.force,
+            force_at: a.force_at,
+            response: a.response.unwrap_or(a.force),
+            response_at: a.response_at,
+        },
+        f_hz: frequency_grid(a.fmax, a.df),
+    })
+}
+
+fn angles(text: &str) -> crate::Result<Vec<f64>> {
+    let t = parse_f64_list("--theta", text)?;
+    check_each("--theta", &t, -360.0, 360.0, "deg")?;
+    Ok(t)
+}
+
+/// A progress bar on stderr for long sweeps (≥ 20 000 solves), only when stderr is a terminal.
+fn progress(solves: usize) -> Option<Bar> {
+    if solves < 20_000 {
+        return None;
+    }
+    Bar::on_terminal("{bar:40} {pos}/{len} frequencies {elapsed}/{duration}")
+}
+
+fn meta(s: &Setup, a: &ResponseArgs) -> serde_json::Value {
+    serde_json::json!({
+        "tyre": s.tyre_name,
+        "force": s.probe.force,
+        "response": s.probe.response,
+        "force_at_m": s.probe.force_at,
+        "response_at_m": s.probe.response_at,
+        "speed_rad_s": a.speed,
+        "sidewall_form": s.model.sidewall.form,
+        "convention": CONVENTION,
+    })
+}
+
+fn merge(mut base: serde_json::Value, extra: serde_json::Value) -> serde_json::Value {
+    if let (Some(b), serde_json::Value::Object(e)) = (base.as_object_mut(), extra) {
+        b.extend(e);
+    }
+    base
+}
+
+fn json_text(v: &serde_json::Value) -> crate::Result<String> {
+    ensure_finite(v)?;
+    Ok(serde_json::to_string_pretty(v).map_err(|e| tirevib::Error::Output(e.to_string()))? + "\n")
+}
+
+#[derive(Serialize)]
+struct MapRow {
+    n: i64,
+    f_hz: f64,
+    mobility_re: f64,
+    mobility_im: f64,
+    mobility_abs: f64,
+}
+
+#[derive(Serialize)]
+struct ThetaRow {
+    theta_deg: f64,
+    f_hz: f64,
+    mobility_re: f64,
+    mobility_im: f64,
+    mobility_abs: f64,
+}
+
+#[derive(Serialize)]
+struct PeakRow {
+    n: i64,
+    f_hz: f64,
+    height: f64,
+    f_lower_hz: Option<f64>,
+    f_upper_hz: Option<f64>,
+    bandwidth_hz: Option<f64>,
+    loss_factor: Option<f64>,
+}
+
+impl PeakRow {
+    fn new(n: i64, p: Peak) -> Self {
+        Self {
+            n,
+            f_hz: p.f_hz,
+            height: p.height,
+            f_lower_hz: p.f_lower_hz,
+            f_upper_hz: p.f_upper_hz,
+            bandwidth_hz: p.bandwidth_hz,
+            loss_factor: p.loss_factor,
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct ImpulseRow {
+    theta_deg: f64,
+    t_s: f64,
+    velocity: f64,
+}
+
+fn map_orders(model: &BeltModel, nmax: u32) -> Vec<i64> {
+    let n = nmax as i64;
+    if model.belt.speed == 0.0 {
+        (0..=n).collect()
+    } else {
+        (-n..=n).collect()
+    }
+}
+
+fn run_map(a: &MapArgs) -> crate::Result<()> {
+    let c = &a.common;
+    let s = setup(c)?;
+    let ns = map_orders(&s.model, c.nmax);
+    let pb = progress(ns.len() * s.f_hz.len());
+    let m = sweep::map(
+        &s.model,
+        &s.probe,
+        &ns,
+        &s.f_hz,
+        pb.as_ref().map(|b| b as &dyn Progress),
+    )?;
+    drop(pb);
+    let text = match c.output.format {
+        Format::Json => json_text(&merge(
+            meta(&s, c),
+            serde_json::json!({ "f_hz": s.f_hz, "n": ns, "mobility": m }),
+        ))?,
+        f => {
+            let rows = flatten(&ns, &s.f_hz, &m, |n, f_hz, y| MapRow {
+                n,
+                f_hz,
+                mobility_re: y.re,
+                mobility_im: y.im,
+                mobility_abs: y.norm(),
+            });
+            render_rows(&rows, "map", None, f)?
+        }
+    };
+    emit(&text, c.output.out.as_deref())
+}
+
+/// Rows of a (key × frequency) table of complex values, key-major, for CSV and table output.
+fn flatten<K: Copy, R>(keys: &[K], f_hz: &[f64], values: &[Vec<C64>], row: impl Fn(K, f64, C64) -> R) -> Vec<R> {
+    keys.iter()
+        .zip(values)
+        .flat_map(|(&k, vals)| f_hz.iter().zip(vals).map(move |(&f, &y)| (k, f, y)))
+        .map(|(k, f, y)| row(k, f, y))
+        .collect()
+}
+
+/// The set-up, the angles θ [deg] of `--theta` and the mobility synthesised at them (with a
+/// progress bar on a terminal): the common part of `belt mobility` and `belt impulse`.
+fn theta_sweep(c: &ResponseArgs, theta: &str) -> crate::Result<(Setup, Vec<f64>, sweep::ThetaMobility)> {
+    let s = setup(c)?;
+    let th = angles(theta)?;
+    let rad: Vec<f64> = th.iter().map(|&t| deg(t)).collect();
+    let solves = (c.nmax as usize + 1) * s.f_hz.len();
+    let pb = progress(solves);
+    let r = sweep::theta_mobility(
+        &s.model,
+        &s.probe,
+        c.nmax,
+        &rad,
+        &s.f_hz,
+        pb.as_ref().map(|b| b as &dyn Progress),
+    )?;
+    drop(pb);
+    Ok((s, th, r))
+}
+
+fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
+    let c = &a.common;
+    let (s, th, r) = theta_sweep(c, &a.theta)?;
+    let change: Vec<f64> = r
+        .mobility
+        .iter()
+        .zip(&r.mobility_half)
+        .map(|(f, h)| truncation_change(f, h))
+        .collect();
+    for (t, ch) in th.iter().zip(&change) {
+        if *ch > 0.05 {
+            eprintln!(
+                "note: theta = {t} deg: truncating the sum at N = {} instead of {} changes the mobility by up to {:.1} % of its peak; raise --nmax to check convergence",
+                c.nmax / 2,
+                c.nmax,
+                100.0 * ch
+            );
+        }
+    }
+    if c.output.format == Format::Uff58 {
+        return emit(&mobility_uff58(&s, &th, &r.mobility)?, c.output.out.as_deref());
+    }
+    let text = match c.output.format {
+        Format::Json => json_text(&merge(
+            meta(&s, c),
+            serde_json::json!({
+                "f_hz": s.f_hz,
+                "theta_deg": th,
+                "mobility": r.mobility,
+                "nmax": c.nmax,
+                "truncation": {
+                    "compared_nmax": c.nmax / 2,
+                    "max_relative_change": change,
+                    "meaning": "max over f of |Y_N - Y_{N/2}| / max over f of |Y_N|, per theta",
+                },
+            }),
+        ))?,
+        f => {
+            let rows = flatten(&th, &s.f_hz, &r.mobility, |theta_deg, f_hz, y| ThetaRow {
+                theta_deg,
+                f_hz,
+                mobility_re: y.re,
+                mobility_im: y.im,
+                mobility_abs: y.norm(),
+            });
+            render_rows(&rows, "mobility", None, f)?
+        }
+    };
+    emit(&text, c.output.out.as_deref())
+}
+
+/// UFF58 direction code of a force or response direction: axial +X, circumferential +Y,
+/// radial +Z.
+fn uff_direction(d: tirevib::belt::Direction) -> i32 {
+    match d {
+        tirevib::belt::Direction::Axial => 1,
+        tirevib::belt::Direction::Circumferential => 2,
+        tirevib::belt::Direction::Radial => 3,
+    }
+}
+
+/// One dataset 58 per angle: node 1 is the forcing point (θ = 0), node k + 1 the k-th angle.
+fn mobility_uff58(s: &Setup, theta_deg: &[f64], mobility: &[Vec<C64>]) -> crate::Result<String> {
+    let date = tirevib::output::uff::uff_date_now();
+    let mut text = String::new();
+    for (k, (t, y)) in theta_deg.iter().zip(mobility).enumerate() {
+        let frf = tirevib::output::uff::Frf58 {
+            description: format!(
+                "{:?} mobility at theta = {t} deg, l = {} m, force {:?} at l = {} m",
+                s.probe.response, s.probe.response_at, s.probe.force, s.probe.force_at
+            ),
+            id2: "tirevib belt mobility".into(),
+            date: date.clone(),
+            function_id: k as i32 + 1,
+            response_node: k as i32 + 1,
+            response_direction: uff_direction(s.probe.response),
+            reference_node: 1,
+            reference_direction: uff_direction(s.probe.force),
+            ordinate: tirevib::output::uff::Ordinate::Mobility,
+            frequencies_hz: &s.f_hz,
+            values: y,
+        };
+        text.push_str(&tirevib::output::uff::dataset58(&frf)?);
+    }
+    Ok(text)
+}
+
+fn point_mobility(s: &Setup, n: i64, f: f64) -> crate::Result<C64> {
+    let w = TAU * f;
+    let ctx = FrequencyContext::new(&s.model, w)?;
+    let sol = solve(&s.model, &ctx, n, s.probe.force, s.probe.force_at)?;
+    Ok(C64::new(0.0, w) * sol.displacement(s.probe.response, s.probe.response_at))
+}
+
+fn run_peaks(a: &PeaksArgs) -> crate::Result<()> {
+    let c = &a.common;
+    let s = setup(c)?;
+    let ns = parse_int_list("--n", &a.n)?;
+    if let Some(bad) = ns.iter().find(|n| n.abs() > 2000) {
+        return Err(InputError::bad_option("--n", bad.to_string(), "allowed range [-2000, 2000]").into());
+    }
+    let m = sweep::map(&s.model, &s.probe, &ns, &s.f_hz, None)?;
+    let mut rows = Vec::new();
+    for (&n, y) in ns.iter().zip(&m) {
+        let v: Vec<f64> = y.iter().map(|z| z.norm()).collect();
+        // A failure inside the refinement is reported as NaN and refused by the output check.
+        let mag = |f: f64| point_mobility(&s, n, f).map(|z| z.norm()).unwrap_or(f64::NAN);
+        rows.extend(find_peaks(mag, &s.f_hz, &v).into_iter().map(|p| PeakRow::new(n, p)));
+    }
+    let extra = merge(meta(&s, c), serde_json::json!({ "f_hz_grid_step": c.df }));
+    emit(
+        &render_rows(&rows, "peaks", Some(extra), c.output.format)?,
+        c.output.out.as_deref(),
+    )
+}
+
+fn run_impulse(a: &ImpulseArgs) -> crate::Result<()> {
+    let c = &a.common;
+    let (s, th, r) = theta_sweep(c, &a.theta)?;
+    let mut t_s = Vec::new();
+    let mut vel = Vec::new();
+    for y in &r.mobility {
+        let (t, v) = impulse_response(y, c.df);
+        t_s = t;
+        vel.push(v);
+    }
+    let text = match c.output.format {
+        Format::Json => json_text(&merge(
+            meta(&s, c),
+            serde_json::json!({
+                "t_s": t_s,
+                "theta_deg": th,
+                "velocity": vel,
+                "nmax": c.nmax,
+                "units": "m/s per N s (velocity response to a unit impulse)",
+            }),
+        ))?,
+        f => {
+            let rows: Vec<ImpulseRow> = th
+                .iter()
+                .zip(&vel)
+                .flat_map(|(&theta, v)| {
+                    t_s.iter().zip(v).map(move |(&t, &x)| ImpulseRow {
+                        theta_deg: theta,
+                        t_s: t,
+                        velocity: x,
+                    })
+                })
+                .collect();
+            render_rows(&rows, "impulse", None, f)?
+        }
+    };
+    emit(&text, c.output.out.as_deref())
+}
+
+pub fn run(cmd: &BeltCommand) -> crate::Result<()> {
+    match cmd {
+        BeltCommand::ClosedForm(a) => super::belt_closed::run(a),
+        BeltCommand::Map(a) => run_map(a),
+        BeltCommand::Mobility(a) => run_mobility(a),
+        BeltCommand::Peaks(a) => run_peaks(a),
+        BeltCommand::Impulse(a) => run_impulse(a),
+    }
+}

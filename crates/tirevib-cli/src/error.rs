@@ -1,0 +1,37 @@
+//! The command line's error type: every library and report error, printed as one line.
+
+use thiserror::Error;
+
+/// Any failure of a `tirevib` command.
+#[derive(Debug, Error)]
+pub enum Error {
+    /// A model computation, a tyre file or writing a result.
+    #[error(transparent)]
+    Model(#[from] tirevib::Error),
+    /// The HTML report.
+    #[error(transparent)]
+    Report(#[from] tirevib_report::Error),
+}
+
+/// Model errors convert through [`tirevib::Error`], so `?` works on every library call.
+macro_rules! via_model_error {
+    ($($t:ty),+) => {$(
+        impl From<$t> for Error {
+            fn from(e: $t) -> Self {
+                Error::Model(e.into())
+            }
+        }
+    )+};
+}
+via_model_error!(
+    tirevib::tyre::InputError,
+    tirevib::numerics::NumericsError,
+    tirevib::ring::RingError,
+    tirevib::shell::ShellError,
+    tirevib::belt::BeltError,
+    tirevib::rolling::RollingError,
+    tirevib::output::uff::UffError
+);
+
+/// Shorthand for results of the command line.
+pub type Result<T, E = Error> = std::result::Result<T, E>;

@@ -1,0 +1,73 @@
+//! `tirevib report`
+
+use crate::progress::Bar;
+use clap::Args;
+use std::path::{Path, PathBuf};
+use tirevib::progress::Progress;
+use tirevib::tyre::{preset, preset_names, Tyre};
+use tirevib_report::{self as report, DEFAULT_PRESETS};
+
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// Tyre files (TOML); every model section present is reported. Repeatable.
+    #[arg(long, value_name = "FILE")]
+    pub tire: Vec<PathBuf>,
+    /// Built-in presets (see `tirevib presets`). Repeatable. Without --tire and --preset: the
+    /// paper presets ring-wrangler, shell-example, wrangler-fig13, input-i (those available).
+    #[arg(long, value_name = "NAME")]
+    pub preset: Vec<String>,
+    /// Output directory.
+    #[arg(long, value_name = "DIR", default_value = "report")]
+    pub out: PathBuf,
+    /// Open index.html with xdg-open when done (a missing xdg-open is not an error).
+    #[arg(long)]
+    pub open: bool,
+}
+
+/// The tyres to report, each with its directory name.
+fn tyres(a: &ReportArgs) -> crate::Result<Vec<(Tyre, String)>> {
+    let mut out = Vec::new();
+    for path in &a.tire {
+        let stem = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        out.push((Tyre::from_file(path)?, stem));
+    }
+    for name in &a.preset {
+        out.push((preset(name)?.tyre, name.clone()));
+    }
+    if out.is_empty() {
+        let available = preset_names();
+        for name in DEFAULT_PRESETS.iter().filter(|n| available.contains(n)) {
+            out.push((preset(name)?.tyre, name.to_string()));
+        }
+    }
+    Ok(out)
+}
+
+fn open(index: &Path) {
+    match std::process::Command::new("xdg-open").arg(index).spawn() {
+        Ok(_) => {}
+        Err(e) => eprintln!("note: could not run xdg-open ({e}); open {} yourself", index.display()),
+    }
+}
+
+pub fn run(a: &ReportArgs) -> crate::Result<()> {
+    let tyres = tyres(a)?;
+    let bar = Bar::on_terminal("report {bar:30} {pos}/{len} sections {elapsed}");
+    let s = report::run(&tyres, &a.out, bar.as_ref().map(|b| b as &dyn Progress))?;
+    drop(bar);
+    eprintln!(
+        "report: {} ({} tyres, {} sections, {} files) in {:.2} s",
+        s.index.display(),
+        s.tyres,
+        s.sections,
+        s.files.len(),
+        s.elapsed.as_secs_f64()
+    );
+    if a.open {
+        open(&s.index);
+    }
+    Ok(())
+}

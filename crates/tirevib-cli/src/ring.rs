@@ -1,0 +1,128 @@
+//! `tirevib ring …`
+
+use super::common::{check_each, choice, parse_f64_list, parse_int_list, OutputArgs, TyreArgs};
+use crate::common::emit;
+use clap::{Args, Subcommand};
+use tirevib::output::{render_rows, Format};
+use tirevib::ring::{self, RingModel};
+use tirevib::tyre::InputError;
+
+/// Default preset of the ring commands.
+pub const DEFAULT_PRESET: &str = "ring-wrangler";
+
+#[derive(Debug, Subcommand)]
+pub enum RingCommand {
+    /// Natural frequencies: forward and backward waves, rotating and fixed frames.
+    Modes(ModesArgs),
+    /// Critical speeds per wave number: p̄ = 0 and the standing-wave speed.
+    CriticalSpeeds(CriticalArgs),
+    /// Standing-wave shape of Eq (39) at one time (CSV/JSON of φ, w, v).
+    Shape(ShapeArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct ModesArgs {
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+    /// Speeds Ω [rad/s], comma-separated.
+    #[arg(long, default_value = "0,50,100", allow_hyphen_values = true)]
+    pub speeds: String,
+    /// Wave numbers: a range `2..8` (inclusive) or a list `2,3,5`.
+    #[arg(long, default_value = "2..8")]
+    pub n: String,
+    /// Which ring model.
+    #[arg(long, value_parser = choice::<RingModel>(), default_value_t = RingModel::Both)]
+    pub model: RingModel,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct CriticalArgs {
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+    /// Wave numbers (s ≥ 2).
+    #[arg(long, default_value = "2..8")]
+    pub n: String,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct ShapeArgs {
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+    /// Wave number s ≥ 1.
+    #[arg(long, default_value_t = 2)]
+    pub n: u32,
+    /// Speed Ω [rad/s].
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub speed: f64,
+    /// Time t [s].
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub time: f64,
+    /// Number of angles from 0° to 360°.
+    #[arg(long, default_value_t = 361)]
+    pub points: usize,
+    /// Output format (default CSV).
+    #[arg(long, value_parser = choice::<Format>(), default_value_t = Format::Csv)]
+    pub format: Format,
+    /// Write to this file instead of standard output.
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
+}
+
+fn wave_numbers(text: &str) -> Result<Vec<u32>, InputError> {
+    parse_int_list("--n", text)?
+        .into_iter()
+        .map(|s| {
+            u32::try_from(s)
+                .ok()
+                .filter(|&s| (1..=10_000).contains(&s))
+                .ok_or_else(|| InputError::bad_option("--n", s.to_string(), "allowed range [1, 10000]"))
+        })
+        .collect()
+}
+
+pub fn run(cmd: &RingCommand) -> crate::Result<()> {
+    match cmd {
+        RingCommand::Modes(a) => {
+            let tyre = a.tyre.load(DEFAULT_PRESET)?;
+            let params = tyre.ring()?;
+            let ns = wave_numbers(&a.n)?;
+            let speeds = parse_f64_list("--speeds", &a.speeds)?;
+            check_each("--speeds", &speeds, -1e5, 1e5, "rad/s")?;
+            let res = ring::modes(params, &ns, &speeds, a.model)?;
+            for u in &res.unstable {
+                eprintln!("warning: {}", u.message);
+            }
+            let extra = serde_json::json!({ "tyre": tyre.name, "unstable": res.unstable });
+            emit(
+                &render_rows(&res.modes, "modes", Some(extra), a.output.format)?,
+                a.output.out.as_deref(),
+            )
+        }
+        RingCommand::CriticalSpeeds(a) => {
+            let tyre = a.tyre.load(DEFAULT_PRESET)?;
+            let ns = wave_numbers(&a.n)?;
+            let rows = ring::critical_speeds(tyre.ring()?, &ns);
+            let extra = serde_json::json!({ "tyre": tyre.name });
+            emit(
+                &render_rows(&rows, "critical_speeds", Some(extra), a.output.format)?,
+                a.output.out.as_deref(),
+            )
+        }
+        RingCommand::Shape(a) => {
+            let tyre = a.tyre.load(DEFAULT_PRESET)?;
+            if !(2..=1_000_000).contains(&a.points) {
+                return Err(
+                    InputError::bad_option("--points", a.points.to_string(), "allowed range [2, 1000000]").into(),
+                );
+            }
+            check_each("--speed", &[a.speed], -1e5, 1e5, "rad/s")?;
+            check_each("--time", &[a.time], -1e6, 1e6, "s")?;
+            let pts = ring::standing_shape(tyre.ring()?, a.n, a.speed, a.time, a.points)?;
+            emit(&render_rows(&pts, "shape", None, a.format)?, a.out.as_deref())
+        }
+    }
+}

@@ -1,0 +1,400 @@
+//! `tirevib rolling …`
+
+use super::common::{check_each, choice, parse_f64_list, parse_range, OutputArgs, TyreArgs};
+use crate::common::emit;
+use clap::{Args, Subcommand};
+use serde::Serialize;
+use std::f64::consts::PI;
+use std::path::PathBuf;
+use tirevib::output::{ensure_finite, render_rows, Format};
+use tirevib::rolling::unloaded::{self, Direction};
+use tirevib::rolling::{campbell, frequency, identify, quartic, shape, special, RollingParams};
+use tirevib::tyre::InputError;
+
+/// Default preset of the rolling commands.
+pub const DEFAULT_PRESET: &str = "input-i";
+
+/// Largest f_max accepted [Hz] (the exponentials of the free arc stay far from overflow).
+const FMAX_LIMIT: f64 = 5000.0;
+/// Largest |speed| accepted [rad/s].
+const SPEED_LIMIT: f64 = 2000.0;
+
+#[derive(Debug, Subcommand)]
+pub enum RollingCommand {
+    /// Natural frequencies of the loaded (and unloaded) tyre at given speeds.
+    Modes(ModesArgs),
+    /// The special point of two double roots (ω*, Ω*, p1, p3) and Eq (3.14).
+    SpecialPoint(SpecialArgs),
+    /// Zeros of the discriminant D(ω) of the quartic (3.6) at one speed.
+    Discriminant(DiscriminantArgs),
+    /// Campbell diagram: tracked loaded and unloaded branches versus speed.
+    Campbell(CampbellArgs),
+    /// Mode shape X(α) and tread displacements at one speed and frequency (CSV).
+    Shape(ShapeArgs),
+    /// Identify a0, a1, a2 from unloaded non-rotating natural frequencies (Remark 1).
+    Identify(IdentifyArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct ModesArgs {
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+    /// Speeds Ω [rad/s], comma-separated.
+    #[arg(
+        long,
+        default_value = "0,151,154",
+        conflicts_with = "speeds_kmh",
+        allow_hyphen_values = true
+    )]
+    pub speeds: String,
+    /// Speeds as tread speeds r Ω [km/h], comma-separated (instead of --speeds).
+    #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
+    pub speeds_kmh: Option<String>,
+    /// Highest frequency [Hz].
+    #[arg(long, default_value_t = 200.0)]
+    pub fmax: f64,
+    /// Which tyre states.
+    #[arg(long, value_enum, default_value_t = Which::Both)]
+    pub which: Which,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// Loaded (contact patch), unloaded (free ring) or both.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Which {
+    Loaded,
+    Unloaded,
+    Both,
+}
+
+#[derive(Debug, Args)]
+pub struct SpecialArgs {
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct DiscriminantArgs {
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+    /// Speed Ω [rad/s].
+    #[arg(long, default_value_t = 152.55, allow_hyphen_values = true)]
+    pub speed: f64,
+    /// Highest frequency [Hz].
+    #[arg(long, default_value_t = 200.0)]
+    pub fmax: f64,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct CampbellArgs {
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+    /// Speeds `start:stop:count` [rad/s].
+    #[arg(long, default_value = "0:200:401", allow_hyphen_values = true)]
+    pub speed_range: String,
+    /// Highest frequency [Hz].
+    #[arg(long, default_value_t = 200.0)]
+    pub fmax: f64,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct ShapeArgs {
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+    /// Speed Ω [rad/s].
+    #[arg(long, allow_hyphen_values = true)]
+    pub speed: f64,
+    /// Frequency [Hz] (a natural frequency from `rolling modes`, or any value: then the shape
+    /// is the best approximate solution and `bc_residual` says how far from a mode it is).
+    #[arg(long)]
+    pub f: f64,
+    /// Number of angles from −180° to 180°.
+    #[arg(long, default_value_t = 361)]
+    pub points: usize,
+    /// Output format (default CSV).
+    #[arg(long, value_parser = choice::<Format>(), default_value_t = Format::Csv)]
+    pub format: Format,
+    /// Write to this file instead of standard output.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub struct IdentifyArgs {
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+    /// CSV of measured unloaded non-rotating natural frequencies: header with columns `n`
+    /// (wave number) and `f_hz` (frequency in Hz), one row per mode.
+    #[arg(long, value_name = "FILE.csv")]
+    pub frequencies: PathBuf,
+    /// ρr³ [kg m²] to use instead of the tyre's linear_density × radius³.
+    #[arg(long, value_name = "KG_M2")]
+    pub rho_r3: Option<f64>,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// A row of `rolling modes`.
+#[derive(Debug, Clone, Serialize)]
+struct ModeRow {
+    speed_rad_s: f64,
+    speed_kmh: f64,
+    f_hz: f64,
+    omega_rad_s: f64,
+    loaded: bool,
+    n: Option<u32>,
+    direction: Option<Direction>,
+}
+
+fn check_fmax(fmax: f64) -> Result<f64, InputError> {
+    if !(fmax > 0.0 && fmax <= FMAX_LIMIT) {
+        return Err(InputError::bad_option(
+            "--fmax",
+            fmax.to_string(),
+            format!("allowed range (0, {FMAX_LIMIT}] Hz"),
+        ));
+    }
+    Ok(2.0 * PI * fmax)
+}
+
+fn check_speeds(option: &str, v: &[f64]) -> Result<(), InputError> {
+    check_each(option, v, -SPEED_LIMIT, SPEED_LIMIT, "rad/s")
+}
+
+fn modes(a: &ModesArgs) -> crate::Result<()> {
+    let tyre = a.tyre.load(DEFAULT_PRESET)?;
+    let p = tyre.rolling()?;
+    let om_max = check_fmax(a.fmax)?;
+    let speeds = match &a.speeds_kmh {
+        Some(text) => {
+            let kmh = parse_f64_list("--speeds-kmh", text)?;
+            let lim = p.speed_kmh(SPEED_LIMIT);
+            check_each("--speeds-kmh", &kmh, -lim, lim, "km/h")?;
+            kmh.iter().map(|v| v / 3.6 / p.radius).collect()
+        }
+        None => parse_f64_list("--speeds", &a.speeds)?,
+    };
+    check_speeds("--speeds", &speeds)?;
+    let mut rows = Vec::new();
+    for &s in &speeds {
+        if a.which != Which::Unloaded {
+            for w in frequency::natural_frequencies(p, s, om_max)? {
+                rows.push(ModeRow {
+                    speed_rad_s: s,
+                    speed_kmh: p.speed_kmh(s),
+                    f_hz: w / (2.0 * PI),
+                    omega_rad_s: w,
+                    loaded: true,
+                    n: None,
+                    direction: None,
+                });
+            }
+        }
+        if a.which != Which::Loaded {
+            for m in unloaded::modes(p, s, om_max) {
+                rows.push(ModeRow {
+                    speed_rad_s: s,
+                    speed_kmh: p.speed_kmh(s),
+                    f_hz: m.omega / (2.0 * PI),
+                    omega_rad_s: m.omega,
+                    loaded: false,
+                    n: Some(m.n),
+                    direction: Some(m.direction),
+                });
+            }
+        }
+    }
+    let extra = serde_json::json!({ "tyre": tyre.name, "fmax_hz": a.fmax, "frame": "space-fixed (Eulerian alpha)" });
+    emit(
+        &render_rows(&rows, "modes", Some(extra), a.output.format)?,
+        a.output.out.as_deref(),
+    )
+}
+
+fn special_point(a: &SpecialArgs) -> crate::Result<()> {
+    let tyre = a.tyre.load(DEFAULT_PRESET)?;
+    let p = tyre.rolling()?;
+    let s = special::special_point(p)?;
+    let text = match a.output.format {
+        Format::Json => {
+            let (al1, al2) = p.patch_edges();
+            let v = serde_json::json!({
+                "tyre": tyre.name,
+                "omega_rad_s": s.omega,
+                "f_hz": s.omega / (2.0 * PI),
+                "speed_rad_s": s.speed,
+                "speed_kmh": p.speed_kmh(s.speed),
+                "p1": s.p1,
+                "p3": s.p3,
+                "x": s.x,
+                "eq_3_14_f1": s.f1.re,
+                "eq_3_14_f": s.f,
+                "mode_exists": s.mode_exists(),
+                "alpha1_rad": al1,
+                "alpha2_rad": al2,
+                "fourfold_root_omega_rad_s": special::fourfold_root(p),
+                "remark4_opposite_pairs": special::opposite_pairs(p).iter().map(|o| serde_json::json!({
+                    "omega_rad_s": o.omega, "f_hz": o.omega / (2.0 * PI), "p1": o.p1, "f": o.f,
+                    "mode_exists": false,
+                })).collect::<Vec<_>>(),
+            });
+            ensure_finite(&v)?;
+            serde_json::to_string_pretty(&v).map_err(|e| tirevib::Error::Output(e.to_string()))? + "\n"
+        }
+        f => {
+            let row = s.row(p);
+            render_rows(&[row], "special_point", None, f)?
+        }
+    };
+    emit(&text, a.output.out.as_deref())
+}
+
+#[derive(Debug, Serialize)]
+struct ZeroRow {
+    f_hz: f64,
+    omega_rad_s: f64,
+}
+
+fn discriminant(a: &DiscriminantArgs) -> crate::Result<()> {
+    let tyre = a.tyre.load(DEFAULT_PRESET)?;
+    let p = tyre.rolling()?;
+    let om_max = check_fmax(a.fmax)?;
+    check_speeds("--speed", &[a.speed])?;
+    let zeros = quartic::discriminant_zeros(p, a.speed, om_max).map_err(tirevib::rolling::RollingError::from)?;
+    let rows: Vec<ZeroRow> = zeros
+        .iter()
+        .map(|&w| ZeroRow {
+            f_hz: w / (2.0 * PI),
+            omega_rad_s: w,
+        })
+        .collect();
+    let text = match a.output.format {
+        Format::Json => {
+            let v = serde_json::json!({
+                "tyre": tyre.name,
+                "speed_rad_s": a.speed,
+                "fmax_hz": a.fmax,
+                "zeros_hz": rows.iter().map(|r| r.f_hz).collect::<Vec<_>>(),
+                "coefficients_d0_to_d10": quartic::discriminant_coefficients(p, a.speed),
+            });
+            ensure_finite(&v)?;
+            serde_json::to_string_pretty(&v).map_err(|e| tirevib::Error::Output(e.to_string()))? + "\n"
+        }
+        f => render_rows(&rows, "zeros", None, f)?,
+    };
+    emit(&text, a.output.out.as_deref())
+}
+
+fn campbell_cmd(a: &CampbellArgs) -> crate::Result<()> {
+    let tyre = a.tyre.load(DEFAULT_PRESET)?;
+    let p = tyre.rolling()?;
+    let om_max = check_fmax(a.fmax)?;
+    let speeds = parse_range("--speed-range", &a.speed_range)?;
+    check_speeds("--speed-range", &speeds)?;
+    if speeds.len() > 100_000 {
+        return Err(InputError::bad_option("--speed-range", &a.speed_range, "count must be at most 100000").into());
+    }
+    let c = campbell::campbell(p, &speeds, om_max)?;
+    let extra = serde_json::json!({ "tyre": tyre.name, "fmax_hz": a.fmax, "veering": c.veering });
+    ensure_finite(&extra)?;
+    emit(
+        &render_rows(&c.points, "campbell", Some(extra), a.output.format)?,
+        a.output.out.as_deref(),
+    )
+}
+
+fn shape_cmd(a: &ShapeArgs) -> crate::Result<()> {
+    let tyre = a.tyre.load(DEFAULT_PRESET)?;
+    let p = tyre.rolling()?;
+    if !(2..=1_000_000).contains(&a.points) {
+        return Err(InputError::bad_option("--points", a.points.to_string(), "allowed range [2, 1000000]").into());
+    }
+    check_speeds("--speed", &[a.speed])?;
+    check_fmax(a.f)
+        .map_err(|_| InputError::bad_option("--f", a.f.to_string(), format!("allowed range (0, {FMAX_LIMIT}] Hz")))?;
+    let s = shape::mode_shape(p, 2.0 * PI * a.f, a.speed)?;
+    if s.bc_residual > 1e-6 {
+        eprintln!(
+            "warning: {} Hz is not a natural frequency at {} rad/s (boundary-condition residual {:.3e}); the shape is the best approximate solution",
+            a.f, a.speed, s.bc_residual
+        );
+    }
+    let extra = serde_json::json!({
+        "tyre": tyre.name, "speed_rad_s": a.speed, "f_hz": a.f,
+        "bc_residual": s.bc_residual, "basis": s.basis, "radius_m": p.radius,
+    });
+    emit(
+        &render_rows(&s.sample(a.points), "shape", Some(extra), a.format)?,
+        a.out.as_deref(),
+    )
+}
+
+#[derive(Debug, Serialize)]
+struct IdentifyRow {
+    a0: f64,
+    a1: f64,
+    a2: f64,
+    rho_r3: f64,
+    rms_hz: f64,
+}
+
+fn identify_cmd(a: &IdentifyArgs) -> crate::Result<()> {
+    let rho_r3 = match a.rho_r3 {
+        Some(v) => {
+            tirevib::input::validate::positive("--rho-r3", v, "kg m^2")?;
+            v
+        }
+        None => a.tyre.load(DEFAULT_PRESET)?.rolling().map(RollingParams::rho_r3)?,
+    };
+    let text = std::fs::read_to_string(&a.frequencies).map_err(|source| tirevib::Error::Io {
+        action: "cannot read frequencies file",
+        path: a.frequencies.clone(),
+        source,
+    })?;
+    let data = identify::parse_csv(&text, &a.frequencies.display().to_string())?;
+    let id = identify::identify(&data, rho_r3)?;
+    let extra = serde_json::json!({
+        "a0": id.a[0], "a1": id.a[1], "a2": id.a[2], "rho_r3": id.rho_r3,
+        "a0_over_rho_r3": id.a_over_rho_r3[0], "a1_over_rho_r3": id.a_over_rho_r3[1],
+        "a2_over_rho_r3": id.a_over_rho_r3[2], "rms_hz": id.rms_hz,
+        "sensitivity_over_rho_r3": id.sensitivity,
+    });
+    ensure_finite(&extra)?;
+    let text = match a.output.format {
+        Format::Json => render_rows(&id.residuals, "residuals", Some(extra), Format::Json)?,
+        f => {
+            let head = render_rows(
+                &[IdentifyRow {
+                    a0: id.a[0],
+                    a1: id.a[1],
+                    a2: id.a[2],
+                    rho_r3: id.rho_r3,
+                    rms_hz: id.rms_hz,
+                }],
+                "identified",
+                None,
+                f,
+            )?;
+            format!("{head}\n{}", render_rows(&id.residuals, "residuals", None, f)?)
+        }
+    };
+    emit(&text, a.output.out.as_deref())
+}
+
+pub fn run(cmd: &RollingCommand) -> crate::Result<()> {
+    match cmd {
+        RollingCommand::Modes(a) => modes(a),
+        RollingCommand::SpecialPoint(a) => special_point(a),
+        RollingCommand::Discriminant(a) => discriminant(a),
+        RollingCommand::Campbell(a) => campbell_cmd(a),
+        RollingCommand::Shape(a) => shape_cmd(a),
+        RollingCommand::Identify(a) => identify_cmd(a),
+    }
+}

@@ -1,0 +1,202 @@
+//! `tirevib report`: the default report and a single-section tyre file; every file the page
+//! references exists; the page is self-contained; the figures carry their labels and series.
+
+use assert_cmd::Command;
+use std::path::Path;
+use tirevib_report::html::references;
+use tirevib_report::plot::svg_texts;
+
+fn tirevib() -> Command {
+    Command::cargo_bin("tirevib").unwrap()
+}
+
+/// Run the report into `dir`; returns (index.html text, stderr).
+fn report(args: &[&str], dir: &Path) -> (String, String) {
+    let out = tirevib()
+        .arg("report")
+        .args(args)
+        .arg("--out")
+        .arg(dir)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(out.status.success(), "report failed: {stderr}");
+    (std::fs::read_to_string(dir.join("index.html")).unwrap(), stderr)
+}
+
+/// Every src/href of the page exists under `dir` and is not empty; returns the targets.
+fn check_references(html: &str, dir: &Path) -> Vec<String> {
+    let refs = references(html);
+    assert!(!refs.is_empty());
+    for r in &refs {
+        assert!(!r.contains("..") && !r.starts_with('/'), "non-local reference {r}");
+        let p = dir.join(r);
+        let len = std::fs::metadata(&p).map(|m| m.len()).unwrap_or(0);
+        assert!(len > 0, "{r} referenced by index.html is missing or empty");
+    }
+    refs
+}
+
+/// No network resource of any kind: no URL scheme other than relative paths, no script, no
+/// external stylesheet or font.
+fn check_self_contained(html: &str) {
+    let lower = html.to_lowercase();
+    for bad in ["http:", "https:", "ftp:", "//", "<script", "<link", "@import", "url("] {
+        let hits: Vec<usize> = lower.match_indices(bad).map(|(i, _)| i).collect();
+        assert!(hits.is_empty(), "page contains {bad:?} at {hits:?}");
+    }
+}
+
+#[test]
+fn default_report_is_complete_and_self_contained() {
+    let dir = tempfile::tempdir().unwrap();
+    let (html, stderr) = report(&[], dir.path());
+    assert!(stderr.contains("report:") && stderr.contains(" s"), "{stderr}");
+    assert!(!stderr.contains('\r'), "no progress bar when stderr is not a terminal");
+    check_self_contained(&html);
+    let refs = check_references(&html, dir.path());
+    // Every available default preset has its own directory and section.
+    let names = tirevib::tyre::preset_names();
+    for p in tirevib_report::DEFAULT_PRESETS.iter().filter(|p| names.contains(p)) {
+        assert!(html.contains(&format!("id=\"{p}\"")), "no part for {p}");
+        assert!(refs.iter().any(|r| r.starts_with(&format!("{p}/"))), "no files for {p}");
+    }
+    // Each figure links to the CSV and JSON behind it.
+    let figures = html.matches("<figure>").count();
+    assert!(figures >= 5, "{figures} figures");
+    assert!(
+        html.matches("<figure>").count() <= html.matches("data: <a").count(),
+        "a figure without data links"
+    );
+    // Ring tables: n, Hz.
+    assert!(html.contains("Natural frequencies at rest"));
+    assert!(
+        html.contains("<td>144.142</td>"),
+        "ring-wrangler n = 2 at rest, 144.142 Hz"
+    );
+}
+
+#[test]
+fn ring_campbell_svg_has_axes_legend_and_all_series() {
+    let dir = tempfile::tempdir().unwrap();
+    report(&["--preset", "ring-wrangler"], dir.path());
+    let svg = std::fs::read_to_string(dir.path().join("ring-wrangler/ring_campbell_rotating.svg")).unwrap();
+    let texts = svg_texts(&svg);
+    for t in [
+        "speed Ω [rad/s]",
+        "frequency on the tyre |p|/2π [Hz]",
+        "ω = nΩ, n = 2…6",
+    ] {
+        assert!(texts.iter().any(|x| x == t), "missing {t:?} in {texts:?}");
+    }
+    // 5 wave numbers × (forward, backward) legend entries, plus the engine-order lines.
+    let legend: Vec<&String> = texts.iter().filter(|t| t.starts_with("n = ")).collect();
+    assert_eq!(legend.len(), 10, "{legend:?}");
+    for n in 2..=6 {
+        for d in ["forward", "backward"] {
+            assert!(legend.iter().any(|t| **t == format!("n = {n} {d}")));
+        }
+    }
+    // 10 branches (solid or dashed segments) + 5 order lines: at least 15 drawn paths.
+    assert!(svg.matches("<polyline").count() >= 15);
+    // The CSV behind it: header and one row per (n, speed, direction).
+    let csv = std::fs::read_to_string(dir.path().join("ring-wrangler/ring_campbell.csv")).unwrap();
+    assert!(csv.starts_with("n,speed_rad_s,direction,f_rotating_hz,f_fixed_hz,direction_fixed"));
+    assert_eq!(csv.lines().count(), 1 + 5 * 121 * 2);
+    let png = std::fs::read(dir.path().join("ring-wrangler/ring_precession_map.png")).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+}
+
+#[test]
+fn tyre_file_with_one_section_reports_only_that_model() {
+    let dir = tempfile::tempdir().unwrap();
+    let toml = tirevib()
+        .args(["presets", "--show", "ring-nafems-steel"])
+        .output()
+        .unwrap()
+        .stdout;
+    let file = dir.path().join("steel ring.toml");
+    std::fs::write(&file, toml).unwrap();
+    let out = dir.path().join("out");
+    let (html, _) = report(&["--tire", file.to_str().unwrap()], &out);
+    check_self_contained(&html);
+    let refs = check_references(&html, &out);
+    assert!(refs.iter().all(|r| r.starts_with("steel-ring/")), "{refs:?}");
+    assert!(html.contains("id=\"steel-ring-ring\""));
+    assert_eq!(html.matches("<section class=\"model\"").count(), 1);
+    // NAFEMS free steel ring: n = 2 at 53.38 Hz (inextensible 53.39, extensible 53.376).
+    assert!(html.contains("<td>53.3762</td>"), "extensible n = 2 of the steel ring");
+}
+
+#[test]
+fn tyre_without_reportable_section_is_an_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("empty.toml");
+    std::fs::write(&file, "name = \"nothing\"\n").unwrap();
+    let out = tirevib()
+        .args(["report", "--tire"])
+        .arg(&file)
+        .arg("--out")
+        .arg(dir.path().join("r"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert!(e.contains("empty.toml has no model section the report can show"), "{e}");
+    let out = tirevib()
+        .args(["report", "--preset", "nope", "--out"])
+        .arg(dir.path().join("r"))
+        .output()
+        .unwrap();
+    assert!(String::from_utf8_lossy(&out.stderr).contains("unknown preset 'nope'"));
+}
+
+#[test]
+fn rolling_section_shows_the_special_point_and_discriminant_zeros() {
+    if !tirevib::tyre::preset_names().contains(&"input-i") {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let (html, _) = report(&["--preset", "input-i"], dir.path());
+    check_references(&html, dir.path());
+    // The paper's special point: Ω* = 152.55167 rad/s, 174.03705 km/h, 92.019909 Hz.
+    for v in ["<td>92.0199</td>", "<td>152.552</td>", "<td>174.037</td>"] {
+        assert!(html.contains(v), "missing {v}");
+    }
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("input-i/rolling_discriminant.json")).unwrap())
+            .unwrap();
+    let zeros: Vec<f64> = serde_json::from_value(j["zeros_hz"].clone()).unwrap();
+    assert!(zeros.iter().any(|z| (106.0..107.0).contains(z)), "{zeros:?}");
+    let svg = std::fs::read_to_string(dir.path().join("input-i/rolling_campbell.svg")).unwrap();
+    let texts = svg_texts(&svg);
+    for t in [
+        "loaded (tracked branches)",
+        "unloaded (forward and backward per n)",
+        "speed Ω [rad/s]",
+    ] {
+        assert!(texts.iter().any(|x| x == t), "missing {t:?}");
+    }
+}
+
+#[test]
+fn shell_section_has_table_campbell_and_shapes() {
+    if !tirevib::tyre::preset_names().contains(&"shell-example") {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let (html, _) = report(&["--preset", "shell-example"], dir.path());
+    let refs = check_references(&html, dir.path());
+    assert!(html.contains("Natural frequencies at rest below 600 Hz"));
+    for f in ["shell_campbell.svg", "shell_edge_shapes.svg", "shell_shape_n2_m-1.png"] {
+        assert!(refs.iter().any(|r| r.ends_with(f)), "missing {f}");
+    }
+    let svg = std::fs::read_to_string(dir.path().join("shell-example/shell_campbell.svg")).unwrap();
+    let texts = svg_texts(&svg);
+    for n in 1..=5 {
+        for d in ["forward", "backward"] {
+            let t = format!("n = {n} {d}");
+            assert!(texts.contains(&t), "missing {t}");
+        }
+    }
+}

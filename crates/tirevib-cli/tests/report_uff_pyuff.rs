@@ -1,0 +1,296 @@
+//! UFF58 round trip through pyuff, the Python UFF reader: the FRF files written by tirevib are
+//! read back and their frequencies and complex values compared with the CSV written next to
+//! them, to 1e-9 relative. pyuff is installed from PyPI into a virtual environment cached
+//! under `target/pyuff-venv`. Skipped (with a message) only when Python itself is missing.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use tirevib::numerics::C64;
+use tirevib::output::uff::Ordinate;
+use tirevib_report::{Ctx, FrfCurve};
+
+/// The venv's python with pyuff importable, or `None` when there is no python3 at all.
+///
+/// The tests of this file run as threads of one process: the first to get here creates the
+/// venv and the others wait for it (two `python3 -m venv` on one directory race and fail with
+/// "File exists" on a fresh clone).
+fn pyuff_python() -> Option<PathBuf> {
+    static VENV: std::sync::OnceLock<Option<PathBuf>> = std::sync::OnceLock::new();
+    VENV.get_or_init(make_pyuff_venv).clone()
+}
+
+fn make_pyuff_venv() -> Option<PathBuf> {
+    if Command::new("python3").arg("--version").output().is_err() {
+        eprintln!("SKIPPED UFF58 pyuff round trip: python3 is not installed");
+        return None;
+    }
+    let venv = Path::new(env!("CARGO_TARGET_TMPDIR")).join("pyuff-venv");
+    let py = venv.join("bin/python");
+    let has_pyuff = |py: &Path| {
+        Command::new(py)
+            .args(["-c", "import pyuff"])
+            .output()
+            .map(|o| o.status.success())
+            .unwrap_or(false)
+    };
+    if !has_pyuff(&py) {
+        let st = Command::new("python3")
+            .arg("-m")
+            .arg("venv")
+            .arg(&venv)
+            .status()
+            .unwrap();
+        assert!(st.success(), "python3 -m venv {} failed", venv.display());
+        let out = Command::new(&py)
+            .args([
+                "-m",
+                "pip",
+                "install",
+                "--quiet",
+                "--disable-pip-version-check",
+                "pyuff",
+            ])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "pip install pyuff failed (network to PyPI needed once; the venv is cached in target/): {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(has_pyuff(&py), "pyuff installed but not importable");
+    }
+    Some(py)
+}
+
+const READER: &str = r#"
+import json, sys
+import pyuff
+sets = pyuff.UFF(sys.argv[1]).read_sets()
+if isinstance(sets, dict):
+    sets = [sets]
+out = []
+for s in sets:
+    out.append({k: (s[k].tolist() if hasattr(s[k], 'tolist') else s[k]) for k in
+                ['type', 'func_type', 'rsp_node', 'rsp_dir', 'ref_node', 'ref_dir', 'ord_data_type',
+                 'abscissa_spacing', 'ordinate_spec_data_type', 'orddenom_spec_data_type',
+                 'abscissa_spec_data_type', 'ordinate_len_unit_exp', 'orddenom_force_unit_exp', 'id1']} |
+               {'x': s['x'].tolist(), 're': s['data'].real.tolist(), 'im': s['data'].imag.tolist()})
+print(json.dumps(out))
+"#;
+
+/// Read `uff` with pyuff and compare each dataset with the rows of `csv` of the same curve.
+/// Returns the number of datasets checked.
+fn compare(py: &Path, uff: &Path, csv: &Path) -> usize {
+    let out = Command::new(py).arg("-c").arg(READER).arg(uff).output().unwrap();
+    assert!(
+        out.status.success(),
+        "pyuff could not read {}: {}",
+        uff.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let sets: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
+    let mut rdr = csv::Reader::from_path(csv).unwrap();
+    let mut rows: Vec<(String, f64, f64, f64)> = Vec::new();
+    for r in rdr.records() {
+        let r = r.unwrap();
+        rows.push((
+            r[0].to_string(),
+            r[1].parse().unwrap(),
+            r[2].parse().unwrap(),
+            r[3].parse().unwrap(),
+        ));
+    }
+    assert!(!sets.is_empty());
+    let rel = |a: f64, b: f64, scale: f64| (a - b).abs() <= 1e-9 * scale;
+    for s in &sets {
+        assert_eq!(s["type"], 58);
+        assert_eq!(s["func_type"], 4, "FRF");
+        assert_eq!(s["ord_data_type"], 6, "complex double");
+        assert_eq!(s["abscissa_spacing"], 1, "even");
+        assert_eq!(s["abscissa_spec_data_type"], 18, "frequency");
+        assert_eq!(s["orddenom_spec_data_type"], 13, "over force");
+        assert_eq!(s["orddenom_force_unit_exp"], 1);
+        let label = s["id1"].as_str().unwrap().trim().to_string();
+        let mine: Vec<&(String, f64, f64, f64)> = rows
+            .iter()
+            .filter(|r| {
+                r.0.chars()
+                    .map(|c| if c.is_ascii() { c } else { '?' })
+                    .collect::<String>()
+                    == label
+            })
+            .collect();
+        let x: Vec<f64> = serde_json::from_value(s["x"].clone()).unwrap();
+        let re: Vec<f64> = serde_json::from_value(s["re"].clone()).unwrap();
+        let im: Vec<f64> = serde_json::from_value(s["im"].clone()).unwrap();
+        assert_eq!(x.len(), mine.len(), "{label}: point count");
+        for (k, r) in mine.iter().enumerate() {
+            assert!(rel(x[k], r.1, r.1.abs()), "{label}[{k}]: f {} vs {}", x[k], r.1);
+            let m = r.2.hypot(r.3);
+            assert!(
+                rel(re[k], r.2, m) && rel(im[k], r.3, m),
+                "{label}[{k}]: ({}, {}) vs ({}, {})",
+                re[k],
+                im[k],
+                r.2,
+                r.3
+            );
+        }
+    }
+    sets.len()
+}
+
+fn sdof_curves() -> Vec<FrfCurve> {
+    let f: Vec<f64> = (0..991).map(|k| 5.0 + 0.5 * k as f64).collect();
+    let mob: Vec<C64> = f
+        .iter()
+        .map(|&f| {
+            let w = 2.0 * std::f64::consts::PI * f;
+            C64::new(0.0, w) / C64::new(4.0e6 - 2.5 * w * w, 12.0 * w)
+        })
+        .collect();
+    let rec: Vec<C64> = f
+        .iter()
+        .map(|&f| {
+            let w = 2.0 * std::f64::consts::PI * f;
+            C64::new(1.0, 0.0) / C64::new(9.0e5 - 0.4 * w * w, 3.0 * w) - C64::new(2.0e-7, 0.0)
+        })
+        .collect();
+    vec![
+        FrfCurve {
+            label: "point mobility 0°".into(),
+            response: (1, 3),
+            reference: (1, 3),
+            ordinate: Ordinate::Mobility,
+            frequencies_hz: f.clone(),
+            values: mob,
+        },
+        FrfCurve {
+            label: "transfer receptance 90°".into(),
+            response: (4, -2),
+            reference: (1, 3),
+            ordinate: Ordinate::Receptance,
+            frequencies_hz: f,
+            values: rec,
+        },
+    ]
+}
+
+#[test]
+fn uff58_files_load_in_pyuff_with_the_csv_values() {
+    let Some(py) = pyuff_python() else { return };
+    // 1. The report's FRF writer on known curves (direction and unit fields checked too).
+    let dir = tempfile::tempdir().unwrap();
+    let mut ctx = Ctx::new(dir.path(), "t");
+    ctx.frf("frf", "synthetic", &sdof_curves()).unwrap();
+    let uff = dir.path().join("t/frf.uff");
+    assert_eq!(compare(&py, &uff, &dir.path().join("t/frf.csv")), 2);
+    let out = Command::new(&py).arg("-c").arg(READER).arg(&uff).output().unwrap();
+    let sets: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(
+        (sets[0]["rsp_node"].clone(), sets[0]["rsp_dir"].clone()),
+        (1.into(), 3.into())
+    );
+    assert_eq!(
+        (sets[1]["rsp_node"].clone(), sets[1]["rsp_dir"].clone()),
+        (4.into(), (-2).into())
+    );
+    assert_eq!(sets[0]["ordinate_spec_data_type"], 11, "velocity");
+    assert_eq!(sets[0]["ordinate_len_unit_exp"], 1);
+    assert_eq!(sets[1]["ordinate_spec_data_type"], 8, "displacement");
+
+    // 2. Every UFF58 file of the default report, against its CSV.
+    let rep = dir.path().join("report");
+    let st = assert_cmd::Command::cargo_bin("tirevib")
+        .unwrap()
+        .arg("report")
+        .arg("--out")
+        .arg(&rep)
+        .output()
+        .unwrap();
+    assert!(st.status.success());
+    let mut checked = 0;
+    for d in std::fs::read_dir(&rep).unwrap() {
+        let d = d.unwrap().path();
+        if !d.is_dir() {
+            continue;
+        }
+        for f in std::fs::read_dir(&d).unwrap() {
+            let f = f.unwrap().path();
+            if f.extension().is_some_and(|e| e == "uff") {
+                checked += compare(&py, &f, &f.with_extension("csv"));
+            }
+        }
+    }
+    eprintln!("checked {checked} UFF58 datasets of the default report");
+    if tirevib::tyre::preset_names().contains(&"wrangler-fig13") {
+        assert!(
+            checked >= 2,
+            "the belt section writes at least two FRFs, found {checked}"
+        );
+    }
+}
+
+#[test]
+fn belt_mobility_format_uff58_loads_in_pyuff_with_the_csv_values() {
+    let Some(py) = pyuff_python() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    let run = |format: &str, out: &Path| {
+        let st = assert_cmd::Command::cargo_bin("tirevib")
+            .unwrap()
+            .args([
+                "belt",
+                "mobility",
+                "--preset",
+                "wrangler-fig13",
+                "--fmax",
+                "120",
+                "--df",
+                "0.5",
+            ])
+            .args(["--theta", "0,45,180", "--format", format, "--out"])
+            .arg(out)
+            .output()
+            .unwrap();
+        assert!(st.status.success(), "{}", String::from_utf8_lossy(&st.stderr));
+    };
+    let (uff, csvp) = (dir.path().join("m.uff"), dir.path().join("m.csv"));
+    run("uff58", &uff);
+    run("csv", &csvp);
+    let out = Command::new(&py).arg("-c").arg(READER).arg(&uff).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let sets: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(sets.len(), 3);
+    let mut rdr = csv::Reader::from_path(&csvp).unwrap();
+    let hdr = rdr.headers().unwrap().clone();
+    let col = |name: &str| hdr.iter().position(|h| h == name).unwrap();
+    let (ct, cf, cr, ci) = (col("theta_deg"), col("f_hz"), col("mobility_re"), col("mobility_im"));
+    let rows: Vec<[f64; 4]> = rdr
+        .records()
+        .map(|r| {
+            let r = r.unwrap();
+            [ct, cf, cr, ci].map(|c| r[c].parse::<f64>().unwrap())
+        })
+        .collect();
+    for (k, (s, theta)) in sets.iter().zip([0.0, 45.0, 180.0]).enumerate() {
+        assert_eq!(
+            (s["rsp_node"].clone(), s["rsp_dir"].clone()),
+            ((k + 1).into(), 3.into())
+        );
+        assert_eq!((s["ref_node"].clone(), s["ref_dir"].clone()), (1.into(), 3.into()));
+        let mine: Vec<&[f64; 4]> = rows.iter().filter(|r| r[0] == theta).collect();
+        let x: Vec<f64> = serde_json::from_value(s["x"].clone()).unwrap();
+        let re: Vec<f64> = serde_json::from_value(s["re"].clone()).unwrap();
+        let im: Vec<f64> = serde_json::from_value(s["im"].clone()).unwrap();
+        assert_eq!(x.len(), mine.len());
+        assert_eq!(x.len(), 240);
+        for (i, r) in mine.iter().enumerate() {
+            let m = r[2].hypot(r[3]);
+            assert!((x[i] - r[1]).abs() <= 1e-9 * r[1], "f {} vs {}", x[i], r[1]);
+            assert!(
+                (re[i] - r[2]).abs() <= 1e-9 * m && (im[i] - r[3]).abs() <= 1e-9 * m,
+                "θ={theta} [{i}]"
+            );
+        }
+    }
+}

@@ -1,0 +1,450 @@
+//! `tirevib report`: an HTML report with figures, and the CSV/JSON (and UFF58) files behind
+//! every figure and table.
+//!
+//! * [`plot`] — the figures (plotters): line plots, Campbell diagrams, Bode plots, colour maps
+//!   (PNG with a colour bar), polar deformed-ring views.
+//! * [`html`] — the self-contained page (inline CSS, no script, no external URL).
+//! * [`sections`] — one file per model; each turns a tyre's section into tables and figures.
+//!   Adding a model to the report is one line in [`SECTIONS`].
+//!
+//! The runner ([`run`]) builds every (tyre, model) section in parallel, each writing its files
+//! atomically under `DIR/<tyre>/`, then writes `DIR/index.html`. A progress bar is drawn on
+//! stderr only when stderr is a terminal.
+
+pub mod html;
+pub mod plot;
+pub mod sections;
+
+use rayon::prelude::*;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+use thiserror::Error;
+use tirevib::output::{render_rows, uff, write_atomic, Format};
+use tirevib::progress::Progress;
+use tirevib::tyre::Tyre;
+
+/// Failures of the report: a model computation, writing a file, or drawing a figure.
+#[derive(Debug, Error)]
+pub enum Error {
+    /// A model computation or writing a result failed.
+    #[error(transparent)]
+    Model(#[from] tirevib::Error),
+    /// plotters failed to draw a figure.
+    #[error("figure '{figure}': {message}")]
+    Plot { figure: String, message: String },
+    /// A tyre has no section the report knows how to show.
+    #[error("{origin} has no model section the report can show (known: {known})")]
+    NothingToReport { origin: String, known: String },
+}
+
+/// Model errors convert through [`tirevib::Error`], so `?` works on every model call.
+macro_rules! via_model_error {
+    ($($t:ty),+) => {$(
+        impl From<$t> for Error {
+            fn from(e: $t) -> Self {
+                Error::Model(e.into())
+            }
+        }
+    )+};
+}
+via_model_error!(
+    tirevib::tyre::InputError,
+    tirevib::numerics::NumericsError,
+    tirevib::ring::RingError,
+    tirevib::shell::ShellError,
+    tirevib::belt::BeltError,
+    tirevib::rolling::RollingError,
+    tirevib::output::uff::UffError
+);
+
+/// Shorthand for results of the report.
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// The default report: the paper presets, those that exist in this build.
+pub const DEFAULT_PRESETS: &[&str] = &["ring-wrangler", "shell-example", "wrangler-fig13", "input-i"];
+
+/// A model section: its name (the tyre-file section that enables it) and its builder, which
+/// returns `None` when the tyre lacks that section.
+pub struct SectionKind {
+    pub model: &'static str,
+    pub build: fn(&Tyre, &mut Ctx) -> crate::Result<Option<Built>>,
+}
+
+/// Every model the report can show, in page order.
+pub const SECTIONS: &[SectionKind] = &[
+    SectionKind {
+        model: "ring",
+        build: sections::ring::build,
+    },
+    SectionKind {
+        model: "shell",
+        build: sections::shell::build,
+    },
+    SectionKind {
+        model: "belt",
+        build: sections::belt::build,
+    },
+    SectionKind {
+        model: "rolling",
+        build: sections::rolling::build,
+    },
+];
+
+/// One row of a tyre's inputs table.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct InputRow {
+    /// `section.key` as in the tyre file (derived quantities are marked "derived").
+    pub key: String,
+    pub symbol: String,
+    pub value: f64,
+    pub unit: String,
+    /// Where it enters the model (paper equation numbers).
+    pub enters: String,
+}
+
+impl InputRow {
+    pub fn new(key: &str, symbol: &str, value: f64, unit: &str, enters: &str) -> Self {
+        InputRow {
+            key: key.into(),
+            symbol: symbol.into(),
+            value,
+            unit: unit.into(),
+            enters: enters.into(),
+        }
+    }
+}
+
+/// A built model section: its part of the page and its rows of the inputs table.
+pub struct Built {
+    pub section: html::Section,
+    pub inputs: Vec<InputRow>,
+}
+
+/// Where a section writes its files: `root/dir/…`; keeps the list of files written.
+pub struct Ctx {
+    root: PathBuf,
+    dir: String,
+    files: Vec<String>,
+}
+
+impl Ctx {
+    /// A context writing under `root/dir/`.
+    pub fn new(root: &Path, dir: &str) -> Self {
+        Ctx {
+            root: root.to_path_buf(),
+            dir: dir.to_string(),
+            files: Vec::new(),
+        }
+    }
+
+    /// The tyre's directory name (used as a prefix for anchors).
+    pub fn dir(&self) -> &str {
+        &self.dir
+    }
+
+    /// Write `bytes` to `dir/name` atomically; returns the path relative to the report root.
+    pub fn write(&mut self, name: &str, bytes: &[u8]) -> crate::Result<String> {
+        let rel = format!("{}/{}", self.dir, name);
+        write_atomic(&self.root.join(&rel), bytes)?;
+        self.files.push(rel.clone());
+        Ok(rel)
+    }
+
+    /// Write rows as `name.csv` and `name.json` (`{key: [...], extra…}`); returns the links.
+    pub fn data<T: Serialize>(
+        &mut self,
+        name: &str,
+        key: &str,
+        rows: &[T],
+        extra: Option<serde_json::Value>,
+    ) -> crate::Result<Vec<(String, String)>> {
+        let csv = render_rows(rows, key, None, Format::Csv)?;
+        let json = render_rows(rows, key, extra, Format::Json)?;
+        Ok(vec![
+            ("CSV".into(), self.write(&format!("{name}.csv"), csv.as_bytes())?),
+            ("JSON".into(), self.write(&format!("{name}.json"), json.as_bytes())?),
+        ])
+    }
+
+    /// Write a grid `z[j][i]` over `xs` (columns) × `ys` (rows) as `name.csv` (first row: the x
+    /// values, first column: the y values) and `name.json` (`{x, y, z, names…}`).
+    pub fn grid(
+        &mut self,
+        name: &str,
+        names: [&str; 3],
+        xs: &[f64],
+        ys: &[f64],
+        z: &[f64],
+    ) -> crate::Result<Vec<(String, String)>> {
+        let rows: Vec<&[f64]> = z.chunks(xs.len().max(1)).collect();
+        let json = serde_json::json!({
+            "x_name": names[0], "y_name": names[1], "z_name": names[2],
+            "x": xs, "y": ys, "z": rows,
+        });
+        tirevib::output::ensure_finite(&json)?;
+        let mut csv = format!("{} \\ {}", names[1], names[0]);
+        for x in xs {
+            csv.push_str(&format!(",{x}"));
+        }
+        csv.push('\n');
+        for (y, r) in ys.iter().zip(&rows) {
+            csv.push_str(&y.to_string());
+            for v in r.iter() {
+                csv.push_str(&format!(",{v}"));
+            }
+            csv.push('\n');
+        }
+        let text = serde_json::to_string(&json).map_err(|e| tirevib::Error::Output(e.to_string()))? + "\n";
+        Ok(vec![
+            ("CSV".into(), self.write(&format!("{name}.csv"), csv.as_bytes())?),
+            ("JSON".into(), self.write(&format!("{name}.json"), text.as_bytes())?),
+        ])
+    }
+
+    /// Write FRFs as `name.csv`/`name.json` (one row per curve and frequency) and `name.uff`
+    /// (one dataset 58 per curve); returns the links.
+    pub fn frf(&mut self, name: &str, tyre: &str, curves: &[FrfCurve]) -> crate::Result<Vec<(String, String)>> {
+        let mut rows = Vec::new();
+        let date = uff::uff_date_now();
+        let mut sets = Vec::new();
+        for (k, c) in curves.iter().enumerate() {
+            rows.extend(c.frequencies_hz.iter().zip(&c.values).map(|(&f, v)| FrfRow {
+                curve: c.label.clone(),
+                f_hz: f,
+                re: v.re,
+                im: v.im,
+                magnitude: v.norm(),
+                phase_deg: v.arg().to_degrees(),
+            }));
+            sets.push(uff::Frf58 {
+                description: c.label.clone(),
+                id2: tyre.to_string(),
+                date: date.clone(),
+                function_id: k as i32 + 1,
+                response_node: c.response.0,
+                response_direction: c.response.1,
+                reference_node: c.reference.0,
+                reference_direction: c.reference.1,
+                ordinate: c.ordinate,
+                frequencies_hz: &c.frequencies_hz,
+                values: &c.values,
+            });
+        }
+        let mut text = String::new();
+        for s in &sets {
+            text.push_str(&uff::dataset58(s)?);
+        }
+        let mut links = self.data(name, "frf", &rows, Some(serde_json::json!({ "tyre": tyre })))?;
+        links.push(("UFF58".into(), self.write(&format!("{name}.uff"), text.as_bytes())?));
+        Ok(links)
+    }
+
+    /// Files written so far (relative to the report root).
+    pub fn files(&self) -> &[String] {
+        &self.files
+    }
+}
+
+/// A finished job: tyre index, its section (if the tyre has that model), files written.
+type JobOutput = (usize, Option<Built>, Vec<String>);
+
+/// One FRF curve for [`Ctx::frf`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrfCurve {
+    pub label: String,
+    /// (node, direction) of the response and the reference (force); directions 1..3 = +X..+Z.
+    pub response: (i32, i32),
+    pub reference: (i32, i32),
+    pub ordinate: uff::Ordinate,
+    /// Evenly spaced, with start and step of at most 6 significant digits (UFF58's E13.5).
+    pub frequencies_hz: Vec<f64>,
+    pub values: Vec<tirevib::numerics::C64>,
+}
+
+/// One row of an FRF's CSV/JSON.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct FrfRow {
+    pub curve: String,
+    pub f_hz: f64,
+    pub re: f64,
+    pub im: f64,
+    pub magnitude: f64,
+    pub phase_deg: f64,
+}
+
+/// What `run` did.
+#[derive(Debug, Clone)]
+pub struct Summary {
+    pub index: PathBuf,
+    /// Every file written, relative to the output directory (index.html last).
+    pub files: Vec<String>,
+    pub tyres: usize,
+    pub sections: usize,
+    pub elapsed: Duration,
+}
+
+/// A directory name from a preset name or file stem: `[a-z0-9-_]`, never empty.
+pub fn slug(text: &str) -> String {
+    let s: String = text
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c.to_ascii_lowercase()
+            } else {
+                '-'
+            }
+        })
+        .collect();
+    let s = s.trim_matches('-').to_string();
+    if s.is_empty() {
+        "tyre".into()
+    } else {
+        s
+    }
+}
+
+/// Build the report for `tyres` (each with its directory slug) into `out`. `progress`, if
+/// given, is told the number of sections and advanced as each is built.
+pub fn run(tyres: &[(Tyre, String)], out: &Path, progress: Option<&dyn Progress>) -> crate::Result<Summary> {
+    let start = Instant::now();
+    plot::register_font();
+    // Unique directory names.
+    let mut dirs: Vec<String> = Vec::new();
+    for (_, s) in tyres {
+        let mut d = slug(s);
+        let mut k = 2;
+        while dirs.contains(&d) {
+            d = format!("{}-{k}", slug(s));
+            k += 1;
+        }
+        dirs.push(d);
+    }
+    let jobs: Vec<(usize, &SectionKind)> = (0..tyres.len())
+        .flat_map(|t| SECTIONS.iter().map(move |k| (t, k)))
+        .collect();
+    if let Some(p) = progress {
+        p.start(jobs.len());
+    }
+    let built: Vec<crate::Result<JobOutput>> = jobs
+        .par_iter()
+        .map(|&(t, kind)| {
+            let mut ctx = Ctx::new(out, &dirs[t]);
+            let b = (kind.build)(&tyres[t].0, &mut ctx)?;
+            if let Some(p) = progress {
+                p.advance(1);
+            }
+            Ok((t, b, ctx.files))
+        })
+        .collect();
+    let mut parts: Vec<html::TyrePart> = Vec::new();
+    let mut files: Vec<String> = Vec::new();
+    let mut per_tyre: Vec<(Vec<html::Section>, Vec<InputRow>)> = (0..tyres.len()).map(|_| Default::default()).collect();
+    for r in built {
+        let (t, b, f) = r?;
+        files.extend(f);
+        if let Some(b) = b {
+            per_tyre[t].0.push(b.section);
+            per_tyre[t].1.extend(b.inputs);
+        }
+    }
+    let mut n_sections = 0;
+    for (t, ((tyre, _), (secs, inputs))) in tyres.iter().zip(per_tyre).enumerate() {
+        if secs.is_empty() {
+            return Err(Error::NothingToReport {
+                origin: tyre.origin.clone(),
+                known: SECTIONS.iter().map(|k| k.model).collect::<Vec<_>>().join(", "),
+            });
+        }
+        n_sections += secs.len();
+        let mut ctx = Ctx::new(out, &dirs[t]);
+        let data = ctx.data(
+            "inputs",
+            "inputs",
+            &inputs,
+            Some(serde_json::json!({ "tyre": tyre.name })),
+        )?;
+        files.extend(ctx.files);
+        parts.push(html::TyrePart {
+            id: dirs[t].clone(),
+            name: tyre.name.clone(),
+            origin: tyre.origin.clone(),
+            description: tyre.description.clone(),
+            inputs: inputs_table(&inputs, data),
+            sections: secs,
+        });
+    }
+    let elapsed = start.elapsed();
+    let footer = format!(
+        "Generated by tirevib {} in {:.2} s. Every figure and table links to the CSV/JSON with its numbers. Units: SI; frequencies in Hz, speeds in rad/s.",
+        env!("CARGO_PKG_VERSION"),
+        elapsed.as_secs_f64()
+    );
+    let page = html::page(&parts, &footer);
+    let index = out.join("index.html");
+    write_atomic(&index, page.as_bytes())?;
+    files.push("index.html".into());
+    Ok(Summary {
+        index,
+        files,
+        tyres: tyres.len(),
+        sections: n_sections,
+        elapsed: start.elapsed(),
+    })
+}
+
+fn inputs_table(rows: &[InputRow], data: Vec<(String, String)>) -> html::Table {
+    html::Table {
+        caption: "Inputs".into(),
+        header: ["key", "symbol", "value", "unit", "enters (paper equations)"]
+            .map(String::from)
+            .to_vec(),
+        rows: rows
+            .iter()
+            .map(|r| {
+                vec![
+                    r.key.clone(),
+                    r.symbol.clone(),
+                    fmt_num(r.value),
+                    r.unit.clone(),
+                    r.enters.clone(),
+                ]
+            })
+            .collect(),
+        data,
+    }
+}
+
+/// A number for a table cell: 6 significant digits, exponent form when very large or small.
+pub fn fmt_num(v: f64) -> String {
+    let a = v.abs();
+    if v == 0.0 {
+        "0".into()
+    } else if !(1e-3..1e6).contains(&a) {
+        format!("{v:.5e}")
+    } else {
+        let digits = (5 - a.log10().floor() as i32).max(0) as usize;
+        let t = format!("{v:.digits$}");
+        if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            t
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slugs_and_numbers() {
+        assert_eq!(slug("Ring Wrangler.toml"), "ring-wrangler-toml");
+        assert_eq!(slug("///"), "tyre");
+        assert_eq!(fmt_num(12.3456789), "12.3457");
+        assert_eq!(fmt_num(0.000012), "1.20000e-5");
+        assert_eq!(fmt_num(2.2e5), "220000");
+        assert_eq!(fmt_num(2.0e9), "2.00000e9");
+        assert_eq!(fmt_num(0.0), "0");
+    }
+}

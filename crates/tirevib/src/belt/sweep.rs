@@ -1,0 +1,248 @@
+//! Sweeps over frequency and wave number: frequency–wavenumber maps, transfer mobilities in θ
+//! (inverse DFT over n), impulse responses (inverse FFT over frequency).
+//!
+//! All values are mobilities iω ĝ(n, l, ω) in m/s/N, ĝ the transform of Eq (25) (no 1/2π), so
+//! the mobility at angle θ is `(1/2π) Σ_{n=−N..N} iω ĝ(n) e^{inθ}`. The sidewall junction
+//! stiffness is computed once per frequency and shared by all n; frequencies run in parallel
+//! (rayon).
+
+use super::junction::Direction;
+use super::response::{check_position, solve, FrequencyContext};
+use super::{BeltError, BeltModel};
+use crate::numerics::C64;
+use crate::progress::Progress;
+use rayon::prelude::*;
+use rustfft::FftPlanner;
+use std::f64::consts::{PI, TAU};
+
+/// A force (direction, axial position) and a response (direction, axial position).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Probe {
+    pub force: Direction,
+    pub force_at: f64,
+    pub response: Direction,
+    pub response_at: f64,
+}
+
+impl Probe {
+    /// Check both positions against the belt width.
+    pub fn check(&self, model: &BeltModel) -> Result<(), BeltError> {
+        check_position(model, "force position", self.force_at)?;
+        check_position(model, "response position", self.response_at)
+    }
+}
+
+/// The frequencies df, 2 df, …, ≤ fmax \[Hz\] (f = 0 is excluded: the mobility is 0 there).
+pub fn frequency_grid(fmax: f64, df: f64) -> Vec<f64> {
+    let k = (fmax / df + 1e-9).floor() as usize;
+    (1..=k).map(|i| i as f64 * df).collect()
+}
+
+/// Mobilities iω ĝ(n, l_r, ω) for every n of `ns` at one frequency.
+fn column(model: &BeltModel, probe: &Probe, ns: &[i64], f_hz: f64) -> Result<Vec<C64>, BeltError> {
+    let w = TAU * f_hz;
+    let ctx = FrequencyContext::new(model, w)?;
+    let iw = C64::new(0.0, w);
+    ns.iter()
+        .map(|&n| {
+            let sol = solve(model, &ctx, n, probe.force, probe.force_at)?;
+            Ok(iw * sol.displacement(probe.response, probe.response_at))
+        })
+        .collect()
+}
+
+/// The frequency–wavenumber map: `map[i][k]` = iω ĝ(ns\[i\], l_r, 2π f\[k\]) in m/s/N.
+pub fn map(
+    model: &BeltModel,
+    probe: &Probe,
+    ns: &[i64],
+    f_hz: &[f64],
+    progress: Option<&dyn Progress>,
+) -> Result<Vec<Vec<C64>>, BeltError> {
+    probe.check(model)?;
+    if let Some(p) = progress {
+        p.start(f_hz.len());
+    }
+    let cols = f_hz
+        .par_iter()
+        .map(|&f| {
+            let c = column(model, probe, ns, f);
+            if let Some(p) = progress {
+                p.advance(1);
+            }
+            c
+        })
+        .collect::<Result<Vec<Vec<C64>>, BeltError>>()?;
+    Ok((0..ns.len()).map(|i| cols.iter().map(|c| c[i]).collect()).collect())
+}
+
+/// Wave numbers of a θ synthesis: −N..N. At rest ĝ(−n) = ±ĝ(n) (sign = product of the
+/// force and response parities, − for one circumferential component), so only 0..N is solved.
+fn synthesis_orders(model: &BeltModel, nmax: u32) -> Vec<i64> {
+    let n = nmax as i64;
+    if model.belt.speed == 0.0 {
+        (0..=n).collect()
+    } else {
+        (-n..=n).collect()
+    }
+}
+
+/// Transfer mobilities in θ with their truncation estimate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ThetaMobility {
+    /// `mobility[j][k]` at θ_j, f_k, m/s/N, summed over n = −N..N.
+    pub mobility: Vec<Vec<C64>>,
+    /// The same with the sum truncated at N/2 (rounded down), for the truncation effect.
+    pub mobility_half: Vec<Vec<C64>>,
+}
+
+/// Transfer mobility at the angles `theta_rad` by the inverse DFT over n = −N..N.
+pub fn theta_mobility(
+    model: &BeltModel,
+    probe: &Probe,
+    nmax: u32,
+    theta_rad: &[f64],
+    f_hz: &[f64],
+    progress: Option<&dyn Progress>,
+) -> Result<ThetaMobility, BeltError> {
+    let ns = synthesis_orders(model, nmax);
+    let m = map(model, probe, &ns, f_hz, progress)?;
+    let parity = probe.force.parity() * probe.response.parity();
+    let at_rest = model.belt.speed == 0.0;
+    let half = (nmax / 2) as i64;
+    let synth = |limit: i64, theta: f64, k: usize| -> C64 {
+        let mut s = C64::new(0.0, 0.0);
+        for (i, &n) in ns.iter().enumerate() {
+            if n.abs() > limit {
+                continue;
+            }
+            let y = m[i][k];
+            s += y * C64::from_polar(1.0, n as f64 * theta);
+            if at_rest && n != 0 {
+                s += y * parity * C64::from_polar(1.0, -(n as f64) * theta);
+            }
+        }
+        s / TAU
+    };
+    let full = theta_rad
+        .iter()
+        .map(|&t| (0..f_hz.len()).map(|k| synth(nmax as i64, t, k)).collect())
+        .collect();
+    let halfm = theta_rad
+        .iter()
+        .map(|&t| (0..f_hz.len()).map(|k| synth(half, t, k)).collect())
+        .collect();
+    Ok(ThetaMobility {
+        mobility: full,
+        mobility_half: halfm,
+    })
+}
+
+/// Largest change |Y_N − Y_{N/2}| over the frequencies, relative to max |Y_N|.
+pub fn truncation_change(full: &[C64], half: &[C64]) -> f64 {
+    let peak = full.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let d = full.iter().zip(half).map(|(a, b)| (a - b).norm()).fold(0.0, f64::max);
+    if peak > 0.0 {
+        d / peak
+    } else {
+        0.0
+    }
+}
+
+/// Velocity impulse response from mobilities at f = df, 2df, …, K df (K = `y.len()`), by the
+/// inverse FFT of the Hermitian spectrum of length 2K (Y(0) = 0; the Nyquist bin keeps its
+/// real part): `v(t_m) = df Σ_k Y_k e^{2πi f_k t_m}`, t_m = m / (2K df). Returns (t, v).
+pub fn impulse_response(y: &[C64], df: f64) -> (Vec<f64>, Vec<f64>) {
+    let k = y.len();
+    let n = 2 * k;
+    let mut buf = vec![C64::new(0.0, 0.0); n];
+    for (i, &v) in y.iter().enumerate() {
+        let idx = i + 1;
+        if idx == k {
+            buf[idx] = C64::new(v.re, 0.0);
+        } else {
+            buf[idx] = v;
+            buf[n - idx] = v.conj();
+        }
+    }
+    FftPlanner::new().plan_fft_inverse(n).process(&mut buf);
+    let dt = 1.0 / (n as f64 * df);
+    (
+        (0..n).map(|m| m as f64 * dt).collect(),
+        buf.iter().map(|z| z.re * df).collect(),
+    )
+}
+
+/// Degrees to radians, for the CLI's θ lists.
+pub fn deg(theta_deg: f64) -> f64 {
+    theta_deg * PI / 180.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::belt::Direction;
+
+    #[test]
+    fn impulse_of_a_single_oscillator_mobility() {
+        // Y = iω / (k − mω² + i c ω): v(t) = (1/m) e^{−ζω0 t}(cos ω_d t − ζ/√(1−ζ²) sin ω_d t).
+        let (m, k, c) = (1.0, (TAU * 50.0f64).powi(2), 2.0 * 0.02 * TAU * 50.0);
+        let df = 0.25;
+        let fs = frequency_grid(2000.0, df);
+        let y: Vec<C64> = fs
+            .iter()
+            .map(|f| {
+                let w = TAU * f;
+                C64::new(0.0, w) / C64::new(k - m * w * w, c * w)
+            })
+            .collect();
+        let (t, v) = impulse_response(&y, df);
+        let w0 = (k / m).sqrt();
+        let z = c / (2.0 * m * w0);
+        let wd = w0 * (1.0 - z * z).sqrt();
+        for idx in [40usize, 400, 1000] {
+            let tt = t[idx];
+            let exact = (-z * w0 * tt).exp() * ((wd * tt).cos() - z / (1.0 - z * z).sqrt() * (wd * tt).sin()) / m;
+            // The spectrum stops at 2 kHz: the 1/(mω) tail beyond it leaves ~1/(m ω_max t) ripple.
+            assert!((v[idx] - exact).abs() < 1e-2, "t={tt}: {} vs {exact}", v[idx]);
+        }
+    }
+
+    /// The at-rest shortcut ĝ(−n) = ±ĝ(n) agrees with the explicit −N..N sum (taken at a
+    /// vanishing speed), for an even and an odd direction pair.
+    #[test]
+    fn rest_symmetry_shortcut_matches_full_sum() {
+        let (b, s) = crate::belt::test_support::fig13();
+        let rest = BeltModel::new(&b, &s, 0.0).unwrap();
+        let tiny = BeltModel::new(&b, &s, 1e-9).unwrap();
+        let f = [35.0, 240.0];
+        let th = [0.3, 2.0];
+        for (fd, rd) in [
+            (Direction::Radial, Direction::Radial),
+            (Direction::Radial, Direction::Circumferential),
+        ] {
+            let p = Probe {
+                force: fd,
+                force_at: 0.02,
+                response: rd,
+                response_at: -0.04,
+            };
+            let a = theta_mobility(&rest, &p, 5, &th, &f, None).unwrap();
+            let c = theta_mobility(&tiny, &p, 5, &th, &f, None).unwrap();
+            for j in 0..2 {
+                for k in 0..2 {
+                    let (x, y) = (a.mobility[j][k], c.mobility[j][k]);
+                    assert!((x - y).norm() < 1e-7 * x.norm(), "{fd:?}/{rd:?}: {x} vs {y}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn grid_excludes_zero_and_includes_fmax() {
+        let g = frequency_grid(1000.0, 1.0);
+        assert_eq!(g.len(), 1000);
+        assert_eq!(g[0], 1.0);
+        assert_eq!(g[999], 1000.0);
+    }
+}

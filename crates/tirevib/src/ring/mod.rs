@@ -1,0 +1,292 @@
+//! Rotating ring on an elastic foundation with inflation pressure (Tielking 1965,
+//! `ring-inextensible-rotating.txt`).
+//!
+//! * [`inextensible`] — the closed-form model of Eqs (25)–(41): p̄, the rotating-frame roots
+//!   p = 2Ωs/(s²+1) ± p̄, space-fixed frequencies, node rotation Ω'/Ω = (s²−1)/(s²+1), the
+//!   standing wave of Eq (39), and the critical speeds.
+//! * [`extensible`] — the coupled Eqs (18)–(19): a quartic in p per wave number with a bending
+//!   and an extensional branch, to show how good the inextensible approximation is.
+//!
+//! Waves are written `w = A sin(sθ + pt)` in the rotating frame (θ fixed to the tyre), as in
+//! the paper, with s ≥ 1. A root p > 0 travels towards −θ relative to the tyre (backward,
+//! against the rotation Ω > 0); p < 0 travels forward. In the space-fixed frame (θ = φ − Ωt,
+//! Eq 33) the same wave is `sin(sφ + (p − sΩ)t)`: its frequency is |p − sΩ| and it moves
+//! forward in space when p − sΩ < 0.
+
+pub mod extensible;
+pub mod inextensible;
+mod params;
+
+pub use params::RingParams;
+
+use crate::numerics::NumericsError;
+use serde::Serialize;
+use std::f64::consts::PI;
+use thiserror::Error;
+
+/// Failures of the ring model.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum RingError {
+    /// p̄² < 0: above the critical speed the inextensible model has no real frequency.
+    #[error("ring s = {s} at {speed_rad_s} rad/s is beyond the critical speed {critical_speed_rad_s:.6} rad/s: p̄² < 0, the frequency is imaginary (growth rate {growth_rate:.6} 1/s)")]
+    Unstable {
+        s: u32,
+        speed_rad_s: f64,
+        critical_speed_rad_s: f64,
+        growth_rate: f64,
+    },
+    /// The extensible ring's quartic has complex roots (divergence or flutter).
+    #[error("extensible ring s = {s} at {speed_rad_s} rad/s has a complex frequency (growth rate {growth_rate:.6} 1/s): the ring is unstable at this speed")]
+    ComplexFrequency { s: u32, speed_rad_s: f64, growth_rate: f64 },
+    /// Wave number out of range.
+    #[error("ring wave number s = {s} is out of range: allowed s >= 1")]
+    WaveNumber { s: u32 },
+    /// A numerical kernel failed.
+    #[error("ring: {0}")]
+    Numerics(#[from] NumericsError),
+}
+
+/// Which ring model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum RingModel {
+    /// Eqs (25)–(41).
+    Inextensible,
+    /// Eqs (18)–(19).
+    Extensible,
+    /// Both, one after the other.
+    Both,
+}
+
+crate::input::named!(RingModel { "inextensible" => Inextensible, "extensible" => Extensible, "both" => Both });
+
+/// Travel direction of a wave relative to the rotation sense (+θ for Ω > 0).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Direction {
+    Forward,
+    Backward,
+}
+
+/// One travelling-wave mode of the ring at one speed: a row of `tirevib ring modes`.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct RingMode {
+    /// "inextensible" or "extensible".
+    pub model: &'static str,
+    /// "bending" or "extensional".
+    pub branch: &'static str,
+    /// Circumferential wave number s.
+    pub n: u32,
+    /// Ω \[rad/s\].
+    pub speed_rad_s: f64,
+    /// Direction of travel on the tyre (rotating frame), relative to the sense of rotation.
+    pub direction: Direction,
+    /// |p| / 2π: frequency seen on the rotating tyre \[Hz\].
+    pub f_rotating_hz: f64,
+    /// |p − sΩ| / 2π: frequency seen by a fixed observer \[Hz\].
+    pub f_fixed_hz: f64,
+    /// Direction of travel in the space-fixed frame, relative to the sense of rotation.
+    pub direction_fixed: Direction,
+    /// p̄/2π \[Hz\]; for the extensible model half the difference of the pair's roots.
+    pub standing_hz: f64,
+    /// Ω'/Ω: speed of the nodes of the standing wave (Eq 41) over the tyre speed.
+    pub node_speed_ratio: f64,
+    /// Signed root p \[rad/s\] of `w = A sin(sθ + pt)`.
+    pub p_rad_s: f64,
+}
+
+/// A wave number and speed at which a model has no real frequency.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Unstable {
+    pub model: &'static str,
+    pub n: u32,
+    pub speed_rad_s: f64,
+    /// The full message, as printed on stderr.
+    pub message: String,
+}
+
+/// Modes for a list of wave numbers and speeds, and the combinations with no real frequency.
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct RingModes {
+    pub modes: Vec<RingMode>,
+    pub unstable: Vec<Unstable>,
+}
+
+fn mode(model: &'static str, branch: &'static str, s: u32, omega: f64, p: f64, pair: [f64; 2], ratio: f64) -> RingMode {
+    let fixed = p - s as f64 * omega;
+    // sin(sθ + pt) travels towards −θ for p > 0: backward when the tyre spins towards +θ
+    // (Ω ≥ 0), forward when it spins towards −θ (Ω < 0).
+    let spin = if omega < 0.0 { -1.0 } else { 1.0 };
+    let dir = |x: f64| {
+        if spin * x > 0.0 {
+            Direction::Backward
+        } else {
+            Direction::Forward
+        }
+    };
+    RingMode {
+        model,
+        branch,
+        n: s,
+        speed_rad_s: omega,
+        direction: dir(p),
+        f_rotating_hz: p.abs() / (2.0 * PI),
+        f_fixed_hz: fixed.abs() / (2.0 * PI),
+        direction_fixed: dir(fixed),
+        standing_hz: (pair[0] - pair[1]).abs() / (4.0 * PI),
+        node_speed_ratio: ratio,
+        p_rad_s: p,
+    }
+}
+
+/// The two inextensible modes (p₊ first, then p₋; backward then forward for Ω ≥ 0, forward then
+/// backward for Ω < 0) of wave number `s` at `omega`.
+pub fn inextensible_modes(params: &RingParams, s: u32, omega: f64) -> Result<[RingMode; 2], RingError> {
+    let r = inextensible::roots(params, s, omega)?;
+    let ratio = inextensible::node_speed_ratio(s);
+    Ok([
+        mode("inextensible", "bending", s, omega, r[0], r, ratio),
+        mode("inextensible", "bending", s, omega, r[1], r, ratio),
+    ])
+}
+
+/// The four extensible modes of wave number `s` at `omega`: the bending pair, then the
+/// extensional pair, each with its larger root first.
+pub fn extensible_modes(params: &RingParams, s: u32, omega: f64) -> Result<[RingMode; 4], RingError> {
+    let r = extensible::roots(params, s, omega)?;
+    let pair = |a: f64, b: f64| if a >= b { [a, b] } else { [b, a] };
+    let bend = pair(r[0].p, r[1].p);
+    let ext = pair(r[2].p, r[3].p);
+    // Node speed of the pair's standing wave: Ω'/Ω = 1 − (p₁ + p₂)/(2sΩ); at Ω = 0, its limit.
+    let ratio = |which: usize| -> Result<f64, RingError> {
+        let (om, pr) = if omega != 0.0 {
+            (omega, if which == 0 { bend } else { ext })
+        } else {
+            let eps = 1e-7 * (bend[0].abs() + 1.0);
+            let rr = extensible::roots(params, s, eps)?;
+            (
+                eps,
+                if which == 0 {
+                    [rr[0].p, rr[1].p]
+                } else {
+                    [rr[2].p, rr[3].p]
+                },
+            )
+        };
+        Ok(1.0 - (pr[0] + pr[1]) / (2.0 * s as f64 * om))
+    };
+    let (rb, re) = (ratio(0)?, ratio(1)?);
+    Ok([
+        mode("extensible", "bending", s, omega, bend[0], bend, rb),
+        mode("extensible", "bending", s, omega, bend[1], bend, rb),
+        mode("extensible", "extensional", s, omega, ext[0], ext, re),
+        mode("extensible", "extensional", s, omega, ext[1], ext, re),
+    ])
+}
+
+/// All modes for the wave numbers `ns` and speeds `speeds` \[rad/s\]. Speeds at which a model has
+/// no real frequency are listed in `unstable` instead of producing NaN.
+pub fn modes(params: &RingParams, ns: &[u32], speeds: &[f64], model: RingModel) -> Result<RingModes, RingError> {
+    let mut out = RingModes::default();
+    let want_in = matches!(model, RingModel::Inextensible | RingModel::Both);
+    let want_ex = matches!(model, RingModel::Extensible | RingModel::Both);
+    for &s in ns {
+        inextensible::check_s(s)?;
+        for &omega in speeds {
+            if want_in {
+                match inextensible_modes(params, s, omega) {
+                    Ok(m) => out.modes.extend(m),
+                    Err(e @ RingError::Unstable { .. }) => out.unstable.push(Unstable {
+                        model: "inextensible",
+                        n: s,
+                        speed_rad_s: omega,
+                        message: e.to_string(),
+                    }),
+                    Err(e) => return Err(e),
+                }
+            }
+            if want_ex {
+                match extensible_modes(params, s, omega) {
+                    Ok(m) => out.modes.extend(m),
+                    Err(e @ RingError::ComplexFrequency { .. }) => out.unstable.push(Unstable {
+                        model: "extensible",
+                        n: s,
+                        speed_rad_s: omega,
+                        message: e.to_string(),
+                    }),
+                    Err(e) => return Err(e),
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Critical speeds of one wave number.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct CriticalSpeed {
+    pub n: u32,
+    /// Speed at which p̄ = 0 (loss of stability of the inextensible model) \[rad/s\].
+    pub instability_rad_s: f64,
+    /// Speed at which the backward wave is stationary in space \[rad/s\].
+    pub standing_wave_rad_s: f64,
+    /// The standing-wave speed as a tread speed a Ω \[km/h\].
+    pub standing_wave_kmh: f64,
+    /// p̄ at rest \[Hz\].
+    pub f0_hz: f64,
+}
+
+/// Critical speeds for every s ≥ 2 in `ns` (s = 1 has none).
+pub fn critical_speeds(params: &RingParams, ns: &[u32]) -> Vec<CriticalSpeed> {
+    ns.iter()
+        .filter_map(|&s| {
+            let c = inextensible::critical_speed(params, s)?;
+            let w = inextensible::standing_wave_speed(params, s)?;
+            Some(CriticalSpeed {
+                n: s,
+                instability_rad_s: c,
+                standing_wave_rad_s: w,
+                standing_wave_kmh: w * params.radius * 3.6,
+                f0_hz: inextensible::pbar_squared(params, s, 0.0).sqrt() / (2.0 * PI),
+            })
+        })
+        .collect()
+}
+
+/// One point of a ring mode shape in the space-fixed frame.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct ShapePoint {
+    /// φ \[deg\], space-fixed.
+    pub phi_deg: f64,
+    /// Radial displacement w.
+    pub w: f64,
+    /// Tangential displacement v (inextensible: a ψ' = −w, so v = A/s cos(…) per wave).
+    pub v: f64,
+}
+
+/// The standing wave of Eq (39), w = 2A sin(s[φ − Ω't]) cos(p̄t), with A = 1/2 (unit peak), and
+/// its inextensible tangential displacement, at time `t` on `points` angles.
+pub fn standing_shape(
+    params: &RingParams,
+    s: u32,
+    omega: f64,
+    t: f64,
+    points: usize,
+) -> Result<Vec<ShapePoint>, RingError> {
+    inextensible::pbar(params, s, omega)?;
+    let sf = s as f64;
+    let ratio = inextensible::node_speed_ratio(s);
+    let c = (inextensible::pbar(params, s, omega)? * t).cos();
+    (0..points)
+        .map(|k| {
+            let phi = 2.0 * PI * k as f64 / (points.max(2) - 1) as f64;
+            // w = sin(arg) cos(p̄t)  =>  v = −∫ w dθ (inextensible, a ψ' = −w) = cos(arg) cos(p̄t) / s.
+            let arg = sf * (phi - ratio * omega * t);
+            Ok(ShapePoint {
+                phi_deg: phi.to_degrees(),
+                w: inextensible::standing_wave(params, s, omega, 0.5, phi, t)?,
+                v: arg.cos() * c / sf,
+            })
+        })
+        .collect()
+}

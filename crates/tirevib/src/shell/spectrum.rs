@@ -1,0 +1,391 @@
+//! Natural frequencies: coarse sign-change scan of the real characteristic function, Brent
+//! refinement, explicit rigid-mode test at ω = 0, labels.
+
+use super::charfn::{characteristic, characteristic_of, characteristic_with_guess, RootSet};
+use super::coeffs::{Coeffs, Freq};
+use super::shape::ModeShape;
+use super::{Direction, Kind, Parity, ShellError, ShellMode, ShellParams};
+use crate::numerics::bracket::{self, BrentOptions, Crossing, ScanOptions};
+use crate::numerics::C64;
+use rayon::prelude::*;
+use std::cell::Cell;
+use std::f64::consts::PI;
+
+/// Grid points per unit of w̄ = ω/ω_c for a shell with L ≤ 2a (at least [`MIN_GRID`] per
+/// scanned interval); see [`grid_per_unit`].
+const GRID_PER_UNIT: f64 = 150.0;
+/// Cap of the density factor L/2a of longer shells.
+const MAX_LENGTH_FACTOR: f64 = 100.0;
+
+/// Grid density of the scan. The axial modes of one n crowd together near the bottom of each
+/// branch as the shell gets longer, so the grid is refined by L/2a (capped at
+/// [`MAX_LENGTH_FACTOR`]). Checked against the Ritz solver: with the short-shell density a
+/// shell of L = 20a lost 28 of 443 modes at rest (n = 1..12, 500 Hz), with this one none, and
+/// none for L = 6a and 10a (at rest and at 100 rad/s). At L = 40a the Ritz solver itself did
+/// not converge (degree 120), so `--verify` reports that rather than a check.
+fn grid_per_unit(c: &Coeffs) -> f64 {
+    GRID_PER_UNIT * c.half_len.clamp(1.0, MAX_LENGTH_FACTOR)
+}
+
+const MIN_GRID: usize = 64;
+/// |w̄| below which a zero is a rigid-body mode at ω = 0 (≈ 1e-5 ω_c).
+const RIGID_WBAR: f64 = 1e-5;
+/// Strain/kinetic energy ratio (units of ω_c²) below which a mode is rigid.
+const RIGID_STRAIN: f64 = 1e-9;
+
+/// A natural frequency before labelling: signed w̄, parity, whether it is a rigid double zero
+/// (at ω = 0, or at ω = nΩ when rotating).
+#[derive(Debug, Clone, Copy)]
+struct Root {
+    wbar: f64,
+    parity: Parity,
+    at_zero: bool,
+}
+
+/// Is the problem even in ω (Ω = 0, or n = 0 where the Coriolis coupling only flips V)?
+/// Then F depends on λ = w̄² only and each mode is a standing wave listed once.
+fn is_even(c: &Coeffs, n: u32) -> bool {
+    c.o == 0.0 || n == 0
+}
+
+/// Scan options of the spectrum and of [`zeros_near`].
+fn scan_options() -> ScanOptions {
+    ScanOptions {
+        // Converge to round-off: mode shapes are built at these frequencies, and the edge
+        // residual of near-torsion n = 0 modes is sensitive to ω at the 1e-15 level.
+        brent: BrentOptions {
+            rel_tol: 2.0 * f64::EPSILON,
+            abs_tol: 1e-14,
+            max_iter: 200,
+        },
+        ..ScanOptions::default()
+    }
+}
+
+/// The trial frequency at scan abscissa t: t = w̄, except for the even problems, which scan
+/// the signed variable t with λ = t|t| — a sign change across t = 0 is then a zero at λ = 0
+/// (rigid-body mode: a double zero in ω, invisible to an ω scan).
+fn scan_freq(c: &Coeffs, n: u32, t: f64) -> Freq {
+    if is_even(c, n) {
+        Freq::from_lambda(c, t * t.abs())
+    } else {
+        Freq::real(c, t)
+    }
+}
+
+/// Signed w̄ of every zero of wave number n, both parities, in |w̄| ≤ wmax.
+///
+/// Both parities are scanned on one grid: the roots and null vectors at a grid point are
+/// computed once and serve both characteristic functions.
+fn roots_of(c: &Coeffs, n: u32, wmax: f64) -> Result<Vec<Root>, ShellError> {
+    let opts = scan_options();
+    let npts = ((wmax * grid_per_unit(c)) as usize).max(MIN_GRID);
+    let even = is_even(c, n);
+    let freq = |t: f64| scan_freq(c, n, t);
+    // The grid runs two cells past ±wmax, so that a close pair of zeros just inside the range
+    // still shows as a local minimum of |F| at an interior grid point (the hidden-pair test);
+    // zeros beyond wmax are dropped below.
+    let reach = wmax * (1.0 + 2.0 / npts as f64);
+    let grid = if even {
+        bracket::linspace(RIGID_WBAR, reach, npts + 2)
+    } else {
+        // An even number of points keeps ω = 0 off the grid.
+        bracket::linspace(-reach, reach, 2 * npts + 4)
+    };
+    const PARITIES: [Parity; 2] = [Parity::Symmetric, Parity::Antisymmetric];
+    let mut vals = [Vec::with_capacity(grid.len()), Vec::with_capacity(grid.len())];
+    let mut guess: Option<[C64; 4]> = None;
+    for &t in &grid {
+        match RootSet::with_guess(c, n, freq(t), guess.as_ref()) {
+            Ok(r) => {
+                for (v, parity) in vals.iter_mut().zip(PARITIES) {
+                    v.push(characteristic_of(c, n, parity, &r).re);
+                }
+                guess = Some(r.s);
+            }
+            Err(_) => vals.iter_mut().for_each(|v| v.push(f64::NAN)),
+        }
+    }
+    let mut out = Vec::new();
+    for (vals, parity) in vals.iter().zip(PARITIES) {
+        let last = Cell::new(None);
+        let f = |t: f64| continued(c, n, parity, freq(t), &last);
+        if even {
+            let (fm, fp) = (f(-RIGID_WBAR), f(RIGID_WBAR));
+            if fm.is_finite() && fp.is_finite() && fm * fp < 0.0 {
+                out.push(Root {
+                    wbar: 0.0,
+                    parity,
+                    at_zero: true,
+                });
+            }
+        }
+        let first = out.len();
+        for cr in bracket::scan_values(f, &grid, vals, opts)? {
+            if let Crossing::Zero(z) = cr {
+                if z.x.abs() > wmax {
+                    continue;
+                }
+                out.push(Root {
+                    wbar: z.x,
+                    parity,
+                    at_zero: false,
+                });
+            }
+        }
+        // A motion fixed in space (ω = nΩ, e.g. the n = 1 rigid translation) is a double zero
+        // at any speed: F ∝ (ω − nΩ)² without a sign change. Detect it by its quadratic growth.
+        let t0 = n as f64 * c.o;
+        if !even && t0.abs() <= wmax && out[first..].iter().all(|r| (r.wbar - t0).abs() > 1e-6 * t0.abs()) {
+            let (f1, f2, f3) = (f(t0 * (1.0 + 1e-4)), f(t0 * (1.0 + 1e-3)), f(t0 * (1.0 - 1e-4)));
+            if f1 != 0.0 && (80.0..120.0).contains(&(f2 / f1)) && (0.8..1.2).contains(&(f3 / f1)) {
+                out.push(Root {
+                    wbar: t0,
+                    parity,
+                    at_zero: true,
+                });
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// F at `f`, with the roots of the previous evaluation as Newton guesses (NaN on failure,
+/// which the scan reports).
+fn continued(c: &Coeffs, n: u32, parity: Parity, f: Freq, last: &Cell<Option<[C64; 4]>>) -> f64 {
+    let guess = last.get();
+    match characteristic_with_guess(c, n, parity, f, guess.as_ref()) {
+        Ok((v, r)) => {
+            last.set(Some(r.s));
+            v.re
+        }
+        Err(_) => f64::NAN,
+    }
+}
+
+/// Zeros of F for (n, parity) within `cells` cells of the spectrum's scan grid of w̄₀
+/// (w̄ = ω/ω_c), on a local grid [`LOCAL_GRID`] times finer, with the same refinement of
+/// hidden pairs: recovers a mode the scan missed, given an estimate w̄₀ of it (a Ritz
+/// eigenvalue). For the even problems only |w̄| matters and the zeros are returned as w̄ ≥ 0.
+pub(crate) fn zeros_near(c: &Coeffs, n: u32, parity: Parity, wbar0: f64, cells: f64) -> Result<Vec<f64>, ShellError> {
+    let half_width = cells / grid_per_unit(c);
+    let center = if is_even(c, n) { wbar0.abs() } else { wbar0 };
+    let (lo, hi) = (center - half_width, center + half_width);
+    let lo = if is_even(c, n) { lo.max(RIGID_WBAR) } else { lo };
+    if hi <= lo {
+        return Ok(Vec::new());
+    }
+    let last = Cell::new(None);
+    let f = |t: f64| continued(c, n, parity, scan_freq(c, n, t), &last);
+    let npts = ((hi - lo) * grid_per_unit(c) * LOCAL_GRID as f64) as usize;
+    let grid = bracket::linspace(lo, hi, npts.clamp(MIN_GRID, 100_000));
+    Ok(bracket::zeros(&bracket::scan(f, &grid, scan_options())?))
+}
+
+/// A complex zero of F for (n, parity) — F is an entire function of ω — by the secant method
+/// from the estimate w̄₀ (a complex Ritz eigenvalue), to round-off. `None` if the iteration
+/// does not settle (steps below 1e-10 |w̄|) within 1e-3 relative of w̄₀.
+pub(crate) fn complex_zero_near(c: &Coeffs, n: u32, parity: Parity, wbar0: C64) -> Option<C64> {
+    let f = |w: C64| characteristic(c, n, parity, Freq::complex(c, w)).ok().map(|(v, _)| v);
+    let (mut w0, mut w1) = (wbar0, wbar0 * (1.0 + 1e-7));
+    let (mut f0, mut f1) = (f(w0)?, f(w1)?);
+    let mut step = (w1 - w0).norm();
+    for _ in 0..60 {
+        let den = f1 - f0;
+        // An exact zero, or two equal values in the round-off noise of F: settled.
+        if f1.norm_sqr() == 0.0 || den.norm_sqr() == 0.0 {
+            break;
+        }
+        let w2 = w1 - f1 * (w1 - w0) / den;
+        step = (w2 - w1).norm();
+        (w0, f0) = (w1, f1);
+        w1 = w2;
+        f1 = f(w1)?;
+        // Past 1e-13 the steps only wander in the noise of F.
+        if step <= 1e-13 * w1.norm() {
+            break;
+        }
+    }
+    let settled = step <= 1e-10 * w1.norm() || f1.norm_sqr() == 0.0;
+    (settled && (w1 - wbar0).norm() <= 1e-3 * wbar0.norm()).then_some(w1)
+}
+
+/// Refinement factor of [`zeros_near`] over the spectrum's grid.
+const LOCAL_GRID: usize = 64;
+
+/// The labelled mode (except m) at a zero w̄ of F for (n, parity) found by [`zeros_near`].
+pub(crate) fn mode_at(
+    p: &ShellParams,
+    c: &Coeffs,
+    n: u32,
+    parity: Parity,
+    wbar: f64,
+    speed: f64,
+) -> Result<ShellMode, ShellError> {
+    let root = Root {
+        wbar,
+        parity,
+        at_zero: false,
+    };
+    Ok(describe(p, c, n, root, speed)?.0)
+}
+
+/// Label m and sort a spectrum of one speed (see [`spectrum`]).
+pub(crate) fn label_and_sort(modes: &mut [ShellMode]) {
+    label_m(modes);
+    modes.sort_by(spectrum_order);
+}
+
+/// The order of a spectrum: by n, direction, parity, then frequency.
+fn spectrum_order(a: &ShellMode, b: &ShellMode) -> std::cmp::Ordering {
+    (a.n, a.direction as u8, a.parity as u8)
+        .cmp(&(b.n, b.direction as u8, b.parity as u8))
+        .then(a.f_hz.total_cmp(&b.f_hz))
+}
+
+/// Validate inputs common to the spectrum functions.
+pub(crate) fn check_inputs(p: &ShellParams, ns: &[u32], speed: f64, fmax_hz: f64) -> Result<(), ShellError> {
+    p.validate()?;
+    if !(fmax_hz.is_finite() && fmax_hz > 0.0 && fmax_hz <= 1e6) {
+        return Err(ShellError::Fmax { fmax_hz });
+    }
+    if !speed.is_finite() {
+        return Err(ShellError::Speed { speed_rad_s: speed });
+    }
+    if let Some(&n) = ns.iter().find(|&&n| n > super::MAX_N) {
+        return Err(ShellError::WaveNumber { n });
+    }
+    Ok(())
+}
+
+/// Every natural frequency with rotating-frame f ≤ `fmax_hz` for the wave numbers `ns` at
+/// speed Ω = `speed_rad_s`: forward and backward (each standing mode once at Ω = 0), labelled.
+pub fn spectrum(p: &ShellParams, ns: &[u32], speed_rad_s: f64, fmax_hz: f64) -> Result<Vec<ShellMode>, ShellError> {
+    Ok(spectrum_with_shapes(p, ns, speed_rad_s, fmax_hz)?
+        .into_iter()
+        .map(|(m, _)| m)
+        .collect())
+}
+
+/// [`spectrum`] with the mode shape of every mode.
+pub(crate) fn spectrum_with_shapes(
+    p: &ShellParams,
+    ns: &[u32],
+    speed_rad_s: f64,
+    fmax_hz: f64,
+) -> Result<Vec<(ShellMode, ModeShape)>, ShellError> {
+    check_inputs(p, ns, speed_rad_s, fmax_hz)?;
+    let c = Coeffs::new(p, speed_rad_s);
+    let wmax = 2.0 * PI * fmax_hz / c.omega_c;
+    let per_job: Vec<Result<Vec<(ShellMode, ModeShape)>, ShellError>> = ns
+        .par_iter()
+        .map(|&n| {
+            let roots = roots_of(&c, n, wmax)?;
+            roots.iter().map(|r| describe(p, &c, n, *r, speed_rad_s)).collect()
+        })
+        .collect();
+    let mut all = Vec::new();
+    for r in per_job {
+        all.extend(r?);
+    }
+    let (mut modes, shapes): (Vec<ShellMode>, Vec<ModeShape>) = all.into_iter().unzip();
+    label_m(&mut modes);
+    let mut out: Vec<(ShellMode, ModeShape)> = modes.into_iter().zip(shapes).collect();
+    out.sort_by(|(a, _), (b, _)| spectrum_order(a, b));
+    Ok(out)
+}
+
+/// Build the labelled mode (except m) from a root.
+fn describe(p: &ShellParams, c: &Coeffs, n: u32, r: Root, speed: f64) -> Result<(ShellMode, ModeShape), ShellError> {
+    let omega = r.wbar * c.omega_c;
+    let even = is_even(c, n);
+    let direction = if even || omega == 0.0 {
+        Direction::Standing
+    } else if omega * speed < 0.0 {
+        Direction::Forward
+    } else {
+        Direction::Backward
+    };
+    // Rigid double zeros sit on a degenerate root set (α = 0): classify just beside them.
+    let w_rt = if r.at_zero { r.wbar + RIGID_WBAR } else { r.wbar };
+    let root_type = RootSet::new(c, n, Freq::real(c, w_rt))?.root_type();
+    let shape = ModeShape::new(p, n, r.parity, speed, omega)?;
+    let e = shape.energy_shares();
+    let f_fixed = (omega - n as f64 * speed).abs() / (2.0 * PI);
+    // Rigid: no restoring force at all (zero strain energy and zero space-fixed frequency; a
+    // torsion mode held only by k_φ has no strain energy but a finite frequency).
+    let rigid = r.at_zero || (e.strain_per_kinetic < RIGID_STRAIN && f_fixed * 2.0 * PI < 1e-6 * c.omega_c);
+    let kind = if rigid {
+        Kind::Rigid
+    } else if in_plane(n, &e) {
+        Kind::InPlane
+    } else {
+        Kind::Bending
+    };
+    let mode = ShellMode {
+        n,
+        m: 0,
+        parity: r.parity,
+        speed_rad_s: speed,
+        direction,
+        f_hz: omega.abs() / (2.0 * PI),
+        f_fixed_hz: if rigid { 0.0 } else { f_fixed },
+        omega_rad_s: omega,
+        root_type,
+        kind,
+        bending_share: e.bending,
+        w_share: e.kinetic[2],
+    };
+    Ok((mode, shape))
+}
+
+/// In-plane (longitudinal/torsional) if the in-plane kinetic energy not accounted for by the
+/// inextensional relation |V| = |W|/n of bending modes exceeds the radial kinetic energy.
+fn in_plane(n: u32, e: &super::EnergyShares) -> bool {
+    let [tu, tv, tw] = e.kinetic;
+    let locked = if n == 0 { 0.0 } else { tw / (n as f64 * n as f64) };
+    tu + (tv - locked).max(0.0) > tw
+}
+
+/// Whether a mode counts in the bending family (Rayleigh/Love branches) for the m numbering.
+fn bending_family(m: &ShellMode) -> bool {
+    match m.kind {
+        Kind::Bending => true,
+        Kind::InPlane => false,
+        Kind::Rigid => m.w_share >= 0.25,
+    }
+}
+
+/// Axial index m: within each (n, parity, direction, family) in order of |ω|, symmetric modes
+/// get −1, 1, 3, … and antisymmetric 0, 2, 4, … (the paper's convention, m + 1 axial nodes of
+/// W for the bending family). In-plane modes are numbered the same way in their own family, so
+/// the bending labels do not shift where an in-plane branch crosses.
+fn label_m(modes: &mut [ShellMode]) {
+    let mut idx: Vec<usize> = (0..modes.len()).collect();
+    idx.sort_by(|&i, &j| {
+        let (a, b) = (&modes[i], &modes[j]);
+        (a.n, a.parity as u8, a.direction as u8, bending_family(a))
+            .cmp(&(b.n, b.parity as u8, b.direction as u8, bending_family(b)))
+            .then(a.f_hz.total_cmp(&b.f_hz))
+    });
+    let mut k = 0;
+    let mut prev: Option<(u32, u8, u8, bool)> = None;
+    for &i in &idx {
+        let key = (
+            modes[i].n,
+            modes[i].parity as u8,
+            modes[i].direction as u8,
+            bending_family(&modes[i]),
+        );
+        if prev != Some(key) {
+            k = 0;
+            prev = Some(key);
+        }
+        let base = match modes[i].parity {
+            Parity::Symmetric => -1,
+            Parity::Antisymmetric => 0,
+        };
+        modes[i].m = base + 2 * k;
+        k += 1;
+    }
+}

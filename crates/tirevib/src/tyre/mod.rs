@@ -1,0 +1,198 @@
+//! Tyre description files and built-in presets.
+//!
+//! A tyre file is TOML. It holds a `name`, an optional `description`, and any subset of model
+//! sections (`[ring]`, and the sections of the other models). Unknown keys anywhere are errors,
+//! as are missing required keys; every numeric value is validated with its field name, value
+//! and allowed range.
+
+mod presets;
+
+pub use crate::input::InputError;
+pub use presets::{preset, preset_names, Preset};
+
+use crate::belt::{BeltParams, SidewallParams};
+use crate::ring::RingParams;
+use crate::rolling::RollingParams;
+use crate::shell::ShellParams;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// A tyre description: a name and the parameter sections of the models it supports.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Tyre {
+    /// Display name.
+    pub name: String,
+    /// Free text: where the data come from.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+    /// Rotating ring (Tielking 1965).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ring: Option<RingParams>,
+    /// Rotating free-edge shell.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shell: Option<ShellParams>,
+    /// Belt of the belt + sidewall model.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub belt: Option<BeltParams>,
+    /// Sidewalls of the belt + sidewall model.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sidewall: Option<SidewallParams>,
+    /// Loaded rolling tyre with contact patch.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rolling: Option<RollingParams>,
+    /// Where the tyre came from (file path or `preset NAME`); not part of the file.
+    #[serde(skip)]
+    pub origin: String,
+}
+
+impl Tyre {
+    /// Parse and validate a tyre from TOML text. `source` names it in error messages.
+    pub fn from_toml(text: &str, source: &str) -> Result<Self, InputError> {
+        let mut tyre: Tyre = toml::from_str(text).map_err(|e| InputError::Parse {
+            origin: source.to_string(),
+            message: one_line(&e.to_string()),
+        })?;
+        tyre.origin = source.to_string();
+        tyre.validate()?;
+        Ok(tyre)
+    }
+
+    /// Read, parse and validate a tyre file.
+    pub fn from_file(path: &Path) -> crate::Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|source| crate::Error::Io {
+            action: "cannot read tyre file",
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Ok(Self::from_toml(&text, &path.display().to_string())?)
+    }
+
+    /// Validate every section present.
+    pub fn validate(&self) -> Result<(), InputError> {
+        if let Some(r) = &self.ring {
+            r.validate()?;
+        }
+        if let Some(s) = &self.shell {
+            s.validate()?;
+        }
+        if let Some(b) = &self.belt {
+            b.validate()?;
+        }
+        if let Some(s) = &self.sidewall {
+            s.validate()?;
+        }
+        if let Some(r) = &self.rolling {
+            r.validate()?;
+        }
+        Ok(())
+    }
+
+    /// The section a command needs, or a clear error naming the tyre and the section.
+    pub fn require<'a, T>(&'a self, section: &str, value: &'a Option<T>) -> Result<&'a T, InputError> {
+        value.as_ref().ok_or_else(|| InputError::MissingSection {
+            origin: self.origin.clone(),
+            section: section.to_string(),
+        })
+    }
+
+    /// The ring section.
+    pub fn ring(&self) -> Result<&RingParams, InputError> {
+        self.require("ring", &self.ring)
+    }
+
+    /// The shell section.
+    pub fn shell(&self) -> Result<&ShellParams, InputError> {
+        self.require("shell", &self.shell)
+    }
+
+    /// The belt and sidewall sections (the belt model needs both).
+    pub fn belt(&self) -> Result<(&BeltParams, &SidewallParams), InputError> {
+        Ok((
+            self.require("belt", &self.belt)?,
+            self.require("sidewall", &self.sidewall)?,
+        ))
+    }
+
+    /// The rolling section.
+    pub fn rolling(&self) -> Result<&RollingParams, InputError> {
+        self.require("rolling", &self.rolling)
+    }
+}
+
+/// toml's messages span several lines (with a caret under the offending text); fold them so
+/// the command line can print one line.
+fn one_line(msg: &str) -> String {
+    msg.lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.chars().all(|c| c == '|' || c == '^' || c == ' '))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GOOD: &str = r#"
+name = "t"
+[ring]
+radius = 0.3
+thickness = 0.01
+density = 1100.0
+youngs_modulus = 0.5e9
+pressure = 2.0e5
+foundation_stiffness = 2.0e6
+"#;
+
+    #[test]
+    fn parses_a_ring_tyre() {
+        let t = Tyre::from_toml(GOOD, "test").unwrap();
+        assert_eq!(t.ring().unwrap().radius, 0.3);
+    }
+
+    #[test]
+    fn unknown_key_is_an_error_naming_the_key() {
+        let e = Tyre::from_toml(&GOOD.replace("pressure", "presure"), "f.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("f.toml") && e.contains("presure"), "{e}");
+        assert!(!e.contains('\n'));
+    }
+
+    #[test]
+    fn missing_key_is_an_error_naming_the_key() {
+        let e = Tyre::from_toml(&GOOD.replace("density = 1100.0\n", ""), "f.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("density"), "{e}");
+    }
+
+    #[test]
+    fn bad_value_names_field_value_and_range() {
+        let e = Tyre::from_toml(&GOOD.replace("radius = 0.3", "radius = -0.3"), "f")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("ring.radius = -0.3") && e.contains("> 0"), "{e}");
+        let e = Tyre::from_toml(&GOOD.replace("radius = 0.3", "radius = nan"), "f")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("ring.radius") && e.contains("not a finite"), "{e}");
+    }
+
+    #[test]
+    fn poisson_ratio_outside_its_range_is_rejected() {
+        let shell = "name = \"s\"\n[shell]\nradius = 0.1\nthickness = 0.002\nlength = 0.2\npoisson_ratio = 0.6\ndensity = 1452.0\nyoungs_modulus = 0.45e9\n";
+        let e = Tyre::from_toml(shell, "s.toml").unwrap_err().to_string();
+        assert_eq!(e, "shell.poisson_ratio = 0.6 is out of range: allowed in (-1, 0.5)");
+        let ok = shell.replace("0.6", "0.45");
+        assert!(Tyre::from_toml(&ok, "s.toml").unwrap().shell().is_ok());
+    }
+
+    #[test]
+    fn missing_section_is_reported() {
+        let t = Tyre::from_toml("name = \"x\"\n", "x.toml").unwrap();
+        let e = t.ring().unwrap_err().to_string();
+        assert_eq!(e, "x.toml has no [ring] section (needed by this command)");
+    }
+}
