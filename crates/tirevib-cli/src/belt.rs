@@ -1,7 +1,7 @@
 //! `tirevib belt …`
 
 use super::common::{check_each, choice, parse_f64_list, parse_int_list, OutputArgs, TyreArgs};
-use crate::common::emit;
+use crate::common::{emit, emit_rows};
 use crate::progress::Bar;
 use clap::{Args, Subcommand};
 use serde::Serialize;
@@ -10,7 +10,7 @@ use tirevib::belt::peaks::{find_peaks, Peak};
 use tirevib::belt::sweep::{self, deg, frequency_grid, impulse_response, truncation_change, Probe};
 use tirevib::belt::{solve, BeltModel, Direction, FrequencyContext};
 use tirevib::numerics::C64;
-use tirevib::output::{ensure_finite, render_rows, Format};
+use tirevib::output::{render_rows, Format};
 use tirevib::progress::Progress;
 use tirevib::tyre::InputError;
 
@@ -164,8 +164,8 @@ fn progress(solves: usize) -> Option<Bar> {
     Bar::on_terminal("{bar:40} {pos}/{len} frequencies {elapsed}/{duration}")
 }
 
-fn meta(s: &Setup, a: &ResponseArgs) -> serde_json::Value {
-    serde_json::json!({
+fn meta(s: &Setup, a: &ResponseArgs) -> tirevib::Result<serde_json::Value> {
+    tirevib::json_object! {
         "tyre": s.tyre_name,
         "force": s.probe.force,
         "response": s.probe.response,
@@ -174,7 +174,7 @@ fn meta(s: &Setup, a: &ResponseArgs) -> serde_json::Value {
         "speed_rad_s": a.speed,
         "sidewall_form": s.model.sidewall.form,
         "convention": CONVENTION,
-    })
+    }
 }
 
 fn merge(mut base: serde_json::Value, extra: serde_json::Value) -> serde_json::Value {
@@ -185,7 +185,6 @@ fn merge(mut base: serde_json::Value, extra: serde_json::Value) -> serde_json::V
 }
 
 fn json_text(v: &serde_json::Value) -> crate::Result<String> {
-    ensure_finite(v)?;
     Ok(serde_json::to_string_pretty(v).map_err(|e| tirevib::Error::Output(e.to_string()))? + "\n")
 }
 
@@ -207,7 +206,7 @@ struct ThetaRow {
     mobility_abs: f64,
 }
 
-#[derive(Serialize)]
+#[derive(Serialize, Default)]
 struct PeakRow {
     n: i64,
     f_hz: f64,
@@ -263,8 +262,8 @@ fn run_map(a: &MapArgs) -> crate::Result<()> {
     drop(pb);
     let text = match c.output.format {
         Format::Json => json_text(&merge(
-            meta(&s, c),
-            serde_json::json!({ "f_hz": s.f_hz, "n": ns, "mobility": m }),
+            meta(&s, c)?,
+            tirevib::json_object! { "f_hz": s.f_hz, "n": ns, "mobility": m }?,
         ))?,
         f => {
             let rows = flatten(&ns, &s.f_hz, &m, |n, f_hz, y| MapRow {
@@ -333,18 +332,18 @@ fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
     }
     let text = match c.output.format {
         Format::Json => json_text(&merge(
-            meta(&s, c),
-            serde_json::json!({
+            meta(&s, c)?,
+            tirevib::json_object! {
                 "f_hz": s.f_hz,
                 "theta_deg": th,
                 "mobility": r.mobility,
                 "nmax": c.nmax,
-                "truncation": {
+                "truncation": tirevib::json_object! {
                     "compared_nmax": c.nmax / 2,
                     "max_relative_change": change,
                     "meaning": "max over f of |Y_N - Y_{N/2}| / max over f of |Y_N|, per theta",
-                },
-            }),
+                }?,
+            }?,
         ))?,
         f => {
             let rows = flatten(&th, &s.f_hz, &r.mobility, |theta_deg, f_hz, y| ThetaRow {
@@ -418,10 +417,14 @@ fn run_peaks(a: &PeaksArgs) -> crate::Result<()> {
         let mag = |f: f64| point_mobility(&s, n, f).map(|z| z.norm()).unwrap_or(f64::NAN);
         rows.extend(find_peaks(mag, &s.f_hz, &v).into_iter().map(|p| PeakRow::new(n, p)));
     }
-    let extra = merge(meta(&s, c), serde_json::json!({ "f_hz_grid_step": c.df }));
-    emit(
-        &render_rows(&rows, "peaks", Some(extra), c.output.format)?,
+    let extra = merge(meta(&s, c)?, tirevib::json_object! { "f_hz_grid_step": c.df }?);
+    emit_rows(
+        &rows,
+        "peaks",
+        Some(extra),
+        c.output.format,
         c.output.out.as_deref(),
+        || "no resonance peak on the frequency grid (a peak needs a local maximum between df and fmax)".into(),
     )
 }
 
@@ -437,14 +440,14 @@ fn run_impulse(a: &ImpulseArgs) -> crate::Result<()> {
     }
     let text = match c.output.format {
         Format::Json => json_text(&merge(
-            meta(&s, c),
-            serde_json::json!({
+            meta(&s, c)?,
+            tirevib::json_object! {
                 "t_s": t_s,
                 "theta_deg": th,
                 "velocity": vel,
                 "nmax": c.nmax,
                 "units": "m/s per N s (velocity response to a unit impulse)",
-            }),
+            }?,
         ))?,
         f => {
             let rows: Vec<ImpulseRow> = th

@@ -100,7 +100,7 @@ pub fn run(a: &ClosedFormArgs) -> crate::Result<()> {
     let (belt, sidewall) = tyre.belt()?;
     let opts = options(a)?;
     let rows = report(belt, sidewall, &opts)?;
-    let inputs = serde_json::json!({
+    let inputs = tirevib::json_object! {
         "tyre": tyre.name,
         "origin": tyre.origin,
         "belt": belt,
@@ -112,11 +112,11 @@ pub fn run(a: &ClosedFormArgs) -> crate::Result<()> {
         "breathing_frequency_hz": a.breathing_frequency,
         "bending_n": opts.bending_orders,
         "thickness_table": opts.thickness.origin,
-    });
+    }?;
     let text = render_rows(
         &rows,
         "quantities",
-        Some(serde_json::json!({ "inputs": inputs })),
+        Some(tirevib::json_object! { "inputs": inputs }?),
         a.output.format,
     )?;
     emit(&text, a.output.out.as_deref())

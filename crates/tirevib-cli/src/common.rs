@@ -40,6 +40,24 @@ pub fn emit(text: &str, out: Option<&std::path::Path>) -> crate::Result<()> {
     Ok(tirevib::output::emit(text, out)?)
 }
 
+/// Render rows (an empty list keeps its CSV/table header), write them to stdout or `out`, and
+/// when the list is empty say why on stderr (`note: no modes: …`).
+pub fn emit_rows<T: serde::Serialize + Default>(
+    rows: &[T],
+    key: &str,
+    extra: Option<serde_json::Value>,
+    format: Format,
+    out: Option<&std::path::Path>,
+    why_empty: impl FnOnce() -> String,
+) -> crate::Result<()> {
+    let text = tirevib::output::render_rows_or_header(rows, key, extra, format)?;
+    emit(&text, out)?;
+    if rows.is_empty() {
+        eprintln!("note: no {}: {}", key.replace('_', " "), why_empty());
+    }
+    Ok(())
+}
+
 /// `--format` and `--out`.
 #[derive(Debug, Clone, Args)]
 pub struct OutputArgs {
@@ -126,8 +144,12 @@ pub fn check_each(option: &str, values: &[f64], lo: f64, hi: f64, unit: &str) ->
         if !(lo..=hi).contains(&v) {
             return Err(InputError::bad_option(
                 option,
-                v.to_string(),
-                format!("allowed range [{lo}, {hi}] {unit}"),
+                tirevib::input::Num(v).to_string(),
+                format!(
+                    "allowed range [{}, {}] {unit}",
+                    tirevib::input::Num(lo),
+                    tirevib::input::Num(hi)
+                ),
             ));
         }
     }

@@ -13,6 +13,19 @@ pub enum Error {
     Report(#[from] tirevib_report::Error),
 }
 
+impl Error {
+    /// Which class of failure this is (for the exit status).
+    pub fn kind(&self) -> tirevib::ErrorKind {
+        match self {
+            Error::Model(e) | Error::Report(tirevib_report::Error::Model(e)) => e.kind(),
+            Error::Report(tirevib_report::Error::Plot { .. }) => tirevib::ErrorKind::Io,
+            Error::Report(tirevib_report::Error::NothingToReport { .. } | tirevib_report::Error::NotAReport { .. }) => {
+                tirevib::ErrorKind::Input
+            }
+        }
+    }
+}
+
 /// Model errors convert through [`tirevib::Error`], so `?` works on every library call.
 macro_rules! via_model_error {
     ($($t:ty),+) => {$(

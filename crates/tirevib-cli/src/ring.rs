@@ -1,7 +1,7 @@
 //! `tirevib ring …`
 
 use super::common::{check_each, choice, parse_f64_list, parse_int_list, OutputArgs, TyreArgs};
-use crate::common::emit;
+use crate::common::{emit, emit_rows};
 use clap::{Args, Subcommand};
 use tirevib::output::{render_rows, Format};
 use tirevib::ring::{self, RingModel};
@@ -96,7 +96,7 @@ pub fn run(cmd: &RingCommand) -> crate::Result<()> {
             for u in &res.unstable {
                 eprintln!("warning: {}", u.message);
             }
-            let extra = serde_json::json!({ "tyre": tyre.name, "unstable": res.unstable });
+            let extra = tirevib::json_object! { "tyre": tyre.name, "unstable": res.unstable }?;
             emit(
                 &render_rows(&res.modes, "modes", Some(extra), a.output.format)?,
                 a.output.out.as_deref(),
@@ -106,10 +106,14 @@ pub fn run(cmd: &RingCommand) -> crate::Result<()> {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
             let ns = wave_numbers(&a.n)?;
             let rows = ring::critical_speeds(tyre.ring()?, &ns);
-            let extra = serde_json::json!({ "tyre": tyre.name });
-            emit(
-                &render_rows(&rows, "critical_speeds", Some(extra), a.output.format)?,
+            let extra = tirevib::json_object! { "tyre": tyre.name }?;
+            emit_rows(
+                &rows,
+                "critical_speeds",
+                Some(extra),
+                a.output.format,
                 a.output.out.as_deref(),
+                || "only wave numbers s >= 2 have critical speeds (s = 1 is a rigid translation)".into(),
             )
         }
         RingCommand::Shape(a) => {

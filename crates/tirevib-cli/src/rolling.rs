@@ -1,12 +1,12 @@
 //! `tirevib rolling …`
 
 use super::common::{check_each, choice, parse_f64_list, parse_range, OutputArgs, TyreArgs};
-use crate::common::emit;
+use crate::common::{emit, emit_rows};
 use clap::{Args, Subcommand};
 use serde::Serialize;
 use std::f64::consts::PI;
 use std::path::PathBuf;
-use tirevib::output::{ensure_finite, render_rows, Format};
+use tirevib::output::{render_rows, Format};
 use tirevib::rolling::unloaded::{self, Direction};
 use tirevib::rolling::{campbell, frequency, identify, quartic, shape, special, RollingParams};
 use tirevib::tyre::InputError;
@@ -142,7 +142,7 @@ pub struct IdentifyArgs {
 }
 
 /// A row of `rolling modes`.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Default)]
 struct ModeRow {
     speed_rad_s: f64,
     speed_kmh: f64,
@@ -211,10 +211,15 @@ fn modes(a: &ModesArgs) -> crate::Result<()> {
             }
         }
     }
-    let extra = serde_json::json!({ "tyre": tyre.name, "fmax_hz": a.fmax, "frame": "space-fixed (Eulerian alpha)" });
-    emit(
-        &render_rows(&rows, "modes", Some(extra), a.output.format)?,
+    let extra =
+        tirevib::json_object! { "tyre": tyre.name, "fmax_hz": a.fmax, "frame": "space-fixed (Eulerian alpha)" }?;
+    emit_rows(
+        &rows,
+        "modes",
+        Some(extra),
+        a.output.format,
         a.output.out.as_deref(),
+        || format!("no natural frequency below --fmax {} Hz at these speeds", a.fmax),
     )
 }
 
@@ -225,7 +230,16 @@ fn special_point(a: &SpecialArgs) -> crate::Result<()> {
     let text = match a.output.format {
         Format::Json => {
             let (al1, al2) = p.patch_edges();
-            let v = serde_json::json!({
+            let pairs = special::opposite_pairs(p)
+                .iter()
+                .map(|o| {
+                    tirevib::json_object! {
+                        "omega_rad_s": o.omega, "f_hz": o.omega / (2.0 * PI), "p1": o.p1, "f": o.f,
+                        "mode_exists": false,
+                    }
+                })
+                .collect::<tirevib::Result<Vec<_>>>()?;
+            let v = tirevib::json_object! {
                 "tyre": tyre.name,
                 "omega_rad_s": s.omega,
                 "f_hz": s.omega / (2.0 * PI),
@@ -240,12 +254,8 @@ fn special_point(a: &SpecialArgs) -> crate::Result<()> {
                 "alpha1_rad": al1,
                 "alpha2_rad": al2,
                 "fourfold_root_omega_rad_s": special::fourfold_root(p),
-                "remark4_opposite_pairs": special::opposite_pairs(p).iter().map(|o| serde_json::json!({
-                    "omega_rad_s": o.omega, "f_hz": o.omega / (2.0 * PI), "p1": o.p1, "f": o.f,
-                    "mode_exists": false,
-                })).collect::<Vec<_>>(),
-            });
-            ensure_finite(&v)?;
+                "remark4_opposite_pairs": pairs,
+            }?;
             serde_json::to_string_pretty(&v).map_err(|e| tirevib::Error::Output(e.to_string()))? + "\n"
         }
         f => {
@@ -256,7 +266,7 @@ fn special_point(a: &SpecialArgs) -> crate::Result<()> {
     emit(&text, a.output.out.as_deref())
 }
 
-#[derive(Debug, Serialize)]
+#[derive(Debug, Serialize, Default)]
 struct ZeroRow {
     f_hz: f64,
     omega_rad_s: f64,
@@ -277,17 +287,23 @@ fn discriminant(a: &DiscriminantArgs) -> crate::Result<()> {
         .collect();
     let text = match a.output.format {
         Format::Json => {
-            let v = serde_json::json!({
+            let v = tirevib::json_object! {
                 "tyre": tyre.name,
                 "speed_rad_s": a.speed,
                 "fmax_hz": a.fmax,
                 "zeros_hz": rows.iter().map(|r| r.f_hz).collect::<Vec<_>>(),
                 "coefficients_d0_to_d10": quartic::discriminant_coefficients(p, a.speed),
-            });
-            ensure_finite(&v)?;
+            }?;
             serde_json::to_string_pretty(&v).map_err(|e| tirevib::Error::Output(e.to_string()))? + "\n"
         }
-        f => render_rows(&rows, "zeros", None, f)?,
+        f => {
+            return emit_rows(&rows, "zeros", None, f, a.output.out.as_deref(), || {
+                format!(
+                    "the discriminant has no zero below --fmax {} Hz at {} rad/s",
+                    a.fmax, a.speed
+                )
+            })
+        }
     };
     emit(&text, a.output.out.as_deref())
 }
@@ -302,11 +318,14 @@ fn campbell_cmd(a: &CampbellArgs) -> crate::Result<()> {
         return Err(InputError::bad_option("--speed-range", &a.speed_range, "count must be at most 100000").into());
     }
     let c = campbell::campbell(p, &speeds, om_max)?;
-    let extra = serde_json::json!({ "tyre": tyre.name, "fmax_hz": a.fmax, "veering": c.veering });
-    ensure_finite(&extra)?;
-    emit(
-        &render_rows(&c.points, "campbell", Some(extra), a.output.format)?,
+    let extra = tirevib::json_object! { "tyre": tyre.name, "fmax_hz": a.fmax, "veering": c.veering }?;
+    emit_rows(
+        &c.points,
+        "campbell",
+        Some(extra),
+        a.output.format,
         a.output.out.as_deref(),
+        || format!("no natural frequency below --fmax {} Hz over --speed-range", a.fmax),
     )
 }
 
@@ -326,10 +345,10 @@ fn shape_cmd(a: &ShapeArgs) -> crate::Result<()> {
             a.f, a.speed, s.bc_residual
         );
     }
-    let extra = serde_json::json!({
+    let extra = tirevib::json_object! {
         "tyre": tyre.name, "speed_rad_s": a.speed, "f_hz": a.f,
         "bc_residual": s.bc_residual, "basis": s.basis, "radius_m": p.radius,
-    });
+    }?;
     emit(
         &render_rows(&s.sample(a.points), "shape", Some(extra), a.format)?,
         a.out.as_deref(),
@@ -360,13 +379,12 @@ fn identify_cmd(a: &IdentifyArgs) -> crate::Result<()> {
     })?;
     let data = identify::parse_csv(&text, &a.frequencies.display().to_string())?;
     let id = identify::identify(&data, rho_r3)?;
-    let extra = serde_json::json!({
+    let extra = tirevib::json_object! {
         "a0": id.a[0], "a1": id.a[1], "a2": id.a[2], "rho_r3": id.rho_r3,
         "a0_over_rho_r3": id.a_over_rho_r3[0], "a1_over_rho_r3": id.a_over_rho_r3[1],
         "a2_over_rho_r3": id.a_over_rho_r3[2], "rms_hz": id.rms_hz,
         "sensitivity_over_rho_r3": id.sensitivity,
-    });
-    ensure_finite(&extra)?;
+    }?;
     let text = match a.output.format {
         Format::Json => render_rows(&id.residuals, "residuals", Some(extra), Format::Json)?,
         f => {

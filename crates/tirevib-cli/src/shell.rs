@@ -1,7 +1,7 @@
 //! `tirevib shell …`
 
 use super::common::{check_each, choice, parse_f64_list, parse_int_list, parse_range, OutputArgs, TyreArgs};
-use crate::common::emit;
+use crate::common::{emit, emit_rows};
 use clap::{Args, Subcommand};
 use tirevib::output::{render_rows, Format};
 use tirevib::shell::{self, Direction, Kind, ModeShape, Parity, ShellError, ShellMode, ShellParams};
@@ -202,21 +202,30 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
                         v.max_rel_diff,
                         v.recovered.len()
                     );
-                    checks.push(serde_json::json!({ "speed_rad_s": s, "verification": v }));
+                    checks.push(tirevib::json_object! { "speed_rad_s": s, "verification": v }?);
                 }
                 modes.extend(m);
             }
-            let mut extra = serde_json::json!({
+            let mut extra = tirevib::json_object! {
                 "tyre": tyre.name,
                 "edge_conditions": params.edge_conditions,
                 "fmax_hz": a.fmax,
-            });
+            }?;
             if a.verify {
                 extra["verify"] = serde_json::Value::Array(checks);
             }
-            emit(
-                &render_rows(&modes, "modes", Some(extra), a.output.format)?,
+            emit_rows(
+                &modes,
+                "modes",
+                Some(extra),
+                a.output.format,
                 a.output.out.as_deref(),
+                || {
+                    format!(
+                        "no natural frequency below --fmax {} Hz for these wave numbers and speeds",
+                        a.fmax
+                    )
+                },
             )
         }
         ShellCommand::Shape(a) => {
@@ -248,7 +257,7 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
             }
             let mode = find_mode(params, a)?;
             let shape = ModeShape::new(params, mode.n, mode.parity, a.speed, mode.omega_rad_s)?;
-            let extra = serde_json::json!({ "tyre": tyre.name, "mode": mode });
+            let extra = tirevib::json_object! { "tyre": tyre.name, "mode": mode }?;
             let text = if a.field {
                 render_rows(
                     &shape.field(a.points, a.phi_points, a.time, a.speed),
@@ -270,10 +279,19 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
             check_fmax(a.fmax)?;
             note_non_self_adjoint(params);
             let pts = shell::campbell(params, &ns, &speeds, a.fmax)?;
-            let extra = serde_json::json!({ "tyre": tyre.name, "edge_conditions": params.edge_conditions });
-            emit(
-                &render_rows(&pts, "branches", Some(extra), a.output.format)?,
+            let extra = tirevib::json_object! { "tyre": tyre.name, "edge_conditions": params.edge_conditions }?;
+            emit_rows(
+                &pts,
+                "branches",
+                Some(extra),
+                a.output.format,
                 a.output.out.as_deref(),
+                || {
+                    format!(
+                        "no natural frequency below --fmax {} Hz for these wave numbers and speeds",
+                        a.fmax
+                    )
+                },
             )
         }
     }

@@ -39,9 +39,53 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
-    /// A result could not be written (serialisation failure or a non-finite number).
+    /// A result could not be written (serialisation failure).
     #[error("output: {0}")]
     Output(String),
+    /// A result holds NaN or infinity (a numerical failure): nothing is written. `path` names
+    /// the quantity (`modes[3].f_fixed_hz`).
+    #[error("the result {path} is not a finite number (NaN or infinity): the model cannot compute it for these inputs; nothing was written")]
+    NonFinite { path: String },
+}
+
+/// The class of a failure, for exit codes: the user's input, the numerics, or a file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ErrorKind {
+    /// Invalid input: tyre file, preset, option value, a request beyond the work limit.
+    Input,
+    /// A numerical kernel or a model computation failed, or a result is not finite.
+    Numerical,
+    /// Reading or writing a file failed.
+    Io,
+}
+
+impl Error {
+    /// Which class of failure this is.
+    pub fn kind(&self) -> ErrorKind {
+        use crate::belt::BeltError;
+        use crate::rolling::RollingError;
+        use crate::shell::ShellError;
+        match self {
+            Error::Input(_) => ErrorKind::Input,
+            Error::Io { .. } => ErrorKind::Io,
+            Error::Uff(_) | Error::Output(_) => ErrorKind::Input,
+            Error::Numerics(_) | Error::NonFinite { .. } | Error::Ring(_) => ErrorKind::Numerical,
+            Error::Rolling(e) => match e {
+                RollingError::TooFewFrequencies { .. } | RollingError::BadFrequency { .. } => ErrorKind::Input,
+                _ => ErrorKind::Numerical,
+            },
+            Error::Belt(e) => match e {
+                BeltError::Solve { .. } => ErrorKind::Numerical,
+                _ => ErrorKind::Input,
+            },
+            Error::Shell(e) => match e {
+                ShellError::Numerics(_) | ShellError::Verify { .. } | ShellError::VerifyFailed { .. } => {
+                    ErrorKind::Numerical
+                }
+                _ => ErrorKind::Input,
+            },
+        }
+    }
 }
 
 /// Shorthand for results with the crate's error type.

@@ -50,4 +50,4 @@ pub mod rolling;
 pub mod shell;
 pub mod tyre;
 
-pub use error::{Error, Result};
+pub use error::{Error, ErrorKind, Result};

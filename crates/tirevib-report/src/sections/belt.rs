@@ -192,7 +192,7 @@ pub fn build(tyre: &Tyre, ctx: &mut Ctx) -> crate::Result<Option<Built>> {
         "belt_closed_forms",
         "quantities",
         &rows,
-        Some(serde_json::json!({ "tyre": tyre.name })),
+        Some(tirevib::json_object! { "tyre": tyre.name }?),
     )?;
     blocks.push(table(
         "Closed forms (tyre at rest)",
@@ -255,7 +255,7 @@ fn bending_branch(b: &BeltParams, ctx: &mut Ctx) -> crate::Result<Block> {
         "belt_bending_branch",
         "branch",
         &pts,
-        Some(serde_json::json!({ "t_i": t_i })),
+        Some(tirevib::json_object! { "t_i": t_i }?),
     )?;
     svg_figure(
         ctx,

@@ -173,7 +173,7 @@ fn rest_table(p: &RingParams, ctx: &mut Ctx) -> crate::Result<Block> {
         "ring_rest",
         "modes",
         &rows,
-        Some(serde_json::json!({ "speed_rad_s": 0.0 })),
+        Some(tirevib::json_object! { "speed_rad_s": 0.0 }?),
     )?;
     Ok(table(
         "Natural frequencies at rest (forward and backward coincide)",
@@ -246,7 +246,7 @@ fn speed_table(
         "ring_modes_at_speed",
         "modes",
         &res.modes,
-        Some(serde_json::json!({ "unstable": res.unstable })),
+        Some(tirevib::json_object! { "unstable": res.unstable }?),
     )?;
     let rows = res
         .modes
@@ -330,7 +330,7 @@ fn campbell(p: &RingParams, speeds: &[f64], ctx: &mut Ctx) -> crate::Result<Vec<
         "ring_campbell",
         "campbell",
         &pts,
-        Some(serde_json::json!({ "model": "inextensible" })),
+        Some(tirevib::json_object! { "model": "inextensible" }?),
     )?;
     let rotating = LinePlot {
         title: "Campbell diagram, rotating frame (inextensible ring)".into(),
@@ -439,7 +439,7 @@ fn polar_figure(p: &RingParams, ctx: &mut Ctx) -> crate::Result<Block> {
         "ring_mode_shapes",
         "shapes",
         &rows,
-        Some(serde_json::json!({ "speed_rad_s": 0.0, "time_s": 0.0, "drawing_scale": amp })),
+        Some(tirevib::json_object! { "speed_rad_s": 0.0, "time_s": 0.0, "drawing_scale": amp }?),
     )?;
     svg_figure(
         ctx,

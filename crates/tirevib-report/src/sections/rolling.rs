@@ -226,7 +226,9 @@ fn discriminant_figure(p: &RollingParams, speed: f64, ctx: &mut Ctx) -> crate::R
         "rolling_discriminant",
         "discriminant",
         &pts,
-        Some(serde_json::json!({ "speed_rad_s": speed, "zeros_hz": zeros.iter().map(|z| z.0).collect::<Vec<_>>() })),
+        Some(
+            tirevib::json_object! { "speed_rad_s": speed, "zeros_hz": zeros.iter().map(|z| z.0).collect::<Vec<_>>() }?,
+        ),
     )?;
     svg_figure(
         ctx,
@@ -340,7 +342,7 @@ fn campbell_figure(p: &RollingParams, ctx: &mut Ctx) -> crate::Result<Block> {
         "rolling_campbell",
         "campbell",
         &c.points,
-        Some(serde_json::json!({ "veering": c.veering })),
+        Some(tirevib::json_object! { "veering": c.veering }?),
     )?;
     svg_figure(
         ctx,

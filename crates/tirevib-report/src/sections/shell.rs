@@ -99,7 +99,7 @@ pub fn build(tyre: &Tyre, ctx: &mut Ctx) -> crate::Result<Option<Built>> {
         "shell_modes",
         "modes",
         &modes,
-        Some(serde_json::json!({ "speed_rad_s": 0.0 })),
+        Some(tirevib::json_object! { "speed_rad_s": 0.0 }?),
     )?;
     let mut blocks = vec![
         Block::Text(

@@ -12,10 +12,10 @@ use thiserror::Error;
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum InputError {
     /// A value outside its allowed range.
-    #[error("{field} = {value} is out of range: allowed {allowed}")]
+    #[error("{field} = {v} is out of range: allowed {allowed}", v = Num(*value))]
     OutOfRange { field: String, value: f64, allowed: String },
     /// NaN or infinity.
-    #[error("{field} = {value} is not a finite number")]
+    #[error("{field} = {v} is not a finite number", v = Num(*value))]
     NotFinite { field: String, value: f64 },
     /// The TOML could not be parsed or does not match the schema (unknown or missing keys,
     /// wrong types). `origin` is the file name or `preset NAME`.
@@ -56,6 +56,36 @@ impl InputError {
     }
 }
 
+/// A number as messages show it: the shortest exact decimal when it is short (`0.3`,
+/// `200000`), otherwise exponent form (`1e308`, `5e-324`), never hundreds of digits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Num(pub f64);
+
+impl std::fmt::Display for Num {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let plain = self.0.to_string();
+        if plain.len() <= 16 {
+            f.write_str(&plain)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
+}
+
+/// `text` with control characters (other than none) escaped as `\u{1b}`, `\n`, `\t`, so
+/// that echoed input cannot break a one-line message or drive a terminal.
+pub fn escape_control(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        if c.is_control() {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
 /// An enum whose variants have stable lower-case names: the spelling used in tyre files,
 /// JSON output and command-line options.
 pub trait Named: Sized + Copy + PartialEq + 'static {
@@ -91,3 +121,25 @@ macro_rules! named {
     };
 }
 pub(crate) use named;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_in_messages_are_compact() {
+        assert_eq!(Num(1e308).to_string(), "1e308");
+        assert_eq!(Num(5e-324).to_string(), "5e-324");
+        assert_eq!(Num(-0.3).to_string(), "-0.3");
+        assert_eq!(Num(220000.0).to_string(), "220000");
+        assert_eq!(Num(f64::NAN).to_string(), "NaN");
+        let e = InputError::out_of_range("ring.pressure", 1e308, "<= 1e9 Pa").to_string();
+        assert_eq!(e, "ring.pressure = 1e308 is out of range: allowed <= 1e9 Pa");
+    }
+
+    #[test]
+    fn control_characters_are_escaped() {
+        assert_eq!(escape_control("a\u{1b}[31mb\tc"), "a\\u{1b}[31mb\\tc");
+        assert_eq!(escape_control("plain é"), "plain é");
+    }
+}

@@ -9,6 +9,9 @@
 
 pub mod finite;
 pub mod uff;
+pub mod write;
+
+pub use write::write_atomic;
 
 use crate::{Error, Result};
 use serde::Serialize;
@@ -31,10 +34,52 @@ pub enum Format {
 
 crate::input::named!(Format { "table" => Table, "csv" => Csv, "json" => Json, "uff58" => Uff58 });
 
-/// Fail if any number in `value` is NaN or infinite.
+/// Fail if any number in `value` is NaN or infinite. Check typed values: a
+/// `serde_json::Value` has already turned NaN into `null` (use [`value`] or
+/// [`json_object!`](crate::json_object) to build JSON).
 pub fn ensure_finite<T: Serialize + ?Sized>(value: &T) -> Result<()> {
-    finite::check(value).map_err(|e| Error::Output(e.to_string()))
+    finite::check(value).map_err(|e| Error::NonFinite { path: e.0 })
 }
+
+/// `serde_json::to_value`, refusing NaN and infinity (which serde_json would turn into
+/// `null`): the error names `key` and the path inside it (`p1[1]`).
+pub fn value<T: Serialize + ?Sized>(key: &str, v: &T) -> Result<serde_json::Value> {
+    finite::check(v).map_err(|e| Error::NonFinite {
+        path: if e.0 == "<value>" {
+            key.to_string()
+        } else if e.0.starts_with('[') {
+            format!("{key}{}", e.0)
+        } else {
+            format!("{key}.{}", e.0)
+        },
+    })?;
+    serde_json::to_value(v).map_err(|e| Error::Output(e.to_string()))
+}
+
+/// A JSON object `{ "key": value, … }` whose values are checked to be finite (see
+/// [`output::value`](crate::output::value)); evaluates to `tirevib::Result<serde_json::Value>`.
+/// Use it instead of `serde_json::json!`, which writes NaN and infinity as `null`. Values may
+/// be nested `json_object!{…}?` calls.
+///
+/// ```
+/// let v = tirevib::json_object! { "tyre": "t", "f_hz": 12.5 }.unwrap();
+/// assert_eq!(v["f_hz"], 12.5);
+/// assert!(tirevib::json_object! { "f_hz": f64::NAN }.is_err());
+/// ```
+#[macro_export]
+macro_rules! json_object {
+    ($($key:literal : $value:expr),* $(,)?) => {
+        (|| -> $crate::Result<$crate::output::JsonValue> {
+            #[allow(unused_mut)]
+            let mut m = $crate::output::JsonMap::new();
+            $( m.insert($key.to_string(), $crate::output::value($key, &$value)?); )*
+            Ok($crate::output::JsonValue::Object(m))
+        })()
+    };
+}
+
+/// Re-exports for [`json_object!`](crate::json_object).
+pub use serde_json::{Map as JsonMap, Value as JsonValue};
 
 /// Render a list of flat rows. JSON is `{"<key>": [rows...], ...extra}`; `extra` adds
 /// top-level fields (e.g. inputs or notes) to the JSON object only.
@@ -63,6 +108,23 @@ pub fn render_rows<T: Serialize>(
             "--format uff58 is only available for frequency response functions (tirevib belt mobility), not for {key}"
         ))),
     }
+}
+
+/// Like [`render_rows`], but an empty list still gives the CSV header (and the table's header
+/// line): the column names are taken from `T::default()`. JSON gives an empty array.
+pub fn render_rows_or_header<T: Serialize + Default>(
+    rows: &[T],
+    key: &str,
+    extra: Option<serde_json::Value>,
+    format: Format,
+) -> Result<String> {
+    if !rows.is_empty() || matches!(format, Format::Json | Format::Uff58) {
+        return render_rows(rows, key, extra, format);
+    }
+    let with_header = render_rows(&[T::default()], key, None, format)?;
+    // Keep the header (CSV: one line; table: the header and its rule).
+    let keep = if format == Format::Table { 2 } else { 1 };
+    Ok(with_header.lines().take(keep).map(|l| format!("{l}\n")).collect())
 }
 
 /// CSV with a header line from the row struct's field names.
@@ -138,38 +200,6 @@ fn pretty_cell(s: &str) -> String {
     s.to_string()
 }
 
-/// Write `bytes` to `path` atomically: a temporary file in the same directory, flushed and
-/// synced, then renamed over the target. Parent directories are created.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let io = |action: &'static str| {
-        move |source| Error::Io {
-            action,
-            path: path.to_path_buf(),
-            source,
-        }
-    };
-    let dir = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => std::path::PathBuf::from("."),
-    };
-    std::fs::create_dir_all(&dir).map_err(io("cannot create directory for"))?;
-    let file_name = path
-        .file_name()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "out".into());
-    let tmp = dir.join(format!(".{file_name}.tmp-{}", std::process::id()));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result.map_err(io("cannot write"))
-}
-
 /// Print to stdout, or write atomically to `out` when given.
 pub fn emit(text: &str, out: Option<&Path>) -> Result<()> {
     match out {
@@ -233,16 +263,48 @@ mod tests {
     }
 
     #[test]
-    fn atomic_write_replaces_whole_file_and_leaves_no_temp() {
-        let dir = tempfile::tempdir().unwrap();
-        let p = dir.path().join("sub/out.csv");
-        write_atomic(&p, b"first").unwrap();
-        write_atomic(&p, b"second").unwrap();
-        assert_eq!(std::fs::read_to_string(&p).unwrap(), "second");
-        let names: Vec<_> = std::fs::read_dir(p.parent().unwrap())
-            .unwrap()
-            .map(|e| e.unwrap().file_name())
-            .collect();
-        assert_eq!(names.len(), 1, "{names:?}");
+    fn json_objects_refuse_non_finite_values_naming_the_key() {
+        let p1 = [0.0, f64::NAN];
+        let e = crate::json_object! { "tyre": "x", "p1": p1 }.unwrap_err().to_string();
+        assert!(e.contains("the result p1[1] is not a finite number"), "{e}");
+        #[derive(Serialize)]
+        struct R {
+            rms_hz: f64,
+        }
+        let e = crate::json_object! { "fit": R { rms_hz: f64::INFINITY } }
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("fit.rms_hz"), "{e}");
+        let v = crate::json_object! { "a": 1.5, "inner": crate::json_object! { "b": [1, 2] }? }.unwrap();
+        assert_eq!(v, serde_json::json!({ "a": 1.5, "inner": { "b": [1, 2] } }));
+    }
+
+    #[derive(Serialize, Default)]
+    struct Empty {
+        n: u32,
+        f_hz: f64,
+    }
+
+    #[test]
+    fn an_empty_result_keeps_its_header() {
+        let rows: [Empty; 0] = [];
+        assert_eq!(
+            render_rows_or_header(&rows, "modes", None, Format::Csv).unwrap(),
+            "n,f_hz\n"
+        );
+        assert_eq!(
+            render_rows_or_header(&rows, "modes", None, Format::Table).unwrap(),
+            "n  f_hz\n-------\n"
+        );
+        let j = render_rows_or_header(&rows, "modes", None, Format::Json).unwrap();
+        assert_eq!(
+            serde_json::from_str::<serde_json::Value>(&j).unwrap()["modes"],
+            serde_json::json!([])
+        );
+        let one = [Empty { n: 2, f_hz: 1.0 }];
+        assert_eq!(
+            render_rows_or_header(&one, "modes", None, Format::Csv).unwrap(),
+            render_rows(&one, "modes", None, Format::Csv).unwrap()
+        );
     }
 }

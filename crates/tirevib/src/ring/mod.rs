@@ -223,7 +223,7 @@ pub fn modes(params: &RingParams, ns: &[u32], speeds: &[f64], model: RingModel) 
 }
 
 /// Critical speeds of one wave number.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
 pub struct CriticalSpeed {
     pub n: u32,
     /// Speed at which p̄ = 0 (loss of stability of the inextensible model) \[rad/s\].

@@ -19,7 +19,7 @@ use serde::Serialize;
 use std::f64::consts::PI;
 
 /// One point of a branch: a row of `tirevib rolling campbell`.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
 pub struct CampbellPoint {
     pub branch: String,
     pub loaded: bool,

@@ -35,6 +35,28 @@ pub struct CampbellPoint {
     pub mac: f64,
 }
 
+/// An all-zero row (its column names give the header of an empty table).
+impl Default for CampbellPoint {
+    fn default() -> Self {
+        let m = ShellMode::default();
+        CampbellPoint {
+            branch: 0,
+            n: 0,
+            m: 0,
+            branch_m: 0,
+            parity: m.parity,
+            direction: m.direction,
+            kind: m.kind,
+            speed_rad_s: 0.0,
+            f_hz: 0.0,
+            f_fixed_hz: 0.0,
+            omega_rad_s: 0.0,
+            root_type: 0,
+            mac: 0.0,
+        }
+    }
+}
+
 struct Entry {
     mode: ShellMode,
     sig: Vec<f64>,

@@ -135,6 +135,26 @@ pub enum Kind {
     Rigid,
 }
 
+/// An all-zero row (its column names give the header of an empty table).
+impl Default for ShellMode {
+    fn default() -> Self {
+        ShellMode {
+            n: 0,
+            m: 0,
+            parity: Parity::Symmetric,
+            speed_rad_s: 0.0,
+            direction: Direction::Standing,
+            f_hz: 0.0,
+            f_fixed_hz: 0.0,
+            omega_rad_s: 0.0,
+            root_type: 0,
+            kind: Kind::Bending,
+            bending_share: 0.0,
+            w_share: 0.0,
+        }
+    }
+}
+
 /// One natural mode at one speed: a row of `tirevib shell modes`.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ShellMode {

@@ -1,0 +1,377 @@
+//! Writing files safely: atomic replacement of regular files, write-through to devices and
+//! FIFOs, symlinks followed, directories refused, and a registry of temporary files and folders
+//! that a signal handler can remove ([`remove_temporaries_and_block`]).
+//!
+//! Rules of [`write_atomic`] for `--out PATH`:
+//!
+//! * PATH absent or a regular file: the bytes go to a hidden temporary file next to it
+//!   (`.NAME.tmp-PID`), which is flushed, synced and renamed over PATH, so PATH is always
+//!   either the old file or the whole new one. A regular file keeps its permission bits.
+//! * PATH a symbolic link: the link is followed (also chains of links, at most 40) and the
+//!   rules apply to its target; the temporary file is created next to the target, so the link
+//!   itself is kept and now points to the new contents.
+//! * PATH a character or block device, a FIFO or a socket: written through (opened for
+//!   writing, never replaced), as a shell redirection would; `--out /dev/null` works.
+//! * PATH a directory (or a name ending in `/`): refused with an error.
+//!
+//! Temporaries are registered while they exist. The command line installs a SIGINT/SIGTERM
+//! handler that calls [`remove_temporaries_and_block`] and exits, so an interrupted run leaves
+//! no debris. SIGKILL cannot be caught: it can leave one `.NAME.tmp-PID` file (or a
+//! `.DIR.tmp-PID` folder of a report) next to the target, never a partial target.
+
+use crate::{Error, Result};
+use std::fs::{self, File, OpenOptions};
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
+use std::sync::{Mutex, MutexGuard};
+
+/// Paths of the temporaries that exist now (files and folders).
+static TEMPORARIES: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+fn registry() -> MutexGuard<'static, Vec<PathBuf>> {
+    TEMPORARIES.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+fn remove_path(p: &Path) {
+    match fs::symlink_metadata(p) {
+        Ok(m) if m.is_dir() => {
+            let _ = fs::remove_dir_all(p);
+        }
+        Ok(_) => {
+            let _ = fs::remove_file(p);
+        }
+        Err(_) => {}
+    }
+}
+
+/// Remove every registered temporary and keep the registry locked, so that no new temporary
+/// can be created and none renamed into place afterwards. For a signal handler that exits the
+/// process right after; never returns the lock.
+pub fn remove_temporaries_and_block() {
+    let guard = registry();
+    for p in guard.iter() {
+        remove_path(p);
+    }
+    std::mem::forget(guard);
+}
+
+/// A temporary file or folder: registered while it exists, removed when dropped unless
+/// [`Temporary::keep`] was called (after it was renamed into place).
+#[derive(Debug)]
+pub struct Temporary {
+    path: PathBuf,
+    armed: bool,
+}
+
+impl Temporary {
+    /// Create (and register) a new temporary file; fails if the path exists.
+    pub fn create_file(path: PathBuf) -> io::Result<(Temporary, File)> {
+        let mut reg = registry();
+        let f = OpenOptions::new().write(true).create_new(true).open(&path)?;
+        reg.push(path.clone());
+        Ok((Temporary { path, armed: true }, f))
+    }
+
+    /// Create (and register) a new, empty temporary folder; fails if the path exists.
+    pub fn create_dir(path: PathBuf) -> io::Result<Temporary> {
+        let mut reg = registry();
+        fs::create_dir(&path)?;
+        reg.push(path.clone());
+        Ok(Temporary { path, armed: true })
+    }
+
+    /// Where it is.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Rename it to `to` (atomic within one file system) and stop tracking it.
+    pub fn rename_into_place(mut self, to: &Path) -> io::Result<()> {
+        let mut reg = registry();
+        fs::rename(&self.path, to)?;
+        reg.retain(|p| p != &self.path);
+        self.armed = false;
+        Ok(())
+    }
+}
+
+impl Drop for Temporary {
+    fn drop(&mut self) {
+        if self.armed {
+            let mut reg = registry();
+            remove_path(&self.path);
+            reg.retain(|p| p != &self.path);
+        }
+    }
+}
+
+/// Put the folder `staging` in place of `target` (absent, or an existing folder that is
+/// replaced): `target` is at every moment absent, the old folder or the whole new one. The
+/// old folder is renamed aside and removed afterwards; both renames happen while the registry
+/// is locked, so a signal handler waits for them.
+pub fn replace_dir(staging: Temporary, target: &Path) -> io::Result<()> {
+    let old = {
+        let mut reg = registry();
+        let old = if fs::symlink_metadata(target).is_ok() {
+            let old = sibling(target, "old");
+            if fs::symlink_metadata(&old).is_ok() {
+                remove_path(&old);
+            }
+            fs::rename(target, &old)?;
+            reg.push(old.clone());
+            Some(old)
+        } else {
+            None
+        };
+        if let Err(e) = fs::rename(&staging.path, target) {
+            if let Some(o) = &old {
+                let _ = fs::rename(o, target);
+                reg.retain(|p| p != o);
+            }
+            return Err(e);
+        }
+        reg.retain(|p| p != &staging.path);
+        old
+    };
+    let mut staging = staging;
+    staging.armed = false;
+    if let Some(o) = old {
+        // Dropping the temporary removes it and unregisters it.
+        drop(Temporary { path: o, armed: true });
+    }
+    Ok(())
+}
+
+/// A hidden sibling of `target`: `.NAME.SUFFIX-PID` in the same folder.
+pub fn sibling(target: &Path, suffix: &str) -> PathBuf {
+    let name = target
+        .file_name()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "out".into());
+    let dir = parent_dir(target);
+    dir.join(format!(".{name}.{suffix}-{}", std::process::id()))
+}
+
+/// The folder that holds `p` (`.` for a bare name).
+pub fn parent_dir(p: &Path) -> PathBuf {
+    match p.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    }
+}
+
+/// Follow `path` through symbolic links (at most 40) to the path that is finally written; a
+/// dangling link resolves to the absent file it names.
+pub fn resolve_links(path: &Path) -> io::Result<PathBuf> {
+    let mut p = path.to_path_buf();
+    for _ in 0..40 {
+        match fs::symlink_metadata(&p) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let t = fs::read_link(&p)?;
+                p = if t.is_absolute() { t } else { parent_dir(&p).join(t) };
+            }
+            _ => return Ok(p),
+        }
+    }
+    Err(io::Error::other("too many levels of symbolic links"))
+}
+
+/// What `--out` points at, after following links.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Target {
+    /// Absent or a regular file: replaced atomically.
+    Replace(PathBuf),
+    /// A device, FIFO or socket: written through.
+    WriteThrough(PathBuf),
+}
+
+/// Classify an output path by the rules of the module documentation; a directory is an error.
+pub fn target(path: &Path) -> Result<Target> {
+    let err = |source: io::Error| Error::Io {
+        action: "cannot write",
+        path: path.to_path_buf(),
+        source,
+    };
+    let is_dir_err = || {
+        err(io::Error::new(
+            io::ErrorKind::IsADirectory,
+            "is a directory (give a file name)",
+        ))
+    };
+    let text = path.as_os_str().to_string_lossy();
+    if text.is_empty() {
+        return Err(err(io::Error::new(io::ErrorKind::InvalidInput, "empty path")));
+    }
+    if text.ends_with('/') || path.file_name().is_none() {
+        return Err(is_dir_err());
+    }
+    let real = resolve_links(path).map_err(err)?;
+    match fs::metadata(&real) {
+        Ok(m) if m.is_dir() => Err(is_dir_err()),
+        Ok(m) if m.is_file() => Ok(Target::Replace(real)),
+        Ok(_) => Ok(Target::WriteThrough(real)),
+        Err(e) if e.kind() == io::ErrorKind::NotFound => Ok(Target::Replace(real)),
+        Err(e) => Err(err(e)),
+    }
+}
+
+/// Write `bytes` to `path` by the rules of the module documentation: atomically (temporary
+/// file next to the target, synced, renamed over it) for regular files and new files, written
+/// through for devices and FIFOs, symlinks followed, directories refused. Parent directories
+/// of a new file are created.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let io_err = |action: &'static str| {
+        move |source| Error::Io {
+            action,
+            path: path.to_path_buf(),
+            source,
+        }
+    };
+    match target(path)? {
+        Target::WriteThrough(real) => {
+            let mut f = OpenOptions::new()
+                .write(true)
+                .open(&real)
+                .map_err(io_err("cannot open"))?;
+            f.write_all(bytes).map_err(io_err("cannot write"))
+        }
+        Target::Replace(real) => {
+            let dir = parent_dir(&real);
+            fs::create_dir_all(&dir).map_err(io_err("cannot create directory for"))?;
+            let keep_mode = fs::metadata(&real).ok().map(|m| m.permissions());
+            let tmp_path = sibling(&real, "tmp");
+            // A stale temporary of a killed process with our PID (PIDs are reused) is ours to
+            // replace.
+            if fs::symlink_metadata(&tmp_path).is_ok() {
+                remove_path(&tmp_path);
+            }
+            let (tmp, mut f) = Temporary::create_file(tmp_path).map_err(io_err("cannot write"))?;
+            (|| {
+                f.write_all(bytes)?;
+                if let Some(perm) = keep_mode {
+                    f.set_permissions(perm)?;
+                }
+                f.sync_all()?;
+                drop(f);
+                tmp.rename_into_place(&real)
+            })()
+            .map_err(io_err("cannot write"))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(dir: &Path) -> Vec<String> {
+        let mut v: Vec<String> = fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    }
+
+    #[test]
+    fn atomic_write_replaces_whole_file_and_leaves_no_temp() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("sub/out.csv");
+        write_atomic(&p, b"first").unwrap();
+        write_atomic(&p, b"second").unwrap();
+        assert_eq!(fs::read_to_string(&p).unwrap(), "second");
+        assert_eq!(names(p.parent().unwrap()), vec!["out.csv"]);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_symlink_is_followed_and_kept() {
+        let dir = tempfile::tempdir().unwrap();
+        let real = dir.path().join("real.csv");
+        fs::write(&real, "old").unwrap();
+        let link = dir.path().join("link.csv");
+        std::os::unix::fs::symlink("real.csv", &link).unwrap();
+        write_atomic(&link, b"new").unwrap();
+        assert!(fs::symlink_metadata(&link).unwrap().file_type().is_symlink());
+        assert_eq!(fs::read_to_string(&real).unwrap(), "new");
+        // A dangling link creates its target.
+        let dangling = dir.path().join("d.csv");
+        std::os::unix::fs::symlink("sub/created.csv", &dangling).unwrap();
+        write_atomic(&dangling, b"x").unwrap();
+        assert_eq!(fs::read_to_string(dir.path().join("sub/created.csv")).unwrap(), "x");
+        assert_eq!(names(dir.path()), vec!["d.csv", "link.csv", "real.csv", "sub"]);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_regular_file_keeps_its_permissions() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("out.csv");
+        fs::write(&p, "old").unwrap();
+        fs::set_permissions(&p, fs::Permissions::from_mode(0o640)).unwrap();
+        write_atomic(&p, b"new").unwrap();
+        assert_eq!(fs::metadata(&p).unwrap().permissions().mode() & 0o777, 0o640);
+    }
+
+    #[test]
+    fn a_directory_is_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        let e = write_atomic(dir.path(), b"x").unwrap_err().to_string();
+        assert!(e.contains("is a directory"), "{e}");
+        let e = write_atomic(&dir.path().join("new/"), b"x").unwrap_err().to_string();
+        assert!(e.contains("is a directory"), "{e}");
+        assert!(names(dir.path()).is_empty());
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_fifo_is_written_through() {
+        let dir = tempfile::tempdir().unwrap();
+        let fifo = dir.path().join("pipe");
+        let c = std::ffi::CString::new(fifo.to_str().unwrap()).unwrap();
+        // mkfifo(3) through the C library that std links anyway.
+        extern "C" {
+            fn mkfifo(path: *const std::ffi::c_char, mode: u32) -> i32;
+        }
+        assert_eq!(unsafe { mkfifo(c.as_ptr(), 0o600) }, 0);
+        let reader = {
+            let fifo = fifo.clone();
+            std::thread::spawn(move || fs::read_to_string(fifo).unwrap())
+        };
+        write_atomic(&fifo, b"through the pipe").unwrap();
+        assert_eq!(reader.join().unwrap(), "through the pipe");
+        let m = fs::symlink_metadata(&fifo).unwrap();
+        assert!(!m.is_file(), "the FIFO was replaced by a regular file");
+        assert_eq!(names(dir.path()), vec!["pipe"]);
+    }
+
+    #[test]
+    fn a_folder_is_replaced_whole() {
+        let dir = tempfile::tempdir().unwrap();
+        let target = dir.path().join("report");
+        for round in ["first", "second"] {
+            let st = Temporary::create_dir(sibling(&target, "tmp")).unwrap();
+            fs::write(st.path().join("index.html"), round).unwrap();
+            replace_dir(st, &target).unwrap();
+            assert_eq!(fs::read_to_string(target.join("index.html")).unwrap(), round);
+            assert_eq!(names(dir.path()), vec!["report"]);
+        }
+    }
+
+    #[test]
+    fn a_dropped_temporary_is_removed_and_unregistered() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join(".x.tmp-1");
+        {
+            let (_t, _f) = Temporary::create_file(p.clone()).unwrap();
+            assert!(registry().contains(&p));
+        }
+        assert!(!p.exists());
+        assert!(!registry().contains(&p));
+        let d = Temporary::create_dir(dir.path().join(".d.tmp-1")).unwrap();
+        fs::write(d.path().join("inside"), "x").unwrap();
+        drop(d);
+        assert!(names(dir.path()).is_empty());
+    }
+}
