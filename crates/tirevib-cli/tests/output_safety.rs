@@ -137,7 +137,7 @@ fn an_interrupted_map_leaves_the_output_absent_or_whole_and_no_temporaries() {
     .enumerate()
     {
         let f = dir.path().join(format!("F{k}.csv"));
-        let mut child = std::process::Command::new(&bin)
+        let child = std::process::Command::new(&bin)
             .args(LONG_MAP)
             .arg("--out")
             .arg(&f)
