@@ -56,7 +56,7 @@ pub fn remove_temporaries_and_block() {
 }
 
 /// A temporary file or folder: registered while it exists, removed when dropped unless
-/// [`Temporary::keep`] was called (after it was renamed into place).
+/// [`Temporary::rename_into_place`] (or [`replace_dir`]) put it in place.
 #[derive(Debug)]
 pub struct Temporary {
     path: PathBuf,
