@@ -33,8 +33,12 @@ fn value(v: &Value, key: &str) -> f64 {
 }
 
 fn fails_with(args: &[&str], needles: &[&str]) {
+    fails_with_status(args, needles, 1)
+}
+
+fn fails_with_status(args: &[&str], needles: &[&str], status: i32) {
     let out = Command::cargo_bin("tirevib").unwrap().args(args).output().unwrap();
-    assert_eq!(out.status.code(), Some(1), "{args:?}");
+    assert_eq!(out.status.code(), Some(status), "{args:?}");
     let err = String::from_utf8_lossy(&out.stderr);
     for n in needles {
         assert!(err.contains(n), "{args:?}: {err} lacks {n}");
@@ -153,7 +157,12 @@ fn bad_input_errors_name_the_field() {
     fails_with(&with(&["--bandwidth", "53.5,-1"]), &["bandwidth", "-1"]);
     fails_with(&with(&["--bending-n=-2"]), &["--bending-n"]);
     fails_with(&with(&["--preset", "ring-wrangler"]), &["[belt]"]);
-    fails_with(&with(&["--thickness-csv", "/nonexistent/t.csv"]), &["thickness table"]);
+    // A file that cannot be read is an I/O error (exit status 4).
+    fails_with_status(
+        &with(&["--thickness-csv", "/nonexistent/t.csv"]),
+        &["thickness table"],
+        4,
+    );
 
     let dir = tempfile::tempdir().unwrap();
     let text = preset("wrangler-fig13")
