@@ -1,0 +1,97 @@
+//! `t.ring`: the rotating ring on an elastic foundation (Tielking 1965,
+//! `ring-inextensible-rotating.txt`), as `tirevib ring …`.
+
+use crate::args::{check_each, count, float, floats, wave_numbers};
+use crate::tyre::Tyre;
+use crate::{py_err, table, table_nodefault};
+use pyo3::prelude::*;
+use tirevib::ring::{self, RingModel};
+
+/// The ring model of a tyre (its `[ring]` section).
+#[pyclass(module = "tirevib", frozen)]
+pub struct Ring {
+    pub tyre: Tyre,
+}
+
+impl Ring {
+    fn params(&self) -> PyResult<&ring::RingParams> {
+        self.tyre.tyre.ring().map_err(py_err)
+    }
+}
+
+#[pymethods]
+impl Ring {
+    /// Natural frequencies (`tirevib ring modes`): for every wave number `n` (s ≥ 1) and speed
+    /// Ω [rad/s] the inextensible ring's two waves p = 2Ωs/(s²+1) ± p̄ (Eqs 25–41) and/or the
+    /// extensible ring's four roots of the quartic of Eqs (18)–(19).
+    ///
+    /// Returns a `Table` ("modes") with columns `model, branch, n, speed_rad_s, direction,
+    /// f_rotating_hz, f_fixed_hz, direction_fixed, standing_hz, node_speed_ratio, p_rad_s`;
+    /// `meta["unstable"]` lists the (model, n, speed) without a real frequency.
+    #[pyo3(signature = (speeds_rad_s = None, n = None, model = "both"))]
+    fn modes<'py>(
+        &self,
+        py: Python<'py>,
+        speeds_rad_s: Option<&Bound<'py, PyAny>>,
+        n: Option<&Bound<'py, PyAny>>,
+        model: &str,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let p = self.params()?;
+        let ns = match n {
+            Some(n) => wave_numbers(n, "n", 1, 10_000)?,
+            None => (2..=8).collect(),
+        };
+        let speeds = match speeds_rad_s {
+            Some(s) => floats(s, "speeds_rad_s")?,
+            None => vec![0.0, 50.0, 100.0],
+        };
+        check_each("speeds_rad_s", &speeds, -1e5, 1e5, "rad/s")?;
+        let model: RingModel = crate::args::choice("model", model)?;
+        let res = ring::modes(p, &ns, &speeds, model).map_err(py_err)?;
+        let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name, "unstable": res.unstable }.map_err(py_err)?;
+        table_nodefault(py, "modes", &res.modes, Some(meta))
+    }
+
+    /// Critical speeds per wave number s ≥ 2 (`tirevib ring critical-speeds`): the speed at
+    /// which p̄ = 0 (Eq 36) and the speed at which the backward wave stands still in space.
+    #[pyo3(signature = (n = None))]
+    fn critical_speeds<'py>(&self, py: Python<'py>, n: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyAny>> {
+        let p = self.params()?;
+        let ns = match n {
+            Some(n) => wave_numbers(n, "n", 1, 10_000)?,
+            None => (2..=8).collect(),
+        };
+        let rows = ring::critical_speeds(p, &ns);
+        let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name }.map_err(py_err)?;
+        table(py, "critical_speeds", &rows, Some(meta))
+    }
+
+    /// The standing wave of Eq (39) at time `time_s` (`tirevib ring shape`): columns
+    /// `phi_deg, w, v` on `points` angles from 0° to 360°.
+    #[pyo3(signature = (n = 2, speed_rad_s = 0.0, time_s = 0.0, points = 361))]
+    fn shape<'py>(
+        &self,
+        py: Python<'py>,
+        n: u32,
+        speed_rad_s: f64,
+        time_s: f64,
+        points: usize,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let p = self.params()?;
+        count("points", points, 2, 1_000_000)?;
+        check_each("speed_rad_s", &[float(speed_rad_s, "speed_rad_s")?], -1e5, 1e5, "rad/s")?;
+        check_each("time_s", &[float(time_s, "time_s")?], -1e6, 1e6, "s")?;
+        let pts = py
+            .detach(|| ring::standing_shape(p, n, speed_rad_s, time_s, points))
+            .map_err(py_err)?;
+        table_nodefault(py, "shape", &pts, None)
+    }
+
+    fn __repr__(&self) -> String {
+        format!("<ring model of {:?}>", self.tyre.tyre.name)
+    }
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Ring>()
+}

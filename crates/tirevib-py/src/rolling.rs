@@ -1,0 +1,357 @@
+//! `t.rolling`: the loaded rolling tyre with a contact patch (`rolling-contact-patch.txt`), as
+//! `tirevib rolling …`.
+
+use crate::args::{check_each, count, float, floats, ints, speeds_or_range};
+use crate::tyre::Tyre;
+use crate::work::{background, chunked};
+use crate::{py_err, py_value, table, table_nodefault};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyTuple};
+use serde::Serialize;
+use std::f64::consts::PI;
+use std::path::PathBuf;
+use tirevib::input::InputError;
+use tirevib::rolling::unloaded::{self, Direction};
+use tirevib::rolling::{campbell, frequency, identify, quartic, shape, special, RollingError, RollingParams};
+
+/// Largest f_max accepted \[Hz\] (as the CLI).
+const FMAX_LIMIT: f64 = 5000.0;
+/// Largest |speed| accepted \[rad/s\].
+const SPEED_LIMIT: f64 = 2000.0;
+
+/// The rolling-tyre model of a tyre (its `[rolling]` section).
+#[pyclass(module = "tirevib", frozen)]
+pub struct Rolling {
+    pub tyre: Tyre,
+}
+
+/// A row of `tirevib rolling modes`.
+#[derive(Debug, Clone, Serialize, Default)]
+struct ModeRow {
+    speed_rad_s: f64,
+    speed_kmh: f64,
+    f_hz: f64,
+    omega_rad_s: f64,
+    loaded: bool,
+    n: Option<u32>,
+    direction: Option<Direction>,
+}
+
+fn check_fmax(field: &str, fmax: f64) -> PyResult<f64> {
+    if !(fmax > 0.0 && fmax <= FMAX_LIMIT) {
+        return Err(py_err(InputError::bad_option(
+            field,
+            fmax.to_string(),
+            format!("allowed range (0, {FMAX_LIMIT}] Hz"),
+        )));
+    }
+    Ok(2.0 * PI * fmax)
+}
+
+fn check_speeds(field: &str, v: &[f64]) -> PyResult<()> {
+    check_each(field, v, -SPEED_LIMIT, SPEED_LIMIT, "rad/s")
+}
+
+impl Rolling {
+    fn params(&self) -> PyResult<&RollingParams> {
+        self.tyre.tyre.rolling().map_err(py_err)
+    }
+}
+
+#[pymethods]
+impl Rolling {
+    /// Natural frequencies of the loaded tyre (zeros of the spurious-free frequency function
+    /// of Eqs 3.8–3.9) and of the unloaded ring, at each speed (`tirevib rolling modes`),
+    /// space-fixed frame. Speeds in rad/s (`speeds_rad_s`) or as tread speeds r Ω in km/h
+    /// (`speeds_kmh`); `which` is "loaded", "unloaded" or "both".
+    ///
+    /// Returns a `Table` ("modes") with columns `speed_rad_s, speed_kmh, f_hz, omega_rad_s,
+    /// loaded, n, direction` (`n` NaN and `direction` None for loaded modes, as null in the
+    /// CLI's JSON).
+    #[pyo3(signature = (speeds_rad_s = None, fmax_hz = 200.0, which = "both", speeds_kmh = None))]
+    fn modes<'py>(
+        &self,
+        py: Python<'py>,
+        speeds_rad_s: Option<&Bound<'py, PyAny>>,
+        fmax_hz: f64,
+        which: &str,
+        speeds_kmh: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let p = *self.params()?;
+        let om_max = check_fmax("fmax_hz", fmax_hz)?;
+        let (loaded, unloaded_too) = match which {
+            "loaded" => (true, false),
+            "unloaded" => (false, true),
+            "both" => (true, true),
+            other => {
+                return Err(py_err(InputError::bad_option(
+                    "which",
+                    other,
+                    "expected one of loaded, unloaded, both",
+                )))
+            }
+        };
+        let speeds = match (speeds_rad_s, speeds_kmh) {
+            (Some(_), Some(_)) => {
+                return Err(py_err(InputError::bad_option(
+                    "speeds_kmh",
+                    "given with speeds_rad_s",
+                    "give speeds_rad_s or speeds_kmh, not both",
+                )))
+            }
+            (_, Some(k)) => {
+                let kmh = floats(k, "speeds_kmh")?;
+                let lim = p.speed_kmh(SPEED_LIMIT);
+                check_each("speeds_kmh", &kmh, -lim, lim, "km/h")?;
+                kmh.iter().map(|v| v / 3.6 / p.radius).collect()
+            }
+            (Some(s), None) => floats(s, "speeds_rad_s")?,
+            (None, None) => vec![0.0, 151.0, 154.0],
+        };
+        check_speeds("speeds_rad_s", &speeds)?;
+        let rows = chunked(
+            py,
+            &speeds,
+            1,
+            |s| -> Result<Vec<ModeRow>, RollingError> {
+                let s = s[0];
+                let mut rows = Vec::new();
+                if loaded {
+                    for w in frequency::natural_frequencies(&p, s, om_max)? {
+                        rows.push(ModeRow {
+                            speed_rad_s: s,
+                            speed_kmh: p.speed_kmh(s),
+                            f_hz: w / (2.0 * PI),
+                            omega_rad_s: w,
+                            loaded: true,
+                            n: None,
+                            direction: None,
+                        });
+                    }
+                }
+                if unloaded_too {
+                    for m in unloaded::modes(&p, s, om_max) {
+                        rows.push(ModeRow {
+                            speed_rad_s: s,
+                            speed_kmh: p.speed_kmh(s),
+                            f_hz: m.omega / (2.0 * PI),
+                            omega_rad_s: m.omega,
+                            loaded: false,
+                            n: Some(m.n),
+                            direction: Some(m.direction),
+                        });
+                    }
+                }
+                Ok(rows)
+            },
+            py_err,
+        )?;
+        let meta = tirevib::json_object! {
+            "tyre": self.tyre.tyre.name, "fmax_hz": fmax_hz, "frame": "space-fixed (Eulerian alpha)"
+        }
+        .map_err(py_err)?;
+        table(py, "modes", &rows, Some(meta))
+    }
+
+    /// The special point of two double roots of the quartic (3.6) (`tirevib rolling
+    /// special-point`): ω*, Ω*, p1, p3 of Eqs (3.10)–(3.13) and Eq (3.14)'s f1 and f, whether
+    /// a mode exists there, the fourfold root and Remark 4's opposite pairs. A dict with the
+    /// CLI's JSON fields.
+    fn special_point<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let p = *self.params()?;
+        let (s, pairs, four) = py
+            .detach(|| -> Result<_, RollingError> {
+                Ok((
+                    special::special_point(&p)?,
+                    special::opposite_pairs(&p),
+                    special::fourfold_root(&p),
+                ))
+            })
+            .map_err(py_err)?;
+        let (al1, al2) = p.patch_edges();
+        let pairs = pairs
+            .iter()
+            .map(|o| {
+                tirevib::json_object! {
+                    "omega_rad_s": o.omega, "f_hz": o.omega / (2.0 * PI), "p1": o.p1, "f": o.f,
+                    "mode_exists": false,
+                }
+            })
+            .collect::<tirevib::Result<Vec<_>>>()
+            .map_err(py_err)?;
+        let v = tirevib::json_object! {
+            "tyre": self.tyre.tyre.name,
+            "omega_rad_s": s.omega,
+            "f_hz": s.omega / (2.0 * PI),
+            "speed_rad_s": s.speed,
+            "speed_kmh": p.speed_kmh(s.speed),
+            "p1": s.p1,
+            "p3": s.p3,
+            "x": s.x,
+            "eq_3_14_f1": s.f1.re,
+            "eq_3_14_f": s.f,
+            "mode_exists": s.mode_exists(),
+            "alpha1_rad": al1,
+            "alpha2_rad": al2,
+            "fourfold_root_omega_rad_s": four,
+            "remark4_opposite_pairs": pairs,
+        }
+        .map_err(py_err)?;
+        py_value(py, &v)
+    }
+
+    /// Zeros of the discriminant D(ω) of the quartic (3.6) at one speed (`tirevib rolling
+    /// discriminant`): a dict with `tyre, speed_rad_s, fmax_hz, zeros_hz,
+    /// coefficients_d0_to_d10`.
+    #[pyo3(signature = (speed_rad_s = 152.55, fmax_hz = 200.0))]
+    fn discriminant<'py>(&self, py: Python<'py>, speed_rad_s: f64, fmax_hz: f64) -> PyResult<Bound<'py, PyAny>> {
+        let p = *self.params()?;
+        let om_max = check_fmax("fmax_hz", fmax_hz)?;
+        check_speeds("speed_rad_s", &[float(speed_rad_s, "speed_rad_s")?])?;
+        let zeros = py
+            .detach(|| quartic::discriminant_zeros(&p, speed_rad_s, om_max))
+            .map_err(|e| py_err(RollingError::from(e)))?;
+        let v = tirevib::json_object! {
+            "tyre": self.tyre.tyre.name,
+            "speed_rad_s": speed_rad_s,
+            "fmax_hz": fmax_hz,
+            "zeros_hz": zeros.iter().map(|w| w / (2.0 * PI)).collect::<Vec<_>>(),
+            "coefficients_d0_to_d10": quartic::discriminant_coefficients(&p, speed_rad_s),
+        }
+        .map_err(py_err)?;
+        py_value(py, &v)
+    }
+
+    /// Campbell diagram (`tirevib rolling campbell`): loaded and unloaded branches tracked over
+    /// `speeds_rad_s` (or `speed_range = (start, stop, count)`; default (0, 200, 401)), with the
+    /// veering points in `meta["veering"]`. Returns a `Table` ("campbell") with columns
+    /// `branch, loaded, speed_rad_s, speed_kmh, f_hz, n, direction`.
+    #[pyo3(signature = (speeds_rad_s = None, fmax_hz = 200.0, speed_range = None))]
+    fn campbell<'py>(
+        &self,
+        py: Python<'py>,
+        speeds_rad_s: Option<&Bound<'py, PyAny>>,
+        fmax_hz: f64,
+        speed_range: Option<&Bound<'py, PyTuple>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let p = *self.params()?;
+        let om_max = check_fmax("fmax_hz", fmax_hz)?;
+        let speeds = speeds_or_range(speeds_rad_s, speed_range, "0:200:401")?;
+        let field = if speeds_rad_s.is_some() {
+            "speeds_rad_s"
+        } else {
+            "speed_range"
+        };
+        check_speeds(field, &speeds)?;
+        if speeds.len() > 100_000 {
+            return Err(py_err(InputError::bad_option(
+                field,
+                speeds.len().to_string(),
+                "count must be at most 100000",
+            )));
+        }
+        let c = background(py, move || campbell::campbell(&p, &speeds, om_max))?.map_err(py_err)?;
+        let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name, "fmax_hz": fmax_hz, "veering": c.veering }
+            .map_err(py_err)?;
+        table(py, "campbell", &c.points, Some(meta))
+    }
+
+    /// Mode shape X(α) and the tread displacements at one speed and frequency (`tirevib rolling
+    /// shape`), Eqs (3.7)/(3.11), on `points` angles from −180° to 180°; `meta["bc_residual"]`
+    /// says how close `f_hz` is to a natural frequency (≈ 1e-16…1e-10 at one).
+    #[pyo3(signature = (speed_rad_s, f_hz, points = 361))]
+    fn shape<'py>(&self, py: Python<'py>, speed_rad_s: f64, f_hz: f64, points: usize) -> PyResult<Bound<'py, PyAny>> {
+        let p = *self.params()?;
+        count("points", points, 2, 1_000_000)?;
+        check_speeds("speed_rad_s", &[float(speed_rad_s, "speed_rad_s")?])?;
+        check_fmax("f_hz", f_hz)?;
+        let s = py
+            .detach(|| shape::mode_shape(&p, 2.0 * PI * f_hz, speed_rad_s))
+            .map_err(py_err)?;
+        if s.bc_residual > 1e-6 {
+            crate::shell::warn(
+                py,
+                &format!(
+                    "{} Hz is not a natural frequency at {} rad/s (boundary-condition residual {:.3e}); the shape is the best approximate solution",
+                    f_hz, speed_rad_s, s.bc_residual
+                ),
+            )?;
+        }
+        let meta = tirevib::json_object! {
+            "tyre": self.tyre.tyre.name, "speed_rad_s": speed_rad_s, "f_hz": f_hz,
+            "bc_residual": s.bc_residual, "basis": s.basis, "radius_m": p.radius,
+        }
+        .map_err(py_err)?;
+        table_nodefault(py, "shape", &s.sample(points), Some(meta))
+    }
+
+    /// Identify a0, a1, a2 from measured unloaded non-rotating natural frequencies (Remark 1;
+    /// `tirevib rolling identify`). `frequencies` is a CSV file (columns `n`, `f_hz`) or a
+    /// mapping/table with `n` and `f_hz` sequences; `rho_r3` [kg m²] defaults to this tyre's
+    /// ρ r³. Returns a dict with the CLI's JSON fields (`a0, a1, a2, rho_r3, a0_over_rho_r3,
+    /// …, rms_hz, sensitivity_over_rho_r3`) and `residuals`, a `Table`.
+    #[pyo3(signature = (frequencies, rho_r3 = None))]
+    fn identify<'py>(
+        &self,
+        py: Python<'py>,
+        frequencies: &Bound<'py, PyAny>,
+        rho_r3: Option<f64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let rho_r3 = match rho_r3 {
+            Some(v) => {
+                tirevib::input::validate::positive("rho_r3", v, "kg m^2").map_err(py_err)?;
+                v
+            }
+            None => self.params()?.rho_r3(),
+        };
+        let data = measured(frequencies)?;
+        let id = identify::identify(&data, rho_r3).map_err(py_err)?;
+        let extra = tirevib::json_object! {
+            "a0": id.a[0], "a1": id.a[1], "a2": id.a[2], "rho_r3": id.rho_r3,
+            "a0_over_rho_r3": id.a_over_rho_r3[0], "a1_over_rho_r3": id.a_over_rho_r3[1],
+            "a2_over_rho_r3": id.a_over_rho_r3[2], "rms_hz": id.rms_hz,
+            "sensitivity_over_rho_r3": id.sensitivity,
+        }
+        .map_err(py_err)?;
+        let d = py_value(py, &extra)?.cast_into::<PyDict>()?;
+        d.set_item("residuals", table_nodefault(py, "residuals", &id.residuals, None)?)?;
+        Ok(d.into_any())
+    }
+
+    fn __repr__(&self) -> String {
+        format!("<rolling model of {:?}>", self.tyre.tyre.name)
+    }
+}
+
+/// Measured frequencies from a CSV path (parsed as the CLI does) or from `n`/`f_hz` sequences.
+fn measured(obj: &Bound<'_, PyAny>) -> PyResult<Vec<identify::Measured>> {
+    if let Ok(path) = obj.extract::<PathBuf>() {
+        let text = std::fs::read_to_string(&path).map_err(|source| {
+            py_err(tirevib::Error::Io {
+                action: "cannot read frequencies file",
+                path: path.clone(),
+                source,
+            })
+        })?;
+        return identify::parse_csv(&text, &path.display().to_string()).map_err(py_err);
+    }
+    let ns = ints(&obj.get_item("n")?, "frequencies.n")?;
+    let fs = floats(&obj.get_item("f_hz")?, "frequencies.f_hz")?;
+    if ns.len() != fs.len() {
+        return Err(py_err(InputError::bad_option(
+            "frequencies",
+            format!("{} n, {} f_hz", ns.len(), fs.len()),
+            "n and f_hz must have the same length",
+        )));
+    }
+    // Through the CLI's CSV parser, so the checks and messages are the same.
+    let mut text = String::from("n,f_hz\n");
+    for (n, f) in ns.iter().zip(&fs) {
+        text.push_str(&format!("{n},{f:?}\n"));
+    }
+    identify::parse_csv(&text, "frequencies").map_err(py_err)
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Rolling>()
+}

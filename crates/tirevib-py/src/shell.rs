@@ -1,0 +1,314 @@
+//! `t.shell`: the rotating cylindrical shell with free edges
+//! (`shell-free-edges-rotating.txt`), as `tirevib shell …`.
+
+use crate::args::{check_each, choice, count, float, floats, speeds_or_range, wave_numbers};
+use crate::tyre::Tyre;
+use crate::work::{background, chunked};
+use crate::{py_err, table, table_nodefault};
+use pyo3::prelude::*;
+use pyo3::types::PyTuple;
+use tirevib::input::InputError;
+use tirevib::shell::{self, Direction, EdgeConditions, Kind, ModeShape, Parity, ShellError, ShellMode, ShellParams};
+
+/// The spectrum at one speed and its verification (with `verify=True`).
+type SpeedModes = (Vec<ShellMode>, Option<shell::Verification>);
+
+/// The free-edge shell model of a tyre (its `[shell]` section).
+#[pyclass(module = "tirevib", frozen)]
+pub struct Shell {
+    pub tyre: Tyre,
+}
+
+/// `warnings.warn(text)`.
+pub(crate) fn warn(py: Python<'_>, text: &str) -> PyResult<()> {
+    let category = py.get_type::<pyo3::exceptions::PyUserWarning>();
+    PyErr::warn(py, &category, &std::ffi::CString::new(text).unwrap_or_default(), 1)
+}
+
+impl Shell {
+    /// The shell parameters, with `edge_conditions` overriding the tyre file's.
+    fn params(&self, edge_conditions: Option<&str>) -> PyResult<ShellParams> {
+        let mut p = *self.tyre.tyre.shell().map_err(py_err)?;
+        if let Some(e) = edge_conditions {
+            p.edge_conditions = choice::<EdgeConditions>("edge_conditions", e)?;
+        }
+        Ok(p)
+    }
+
+    /// The printed edge conditions with N_x,i ≠ 0 are not self-adjoint (the CLI's note).
+    fn note_non_self_adjoint(py: Python<'_>, p: &ShellParams) -> PyResult<()> {
+        if p.edge_conditions == EdgeConditions::Paper && p.axial_tension != 0.0 {
+            warn(
+                py,
+                &format!(
+                    "edge_conditions = \"paper\" with axial_tension = {} N/m is not self-adjoint; only real natural \
+                     frequencies are listed — use modes(verify=True) to find complex eigenvalues (flutter)",
+                    p.axial_tension
+                ),
+            )?;
+        }
+        Ok(())
+    }
+}
+
+fn check_fmax(fmax_hz: f64) -> PyResult<f64> {
+    check_each("fmax_hz", &[float(fmax_hz, "fmax_hz")?], 1e-3, 1e6, "Hz")?;
+    Ok(fmax_hz)
+}
+
+fn shell_ns(n: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<u32>> {
+    match n {
+        Some(n) => wave_numbers(n, "n", 0, shell::MAX_N),
+        None => Ok((0..=16).collect()),
+    }
+}
+
+#[pymethods]
+impl Shell {
+    /// Exact natural frequencies (`tirevib shell modes`): zeros of the spurious-free
+    /// characteristic function F(ω) = det B / det Y₀ (Eqs 26–35) per wave number `n` and
+    /// parity, forward and backward, below `fmax_hz` (rotating frame).
+    ///
+    /// `speed_rad_s` (one speed or a list; `speeds_rad_s` is the same) in rad/s;
+    /// `edge_conditions` ("paper" or "natural") overrides the tyre file's; `verify=True`
+    /// cross-checks with the Rayleigh–Ritz solver as `--verify` (`meta["verify"]`).
+    /// Returns a `Table` ("modes") with columns `n, m, parity, speed_rad_s, direction, f_hz,
+    /// f_fixed_hz, omega_rad_s, root_type, kind, bending_share, w_share`.
+    #[pyo3(signature = (speed_rad_s = None, n = None, fmax_hz = 1500.0, edge_conditions = None, verify = false, speeds_rad_s = None))]
+    #[allow(clippy::too_many_arguments)]
+    fn modes<'py>(
+        &self,
+        py: Python<'py>,
+        speed_rad_s: Option<&Bound<'py, PyAny>>,
+        n: Option<&Bound<'py, PyAny>>,
+        fmax_hz: f64,
+        edge_conditions: Option<&str>,
+        verify: bool,
+        speeds_rad_s: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let p = self.params(edge_conditions)?;
+        let ns = shell_ns(n)?;
+        let speeds = match (speed_rad_s, speeds_rad_s) {
+            (Some(_), Some(_)) => {
+                return Err(py_err(InputError::bad_option(
+                    "speeds_rad_s",
+                    "given with speed_rad_s",
+                    "give speed_rad_s or speeds_rad_s, not both",
+                )))
+            }
+            (Some(s), None) => floats(s, "speed_rad_s")?,
+            (None, Some(s)) => floats(s, "speeds_rad_s")?,
+            (None, None) => vec![0.0],
+        };
+        check_each(
+            if speeds_rad_s.is_some() {
+                "speeds_rad_s"
+            } else {
+                "speed_rad_s"
+            },
+            &speeds,
+            -1e4,
+            1e4,
+            "rad/s",
+        )?;
+        check_fmax(fmax_hz)?;
+        if !verify {
+            Shell::note_non_self_adjoint(py, &p)?;
+        }
+        let per_speed = chunked(
+            py,
+            &speeds,
+            1,
+            |s| -> Result<Vec<SpeedModes>, ShellError> {
+                let s = s[0];
+                let mut m = shell::spectrum(&p, &ns, s, fmax_hz)?;
+                let v = if verify {
+                    Some(shell::verify(&p, &mut m, &ns, s, fmax_hz)?)
+                } else {
+                    None
+                };
+                Ok(vec![(m, v)])
+            },
+            py_err,
+        )?;
+        let mut modes = Vec::new();
+        let mut checks = Vec::new();
+        for (&s, (m, v)) in speeds.iter().zip(per_speed) {
+            if let Some(v) = v {
+                if !v.mismatches.is_empty() {
+                    return Err(py_err(ShellError::VerifyFailed {
+                        details: v.mismatches.join("; "),
+                    }));
+                }
+                for r in &v.recovered {
+                    warn(py, &format!(
+                        "n={} {} mode at {:.6} Hz was missed by the scan and recovered from the Ritz bracket at {:.6} Hz",
+                        r.n, r.parity, r.f_hz, r.ritz_hz
+                    ))?;
+                }
+                for cm in &v.complex_modes {
+                    warn(py, &format!(
+                        "n={} {} has a complex eigenvalue pair {:.6} ± {:.6}i rad/s ({:.4} Hz, growth rate {:.4} 1/s; flutter, or divergence if the real part is 0): the paper's edge conditions are not self-adjoint with axial_tension != 0",
+                        cm.n, cm.parity, cm.omega_rad_s, cm.omega_im_rad_s, cm.f_hz, cm.omega_im_rad_s
+                    ))?;
+                }
+                checks.push(tirevib::json_object! { "speed_rad_s": s, "verification": v }.map_err(py_err)?);
+            }
+            modes.extend(m);
+        }
+        let mut meta = tirevib::json_object! {
+            "tyre": self.tyre.tyre.name,
+            "edge_conditions": p.edge_conditions,
+            "fmax_hz": fmax_hz,
+        }
+        .map_err(py_err)?;
+        if verify {
+            meta["verify"] = serde_json::Value::Array(checks);
+        }
+        table(py, "modes", &modes, Some(meta))
+    }
+
+    /// One mode shape (`tirevib shell shape`): the mode (n, m, parity from m, direction) found
+    /// in the spectrum at `speed_rad_s` below `fmax_hz`, sampled as U, V, W(x) of Eqs (12)–(14)
+    /// on `points` axial points (columns `x_m, u, v, w`), or with `field=True` the field
+    /// u, v, w(x, φ, t) on `points` × `phi_points` at time `time_s`. `meta["mode"]` is the mode.
+    #[pyo3(signature = (n = 9, m = 0, speed_rad_s = 0.0, direction = None, in_plane = false, fmax_hz = 3000.0, points = 101, field = false, phi_points = 73, time_s = 0.0, edge_conditions = None))]
+    #[allow(clippy::too_many_arguments)]
+    fn shape<'py>(
+        &self,
+        py: Python<'py>,
+        n: u32,
+        m: i32,
+        speed_rad_s: f64,
+        direction: Option<&str>,
+        in_plane: bool,
+        fmax_hz: f64,
+        points: usize,
+        field: bool,
+        phi_points: usize,
+        time_s: f64,
+        edge_conditions: Option<&str>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let p = self.params(edge_conditions)?;
+        if n > shell::MAX_N {
+            return Err(py_err(InputError::bad_option(
+                "n",
+                n.to_string(),
+                format!("allowed range [0, {}]", shell::MAX_N),
+            )));
+        }
+        check_each("speed_rad_s", &[float(speed_rad_s, "speed_rad_s")?], -1e4, 1e4, "rad/s")?;
+        check_each("time_s", &[float(time_s, "time_s")?], -1e6, 1e6, "s")?;
+        check_fmax(fmax_hz)?;
+        count("points", points, 2, 100_000)?;
+        count("phi_points", phi_points, 2, 10_000)?;
+        let direction = direction.map(|d| choice::<Direction>("direction", d)).transpose()?;
+        let (mode, rows) = py
+            .detach(|| -> Result<_, ShellError> {
+                let mode = find_mode(&p, n, m, speed_rad_s, direction, in_plane, fmax_hz)?;
+                let shape = ModeShape::new(&p, mode.n, mode.parity, speed_rad_s, mode.omega_rad_s)?;
+                let rows = if field {
+                    Samples::Field(shape.field(points, phi_points, time_s, speed_rad_s))
+                } else {
+                    Samples::Axial(shape.sample(points))
+                };
+                Ok((mode, rows))
+            })
+            .map_err(py_err)?;
+        let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name, "mode": mode }.map_err(py_err)?;
+        match rows {
+            Samples::Axial(s) => table_nodefault(py, "shape", &s, Some(meta)),
+            Samples::Field(f) => table_nodefault(py, "field", &f, Some(meta)),
+        }
+    }
+
+    /// Campbell diagram (`tirevib shell campbell`): natural frequencies over `speeds_rad_s`
+    /// (or `speed_range = (start, stop, count)`, the CLI's `--speed-range`; default
+    /// (0, 200, 41)), each branch tracked by the MAC of its mode shapes between successive
+    /// speeds. Returns a `Table` ("branches") with columns `branch, n, m, branch_m, parity,
+    /// direction, kind, speed_rad_s, f_hz, f_fixed_hz, omega_rad_s, root_type, mac`.
+    #[pyo3(signature = (speeds_rad_s = None, n = None, fmax_hz = 1500.0, speed_range = None, edge_conditions = None))]
+    fn campbell<'py>(
+        &self,
+        py: Python<'py>,
+        speeds_rad_s: Option<&Bound<'py, PyAny>>,
+        n: Option<&Bound<'py, PyAny>>,
+        fmax_hz: f64,
+        speed_range: Option<&Bound<'py, PyTuple>>,
+        edge_conditions: Option<&str>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let p = self.params(edge_conditions)?;
+        let ns = shell_ns(n)?;
+        let speeds = speeds_or_range(speeds_rad_s, speed_range, "0:200:41")?;
+        check_each(
+            if speeds_rad_s.is_some() {
+                "speeds_rad_s"
+            } else {
+                "speed_range"
+            },
+            &speeds,
+            -1e4,
+            1e4,
+            "rad/s",
+        )?;
+        check_fmax(fmax_hz)?;
+        Shell::note_non_self_adjoint(py, &p)?;
+        let pts = background(py, move || shell::campbell(&p, &ns, &speeds, fmax_hz))?.map_err(py_err)?;
+        let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name, "edge_conditions": p.edge_conditions }
+            .map_err(py_err)?;
+        table(py, "branches", &pts, Some(meta))
+    }
+
+    fn __repr__(&self) -> String {
+        format!("<shell model of {:?}>", self.tyre.tyre.name)
+    }
+}
+
+/// A sampled mode shape: U, V, W(x) or the field u, v, w(x, φ, t).
+enum Samples {
+    Axial(Vec<shell::ShapePoint>),
+    Field(Vec<shell::FieldPoint>),
+}
+
+/// The mode of a shape request, found in the spectrum at the requested speed (the CLI's
+/// `shell shape` lookup; moves into the library with its settings API).
+fn find_mode(
+    p: &ShellParams,
+    n: u32,
+    m: i32,
+    speed: f64,
+    direction: Option<Direction>,
+    in_plane: bool,
+    fmax: f64,
+) -> Result<ShellMode, ShellError> {
+    let parity = if m.rem_euclid(2) == 1 {
+        Parity::Symmetric
+    } else {
+        Parity::Antisymmetric
+    };
+    let direction = direction.unwrap_or(if speed == 0.0 || n == 0 {
+        Direction::Standing
+    } else {
+        Direction::Backward
+    });
+    shell::spectrum(p, &[n], speed, fmax)?
+        .into_iter()
+        .find(|x| {
+            x.m == m
+                && x.parity == parity
+                && x.direction == direction
+                && (x.kind == Kind::InPlane || (x.kind == Kind::Rigid && x.w_share < 0.25)) == in_plane
+        })
+        .ok_or_else(|| ShellError::NoSuchMode {
+            n,
+            m,
+            parity: parity.to_string(),
+            direction: direction.to_string(),
+            speed_rad_s: speed,
+            fmax_hz: fmax,
+        })
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Shell>()
+}

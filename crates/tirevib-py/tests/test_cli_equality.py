@@ -1,0 +1,138 @@
+"""Every model of every preset: the Python result equals the CLI's JSON (same field names,
+numbers to 1e-12 relative)."""
+
+import numpy as np
+import pytest
+
+import tirevib
+from conftest import assert_same, cli_json
+
+PRESETS = tirevib.presets()
+
+
+def sections(name):
+    return tirevib.Tyre.preset(name).sections
+
+
+def with_section(section):
+    return [p for p in PRESETS if section in sections(p)]
+
+
+def test_presets_list_and_toml():
+    assert PRESETS == sorted(PRESETS) and "ring-wrangler" in PRESETS
+    import subprocess
+    from conftest import cli_path
+
+    for name in PRESETS:
+        shown = subprocess.run([str(cli_path()), "presets", "--show", name], capture_output=True, text=True)
+        assert shown.returncode == 0
+        assert tirevib.preset_toml(name) == shown.stdout
+        # The preset read back from its own TOML is the same tyre.
+        t = tirevib.Tyre.preset(name)
+        assert tirevib.Tyre.from_toml_text(t.to_toml()) == t
+
+
+@pytest.mark.parametrize("preset", with_section("ring"))
+def test_ring(preset):
+    t = tirevib.Tyre.preset(preset)
+    py = t.ring.modes(speeds_rad_s=[0, 50, 100], n=range(2, 9), model="both").to_json()
+    assert_same(py, cli_json("ring", "modes", "--preset", preset, "--speeds", "0,50,100", "--n", "2..8"))
+    py = t.ring.modes(speeds_rad_s=[-30.0], n=[1, 3], model="extensible").to_json()
+    assert_same(py, cli_json("ring", "modes", "--preset", preset, "--speeds=-30", "--n", "1,3", "--model", "extensible"))
+    assert_same(t.ring.critical_speeds(n=range(1, 9)).to_json(),
+                cli_json("ring", "critical-speeds", "--preset", preset, "--n", "1..8"))
+    assert_same(t.ring.shape(n=3, speed_rad_s=20.0, time_s=0.01, points=37).to_json(),
+                cli_json("ring", "shape", "--preset", preset, "--n", "3", "--speed", "20", "--time", "0.01",
+                         "--points", "37"))
+
+
+@pytest.mark.parametrize("preset", with_section("shell"))
+def test_shell(preset):
+    t = tirevib.Tyre.preset(preset)
+    py = t.shell.modes(speed_rad_s=[0.0, 100.0], n=range(0, 17), fmax_hz=1500.0).to_json()
+    assert_same(py, cli_json("shell", "modes", "--preset", preset, "--speeds", "0,100", "--n", "0..16",
+                             "--fmax", "1500"))
+    py = t.shell.modes(speed_rad_s=50.0, n=range(0, 5), fmax_hz=900.0, verify=True).to_json()
+    assert_same(py, cli_json("shell", "modes", "--preset", preset, "--speeds", "50", "--n", "0..4",
+                             "--fmax", "900", "--verify"))
+    py = t.shell.campbell(speed_range=(0, 100, 6), n=range(2, 5), fmax_hz=800.0).to_json()
+    assert_same(py, cli_json("shell", "campbell", "--preset", preset, "--speed-range", "0:100:6", "--n", "2..4",
+                             "--fmax", "800"))
+    py = t.shell.shape(n=9, m=0, speed_rad_s=30.0, direction="forward", points=21).to_json()
+    assert_same(py, cli_json("shell", "shape", "--preset", preset, "--n", "9", "--m", "0", "--speed", "30",
+                             "--direction", "forward", "--points", "21"))
+    py = t.shell.shape(n=4, m=-1, field=True, points=5, phi_points=7, time_s=0.001).to_json()
+    assert_same(py, cli_json("shell", "shape", "--preset", preset, "--n", "4", "--m=-1", "--field", "--points", "5",
+                             "--phi-points", "7", "--time", "0.001"))
+
+
+BELT_ARGS = dict(nmax=8, fmax_hz=300.0, df_hz=2.0)
+BELT_CLI = ["--nmax", "8", "--fmax", "300", "--df", "2"]
+
+
+@pytest.mark.parametrize("preset", with_section("belt"))
+def test_belt(preset):
+    t = tirevib.Tyre.preset(preset)
+    assert_same(t.belt.map(**BELT_ARGS).to_json(), cli_json("belt", "map", "--preset", preset, *BELT_CLI))
+    py = t.belt.map(speed_rad_s=40.0, force="circumferential", response="axial", force_at_m=0.02,
+                    response_at_m=-0.03, **BELT_ARGS).to_json()
+    assert_same(py, cli_json("belt", "map", "--preset", preset, *BELT_CLI, "--speed", "40", "--force",
+                             "circumferential", "--response", "axial", "--force-at", "0.02", "--response-at=-0.03"))
+    py = t.belt.mobility(theta_deg=[0, 45, 90, 180], **BELT_ARGS).to_json()
+    assert_same(py, cli_json("belt", "mobility", "--preset", preset, *BELT_CLI, "--theta", "0,45,90,180"))
+    py = t.belt.peaks(n=[0, 1, 2], **BELT_ARGS).to_json()
+    assert_same(py, cli_json("belt", "peaks", "--preset", preset, *BELT_CLI, "--n", "0..2"))
+    py = t.belt.impulse(theta_deg=[0, 90], **BELT_ARGS).to_json()
+    assert_same(py, cli_json("belt", "impulse", "--preset", preset, *BELT_CLI, "--theta", "0,90"))
+    assert_same(t.belt.closed_form().to_json(), cli_json("belt", "closed-form", "--preset", preset))
+    py = t.belt.closed_form(phi_s_deg=33.0, rotation_frequency_hz=53.5, arc_length_m=0.11,
+                            bandwidth_hz=(53.5, 2.1), breathing_frequency_hz=376.0, bending_n=[9, 12]).to_json()
+    assert_same(py, cli_json("belt", "closed-form", "--preset", preset, "--phi-s", "33", "--rotation-frequency",
+                             "53.5", "--arc-length", "0.11", "--bandwidth", "53.5,2.1", "--breathing-frequency",
+                             "376", "--bending-n", "9,12"))
+
+
+def test_belt_mobility_uff58(tmp_path):
+    import subprocess
+    from conftest import cli_path
+
+    t = tirevib.Tyre.preset("wrangler-fig13")
+    t.belt.mobility_uff58(tmp_path / "py.uff", theta_deg=[0, 90], **BELT_ARGS)
+    out = subprocess.run([str(cli_path()), "belt", "mobility", "--preset", "wrangler-fig13", *BELT_CLI,
+                          "--theta", "0,90", "--format", "uff58"], capture_output=True, text=True)
+    py_lines = (tmp_path / "py.uff").read_text().splitlines()
+    cli_lines = out.stdout.splitlines()
+    assert len(py_lines) == len(cli_lines) > 20
+    # Identical except the creation date line of each dataset.
+    diff = [i for i, (a, b) in enumerate(zip(py_lines, cli_lines)) if a != b]
+    assert all(py_lines[i].strip().count(":") == 2 for i in diff), [py_lines[i] for i in diff]
+
+
+@pytest.mark.parametrize("preset", with_section("rolling"))
+def test_rolling(preset, tmp_path):
+    t = tirevib.Tyre.preset(preset)
+    py = t.rolling.modes(speeds_rad_s=[0, 152.55], fmax_hz=200.0).to_json()
+    assert_same(py, cli_json("rolling", "modes", "--preset", preset, "--speeds", "0,152.55", "--fmax", "200"))
+    py = t.rolling.modes(speeds_kmh=[50, 120], fmax_hz=150.0, which="unloaded").to_json()
+    assert_same(py, cli_json("rolling", "modes", "--preset", preset, "--speeds-kmh", "50,120", "--fmax", "150",
+                             "--which", "unloaded"))
+    assert_same(t.rolling.special_point(), cli_json("rolling", "special-point", "--preset", preset))
+    assert_same(t.rolling.discriminant(speed_rad_s=150.0, fmax_hz=200.0),
+                cli_json("rolling", "discriminant", "--preset", preset, "--speed", "150", "--fmax", "200"))
+    assert_same(t.rolling.campbell(speed_range=(0, 200, 41), fmax_hz=150.0).to_json(),
+                cli_json("rolling", "campbell", "--preset", preset, "--speed-range", "0:200:41", "--fmax", "150"))
+    f = float(t.rolling.modes(speeds_rad_s=[100.0], which="loaded").f_hz[0])
+    assert_same(t.rolling.shape(speed_rad_s=100.0, f_hz=f, points=19).to_json(),
+                cli_json("rolling", "shape", "--preset", preset, "--speed", "100", "--f", repr(f), "--points", "19"))
+    unloaded = t.rolling.modes(speeds_rad_s=[0.0], which="unloaded")
+    unloaded = unloaded[np.unique(unloaded.n, return_index=True)[1]]
+    assert len(unloaded) >= 3
+    csv = tmp_path / "f.csv"
+    csv.write_text("n,f_hz\n" + "".join(f"{int(n)},{float(fr)!r}\n" for n, fr in zip(unloaded.n, unloaded.f_hz)))
+    py = t.rolling.identify(str(csv))
+    py["residuals"] = py["residuals"].to_dicts()
+    cli = cli_json("rolling", "identify", "--preset", preset, "--frequencies", str(csv))
+    assert_same(py, cli)
+    py2 = t.rolling.identify({"n": unloaded.n.astype(int), "f_hz": unloaded.f_hz})
+    py2["residuals"] = py2["residuals"].to_dicts()
+    assert_same(py2, cli)
