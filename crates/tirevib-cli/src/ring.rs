@@ -33,6 +33,10 @@ pub struct ModesArgs {
     /// Which ring model.
     #[arg(long, value_parser = choice::<RingModel>(), default_value_t = RingModel::Both)]
     pub model: RingModel,
+    /// Include the hoop tension ρha²Ω² of the spin (beyond the paper; same as
+    /// `[ring] spin_tension = true` in the tyre file).
+    #[arg(long)]
+    pub spin_tension: bool,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -44,6 +48,10 @@ pub struct CriticalArgs {
     /// Wave numbers (s ≥ 2).
     #[arg(long, default_value = "2..8")]
     pub n: String,
+    /// Include the hoop tension ρha²Ω² of the spin (beyond the paper; same as
+    /// `[ring] spin_tension = true` in the tyre file).
+    #[arg(long)]
+    pub spin_tension: bool,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -64,12 +72,33 @@ pub struct ShapeArgs {
     /// Number of angles from 0° to 360°.
     #[arg(long, default_value_t = 361)]
     pub points: usize,
+    /// Include the hoop tension ρha²Ω² of the spin (beyond the paper; same as
+    /// `[ring] spin_tension = true` in the tyre file).
+    #[arg(long)]
+    pub spin_tension: bool,
     /// Output format (default CSV).
     #[arg(long, value_parser = choice::<Format>(), default_value_t = Format::Csv)]
     pub format: Format,
     /// Write to this file instead of standard output.
     #[arg(long)]
     pub out: Option<std::path::PathBuf>,
+}
+
+/// The ring section of the tyre, with the spin tension switched on by `--spin-tension` (a
+/// tyre file's `spin_tension = true` stays on without it).
+fn ring_params(tyre: &tirevib::tyre::Tyre, spin_tension: bool) -> Result<ring::RingParams, InputError> {
+    let p = *tyre.ring()?;
+    Ok(if spin_tension { p.with_spin_tension(true) } else { p })
+}
+
+/// JSON extras of a ring result: the tyre name, and `spin_tension: true` when it is on (the
+/// paper's form keeps its output unchanged).
+fn extras(tyre: &tirevib::tyre::Tyre, p: &ring::RingParams, mut extra: serde_json::Value) -> serde_json::Value {
+    extra["tyre"] = serde_json::json!(tyre.name);
+    if p.spin_tension {
+        extra["spin_tension"] = serde_json::json!(true);
+    }
+    extra
 }
 
 fn wave_numbers(text: &str) -> Result<Vec<u32>, InputError> {
@@ -88,15 +117,15 @@ pub fn run(cmd: &RingCommand) -> crate::Result<()> {
     match cmd {
         RingCommand::Modes(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
-            let params = tyre.ring()?;
+            let params = ring_params(&tyre, a.spin_tension)?;
             let ns = wave_numbers(&a.n)?;
             let speeds = parse_f64_list("--speeds", &a.speeds)?;
             check_each("--speeds", &speeds, -1e5, 1e5, "rad/s")?;
-            let res = ring::modes(params, &ns, &speeds, a.model)?;
+            let res = ring::modes(&params, &ns, &speeds, a.model)?;
             for u in &res.unstable {
                 eprintln!("warning: {}", u.message);
             }
-            let extra = serde_json::json!({ "tyre": tyre.name, "unstable": res.unstable });
+            let extra = extras(&tyre, &params, serde_json::json!({ "unstable": res.unstable }));
             emit(
                 &render_rows(&res.modes, "modes", Some(extra), a.output.format)?,
                 a.output.out.as_deref(),
@@ -104,9 +133,13 @@ pub fn run(cmd: &RingCommand) -> crate::Result<()> {
         }
         RingCommand::CriticalSpeeds(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
+            let params = ring_params(&tyre, a.spin_tension)?;
             let ns = wave_numbers(&a.n)?;
-            let rows = ring::critical_speeds(tyre.ring()?, &ns);
-            let extra = serde_json::json!({ "tyre": tyre.name });
+            let rows = ring::critical_speeds(&params, &ns);
+            if rows.iter().any(|r| r.note.is_some()) {
+                eprintln!("note: critical speeds: {}", ring::NO_CRITICAL_SPEED);
+            }
+            let extra = extras(&tyre, &params, serde_json::json!({}));
             emit(
                 &render_rows(&rows, "critical_speeds", Some(extra), a.output.format)?,
                 a.output.out.as_deref(),
@@ -121,7 +154,7 @@ pub fn run(cmd: &RingCommand) -> crate::Result<()> {
             }
             check_each("--speed", &[a.speed], -1e5, 1e5, "rad/s")?;
             check_each("--time", &[a.time], -1e6, 1e6, "s")?;
-            let pts = ring::standing_shape(tyre.ring()?, a.n, a.speed, a.time, a.points)?;
+            let pts = ring::standing_shape(&ring_params(&tyre, a.spin_tension)?, a.n, a.speed, a.time, a.points)?;
             emit(&render_rows(&pts, "shape", None, a.format)?, a.out.as_deref())
         }
     }

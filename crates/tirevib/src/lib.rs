@@ -41,6 +41,7 @@
 
 pub mod belt;
 pub mod error;
+pub mod fe_reference;
 pub mod input;
 pub mod numerics;
 pub mod output;

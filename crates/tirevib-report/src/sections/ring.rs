@@ -215,14 +215,19 @@ fn critical_table(p: &RingParams, ctx: &mut Ctx) -> crate::Result<Block> {
                 vec![
                     r.n.to_string(),
                     fmt_num(r.f0_hz),
-                    fmt_num(r.standing_wave_rad_s),
-                    fmt_num(r.standing_wave_kmh),
-                    fmt_num(r.instability_rad_s),
+                    opt_num(r.standing_wave_rad_s),
+                    opt_num(r.standing_wave_kmh),
+                    opt_num(r.instability_rad_s),
                 ]
             })
             .collect(),
         data,
     ))
+}
+
+/// A speed that may not exist (the ring with the spin tension has no critical speed).
+fn opt_num(v: Option<f64>) -> String {
+    v.map_or_else(|| "none".into(), fmt_num)
 }
 
 fn dir_name(d: Direction) -> String {

@@ -15,13 +15,18 @@
 //! C = c_E s², D = s(c_E − P). Its four roots form two pairs: the bending branch (nearly
 //! inextensible, `W + isV ≈ 0`) and the extensional branch. As c_E → ∞ the bending pair tends to
 //! Eq (28) of the inextensible model.
+//!
+//! With the spin tension ([`RingParams::spin_tension`]; derivation in [`crate::ring`]) the
+//! energy gains (T/2a)∫[(w + v′)² + (w′ − v)²]dθ with T = ρha²Ω², i.e. Ω² [[s²+1, 2is],
+//! [−2is, s²+1]] in M: G and C grow by Ω²(s²+1) and D by 2sΩ². The bending pair then tends to
+//! the inextensible ring with the spin tension.
 
 use super::{RingError, RingParams};
 use crate::numerics::{poly, C64};
 
 /// Coefficients (ascending) of the quartic det M(p) for wave number `s` at speed `omega`.
 pub fn quartic(p: &RingParams, s: u32, omega: f64) -> [f64; 5] {
-    let (g, c, d) = gcd(p, s);
+    let (g, c, d) = gcd(p, s, omega);
     let o2 = omega * omega;
     [
         o2 * o2 - (g + c) * o2 + g * c - d * d,
@@ -32,17 +37,25 @@ pub fn quartic(p: &RingParams, s: u32, omega: f64) -> [f64; 5] {
     ]
 }
 
-fn gcd(p: &RingParams, s: u32) -> (f64, f64, f64) {
+/// G, C, D of the quartic (see the module documentation) at speed `omega`.
+fn gcd(p: &RingParams, s: u32, omega: f64) -> (f64, f64, f64) {
     let s = s as f64;
     let ce = p.extensional_coefficient();
     let pp = p.pressure_coefficient();
     let g = p.bending_coefficient() * (s * s - 1.0).powi(2) + ce - pp + p.foundation_coefficient();
-    (g, ce * s * s, s * (ce - pp))
+    let (c, d) = (ce * s * s, s * (ce - pp));
+    if p.spin_tension {
+        // T/(ρha²) = Ω²: the geometric stiffness of the hoop tension of the spin.
+        let t = omega * omega;
+        (g + t * (s * s + 1.0), c + t * (s * s + 1.0), d + 2.0 * s * t)
+    } else {
+        (g, c, d)
+    }
 }
 
 /// The 2×2 matrix M(p) (rows: radial Eq 18, tangential Eq 19 × a).
 pub fn matrix(p: &RingParams, s: u32, omega: f64, freq: f64) -> [[C64; 2]; 2] {
-    let (g, c, d) = gcd(p, s);
+    let (g, c, d) = gcd(p, s, omega);
     let x = -freq * freq - omega * omega;
     let off = d - 2.0 * omega * freq;
     [

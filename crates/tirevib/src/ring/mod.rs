@@ -12,6 +12,45 @@
 //! against the rotation Ω > 0); p < 0 travels forward. In the space-fixed frame (θ = φ − Ωt,
 //! Eq 33) the same wave is `sin(sφ + (p − sΩ)t)`: its frequency is |p − sΩ| and it moves
 //! forward in space when p − sΩ < 0.
+//!
+//! ## Spin tension (an option beyond the paper: `[ring] spin_tension = true`)
+//!
+//! A spinning ring is in equilibrium under its centrifugal load only with a hoop tension:
+//! per unit width, T = ρhaΩ² · a = ρha²Ω² (the Ω²a term of Eq 18, balanced by the static part
+//! of the strain). Tielking's energy (Eqs 9–14) measures the strain to first order only,
+//! e = (w + v′)/a, so the tension does no work on the vibration and is lost; the centrifugal
+//! softening −Ω²(w² + v²) of the kinetic energy (7) is kept. Measured to second order, the hoop
+//! strain of the mid-line r = (a + w)e_r + v e_θ is
+//! ε = (|r′|² − a²)/(2a²) = (w + v′)/a + [(w + v′)² + (w′ − v)²]/(2a²),
+//! and the pre-tension adds its second-order work, the geometric stiffness
+//!
+//! ```text
+//! V_T = (T / 2a) ∫ [(w + v′)² + (w′ − v)²] dθ,       T = ρha²Ω²  (per unit width)
+//! ```
+//!
+//! (the shell model's Eq 11 tension N_φ,i = ρha²Ω² + a p0 enters its energy in exactly this
+//! form, `n_φ[e² + (V + nW)²]`; the pressure part is left as Tielking modelled it, through the
+//! work (13)). Per unit ρha and with w, v ∝ e^{i(sθ+pt)}, V_T is the Hermitian form
+//! Ω²[(s²+1)(|W|² + |V|²) + 2is(W̄V − V̄W)]: the extensible matrix of Eqs (18)–(19) gains
+//! Ω²(s²+1) on the diagonal and 2isΩ² off it ([`extensible`]). On the inextensible constraint
+//! w = −v′ (V = iW/s) only the second square is left, (s − 1/s)²|W|², and with the kinetic
+//! energy (1 + 1/s²)|W|² the Rayleigh quotient adds Ω²(s²−1)²/(s²+1) to p̄²; Eq (28) gains
+//! +Ω²(s²−1)², Eq (25) gains +Ω²(w^IV + 2w″ + w), and
+//!
+//! ```text
+//! p̄² = K s²(s²−1)²/(s²+1) + H s²/(s²+1) + Ω² s²(s²−1)²/(s²+1)²     (Eq 40 with the spin tension)
+//! ```
+//!
+//! The rotating-frame shift 2Ωs/(s²+1) and the node speed Ω'/Ω = (s²−1)/(s²+1) (Eqs 31, 41) are
+//! unchanged. p̄ now grows with the speed, so neither critical speed exists: p̄ never reaches
+//! zero, and p̄² − (sΩ(s²−1)/(s²+1))² = p̄²(Ω = 0) > 0, so the backward wave never stands still in
+//! space (a string whose wave speed √(T/ρh) = aΩ equals the tread speed, stiffened by bending,
+//! foundation and pressure). The foundation's share of the centrifugal load (a fraction
+//! k/(k + Eh/a²) of it, 1.8 % for the ring below) is neglected, as in the shell's Eq (11).
+//! Checks: the extensible ring with the tension tends to the inextensible one as E h → ∞, and
+//! the free-edge shell with μ = 0 (whose x-uniform modes are exact ring modes) agrees with the
+//! extensible ring with the tension; finite elements (CalculiX, README) agree within 1 % where
+//! the paper's form is 8–26 % low at 100 rad/s for a 0.3 m ring.
 
 pub mod extensible;
 pub mod inextensible;
@@ -222,33 +261,44 @@ pub fn modes(params: &RingParams, ns: &[u32], speeds: &[f64], model: RingModel) 
     Ok(out)
 }
 
-/// Critical speeds of one wave number.
+/// Critical speeds of one wave number. A speed that does not exist (with the spin tension) is
+/// `None` (JSON `null`, an empty CSV cell) and `note` says why; `note` is absent in the paper's
+/// form, where both speeds exist for every s ≥ 2.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct CriticalSpeed {
     pub n: u32,
     /// Speed at which p̄ = 0 (loss of stability of the inextensible model) \[rad/s\].
-    pub instability_rad_s: f64,
+    pub instability_rad_s: Option<f64>,
     /// Speed at which the backward wave is stationary in space \[rad/s\].
-    pub standing_wave_rad_s: f64,
+    pub standing_wave_rad_s: Option<f64>,
     /// The standing-wave speed as a tread speed a Ω \[km/h\].
-    pub standing_wave_kmh: f64,
+    pub standing_wave_kmh: Option<f64>,
     /// p̄ at rest \[Hz\].
     pub f0_hz: f64,
+    /// Why a speed is missing (only with the spin tension).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub note: Option<&'static str>,
 }
 
-/// Critical speeds for every s ≥ 2 in `ns` (s = 1 has none).
+/// Why the ring with the spin tension has no critical speed (the `note` of its rows).
+pub const NO_CRITICAL_SPEED: &str = "none with the spin tension: pbar^2 = A + Omega^2 s^2 (s^2-1)^2/(s^2+1)^2 grows with the speed, so pbar never reaches 0 and the backward wave never stands still in space";
+
+/// Critical speeds for every s ≥ 2 in `ns` (s = 1 has none). In the paper's form both speeds
+/// exist for every s ≥ 2; with the spin tension neither does, and each row says so in `note`.
 pub fn critical_speeds(params: &RingParams, ns: &[u32]) -> Vec<CriticalSpeed> {
     ns.iter()
-        .filter_map(|&s| {
-            let c = inextensible::critical_speed(params, s)?;
-            let w = inextensible::standing_wave_speed(params, s)?;
-            Some(CriticalSpeed {
+        .filter(|&&s| s >= 2)
+        .map(|&s| {
+            let c = inextensible::critical_speed(params, s);
+            let w = inextensible::standing_wave_speed(params, s);
+            CriticalSpeed {
                 n: s,
                 instability_rad_s: c,
                 standing_wave_rad_s: w,
-                standing_wave_kmh: w * params.radius * 3.6,
+                standing_wave_kmh: w.map(|w| w * params.radius * 3.6),
                 f0_hz: inextensible::pbar_squared(params, s, 0.0).sqrt() / (2.0 * PI),
-            })
+                note: (c.is_none() || w.is_none()).then_some(NO_CRITICAL_SPEED),
+            }
         })
         .collect()
 }

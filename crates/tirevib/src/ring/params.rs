@@ -20,6 +20,11 @@ pub struct RingParams {
     pub pressure: f64,
     /// Foundation modulus k [N/m³]: pressure per unit radial deflection (≥ 0).
     pub foundation_stiffness: f64,
+    /// Include the hoop tension N = ρha²Ω² that the spin creates (not in the paper, whose
+    /// Eq (40) keeps only the centrifugal softening; see [`crate::ring`]). Default `false`:
+    /// the paper's form. Written to a tyre file only when `true`.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub spin_tension: bool,
 }
 
 impl RingParams {
@@ -39,9 +44,15 @@ impl RingParams {
             youngs_modulus,
             pressure,
             foundation_stiffness,
+            spin_tension: false,
         };
         p.validate()?;
         Ok(p)
+    }
+
+    /// The same ring with the spin tension switched on or off.
+    pub fn with_spin_tension(self, spin_tension: bool) -> Self {
+        Self { spin_tension, ..self }
     }
 
     /// Check every field; the error names the field, its value and the allowed range.
@@ -80,6 +91,16 @@ impl RingParams {
     /// k/(ρ h) [1/s²]: the foundation part of H.
     pub fn foundation_coefficient(&self) -> f64 {
         self.foundation_stiffness / (self.density * self.thickness)
+    }
+
+    /// T/(ρ h a²) / Ω² [1]: the spin tension T = ρha²Ω² per unit of Ω², over ρha², i.e. 1 when
+    /// the spin tension is included and 0 for the paper's form.
+    pub fn spin_tension_factor(&self) -> f64 {
+        if self.spin_tension {
+            1.0
+        } else {
+            0.0
+        }
     }
 
     /// E/(ρ a²) [1/s²]: the extensional coefficient of Eqs (18)–(19).

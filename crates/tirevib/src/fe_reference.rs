@@ -1,0 +1,305 @@
+//! Finite-element reference frequencies (CalculiX), embedded as data, and the comparison of the
+//! models with them (issue 14: physics beyond the papers).
+//!
+//! Each case is a file `fe/cases/<name>.toml` of the repository: a tyre-file section (`[ring]`
+//! or `[shell]`) with the model's parameters, and `[fe]` with the speeds, the number of modes
+//! and two meshes. `fe/tirevib_fe.py` writes the CalculiX decks of a case (20-node bricks with a
+//! centrifugal pre-stress step and `*COMPLEX FREQUENCY, CORIOLIS`), runs `ccx` and labels each
+//! mode from its shape (n, parity, axial nodes, forward/backward, kind); the labelled tables
+//! are `fe/results/<name>.csv`, both meshes in one file (the mesh-convergence evidence). All
+//! frequencies are in the co-rotating frame (`f_rotating_hz` of the ring, `f_hz` of the
+//! shell). See the README's ring and shell sections for the set-up and the agreement.
+
+use crate::ring::{self, Direction, RingError, RingModel, RingParams};
+use crate::shell::ShellParams;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use thiserror::Error;
+
+/// The embedded cases: (name, case file, result table).
+const CASES: &[(&str, &str, &str)] = &[(
+    "ring",
+    include_str!("../../../fe/cases/ring.toml"),
+    include_str!("../../../fe/results/ring.csv"),
+)];
+
+/// Failures of the reference data.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum FeError {
+    /// No such case.
+    #[error("unknown FE case '{name}'; available: {available}")]
+    UnknownCase { name: String, available: String },
+    /// A case file or result table does not parse.
+    #[error("FE case '{case}': {message}")]
+    Parse { case: String, message: String },
+    /// The case has no section for the requested model.
+    #[error("FE case '{case}' has no [{section}] section")]
+    MissingSection { case: String, section: &'static str },
+    /// The FE table (or a model) has no mode where the comparison expects exactly one.
+    #[error("FE case '{case}': {count} modes for {what} (expected one)")]
+    Unmatched { case: String, what: String, count: usize },
+    /// The ring model failed.
+    #[error(transparent)]
+    Ring(#[from] RingError),
+}
+
+/// The `[fe]` section of a case file.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct FeSetup {
+    /// Axial width of a solid ring \[m\] (rings only; a shell has its own length).
+    #[serde(default)]
+    pub length: Option<f64>,
+    /// Poisson's ratio of a solid ring (rings only).
+    #[serde(default)]
+    pub poisson_ratio: Option<f64>,
+    /// Speeds Ω \[rad/s\] of the result table.
+    pub speeds: Vec<f64>,
+    /// Number of modes requested from CalculiX per run.
+    pub modes: u32,
+    /// Mesh name → elements (around, through the thickness, along the axis).
+    pub meshes: BTreeMap<String, [u32; 3]>,
+}
+
+/// A case: its name, description, model parameters and FE set-up.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct FeCase {
+    pub name: String,
+    #[serde(default)]
+    pub description: Option<String>,
+    #[serde(default)]
+    pub ring: Option<RingParams>,
+    #[serde(default)]
+    pub shell: Option<ShellParams>,
+    pub fe: FeSetup,
+}
+
+/// One mode of a result table, labelled from its FE shape by `fe/tirevib_fe.py`.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+pub struct FeMode {
+    pub case: String,
+    /// Mesh name (see [`FeSetup::meshes`]).
+    pub mesh: String,
+    pub speed_rad_s: f64,
+    /// Mode number in the CalculiX output.
+    pub mode: u32,
+    /// Rotating-frame frequency \[Hz\].
+    pub f_hz: f64,
+    /// Dominant circumferential wave number.
+    pub n: u32,
+    /// `symmetric` or `antisymmetric` (W even or odd in x).
+    pub parity: String,
+    /// Sign changes of the radial amplitude along x.
+    pub axial_nodes: u32,
+    /// `forward`, `backward` (relative to the spin) or `standing` (at rest, and n = 0).
+    pub direction: String,
+    /// `bending`, `in-plane` or `rigid` (as the shell model's `kind`).
+    pub kind: String,
+    /// Kinetic-energy shares of u, v, w in the dominant harmonic.
+    pub u_share: f64,
+    pub v_share: f64,
+    pub w_share: f64,
+    /// Share of the kinetic energy in the dominant harmonic n.
+    pub purity: f64,
+    /// |A − B|/(A + B) of the e^{+inθ} and e^{−inθ} energies: 1 for a travelling wave.
+    pub travelling: f64,
+}
+
+/// Names of the embedded cases.
+pub fn case_names() -> Vec<&'static str> {
+    CASES.iter().map(|c| c.0).collect()
+}
+
+fn entry(name: &str) -> Result<&'static (&'static str, &'static str, &'static str), FeError> {
+    CASES.iter().find(|c| c.0 == name).ok_or_else(|| FeError::UnknownCase {
+        name: name.to_string(),
+        available: case_names().join(", "),
+    })
+}
+
+/// The case file of `name`, parsed and validated.
+pub fn case(name: &str) -> Result<FeCase, FeError> {
+    let (_, text, _) = entry(name)?;
+    let parse = |message: String| FeError::Parse {
+        case: name.to_string(),
+        message,
+    };
+    let c: FeCase = toml::from_str(text).map_err(|e| parse(e.to_string()))?;
+    if let Some(r) = &c.ring {
+        r.validate().map_err(|e| parse(e.to_string()))?;
+    }
+    if let Some(s) = &c.shell {
+        s.validate().map_err(|e| parse(e.to_string()))?;
+    }
+    Ok(c)
+}
+
+/// Every mode of the result table of `name` (both meshes, every speed).
+pub fn modes(name: &str) -> Result<Vec<FeMode>, FeError> {
+    let (_, _, table) = entry(name)?;
+    csv::Reader::from_reader(table.as_bytes())
+        .deserialize()
+        .collect::<Result<Vec<FeMode>, _>>()
+        .map_err(|e| FeError::Parse {
+            case: name.to_string(),
+            message: e.to_string(),
+        })
+}
+
+/// The mesh names of a case, coarsest first (by element count).
+pub fn meshes(c: &FeCase) -> Vec<String> {
+    let mut m: Vec<(&String, u64)> =
+        c.fe.meshes
+            .iter()
+            .map(|(k, v)| (k, v.iter().map(|&x| x as u64).product()))
+            .collect();
+    m.sort_by_key(|(_, size)| *size);
+    m.into_iter().map(|(k, _)| k.clone()).collect()
+}
+
+/// One ring mode: FE (both meshes) against the ring models, paper form and with the spin
+/// tension. Frequencies in the rotating frame \[Hz\].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RingComparison {
+    pub n: u32,
+    pub speed_rad_s: f64,
+    /// `forward`, `backward` or `standing`.
+    pub direction: String,
+    /// FE, finest mesh.
+    pub fe_hz: f64,
+    /// FE, coarsest mesh.
+    pub fe_coarse_hz: f64,
+    /// Eq (40) as printed (inextensible).
+    pub paper_inextensible_hz: f64,
+    /// Eqs (18)–(19) as printed (extensible, bending branch).
+    pub paper_extensible_hz: f64,
+    /// Inextensible with the spin tension.
+    pub tension_inextensible_hz: f64,
+    /// Extensible with the spin tension.
+    pub tension_extensible_hz: f64,
+}
+
+impl RingComparison {
+    /// (model − FE)/FE of the four model columns: paper inextensible, paper extensible,
+    /// tension inextensible, tension extensible.
+    pub fn errors(&self) -> [f64; 4] {
+        [
+            self.paper_inextensible_hz,
+            self.paper_extensible_hz,
+            self.tension_inextensible_hz,
+            self.tension_extensible_hz,
+        ]
+        .map(|f| f / self.fe_hz - 1.0)
+    }
+}
+
+/// The in-plane bending modes n = `ns` of a ring case at every FE speed, against the models.
+/// Each (speed, n, direction) must have exactly one symmetric bending mode in the FE table of
+/// each mesh (the at-rest pair is one standing mode listed twice: the first is taken).
+pub fn ring_comparison(name: &str, ns: &[u32]) -> Result<Vec<RingComparison>, FeError> {
+    let c = case(name)?;
+    let paper = c.ring.ok_or(FeError::MissingSection {
+        case: name.to_string(),
+        section: "ring",
+    })?;
+    let paper = paper.with_spin_tension(false);
+    let tension = paper.with_spin_tension(true);
+    let table = modes(name)?;
+    let mesh_names = meshes(&c);
+    let (coarse, fine) = (&mesh_names[0], &mesh_names[mesh_names.len() - 1]);
+    let mut out = Vec::new();
+    for &speed in &c.fe.speeds {
+        for &n in ns {
+            let model = |p: &RingParams| ring::modes(p, &[n], &[speed], RingModel::Both);
+            let (mp, mt) = (model(&paper)?, model(&tension)?);
+            let dirs: &[&str] = if speed == 0.0 {
+                &["standing"]
+            } else {
+                &["forward", "backward"]
+            };
+            for &dir in dirs {
+                let fe = |mesh: &str| -> Result<f64, FeError> {
+                    let hits: Vec<&FeMode> = table
+                        .iter()
+                        .filter(|m| {
+                            m.mesh == mesh
+                                && m.speed_rad_s == speed
+                                && m.n == n
+                                && m.direction == dir
+                                && m.kind == "bending"
+                                && m.parity == "symmetric"
+                        })
+                        .collect();
+                    // At rest the cos/sin pair is degenerate: two equal rows.
+                    let distinct = if speed == 0.0 {
+                        hits.len().div_ceil(2)
+                    } else {
+                        hits.len()
+                    };
+                    if distinct != 1 {
+                        return Err(FeError::Unmatched {
+                            case: name.to_string(),
+                            what: format!("n = {n}, {dir}, {speed} rad/s, mesh {mesh}"),
+                            count: hits.len(),
+                        });
+                    }
+                    Ok(hits[0].f_hz)
+                };
+                let want = if dir == "backward" {
+                    Direction::Backward
+                } else {
+                    Direction::Forward
+                };
+                let pick = |res: &ring::RingModes, model: &str| -> Result<f64, FeError> {
+                    res.modes
+                        .iter()
+                        .find(|m| m.model == model && m.branch == "bending" && (speed == 0.0 || m.direction == want))
+                        .map(|m| m.f_rotating_hz)
+                        .ok_or_else(|| FeError::Unmatched {
+                            case: name.to_string(),
+                            what: format!("the {model} ring model, n = {n}, {dir}, {speed} rad/s"),
+                            count: 0,
+                        })
+                };
+                out.push(RingComparison {
+                    n,
+                    speed_rad_s: speed,
+                    direction: dir.to_string(),
+                    fe_hz: fe(fine)?,
+                    fe_coarse_hz: fe(coarse)?,
+                    paper_inextensible_hz: pick(&mp, "inextensible")?,
+                    paper_extensible_hz: pick(&mp, "extensible")?,
+                    tension_inextensible_hz: pick(&mt, "inextensible")?,
+                    tension_extensible_hz: pick(&mt, "extensible")?,
+                });
+            }
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn embedded_cases_parse_and_unknown_names_are_errors() {
+        for name in case_names() {
+            let c = case(name).unwrap();
+            assert_eq!(c.fe.meshes.len(), 2, "{name}: two meshes");
+            let m = modes(name).unwrap();
+            assert!(m.iter().all(|r| r.case == name && c.fe.meshes.contains_key(&r.mesh)));
+            for mesh in c.fe.meshes.keys() {
+                for &s in &c.fe.speeds {
+                    assert!(
+                        m.iter().any(|r| &r.mesh == mesh && r.speed_rad_s == s),
+                        "{name} {mesh} {s}"
+                    );
+                }
+            }
+        }
+        let e = case("nope").unwrap_err().to_string();
+        assert!(e.contains("unknown FE case 'nope'") && e.contains("ring"), "{e}");
+    }
+}
