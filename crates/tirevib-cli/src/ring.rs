@@ -1,7 +1,7 @@
 //! `tirevib ring …`
 
 use super::common::{check_each, choice, parse_f64_list, parse_int_list, OutputArgs, TyreArgs};
-use crate::common::emit;
+use crate::common::{emit, emit_rows};
 use clap::{Args, Subcommand};
 use tirevib::output::{render_rows, Format};
 use tirevib::ring::{self, RingModel};
@@ -91,12 +91,11 @@ fn ring_params(tyre: &tirevib::tyre::Tyre, spin_tension: bool) -> Result<ring::R
     Ok(if spin_tension { p.with_spin_tension(true) } else { p })
 }
 
-/// JSON extras of a ring result: the tyre name, and `spin_tension: true` when it is on (the
+/// JSON extras of a ring result with `spin_tension: true` added when the tension is on (the
 /// paper's form keeps its output unchanged).
-fn extras(tyre: &tirevib::tyre::Tyre, p: &ring::RingParams, mut extra: serde_json::Value) -> serde_json::Value {
-    extra["tyre"] = serde_json::json!(tyre.name);
+fn with_spin_flag(p: &ring::RingParams, mut extra: serde_json::Value) -> serde_json::Value {
     if p.spin_tension {
-        extra["spin_tension"] = serde_json::json!(true);
+        extra["spin_tension"] = serde_json::Value::Bool(true);
     }
     extra
 }
@@ -125,7 +124,10 @@ pub fn run(cmd: &RingCommand) -> crate::Result<()> {
             for u in &res.unstable {
                 eprintln!("warning: {}", u.message);
             }
-            let extra = extras(&tyre, &params, serde_json::json!({ "unstable": res.unstable }));
+            let extra = with_spin_flag(
+                &params,
+                tirevib::json_object! { "tyre": tyre.name, "unstable": res.unstable }?,
+            );
             emit(
                 &render_rows(&res.modes, "modes", Some(extra), a.output.format)?,
                 a.output.out.as_deref(),
@@ -139,10 +141,14 @@ pub fn run(cmd: &RingCommand) -> crate::Result<()> {
             if rows.iter().any(|r| r.note.is_some()) {
                 eprintln!("note: critical speeds: {}", ring::NO_CRITICAL_SPEED);
             }
-            let extra = extras(&tyre, &params, serde_json::json!({}));
-            emit(
-                &render_rows(&rows, "critical_speeds", Some(extra), a.output.format)?,
+            let extra = with_spin_flag(&params, tirevib::json_object! { "tyre": tyre.name }?);
+            emit_rows(
+                &rows,
+                "critical_speeds",
+                Some(extra),
+                a.output.format,
                 a.output.out.as_deref(),
+                || "only wave numbers s >= 2 have critical speeds (s = 1 is a rigid translation)".into(),
             )
         }
         RingCommand::Shape(a) => {

@@ -51,4 +51,4 @@ pub mod rolling;
 pub mod shell;
 pub mod tyre;
 
-pub use error::{Error, Result};
+pub use error::{Error, ErrorKind, Result};

@@ -264,7 +264,7 @@ pub fn modes(params: &RingParams, ns: &[u32], speeds: &[f64], model: RingModel) 
 /// Critical speeds of one wave number. A speed that does not exist (with the spin tension) is
 /// `None` (JSON `null`, an empty CSV cell) and `note` says why; `note` is absent in the paper's
 /// form, where both speeds exist for every s ≥ 2.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
 pub struct CriticalSpeed {
     pub n: u32,
     /// Speed at which p̄ = 0 (loss of stability of the inextensible model) \[rad/s\].
