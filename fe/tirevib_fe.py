@@ -455,7 +455,10 @@ def main(argv=None):
     r.add_argument("--speeds", help="comma-separated rad/s (default: the case's)")
     r.add_argument("--out", default="fe-work")
     r.add_argument("--csv", help="write the labelled modes here (default: stdout)")
-    r.add_argument("--threads", type=int, default=2)
+    r.add_argument("--threads", type=int, default=1,
+                   help="OMP threads for ccx (default 1: with 2 threads the complex-frequency "
+                        "results near the rigid modes and the number of modes returned varied "
+                        "between runs; with 1 they are reproducible)")
     lb = sub.add_parser("label", help="label an existing result (CASE MESH SPEED DATFILE)")
     lb.add_argument("case")
     lb.add_argument("mesh")

@@ -106,13 +106,16 @@ fn ccx_reproduces_the_ring_fixture() {
     // CalculiX's complex eigenvalue iteration is not bit-reproducible near the rigid modes
     // (the stabilising springs' 0.05 Hz cluster and the 2.1 Hz axial pair came out different in
     // two runs), and it may drop a mode near the top of the requested set. Every elastic
-    // bending mode of the fixture between 5 Hz and 90 % of the highest one must be in the rerun
-    // with the same labels and frequency (1e-5).
+    // bending mode of the fixture between 5 Hz and 90 % of the highest one with clean labels
+    // (a travelling wave, travelling ≥ 0.9, of one harmonic, purity ≥ 0.9) must be in the rerun
+    // with the same labels and frequency (1e-5). A mixed wave (an n = 1 out-of-plane mode at
+    // 353 Hz with travelling = 0.74) got the other direction in another run.
     let top = fixture.iter().map(|m| m.f_hz).fold(0.0, f64::max);
     let mut checked = 0;
     for b in fixture
         .iter()
         .filter(|m| m.kind == "bending" && m.f_hz > 5.0 && m.f_hz < 0.9 * top)
+        .filter(|m| m.travelling >= 0.9 && m.purity >= 0.9)
     {
         let hit = fresh.iter().find(|a| {
             (a.n, &a.parity, a.axial_nodes, &a.direction, &a.kind)

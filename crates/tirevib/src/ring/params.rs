@@ -93,7 +93,7 @@ impl RingParams {
         self.foundation_stiffness / (self.density * self.thickness)
     }
 
-    /// T/(ρ h a²) / Ω² [1]: the spin tension T = ρha²Ω² per unit of Ω², over ρha², i.e. 1 when
+    /// T/(ρ h a² Ω²) (dimensionless) of the spin tension T = ρha²Ω²: 1 when
     /// the spin tension is included and 0 for the paper's form.
     pub fn spin_tension_factor(&self) -> f64 {
         if self.spin_tension {
