@@ -14,9 +14,20 @@ pub struct Ring {
 }
 
 impl Ring {
-    fn params(&self) -> PyResult<&ring::RingParams> {
-        self.tyre.tyre.ring().map_err(py_err)
+    /// The ring section, with the spin tension switched on by `spin_tension=True` (a tyre
+    /// file's `spin_tension = true` stays on without it), as the CLI's `--spin-tension`.
+    fn params(&self, spin_tension: bool) -> PyResult<ring::RingParams> {
+        let p = *self.tyre.tyre.ring().map_err(py_err)?;
+        Ok(if spin_tension { p.with_spin_tension(true) } else { p })
     }
+}
+
+/// The CLI's JSON extras with `spin_tension: true` added when the tension is on.
+fn with_spin_flag(p: &ring::RingParams, mut extra: serde_json::Value) -> serde_json::Value {
+    if p.spin_tension {
+        extra["spin_tension"] = serde_json::Value::Bool(true);
+    }
+    extra
 }
 
 #[pymethods]
@@ -27,16 +38,18 @@ impl Ring {
     ///
     /// Returns a `Table` ("modes") with columns `model, branch, n, speed_rad_s, direction,
     /// f_rotating_hz, f_fixed_hz, direction_fixed, standing_hz, node_speed_ratio, p_rad_s`;
-    /// `meta["unstable"]` lists the (model, n, speed) without a real frequency.
-    #[pyo3(signature = (speeds_rad_s = None, n = None, model = "both"))]
+    /// `meta["unstable"]` lists the (model, n, speed) without a real frequency. `spin_tension=True`
+    /// adds the hoop tension ρha²Ω² of the spin (beyond the paper; `--spin-tension`).
+    #[pyo3(signature = (speeds_rad_s = None, n = None, model = "both", spin_tension = false))]
     fn modes<'py>(
         &self,
         py: Python<'py>,
         speeds_rad_s: Option<&Bound<'py, PyAny>>,
         n: Option<&Bound<'py, PyAny>>,
         model: &str,
+        spin_tension: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let p = self.params()?;
+        let p = self.params(spin_tension)?;
         let ns = match n {
             Some(n) => wave_numbers(n, "n", 1, 10_000)?,
             None => (2..=8).collect(),
@@ -47,28 +60,34 @@ impl Ring {
         };
         check_each("speeds_rad_s", &speeds, -1e5, 1e5, "rad/s")?;
         let model: RingModel = crate::args::choice("model", model)?;
-        let res = ring::modes(p, &ns, &speeds, model).map_err(py_err)?;
+        let res = ring::modes(&p, &ns, &speeds, model).map_err(py_err)?;
         let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name, "unstable": res.unstable }.map_err(py_err)?;
-        table_nodefault(py, "modes", &res.modes, Some(meta))
+        table_nodefault(py, "modes", &res.modes, Some(with_spin_flag(&p, meta)))
     }
 
     /// Critical speeds per wave number s ≥ 2 (`tirevib ring critical-speeds`): the speed at
-    /// which p̄ = 0 (Eq 36) and the speed at which the backward wave stands still in space.
-    #[pyo3(signature = (n = None))]
-    fn critical_speeds<'py>(&self, py: Python<'py>, n: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyAny>> {
-        let p = self.params()?;
+    /// which p̄ = 0 (Eq 36) and the speed at which the backward wave stands still in space
+    /// (`note` says why a speed is missing, e.g. with the spin tension).
+    #[pyo3(signature = (n = None, spin_tension = false))]
+    fn critical_speeds<'py>(
+        &self,
+        py: Python<'py>,
+        n: Option<&Bound<'py, PyAny>>,
+        spin_tension: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let p = self.params(spin_tension)?;
         let ns = match n {
             Some(n) => wave_numbers(n, "n", 1, 10_000)?,
             None => (2..=8).collect(),
         };
-        let rows = ring::critical_speeds(p, &ns);
+        let rows = ring::critical_speeds(&p, &ns);
         let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name }.map_err(py_err)?;
-        table(py, "critical_speeds", &rows, Some(meta))
+        table(py, "critical_speeds", &rows, Some(with_spin_flag(&p, meta)))
     }
 
     /// The standing wave of Eq (39) at time `time_s` (`tirevib ring shape`): columns
     /// `phi_deg, w, v` on `points` angles from 0° to 360°.
-    #[pyo3(signature = (n = 2, speed_rad_s = 0.0, time_s = 0.0, points = 361))]
+    #[pyo3(signature = (n = 2, speed_rad_s = 0.0, time_s = 0.0, points = 361, spin_tension = false))]
     fn shape<'py>(
         &self,
         py: Python<'py>,
@@ -76,13 +95,14 @@ impl Ring {
         speed_rad_s: f64,
         time_s: f64,
         points: usize,
+        spin_tension: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let p = self.params()?;
+        let p = self.params(spin_tension)?;
         count("points", points, 2, 1_000_000)?;
         check_each("speed_rad_s", &[float(speed_rad_s, "speed_rad_s")?], -1e5, 1e5, "rad/s")?;
         check_each("time_s", &[float(time_s, "time_s")?], -1e6, 1e6, "s")?;
         let pts = py
-            .detach(|| ring::standing_shape(p, n, speed_rad_s, time_s, points))
+            .detach(|| ring::standing_shape(&p, n, speed_rad_s, time_s, points))
             .map_err(py_err)?;
         table_nodefault(py, "shape", &pts, None)
     }

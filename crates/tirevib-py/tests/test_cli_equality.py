@@ -41,6 +41,10 @@ def test_ring(preset):
     assert_same(py, cli_json("ring", "modes", "--preset", preset, "--speeds=-30", "--n", "1,3", "--model", "extensible"))
     assert_same(t.ring.critical_speeds(n=range(1, 9)).to_json(),
                 cli_json("ring", "critical-speeds", "--preset", preset, "--n", "1..8"))
+    py = t.ring.modes(speeds_rad_s=[0, 80], n=range(2, 5), spin_tension=True).to_json()
+    assert_same(py, cli_json("ring", "modes", "--preset", preset, "--speeds", "0,80", "--n", "2..4", "--spin-tension"))
+    assert_same(t.ring.critical_speeds(n=range(2, 6), spin_tension=True).to_json(),
+                cli_json("ring", "critical-speeds", "--preset", preset, "--n", "2..5", "--spin-tension"))
     assert_same(t.ring.shape(n=3, speed_rad_s=20.0, time_s=0.01, points=37).to_json(),
                 cli_json("ring", "shape", "--preset", preset, "--n", "3", "--speed", "20", "--time", "0.01",
                          "--points", "37"))
