@@ -4,14 +4,16 @@
 
 use crate::py_err;
 use pyo3::prelude::*;
-use pyo3::types::{PyString, PyTuple};
+use pyo3::types::{PyBool, PyFloat, PyInt, PyList, PyString, PyTuple};
 use tirevib::input::{InputError, Named, Num};
 
 /// A number or an iterable of numbers (list, tuple, range, numpy array), all finite.
 pub fn floats(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<Vec<f64>> {
     let bad = |why: &str| py_err(InputError::bad_option(field, repr(obj), why));
-    let values: Vec<f64> = if let Ok(x) = obj.extract::<f64>() {
-        vec![x]
+    // Scalars are checked by type first: a failed `extract` builds an exception (slow).
+    let scalar = obj.is_instance_of::<PyFloat>() || (obj.is_instance_of::<PyInt>() && !obj.is_instance_of::<PyBool>());
+    let values: Vec<f64> = if scalar {
+        vec![obj.extract::<f64>()?]
     } else if obj.is_instance_of::<PyString>() {
         return Err(bad("expected a number or a sequence of numbers"));
     } else {
@@ -52,10 +54,16 @@ pub fn float(x: f64, field: &str) -> PyResult<f64> {
 /// An integer or an iterable of integers (list, tuple, range, numpy integer array).
 pub fn ints(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<Vec<i64>> {
     let bad = |why: &str| py_err(InputError::bad_option(field, repr(obj), why));
-    let values: Vec<i64> = if obj.is_instance_of::<pyo3::types::PyBool>() {
+    let values: Vec<i64> = if obj.is_instance_of::<PyBool>() {
         return Err(bad("expected an integer or a sequence of integers"));
-    } else if let Ok(i) = obj.extract::<i64>() {
-        vec![i]
+    } else if obj.is_instance_of::<PyInt>() {
+        vec![obj.extract::<i64>().map_err(|_| bad("integer out of range"))?]
+    } else if !(obj.is_instance_of::<PyList>() || obj.is_instance_of::<PyTuple>())
+        && obj.hasattr("__index__").unwrap_or(false)
+        && !obj.hasattr("__len__").unwrap_or(false)
+    {
+        // numpy integer scalars
+        vec![obj.extract::<i64>().map_err(|_| bad("integer out of range"))?]
     } else {
         let mut out = Vec::new();
         for item in obj

@@ -24,7 +24,7 @@ const CONVENTION: &str = "mobility = i*omega*g(n, l, omega), g the transform of 
 /// Solves per chunk of a sweep: a chunk is a block of frequencies (every n at each), large
 /// enough that the GIL round trip and the signal check are negligible, small enough that
 /// Ctrl-C answers within a fraction of a second.
-const SOLVES_PER_CHUNK: usize = 4096;
+const SOLVES_PER_CHUNK: usize = 16384;
 
 /// The full and the N/2-truncated mobilities at every angle, at one frequency.
 type Column2 = (Vec<C64>, Vec<C64>);

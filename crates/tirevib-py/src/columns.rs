@@ -9,7 +9,7 @@
 //! NaN otherwise, so `to_dicts()` turns NaN back into `None`); other columns with missing or
 //! nested values are object arrays.
 
-use numpy::PyArray1;
+use numpy::{PyArray1, PyFixedUnicode};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use serde::ser::{self, Impossible, Serialize};
@@ -17,6 +17,9 @@ use serde::ser::{self, Impossible, Serialize};
 /// One field value of one row.
 #[derive(Debug, Clone)]
 enum Cell {
+    /// A field the row struct skips when serialising (`skip_serializing_if`): the JSON row has
+    /// no such key. In the columns it is missing like `Null`.
+    Absent,
     Null,
     Bool(bool),
     Int(i64),
@@ -77,6 +80,19 @@ impl Columns {
         }
         Ok(d)
     }
+
+    /// For each column with skipped fields, a boolean numpy array: true where the JSON row has
+    /// no such key.
+    pub fn absent<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for (name, cells) in self.names.iter().zip(&self.cells) {
+            if cells.iter().any(|c| matches!(c, Cell::Absent)) {
+                let mask: Vec<bool> = cells.iter().map(|c| matches!(c, Cell::Absent)).collect();
+                d.set_item(*name, PyArray1::from_vec(py, mask))?;
+            }
+        }
+        Ok(d)
+    }
 }
 
 fn column<'py>(py: Python<'py>, cells: &[Cell]) -> PyResult<Bound<'py, PyAny>> {
@@ -88,7 +104,8 @@ fn column<'py>(py: Python<'py>, cells: &[Cell]) -> PyResult<Bound<'py, PyAny>> {
             .collect();
         return Ok(PyArray1::from_vec(py, v).into_any());
     }
-    if all(|c| matches!(c, Cell::Int(_) | Cell::Float(_) | Cell::Null)) && !all(|c| matches!(c, Cell::Null)) {
+    let missing = |c: &Cell| matches!(c, Cell::Null | Cell::Absent);
+    if all(|c| matches!(c, Cell::Int(_) | Cell::Float(_) | Cell::Null | Cell::Absent)) && !cells.iter().all(missing) {
         let v: Vec<f64> = cells
             .iter()
             .map(|c| match c {
@@ -105,6 +122,21 @@ fn column<'py>(py: Python<'py>, cells: &[Cell]) -> PyResult<Bound<'py, PyAny>> {
     if all(|c| matches!(c, Cell::Bool(_))) {
         let v: Vec<bool> = cells.iter().map(|c| matches!(c, Cell::Bool(true))).collect();
         return Ok(PyArray1::from_vec(py, v).into_any());
+    }
+    if all(|c| matches!(c, Cell::Str(_))) {
+        let longest = cells
+            .iter()
+            .map(|c| if let Cell::Str(s) = c { s.chars().count() } else { 0 })
+            .max()
+            .unwrap_or(0);
+        // Labels (`"forward"`, `"antisymmetric"`) fit a fixed-width unicode dtype built here
+        // without a Python call; long texts go through numpy.array.
+        match longest {
+            0..=8 => return Ok(unicode::<8>(py, cells).into_any()),
+            9..=16 => return Ok(unicode::<16>(py, cells).into_any()),
+            17..=32 => return Ok(unicode::<32>(py, cells).into_any()),
+            _ => {}
+        }
     }
     let items = PyList::empty(py);
     for c in cells {
@@ -123,9 +155,26 @@ fn column<'py>(py: Python<'py>, cells: &[Cell]) -> PyResult<Bound<'py, PyAny>> {
     Ok(out)
 }
 
+/// A numpy `<U{N}` array of strings of at most N characters.
+fn unicode<'py, const N: usize>(py: Python<'py>, cells: &[Cell]) -> Bound<'py, PyArray1<PyFixedUnicode<N>>> {
+    let v: Vec<PyFixedUnicode<N>> = cells
+        .iter()
+        .map(|c| {
+            let mut a = [0u32; N];
+            if let Cell::Str(s) = c {
+                for (slot, ch) in a.iter_mut().zip(s.chars()) {
+                    *slot = ch as u32;
+                }
+            }
+            PyFixedUnicode(a)
+        })
+        .collect();
+    PyArray1::from_vec(py, v)
+}
+
 fn cell<'py>(py: Python<'py>, c: &Cell) -> PyResult<Bound<'py, PyAny>> {
     Ok(match c {
-        Cell::Null => py.None().into_bound(py),
+        Cell::Null | Cell::Absent => py.None().into_bound(py),
         Cell::Bool(b) => pyo3::types::PyBool::new(py, *b).to_owned().into_any(),
         Cell::Int(i) => i.into_pyobject(py)?.into_any(),
         Cell::Float(x) => x.into_pyobject(py)?.into_any(),
@@ -272,6 +321,20 @@ impl ser::SerializeStruct for FieldSer<'_> {
             Ok(c) => c,
             Err(_) => Cell::Json(serde_json::to_value(value).map_err(|e| Unsupported(e.to_string()))?),
         };
+        self.push(key, c)
+    }
+
+    fn skip_field(&mut self, key: &'static str) -> Result<(), Unsupported> {
+        self.push(key, Cell::Absent)
+    }
+
+    fn end(self) -> Result<(), Unsupported> {
+        Ok(())
+    }
+}
+
+impl FieldSer<'_> {
+    fn push(&mut self, key: &'static str, c: Cell) -> Result<(), Unsupported> {
         let cols = &mut *self.cols;
         if cols.rows == 0 {
             cols.names.push(key);
@@ -287,16 +350,6 @@ impl ser::SerializeStruct for FieldSer<'_> {
         }
         cols.cells[i].push(c);
         self.index += 1;
-        Ok(())
-    }
-
-    fn skip_field(&mut self, key: &'static str) -> Result<(), Unsupported> {
-        Err(Unsupported(format!(
-            "skipped field {key}: rows must have the same fields"
-        )))
-    }
-
-    fn end(self) -> Result<(), Unsupported> {
         Ok(())
     }
 }

@@ -3,12 +3,12 @@
 //! Every call goes through the same library functions, row structs and validation as the
 //! command line, so a Python result equals the CLI's JSON field for field (same names, same
 //! numbers). Results are built here as plain Python objects: tables of numpy columns
-//! ([`columns`]), complex grids as numpy arrays, and the CLI's JSON extras as dicts. The
+//! (module `columns`), complex grids as numpy arrays, and the CLI's JSON extras as dicts. The
 //! user-facing classes (`Table`, `Result`) and the study/plot helpers are pure Python in
 //! `python/tirevib/`.
 //!
 //! Long computations release the GIL (`Python::detach`) and run in chunks with a signal check
-//! between chunks, so Ctrl-C interrupts them ([`work`]).
+//! between chunks, so Ctrl-C interrupts them (module `work`).
 
 mod args;
 mod belt;
@@ -111,7 +111,7 @@ fn table_from<'py>(
         Some(v) => py_value(py, &v)?,
         None => PyDict::new(py).into_any(),
     };
-    cls.bind(py).call1((key, cols.to_dict(py)?, meta))
+    cls.bind(py).call1((key, cols.to_dict(py)?, meta, cols.absent(py)?))
 }
 
 /// `tirevib._table.Result(fields)`: a JSON object of the CLI (maps, mobilities, impulse
@@ -136,11 +136,66 @@ fn version() -> &'static str {
     env!("CARGO_PKG_VERSION")
 }
 
+/// Benchmark helper: the median wall time [s] of `repeats` calls of a library function with
+/// no Python in between, for comparing with the Python call (`benchmarks/bench.py`).
+/// `what` is `"ring_modes"` (one wave number at one speed, inextensible) or `"belt_map"` (the
+/// full map n = 0..nmax × df..fmax, the sweep the CLI runs).
+#[pyfunction]
+#[pyo3(signature = (what, tyre, repeats = 5, nmax = 36, fmax_hz = 1000.0, df_hz = 1.0))]
+fn _rust_seconds(
+    py: Python<'_>,
+    what: &str,
+    tyre: &tyre::Tyre,
+    repeats: usize,
+    nmax: u32,
+    fmax_hz: f64,
+    df_hz: f64,
+) -> PyResult<f64> {
+    let t = tyre.tyre.clone();
+    let mut times = py
+        .detach(|| -> Result<Vec<f64>, tirevib::Error> {
+            let mut times = Vec::with_capacity(repeats);
+            for _ in 0..repeats.max(1) {
+                let start = std::time::Instant::now();
+                match what {
+                    "ring_modes" => {
+                        let p = t.ring()?;
+                        std::hint::black_box(tirevib::ring::modes(
+                            p,
+                            &[2],
+                            &[0.0],
+                            tirevib::ring::RingModel::Inextensible,
+                        )?);
+                    }
+                    _ => {
+                        let (b, s) = t.belt()?;
+                        let model = tirevib::belt::BeltModel::new(b, s, 0.0)?;
+                        let probe = tirevib::belt::sweep::Probe {
+                            force: tirevib::belt::Direction::Radial,
+                            force_at: 0.0,
+                            response: tirevib::belt::Direction::Radial,
+                            response_at: 0.0,
+                        };
+                        let ns: Vec<i64> = (0..=nmax as i64).collect();
+                        let f = tirevib::belt::sweep::frequency_grid(fmax_hz, df_hz);
+                        std::hint::black_box(tirevib::belt::sweep::map(&model, &probe, &ns, &f, None)?);
+                    }
+                }
+                times.push(start.elapsed().as_secs_f64());
+            }
+            Ok(times)
+        })
+        .map_err(py_err)?;
+    times.sort_by(f64::total_cmp);
+    Ok(times[times.len() / 2])
+}
+
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("NumericalError", m.py().get_type::<NumericalError>())?;
     m.add_function(wrap_pyfunction!(presets, m)?)?;
     m.add_function(wrap_pyfunction!(version, m)?)?;
+    m.add_function(wrap_pyfunction!(_rust_seconds, m)?)?;
     tyre::register(m)?;
     ring::register(m)?;
     shell::register(m)?;

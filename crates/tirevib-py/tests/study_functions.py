@@ -2,9 +2,12 @@
 
 
 def bounce_breathing(tyre):
-    """Belt bounce (first n = 1 radial peak) and breathing (first n = 0 radial peak) [Hz]."""
+    """Belt bounce (highest n = 1 radial peak below 200 Hz) and breathing (highest n = 0 radial
+    peak in 200..450 Hz) [Hz]."""
     p = tyre.belt.peaks(n=[0, 1], nmax=1, fmax_hz=450.0, df_hz=3.0)
-    return [float(p.where(n=1).f_hz[0]), float(p.where(n=0).f_hz[0])]
+    one, zero = p.where(n=1), p.where(n=0)
+    one, zero = one[one.f_hz < 200.0], zero[zero.f_hz > 200.0]
+    return [float(one.f_hz[one.height.argmax()]), float(zero.f_hz[zero.height.argmax()])]
 
 
 def ring_n2(tyre):

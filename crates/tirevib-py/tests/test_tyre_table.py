@@ -51,7 +51,7 @@ def test_ring_same_table_type_and_empty_tables():
     assert isinstance(r, tirevib.Table) and len(r) == 2 * 7 * 6
     c = t.ring.critical_speeds(n=[1])
     assert len(c) == 0 and list(c.columns) == ["n", "instability_rad_s", "standing_wave_rad_s",
-                                               "standing_wave_kmh", "f0_hz"]
+                                               "standing_wave_kmh", "f0_hz", "note"]
 
 
 def test_belt_map_and_mobility_shapes():

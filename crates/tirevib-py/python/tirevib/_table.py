@@ -9,7 +9,7 @@ Column and field names are the JSON names of the command line (``tirevib ... --f
 from __future__ import annotations
 
 import math
-from typing import Any, Dict, Iterator, List
+from typing import Any, Dict, Iterator, List, Optional
 
 import numpy as np
 
@@ -43,14 +43,19 @@ class Table:
 
     ``meta`` holds the other top-level fields of the command line's JSON (``tyre``, ``fmax_hz``,
     ``unstable``, ...); ``table_key`` is the name of the rows' array in that JSON (``"modes"``).
+    ``absent`` marks, per column, the rows whose JSON object leaves that field out (the ring's
+    critical-speed ``note``); ``to_dicts()`` leaves them out too.
     """
 
-    __slots__ = ("table_key", "columns", "meta")
+    __slots__ = ("table_key", "columns", "meta", "absent")
 
-    def __init__(self, table_key: str, columns: Dict[str, np.ndarray], meta: Dict[str, Any]):
-        object.__setattr__(self, "table_key", table_key)
-        object.__setattr__(self, "columns", dict(columns))
-        object.__setattr__(self, "meta", dict(meta))
+    def __init__(self, table_key: str, columns: Dict[str, np.ndarray], meta: Dict[str, Any],
+                 absent: Optional[Dict[str, np.ndarray]] = None):
+        # Plain slot assignments: this runs once per result, and a ring mode call is ~20 µs.
+        self.table_key = table_key
+        self.columns = columns
+        self.meta = meta
+        self.absent = absent if absent is not None else {}
 
     def __getattr__(self, name: str) -> np.ndarray:
         columns = object.__getattribute__(self, "columns")
@@ -61,17 +66,16 @@ class Table:
                 f"no column {name!r}; columns: {', '.join(columns)}"
             ) from None
 
-    def __setattr__(self, name: str, value: Any) -> None:
-        raise AttributeError("a Table is read-only; use to_pandas() or copy the columns")
-
     def __getitem__(self, key: Any) -> Any:
         """``t["f_hz"]``: a column; ``t[3]``: one row as a dict; ``t[mask]`` or ``t[2:5]``: a
         Table of those rows."""
         if isinstance(key, str):
             return self.columns[key]
         if isinstance(key, (int, np.integer)):
-            return {k: _plain(v[key]) for k, v in self.columns.items()}
-        return Table(self.table_key, {k: v[key] for k, v in self.columns.items()}, self.meta)
+            return {k: _plain(v[key]) for k, v in self.columns.items()
+                    if not (k in self.absent and self.absent[k][key])}
+        return Table(self.table_key, {k: v[key] for k, v in self.columns.items()}, dict(self.meta),
+                     {k: v[key] for k, v in self.absent.items()})
 
     def __len__(self) -> int:
         for v in self.columns.values():
@@ -82,13 +86,10 @@ class Table:
         return iter(self.to_dicts())
 
     def __getstate__(self):
-        return (self.table_key, self.columns, self.meta)
+        return (self.table_key, self.columns, self.meta, self.absent)
 
     def __setstate__(self, state):
-        key, columns, meta = state
-        object.__setattr__(self, "table_key", key)
-        object.__setattr__(self, "columns", columns)
-        object.__setattr__(self, "meta", meta)
+        self.table_key, self.columns, self.meta, self.absent = state
 
     def __dir__(self):
         return sorted(set(super().__dir__()) | set(self.columns))
@@ -117,7 +118,11 @@ class Table:
         """One dict per row, as the elements of the command line's JSON array (NaN as None)."""
         names = list(self.columns)
         lists = [_plain(self.columns[k]) for k in names]
-        return [dict(zip(names, row)) for row in zip(*lists)]
+        rows = [dict(zip(names, row)) for row in zip(*lists)]
+        for k, mask in self.absent.items():
+            for i in np.flatnonzero(mask):
+                del rows[i][k]
+        return rows
 
     def plot(self, **kw: Any):
         """A Campbell diagram of this table (``tirevib.plot.campbell``; needs matplotlib)."""

@@ -175,8 +175,12 @@ def monte_carlo(
 
 
 def _evaluate(fn: Callable[[Tyre], Any], base_toml: str, origin: str, keys: List[str], block: np.ndarray,
-              on_error: str) -> List[Any]:
+              on_error: str, worker: bool = False) -> List[Any]:
     """Evaluate fn on the variants of one chunk (runs in the worker)."""
+    if worker:
+        # One thread per worker process: N workers use N cores instead of N x cores threads.
+        # Read by the library's thread pool when it starts, i.e. at the worker's first call.
+        os.environ.setdefault("RAYON_NUM_THREADS", "1")
     base = Tyre.from_toml_text(base_toml, origin)
     out: List[Any] = []
     for row in block:
@@ -242,7 +246,9 @@ def run(
       "__main__":`` and ``fn`` must be importable or defined in ``__main__``);
     * ``client=``: a ``dask.distributed.Client`` (any cluster); ``fn`` travels by cloudpickle.
 
-    The variants go out in chunks of ``chunk_size`` (default: sized from the time of the first
+    Worker processes run the library with one thread each (``RAYON_NUM_THREADS=1`` unless the
+    environment sets it), so N workers keep N cores busy; the serial path uses the library's
+    own parallel sweeps on all cores. The variants go out in chunks of ``chunk_size`` (default: sized from the time of the first
     variant so that a task runs at least ``min_task_seconds``, with about four tasks per
     worker). ``fn`` returns a float, an array (all of one shape) or a dict of those; the result
     is a numpy array of shape (len(table), ...) or a dict of such arrays. ``on_error="nan"``
@@ -283,6 +289,7 @@ def run(
             [keys] * len(blocks),
             blocks,
             [on_error] * len(blocks),
+            [True] * len(blocks),
             pure=False,
         )
         parts = client.gather(futures)
@@ -301,6 +308,7 @@ def run(
                     [keys] * len(blocks),
                     blocks,
                     [on_error] * len(blocks),
+                    [True] * len(blocks),
                 )
             )
     results = list(first)
