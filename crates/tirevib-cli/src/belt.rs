@@ -8,7 +8,7 @@ use serde::Serialize;
 use std::f64::consts::TAU;
 use tirevib::belt::peaks::{find_peaks, Peak};
 use tirevib::belt::sweep::{self, deg, frequency_grid, impulse_response, truncation_change, Probe};
-use tirevib::belt::{solve, BeltModel, Direction, FrequencyContext};
+use tirevib::belt::{solve, BeltModel, Component, FrequencyContext};
 use tirevib::numerics::C64;
 use tirevib::output::{ensure_finite, render_rows, Format};
 use tirevib::progress::Progress;
@@ -52,11 +52,11 @@ pub struct ResponseArgs {
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub speed: f64,
     /// Direction of the point force.
-    #[arg(long, value_parser = choice::<Direction>(), default_value_t = Direction::Radial)]
-    pub force: Direction,
+    #[arg(long, value_parser = choice::<Component>(), default_value_t = Component::Radial)]
+    pub force: Component,
     /// Direction of the response (default: the force direction).
-    #[arg(long, value_parser = choice::<Direction>())]
-    pub response: Option<Direction>,
+    #[arg(long, value_parser = choice::<Component>())]
+    pub response: Option<Component>,
     /// Axial position of the force [m from the belt centre].
     #[arg(long = "force-at", default_value_t = 0.0, allow_hyphen_values = true)]
     pub force_at: f64,
@@ -362,11 +362,11 @@ fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
 
 /// UFF58 direction code of a force or response direction: axial +X, circumferential +Y,
 /// radial +Z.
-fn uff_direction(d: tirevib::belt::Direction) -> i32 {
+fn uff_direction(d: tirevib::belt::Component) -> i32 {
     match d {
-        tirevib::belt::Direction::Axial => 1,
-        tirevib::belt::Direction::Circumferential => 2,
-        tirevib::belt::Direction::Radial => 3,
+        tirevib::belt::Component::Axial => 1,
+        tirevib::belt::Component::Circumferential => 2,
+        tirevib::belt::Component::Radial => 3,
     }
 }
 

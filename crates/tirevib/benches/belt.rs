@@ -5,7 +5,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use std::time::Duration;
 use tirevib::belt::sweep::{frequency_grid, map, Probe};
-use tirevib::belt::{solve, BeltModel, Direction, FrequencyContext};
+use tirevib::belt::{solve, BeltModel, Component, FrequencyContext};
 
 fn model() -> BeltModel {
     let t = tirevib::tyre::preset("wrangler-fig13").unwrap().tyre;
@@ -15,9 +15,9 @@ fn model() -> BeltModel {
 fn bench(c: &mut Criterion) {
     let m = model();
     let probe = Probe {
-        force: Direction::Radial,
+        force: Component::Radial,
         force_at: 0.0,
-        response: Direction::Radial,
+        response: Component::Radial,
         response_at: 0.0,
     };
     let w = std::f64::consts::TAU * 450.0;
@@ -28,9 +28,9 @@ fn bench(c: &mut Criterion) {
         .warm_up_time(Duration::from_millis(500));
     g.bench_function("coupled_solve_n12_450hz", |b| {
         b.iter(|| {
-            solve(&m, &ctx, black_box(12), Direction::Radial, 0.0)
+            solve(&m, &ctx, black_box(12), Component::Radial, 0.0)
                 .unwrap()
-                .displacement(Direction::Radial, 0.0)
+                .displacement(Component::Radial, 0.0)
         })
     });
     let cf = m.coefficients(12.0, w);

@@ -41,7 +41,9 @@
 
 pub mod belt;
 pub mod error;
+pub mod grid;
 pub mod input;
+pub mod labels;
 pub mod numerics;
 pub mod output;
 pub mod progress;

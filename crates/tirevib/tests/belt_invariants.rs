@@ -3,7 +3,7 @@
 use num_complex::Complex64 as C64;
 use proptest::prelude::*;
 use std::f64::consts::TAU;
-use tirevib::belt::{solve, BeltModel, Direction, FrequencyContext, SidewallForm};
+use tirevib::belt::{solve, BeltModel, Component, FrequencyContext, SidewallForm};
 
 fn model(speed: f64) -> BeltModel {
     let t = tirevib::tyre::preset("wrangler-fig13").unwrap().tyre;
@@ -16,8 +16,8 @@ fn rel(a: C64, b: C64) -> f64 {
     (a - b).norm() / a.norm().max(b.norm())
 }
 
-fn dir(k: u8) -> Direction {
-    [Direction::Axial, Direction::Circumferential, Direction::Radial][k as usize % 3]
+fn dir(k: u8) -> Component {
+    [Component::Axial, Component::Circumferential, Component::Radial][k as usize % 3]
 }
 
 proptest! {
@@ -43,8 +43,8 @@ proptest! {
     fn speed_reversal_mirrors_n(f in 5.0f64..900.0, n in -20i64..=20, speed in 1.0f64..120.0, l1 in -0.1f64..0.1, l2 in -0.1f64..0.1) {
         let (mp, mm) = (model(speed), model(-speed));
         let (cp, cm) = (FrequencyContext::new(&mp, TAU * f).unwrap(), FrequencyContext::new(&mm, TAU * f).unwrap());
-        let a = solve(&mp, &cp, n, Direction::Radial, l1).unwrap().displacement(Direction::Radial, l2);
-        let b = solve(&mm, &cm, -n, Direction::Radial, l1).unwrap().displacement(Direction::Radial, l2);
+        let a = solve(&mp, &cp, n, Component::Radial, l1).unwrap().displacement(Component::Radial, l2);
+        let b = solve(&mm, &cm, -n, Component::Radial, l1).unwrap().displacement(Component::Radial, l2);
         prop_assert!(rel(a, b) < 1e-9, "{} vs {}", a, b);
     }
 }

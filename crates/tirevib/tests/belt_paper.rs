@@ -6,7 +6,7 @@ use std::f64::consts::TAU;
 use tirevib::belt::closed_form::bending_branch_frequency;
 use tirevib::belt::peaks::{find_peaks, Peak};
 use tirevib::belt::sweep::{frequency_grid, map, Probe};
-use tirevib::belt::{solve, BeltModel, BeltParams, Direction, FrequencyContext, SidewallForm, SidewallParams};
+use tirevib::belt::{solve, BeltModel, BeltParams, Component, FrequencyContext, SidewallForm, SidewallParams};
 
 fn preset(name: &str) -> (BeltParams, SidewallParams) {
     let t = tirevib::tyre::preset(name).unwrap().tyre;
@@ -27,7 +27,7 @@ fn fig10() -> (BeltParams, SidewallParams) {
     preset("wrangler-fig10")
 }
 
-fn central(dir: Direction) -> Probe {
+fn central(dir: Component) -> Probe {
     Probe {
         force: dir,
         force_at: 0.0,
@@ -65,7 +65,7 @@ fn n0_circumferential_peak_at_53_5_hz_with_eta_0_04() {
     let (b, s) = fig13();
     let m = BeltModel::new(&b, &s, 0.0).unwrap();
     let p = peak_in(
-        &peaks(&m, &central(Direction::Circumferential), 0, 150.0, 0.5),
+        &peaks(&m, &central(Component::Circumferential), 0, 150.0, 0.5),
         40.0,
         70.0,
     );
@@ -79,7 +79,7 @@ fn n0_circumferential_peak_at_53_5_hz_with_eta_0_04() {
 fn fig13_second_n0_peak_520_hz() {
     let (b, s) = fig13();
     let m = BeltModel::new(&b, &s, 0.0).unwrap();
-    let p = peak_in(&peaks(&m, &central(Direction::Radial), 0, 700.0, 1.0), 450.0, 650.0);
+    let p = peak_in(&peaks(&m, &central(Component::Radial), 0, 700.0, 1.0), 450.0, 650.0);
     assert!((p.f_hz - 520.0).abs() < 5.0, "{p:?}");
 }
 
@@ -89,11 +89,11 @@ fn fig13_second_n0_peak_520_hz() {
 fn n1_bounce_at_87_hz_with_rs_0_095() {
     let (b, s) = fig10();
     let m = BeltModel::new(&b, &s, 0.0).unwrap();
-    let p = peak_in(&peaks(&m, &central(Direction::Radial), 1, 150.0, 1.0), 60.0, 120.0);
+    let p = peak_in(&peaks(&m, &central(Component::Radial), 1, 150.0, 1.0), 60.0, 120.0);
     assert!((p.f_hz - 87.0).abs() < 1.0, "{p:?}");
     let (b, s) = fig9();
     let m = BeltModel::new(&b, &s, 0.0).unwrap();
-    let q = peak_in(&peaks(&m, &central(Direction::Radial), 1, 150.0, 1.0), 60.0, 120.0);
+    let q = peak_in(&peaks(&m, &central(Component::Radial), 1, 150.0, 1.0), 60.0, 120.0);
     assert!(q.f_hz > p.f_hz + 3.0, "R_s = 0.104 m: {q:?} vs {p:?}");
 }
 
@@ -102,7 +102,7 @@ fn n1_bounce_at_87_hz_with_rs_0_095() {
 fn fig9_breathing_376_hz_and_second_n0_peak_540_hz() {
     let (b, s) = fig9();
     let m = BeltModel::new(&b, &s, 0.0).unwrap();
-    let p = peaks(&m, &central(Direction::Radial), 0, 700.0, 1.0);
+    let p = peaks(&m, &central(Component::Radial), 0, 700.0, 1.0);
     let br = peak_in(&p, 300.0, 450.0);
     let second = peak_in(&p, 450.0, 650.0);
     assert!((br.f_hz - 376.0).abs() < 4.0, "{br:?}");
@@ -114,7 +114,7 @@ fn fig9_breathing_376_hz_and_second_n0_peak_540_hz() {
 fn fig13_n1_second_peak_450_hz() {
     let (b, s) = fig13();
     let m = BeltModel::new(&b, &s, 0.0).unwrap();
-    let p = peak_in(&peaks(&m, &central(Direction::Radial), 1, 600.0, 1.0), 400.0, 500.0);
+    let p = peak_in(&peaks(&m, &central(Component::Radial), 1, 600.0, 1.0), 400.0, 500.0);
     assert!((p.f_hz - 450.0).abs() < 5.0, "{p:?}");
 }
 
@@ -129,7 +129,7 @@ fn bending_branch_approaches_flat_plate_eq_75() {
     let mut last = f64::INFINITY;
     for n in [12u32, 16, 20] {
         let f75 = eq75(n);
-        let p = peaks(&m, &central(Direction::Radial), n as i64, 1.25 * f75, 1.0);
+        let p = peaks(&m, &central(Component::Radial), n as i64, 1.25 * f75, 1.0);
         let first = p.first().expect("a bending peak");
         let excess = first.f_hz / f75 - 1.0;
         assert!(
@@ -182,17 +182,17 @@ fn n0_circumferential_response_equals_closed_form() {
                 let wr = l0 * r0p - l0p * r0;
                 let c = -1.0 / (r * b34 * wr);
                 let exact = if lr <= ld { c * vl(lr).0 * r0 } else { c * l0 * vr(lr).0 };
-                let got = solve(&m, &ctx, 0, Direction::Circumferential, ld)
+                let got = solve(&m, &ctx, 0, Component::Circumferential, ld)
                     .unwrap()
-                    .displacement(Direction::Circumferential, lr);
+                    .displacement(Component::Circumferential, lr);
                 assert!(
                     (got - exact).norm() < 1e-10 * exact.norm(),
                     "{form:?} f={f} ld={ld} lr={lr}: {got} vs {exact}"
                 );
                 // No radial or axial motion at n = 0 from a circumferential force.
-                let w_r = solve(&m, &ctx, 0, Direction::Circumferential, ld)
+                let w_r = solve(&m, &ctx, 0, Component::Circumferential, ld)
                     .unwrap()
-                    .displacement(Direction::Radial, lr);
+                    .displacement(Component::Radial, lr);
                 assert!(w_r.norm() < 1e-12 * exact.norm());
             }
         }
@@ -208,8 +208,8 @@ fn rotation_splits_the_bounce_like_a_rotating_ring() {
     b.circumferential_tension = None;
     let speed = 50.0;
     let m = BeltModel::new(&b, &s, speed).unwrap();
-    let fwd = peak_in(&peaks(&m, &central(Direction::Radial), -1, 150.0, 1.0), 60.0, 120.0);
-    let bwd = peak_in(&peaks(&m, &central(Direction::Radial), 1, 150.0, 1.0), 60.0, 120.0);
+    let fwd = peak_in(&peaks(&m, &central(Component::Radial), -1, 150.0, 1.0), 60.0, 120.0);
+    let bwd = peak_in(&peaks(&m, &central(Component::Radial), 1, 150.0, 1.0), 60.0, 120.0);
     let split = bwd.f_hz - fwd.f_hz;
     let ring = speed / std::f64::consts::PI;
     assert!(

@@ -40,7 +40,7 @@ fn compare(p: &ShellParams, n: u32, speed: f64, fmax: f64) -> (usize, usize, f64
     let mut worst = 0.0f64;
     for symmetric in [true, false] {
         let mut r: Vec<f64> = Vec::new();
-        for m in ritz_modes.iter().filter(|m| m.symmetric == symmetric) {
+        for m in ritz_modes.iter().filter(|m| m.parity.is_symmetric() == symmetric) {
             if m.omega_im_rad_s.abs() > 1e-6 * m.omega_rad_s.abs().max(1.0) {
                 complex += 1;
                 continue;

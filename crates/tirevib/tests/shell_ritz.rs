@@ -3,6 +3,7 @@
 
 use std::f64::consts::PI;
 use tirevib::shell::ritz::{omegas_at_order, spectra, spectrum, RitzMode, RitzOptions};
+use tirevib::shell::Parity;
 use tirevib::shell::{EdgeConditions, ShellParams};
 
 /// Table 2 of the paper (preset `shell-example`).
@@ -22,7 +23,7 @@ fn opts() -> RitzOptions {
 fn positive(modes: &[RitzMode], symmetric: bool) -> Vec<f64> {
     let mut f: Vec<f64> = modes
         .iter()
-        .filter(|m| m.symmetric == symmetric && !m.rigid && m.omega_rad_s > 0.0)
+        .filter(|m| m.parity.is_symmetric() == symmetric && !m.rigid && m.omega_rad_s > 0.0)
         .map(|m| m.f_hz)
         .collect();
     f.sort_by(f64::total_cmp);
@@ -44,11 +45,11 @@ fn paper_love_n9_and_rayleigh_n16_at_rest() {
 #[test]
 fn converges_with_order_to_1e7_on_the_example_shell() {
     // The error of the Love n = 9 mode against a high-degree reference falls geometrically.
-    let reference = omegas_at_order(&example(), 9, 0.0, 600.0, 60, false).unwrap();
+    let reference = omegas_at_order(&example(), 9, 0.0, 600.0, 60, Parity::Antisymmetric).unwrap();
     let love_ref = reference.iter().copied().find(|w| *w > 0.0).unwrap();
     let mut errs = Vec::new();
     for order in [8, 12, 16, 20, 24] {
-        let w = omegas_at_order(&example(), 9, 0.0, 600.0, order, false).unwrap();
+        let w = omegas_at_order(&example(), 9, 0.0, 600.0, order, Parity::Antisymmetric).unwrap();
         let love = w.iter().copied().find(|w| *w > 0.0).unwrap();
         // Ritz values of the self-adjoint problem are upper bounds.
         assert!(love >= love_ref * (1.0 - 1e-13), "order {order}");
@@ -79,13 +80,13 @@ fn convergence_check(all: &[RitzMode], n: u32, speed: f64) {
             let got: Vec<f64> = {
                 let mut v: Vec<f64> = modes
                     .iter()
-                    .filter(|m| m.symmetric == sym && m.omega_rad_s.abs() > 1e-3)
+                    .filter(|m| m.parity.is_symmetric() == sym && m.omega_rad_s.abs() > 1e-3)
                     .map(|m| m.omega_rad_s)
                     .collect();
                 v.sort_by(f64::total_cmp);
                 v
             };
-            let want: Vec<f64> = omegas_at_order(&example(), n, speed, 1500.0, 60, sym)
+            let want: Vec<f64> = omegas_at_order(&example(), n, speed, 1500.0, 60, Parity::from_symmetric(sym))
                 .unwrap()
                 .into_iter()
                 .filter(|w| w.abs() > 1e-3)
@@ -105,12 +106,12 @@ fn rest_spectra_are_symmetric_in_omega_and_rigid_modes_are_flagged() {
         for sym in [true, false] {
             let mut pos: Vec<f64> = modes
                 .iter()
-                .filter(|m| m.symmetric == sym && !m.rigid && m.omega_rad_s > 0.0)
+                .filter(|m| m.parity.is_symmetric() == sym && !m.rigid && m.omega_rad_s > 0.0)
                 .map(|m| m.omega_rad_s)
                 .collect();
             let mut neg: Vec<f64> = modes
                 .iter()
-                .filter(|m| m.symmetric == sym && !m.rigid && m.omega_rad_s < 0.0)
+                .filter(|m| m.parity.is_symmetric() == sym && !m.rigid && m.omega_rad_s < 0.0)
                 .map(|m| -m.omega_rad_s)
                 .collect();
             pos.sort_by(f64::total_cmp);
@@ -124,11 +125,14 @@ fn rest_spectra_are_symmetric_in_omega_and_rigid_modes_are_flagged() {
         let rigid: Vec<&RitzMode> = modes.iter().filter(|m| m.rigid).collect();
         match n {
             // Torsion (V = const, symmetric class) and axial translation (U = const).
-            0 => assert_eq!(rigid.iter().map(|m| m.symmetric).collect::<Vec<_>>(), [true, false]),
+            0 => assert_eq!(
+                rigid.iter().map(|m| m.parity.is_symmetric()).collect::<Vec<_>>(),
+                [true, false]
+            ),
             // Transverse translation. The tilt is not free in this Love-type model: Eq (29)
             // gives it T_xφ = βK/a ≠ 0, a 2.33 Hz antisymmetric mode.
             1 => {
-                assert!(rigid.len() == 1 && rigid[0].symmetric);
+                assert!(rigid.len() == 1 && rigid[0].parity.is_symmetric());
                 let tilt = positive(&modes, false)[0];
                 assert!((tilt - 2.3259).abs() < 1e-3, "{tilt}");
             }
@@ -149,16 +153,16 @@ fn rotation_splits_forward_and_backward_and_keeps_space_fixed_translation() {
         .iter()
         .find(|m| (m.omega_rad_s - speed).abs() < 1e-9 * speed)
         .unwrap();
-    assert!(fixed.symmetric && fixed.multiplicity == 2 && fixed.rigid && fixed.f_fixed_hz < 1e-6);
+    assert!(fixed.parity.is_symmetric() && fixed.multiplicity == 2 && fixed.rigid && fixed.f_fixed_hz < 1e-6);
     // n = 2: forward (ω < 0) and backward branches differ.
     let modes = spectrum(&example(), 2, speed, 1500.0, &opts()).unwrap();
     let fwd = modes
         .iter()
-        .filter(|m| m.omega_rad_s < 0.0 && m.symmetric)
+        .filter(|m| m.omega_rad_s < 0.0 && m.parity.is_symmetric())
         .map(|m| -m.omega_rad_s);
     let bwd = modes
         .iter()
-        .filter(|m| m.omega_rad_s > 0.0 && m.symmetric)
+        .filter(|m| m.omega_rad_s > 0.0 && m.parity.is_symmetric())
         .map(|m| m.omega_rad_s);
     let f0 = fwd.fold(f64::INFINITY, f64::min);
     let b0 = bwd.fold(f64::INFINITY, f64::min);
@@ -176,7 +180,7 @@ fn natural_equals_paper_without_pretension() {
         let b = spectrum(&q, n, 120.0, 400.0, &opts()).unwrap();
         assert_eq!(a.len(), b.len());
         for (x, y) in a.iter().zip(&b) {
-            assert_eq!(x.symmetric, y.symmetric);
+            assert_eq!(x.parity.is_symmetric(), y.parity.is_symmetric());
             assert!((x.omega_rad_s - y.omega_rad_s).abs() <= 1e-12 * x.omega_rad_s.abs().max(1.0));
         }
     }
@@ -391,7 +395,7 @@ mod invariants {
                 prop_assert_eq!(m.omega_im_rad_s, 0.0);
                 prop_assert!(m.residual < 1e-10, "{:?}", m);
                 let paired = modes.iter().any(|o| {
-                    o.symmetric == m.symmetric
+                    o.parity.is_symmetric() == m.parity.is_symmetric()
                         && (o.omega_rad_s + m.omega_rad_s).abs() <= 1e-9 * m.f_hz.max(1e-3)
                 });
                 prop_assert!(paired || m.rigid, "{:?}", m);

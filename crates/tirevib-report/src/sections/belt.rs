@@ -11,7 +11,7 @@ use serde::Serialize;
 use std::f64::consts::TAU;
 use tirevib::belt::closed_form::{self, bending_branch_frequency, AzimuthalResponse, ReportOptions, SidewallAngles};
 use tirevib::belt::sweep::{self, Probe};
-use tirevib::belt::{BeltModel, Direction};
+use tirevib::belt::{BeltModel, Component};
 use tirevib::belt::{BeltParams, SidewallParams};
 use tirevib::numerics::C64;
 use tirevib::output::uff::Ordinate;
@@ -326,9 +326,9 @@ fn azimuthal_mobility(tyre: &Tyre, b: &BeltParams, s: &SidewallParams, ctx: &mut
 
 /// A radial point force at the belt centre, radial response at the belt centre.
 const RADIAL_CENTRE: Probe = Probe {
-    force: Direction::Radial,
+    force: Component::Radial,
     force_at: 0.0,
-    response: Direction::Radial,
+    response: Component::Radial,
     response_at: 0.0,
 };
 /// Highest order of the map and of the θ synthesis.

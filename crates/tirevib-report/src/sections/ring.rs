@@ -225,13 +225,6 @@ fn critical_table(p: &RingParams, ctx: &mut Ctx) -> crate::Result<Block> {
     ))
 }
 
-fn dir_name(d: Direction) -> String {
-    match d {
-        Direction::Forward => "forward".into(),
-        Direction::Backward => "backward".into(),
-    }
-}
-
 /// The inextensible modes at a representative speed (half the Campbell range, rounded).
 #[allow(clippy::type_complexity)]
 fn speed_table(
@@ -254,10 +247,10 @@ fn speed_table(
         .map(|m| {
             vec![
                 m.n.to_string(),
-                dir_name(m.direction),
+                m.direction.to_string(),
                 fmt_num(m.f_rotating_hz),
                 fmt_num(m.f_fixed_hz),
-                dir_name(m.direction_fixed),
+                m.direction_fixed.to_string(),
             ]
         })
         .collect();

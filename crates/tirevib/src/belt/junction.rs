@@ -17,10 +17,10 @@ use super::sidewall::M2;
 use crate::numerics::C64;
 use serde::{Deserialize, Serialize};
 
-/// Direction of a point force or of a response component.
+/// Component (direction) of a point force or of a response displacement.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
-pub enum Direction {
+pub enum Component {
     /// û, along the axis (l).
     Axial,
     /// v̂, along the circumference (θ).
@@ -29,32 +29,23 @@ pub enum Direction {
     Radial,
 }
 
-crate::input::named!(Direction { "axial" => Axial, "circumferential" => Circumferential, "radial" => Radial });
+crate::input::named!(Component { "axial" => Axial, "circumferential" => Circumferential, "radial" => Radial });
 
-impl Direction {
+impl Component {
     /// Index of the displacement in ĝ (Eq 27).
     pub fn index(self) -> usize {
         match self {
-            Direction::Axial => 0,
-            Direction::Circumferential => 2,
-            Direction::Radial => 4,
+            Component::Axial => 0,
+            Component::Circumferential => 2,
+            Component::Radial => 4,
         }
     }
 
     /// Parity under the mirror θ → −θ (v̂ changes sign).
     pub fn parity(self) -> f64 {
         match self {
-            Direction::Circumferential => -1.0,
+            Component::Circumferential => -1.0,
             _ => 1.0,
-        }
-    }
-
-    /// Lower-case name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Direction::Axial => "axial",
-            Direction::Circumferential => "circumferential",
-            Direction::Radial => "radial",
         }
     }
 }
@@ -62,17 +53,17 @@ impl Direction {
 /// The jump Δĝ = ĝ(l_d⁺) − ĝ(l_d⁻) of a unit point force, from B Δĝ = −e_k/R (Eq 57):
 /// axial Δû′ = −1/(R a11); circumferential Δv̂′ = −1/(R B34) with Δŵ‴ = B54 Δv̂′/b11
 /// (B54 = −A37); radial Δŵ‴ = 1/(R b11).
-pub fn load_jump(c: &Coefficients, belt: &BeltConstants, dir: Direction) -> [C64; 8] {
+pub fn load_jump(c: &Coefficients, belt: &BeltConstants, dir: Component) -> [C64; 8] {
     let z = C64::new(0.0, 0.0);
     let r = belt.radius;
     let mut d = [z; 8];
     match dir {
-        Direction::Axial => d[1] = -1.0 / (r * c.b12),
-        Direction::Circumferential => {
+        Component::Axial => d[1] = -1.0 / (r * c.b12),
+        Component::Circumferential => {
             d[3] = -1.0 / (r * c.b34);
             d[7] = -c.a37 * d[3] / belt.b11;
         }
-        Direction::Radial => d[7] = 1.0 / (r * belt.b11),
+        Component::Radial => d[7] = 1.0 / (r * belt.b11),
     }
     d
 }

@@ -38,7 +38,7 @@ pub mod sidewall;
 pub mod sweep;
 pub mod transfer;
 
-pub use junction::Direction;
+pub use junction::Component;
 pub use model::BeltModel;
 pub use params::{BeltParams, SidewallForm, SidewallParams};
 pub use response::{solve, FrequencyContext, Solution};

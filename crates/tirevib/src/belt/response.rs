@@ -17,7 +17,7 @@
 
 #![allow(clippy::needless_range_loop)] // index-heavy small dense numerics
 
-use super::junction::{edge_rows, load_jump, Direction};
+use super::junction::{edge_rows, load_jump, Component};
 use super::model::BeltModel;
 use super::modes::{modes, Modes};
 use super::sidewall::{junction_stiffness, sidewall_stiffness, M2};
@@ -95,7 +95,7 @@ impl Solution {
     }
 
     /// One displacement component at l: the receptance ĝ (m/N, transform of Eq 25).
-    pub fn displacement(&self, dir: Direction, l: f64) -> C64 {
+    pub fn displacement(&self, dir: Component, l: f64) -> C64 {
         self.state(l)[dir.index()]
     }
 }
@@ -119,7 +119,7 @@ pub fn solve(
     model: &BeltModel,
     ctx: &FrequencyContext,
     n: i64,
-    force: Direction,
+    force: Component,
     l_d: f64,
 ) -> Result<Solution, BeltError> {
     check_position(model, "force position", l_d)?;
@@ -189,7 +189,7 @@ mod tests {
                 for f in [20.0, 87.0, 250.0] {
                     let ctx = FrequencyContext::new(&m, TAU * f).unwrap();
                     for n in [0i64, 1, -2, 5, 12] {
-                        for force in [Direction::Radial, Direction::Circumferential, Direction::Axial] {
+                        for force in [Component::Radial, Component::Circumferential, Component::Axial] {
                             for (ld, lr) in [(0.0, 0.0), (0.06, -0.03), (-0.02, 0.09)] {
                                 let sol = solve(&m, &ctx, n, force, ld).unwrap();
                                 let g = sol.state(lr);
@@ -225,12 +225,12 @@ mod tests {
             for f in [40.0, 87.0, 200.0, 450.0, 800.0] {
                 let ctx = FrequencyContext::new(&m, TAU * f).unwrap();
                 for n in [0i64, 1, 3, 8] {
-                    let a = solve(&m, &ctx, n, Direction::Radial, l1)
+                    let a = solve(&m, &ctx, n, Component::Radial, l1)
                         .unwrap()
-                        .displacement(Direction::Radial, l2);
-                    let bb = solve(&m, &ctx, n, Direction::Radial, l2)
+                        .displacement(Component::Radial, l2);
+                    let bb = solve(&m, &ctx, n, Component::Radial, l2)
                         .unwrap()
-                        .displacement(Direction::Radial, l1);
+                        .displacement(Component::Radial, l1);
                     match form {
                         SidewallForm::Consistent => assert!(rel(a, bb) < 1e-8, "f={f} n={n}: {a} vs {bb}"),
                         SidewallForm::Paper => paper_worst = paper_worst.max(rel(a, bb)),
@@ -238,12 +238,12 @@ mod tests {
                     // Cross-direction reciprocity: radial response to an axial force equals the
                     // axial response to a radial force at mirrored n.
                     if form == SidewallForm::Consistent {
-                        let ra = solve(&m, &ctx, n, Direction::Axial, l1)
+                        let ra = solve(&m, &ctx, n, Component::Axial, l1)
                             .unwrap()
-                            .displacement(Direction::Radial, l2);
-                        let ar = solve(&m, &ctx, -n, Direction::Radial, l2)
+                            .displacement(Component::Radial, l2);
+                        let ar = solve(&m, &ctx, -n, Component::Radial, l2)
                             .unwrap()
-                            .displacement(Direction::Axial, l1);
+                            .displacement(Component::Axial, l1);
                         assert!(rel(ra, ar) < 1e-8, "axial/radial f={f} n={n}: {ra} vs {ar}");
                     }
                 }
@@ -271,9 +271,9 @@ mod tests {
             );
             for n in [1i64, 4, 15] {
                 for (fd, rd) in [
-                    (Direction::Radial, Direction::Radial),
-                    (Direction::Radial, Direction::Circumferential),
-                    (Direction::Circumferential, Direction::Circumferential),
+                    (Component::Radial, Component::Radial),
+                    (Component::Radial, Component::Circumferential),
+                    (Component::Circumferential, Component::Circumferential),
                 ] {
                     let par = fd.parity() * rd.parity();
                     let a = solve(&m0, &c0, n, fd, 0.03).unwrap().displacement(rd, -0.05);

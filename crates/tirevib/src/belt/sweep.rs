@@ -6,7 +6,7 @@
 //! stiffness is computed once per frequency and shared by all n; frequencies run in parallel
 //! (rayon).
 
-use super::junction::Direction;
+use super::junction::Component;
 use super::response::{check_position, solve, FrequencyContext};
 use super::{BeltError, BeltModel};
 use crate::numerics::C64;
@@ -18,9 +18,9 @@ use std::f64::consts::{PI, TAU};
 /// A force (direction, axial position) and a response (direction, axial position).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Probe {
-    pub force: Direction,
+    pub force: Component,
     pub force_at: f64,
-    pub response: Direction,
+    pub response: Component,
     pub response_at: f64,
 }
 
@@ -181,7 +181,7 @@ pub fn deg(theta_deg: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::belt::Direction;
+    use crate::belt::Component;
 
     #[test]
     fn impulse_of_a_single_oscillator_mobility() {
@@ -218,8 +218,8 @@ mod tests {
         let f = [35.0, 240.0];
         let th = [0.3, 2.0];
         for (fd, rd) in [
-            (Direction::Radial, Direction::Radial),
-            (Direction::Radial, Direction::Circumferential),
+            (Component::Radial, Component::Radial),
+            (Component::Radial, Component::Circumferential),
         ] {
             let p = Probe {
                 force: fd,

@@ -7,7 +7,7 @@
 
 #![allow(clippy::needless_range_loop)] // index-heavy small dense numerics
 
-use super::junction::{edge_rows, load_jump, Direction};
+use super::junction::{edge_rows, load_jump, Component};
 use super::model::{BeltModel, Coefficients};
 use super::sidewall::{junction_stiffness, transfer_stiffness};
 use super::BeltError;
@@ -49,7 +49,7 @@ pub fn transfer_state(
     model: &BeltModel,
     omega: f64,
     n: i64,
-    force: Direction,
+    force: Component,
     l_d: f64,
     l_r: f64,
 ) -> Result<[C64; 8], BeltError> {

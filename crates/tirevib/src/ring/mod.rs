@@ -17,6 +17,7 @@ pub mod extensible;
 pub mod inextensible;
 mod params;
 
+pub use crate::labels::Direction;
 pub use params::RingParams;
 
 use crate::numerics::NumericsError;
@@ -59,14 +60,6 @@ pub enum RingModel {
 }
 
 crate::input::named!(RingModel { "inextensible" => Inextensible, "extensible" => Extensible, "both" => Both });
-
-/// Travel direction of a wave relative to the rotation sense (+θ for Ω > 0).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Direction {
-    Forward,
-    Backward,
-}
 
 /// One travelling-wave mode of the ring at one speed: a row of `tirevib ring modes`.
 #[derive(Debug, Clone, Serialize, PartialEq)]

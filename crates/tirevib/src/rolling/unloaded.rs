@@ -14,16 +14,7 @@
 //! (X = const, a rigid rotation of the tread) is a standing mode.
 
 use super::RollingParams;
-use serde::Serialize;
-
-/// Direction of an unloaded travelling wave relative to the rotation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Direction {
-    Forward,
-    Backward,
-    Standing,
-}
+pub use crate::labels::Direction;
 
 /// One unloaded mode.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -72,13 +63,7 @@ pub fn modes(p: &RollingParams, speed: f64, omega_max: f64) -> Vec<UnloadedMode>
             continue;
         }
         // hi > 0 travels towards −α, lo < 0 towards +α.
-        let towards_plus = |plus: bool| {
-            if (speed >= 0.0) == plus {
-                Direction::Forward
-            } else {
-                Direction::Backward
-            }
-        };
+        let towards_plus = |plus: bool| Direction::of_travel(plus, speed);
         let mut any = false;
         for (w, plus) in [(hi, false), (-lo, true)] {
             if w > 0.0 && w <= omega_max {

@@ -48,6 +48,7 @@ pub mod shape;
 mod spectrum;
 pub mod verify;
 
+pub use crate::labels::{Direction, Parity};
 pub use campbell::{campbell, CampbellPoint};
 pub use params::{EdgeConditions, ShellParams};
 pub use shape::{EnergyShares, FieldPoint, ModeShape, ShapePoint};
@@ -97,27 +98,6 @@ pub enum ShellError {
     #[error("shell: {0}")]
     Numerics(#[from] NumericsError),
 }
-
-/// Symmetric (W, V even, U odd in x) or antisymmetric modes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Parity {
-    Symmetric,
-    Antisymmetric,
-}
-
-crate::input::named!(Parity { "symmetric" => Symmetric, "antisymmetric" => Antisymmetric });
-
-/// Travel direction relative to the rotation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Direction {
-    Forward,
-    Backward,
-    Standing,
-}
-
-crate::input::named!(Direction { "forward" => Forward, "backward" => Backward, "standing" => Standing });
 
 /// Character of a mode from its kinetic energy shares (see the README): in-plane when the
 /// axial and tangential motion not tied to w by the inextensional relation |V| = |W|/n

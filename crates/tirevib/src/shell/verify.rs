@@ -111,9 +111,8 @@ pub fn verify(
         let r = ritz::spectrum(p, n, speed, fmax_hz, &RitzOptions::default())
             .map_err(|e| ShellError::Verify { message: e.to_string() })?;
         for parity in [Parity::Symmetric, Parity::Antisymmetric] {
-            let sym = parity == Parity::Symmetric;
             let mut rw: Vec<f64> = Vec::new();
-            for m in r.iter().filter(|m| m.symmetric == sym) {
+            for m in r.iter().filter(|m| m.parity == parity) {
                 if m.omega_im_rad_s.abs() > 1e-6 * m.omega_rad_s.abs().max(1.0) {
                     out.complex_ritz += 1;
                     // One refinement per conjugate pair (and per ±ω_r of an even problem).

@@ -9,18 +9,10 @@
 //! assembled separately. Integrals by Gauss–Legendre quadrature, exact for these polynomials.
 
 use super::energy::{Nondim, IU, IU1, IV, IV1, IW, IW1, IW2, NS};
+use crate::labels::Parity;
 use crate::numerics::legendre::{antiderivative, eval_series, gauss_legendre, legendre_table};
 use crate::numerics::C64;
 use faer::Mat;
-
-/// The two decoupled parity classes of a shell with identical free edges.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Parity {
-    /// W and V even in x, U odd.
-    Symmetric,
-    /// W and V odd in x, U even.
-    Antisymmetric,
-}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Field {

@@ -44,9 +44,10 @@ pub mod discretise;
 pub mod energy;
 
 use crate::input::InputError;
+pub use crate::labels::Parity;
 use crate::numerics::C64;
 use crate::shell::ShellParams;
-use discretise::{assemble, Parity, System};
+use discretise::{assemble, System};
 use energy::Nondim;
 use faer::linalg::solvers::Solve;
 use faer::{Mat, Side};
@@ -93,8 +94,8 @@ pub struct RitzMode {
     pub f_hz: f64,
     /// |ω − nΩ|/2π in Hz (space-fixed frame, φ_fixed = φ + Ωt).
     pub f_fixed_hz: f64,
-    /// Parity class: W and V even in x (U odd).
-    pub symmetric: bool,
+    /// Parity class (symmetric: W and V even in x, U odd).
+    pub parity: Parity,
     /// Rigid-body motion: no strain energy, at ω = 0 or (rotating) at ω = nΩ, fixed in space.
     pub rigid: bool,
     /// Algebraic multiplicity: a defective multiple eigenvalue (a rigid-body zero, or the
@@ -204,7 +205,7 @@ pub fn spectra(
 }
 
 /// The eigenvalues at one fixed polynomial degree, without the convergence check: signed
-/// ω \[rad/s\] (real parts) of the parity class (`symmetric`: W, V even) with |ω| ≤ 2π·fmax,
+/// ω \[rad/s\] (real parts) of one parity class with |ω| ≤ 2π·fmax,
 /// sorted. For convergence studies; [`spectrum`] is the verified entry point.
 pub fn omegas_at_order(
     p: &ShellParams,
@@ -212,7 +213,7 @@ pub fn omegas_at_order(
     speed_rad_s: f64,
     fmax_hz: f64,
     order: usize,
-    symmetric: bool,
+    parity: Parity,
 ) -> Result<Vec<f64>, RitzError> {
     let opts = RitzOptions {
         order,
@@ -223,11 +224,6 @@ pub fn omegas_at_order(
     check_inputs(p, speed_rad_s, fmax_hz, &opts)?;
     let nd = Nondim::new(p, speed_rad_s);
     let wmax = 2.0 * PI * fmax_hz / nd.omega_scale;
-    let parity = if symmetric {
-        Parity::Symmetric
-    } else {
-        Parity::Antisymmetric
-    };
     let mut w: Vec<f64> = solve_class(&nd, n, order, parity, wmax)?
         .iter()
         .map(|e| e.w.re * nd.omega_scale)
@@ -410,7 +406,7 @@ fn modes(nd: &Nondim, n: u32, parity: Parity, wmax: f64, lo: &[Eig], hi: &[Eig],
                 omega_im_rad_s: w.im,
                 f_hz: w.norm() / (2.0 * PI),
                 f_fixed_hz: (w - n as f64 * nd.speed * nd.omega_scale).norm() / (2.0 * PI),
-                symmetric: parity == Parity::Symmetric,
+                parity,
                 rigid,
                 multiplicity: e.multiplicity,
                 mass_share_u: e.shares[0],
