@@ -10,7 +10,7 @@ use tirevib::belt::peaks::{find_peaks, Peak};
 use tirevib::belt::sweep::{self, deg, frequency_grid, impulse_response, truncation_change, Probe};
 use tirevib::belt::{solve, BeltModel, Component, FrequencyContext};
 use tirevib::numerics::C64;
-use tirevib::output::{ensure_finite, render_rows, Format};
+use tirevib::output::{render_json, render_rows, Format};
 use tirevib::progress::Progress;
 use tirevib::tyre::InputError;
 
@@ -185,8 +185,7 @@ fn merge(mut base: serde_json::Value, extra: serde_json::Value) -> serde_json::V
 }
 
 fn json_text(v: &serde_json::Value) -> crate::Result<String> {
-    ensure_finite(v)?;
-    Ok(serde_json::to_string_pretty(v).map_err(|e| tirevib::Error::Output(e.to_string()))? + "\n")
+    Ok(render_json(v)?)
 }
 
 #[derive(Serialize)]

@@ -1,7 +1,7 @@
 //! `tirevib belt closed-form`: every closed form of the belt paper for one tyre, and the
 //! inversions of the user's measurements (parameter identification).
 
-use super::common::{parse_f64_list, parse_int_list, OutputArgs, TyreArgs};
+use super::common::{parse_f64_list, parse_int_list, read_file, OutputArgs, TyreArgs};
 use crate::common::emit;
 use clap::Args;
 use std::path::PathBuf;
@@ -81,7 +81,10 @@ fn options(a: &ClosedFormArgs) -> crate::Result<ReportOptions> {
         })
         .collect::<Result<Vec<_>, _>>()?;
     let thickness = match &a.thickness_csv {
-        Some(p) => ThicknessTable::from_file(p)?,
+        Some(p) => {
+            let text = read_file(p, "cannot read thickness table")?;
+            ThicknessTable::from_csv(&text, &p.display().to_string())?
+        }
         None => ThicknessTable::wrangler_table2(),
     };
     Ok(ReportOptions {

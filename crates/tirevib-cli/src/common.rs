@@ -40,6 +40,19 @@ pub fn emit(text: &str, out: Option<&std::path::Path>) -> crate::Result<()> {
     Ok(tirevib::output::emit(text, out)?)
 }
 
+/// The text of a file the user named; `action` says what it is for the error message
+/// ("cannot read frequencies file").
+pub fn read_file(path: &std::path::Path, action: &'static str) -> crate::Result<String> {
+    std::fs::read_to_string(path).map_err(|source| {
+        tirevib::Error::Io {
+            action,
+            path: path.to_path_buf(),
+            source,
+        }
+        .into()
+    })
+}
+
 /// `--format` and `--out`.
 #[derive(Debug, Clone, Args)]
 pub struct OutputArgs {

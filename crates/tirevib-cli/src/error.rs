@@ -30,7 +30,8 @@ via_model_error!(
     tirevib::shell::ShellError,
     tirevib::belt::BeltError,
     tirevib::rolling::RollingError,
-    tirevib::output::uff::UffError
+    tirevib::output::uff::UffError,
+    tirevib::output::OutputError
 );
 
 /// Shorthand for results of the command line.

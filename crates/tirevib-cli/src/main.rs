@@ -72,7 +72,10 @@ fn presets(a: &PresetsArgs) -> crate::Result<()> {
     let mut rows = Vec::new();
     for name in tirevib::tyre::preset_names() {
         let p = tirevib::tyre::preset(name)?;
-        let t: toml::Table = toml::from_str(p.toml).map_err(|e| tirevib::Error::Output(e.to_string()))?;
+        let t: toml::Table = toml::from_str(p.toml).map_err(|e| tirevib::input::InputError::Parse {
+            origin: format!("preset {name}"),
+            message: e.to_string(),
+        })?;
         let sections: Vec<&str> = t
             .iter()
             .filter(|(_, v)| v.is_table())

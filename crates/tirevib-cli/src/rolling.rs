@@ -1,12 +1,12 @@
 //! `tirevib rolling …`
 
-use super::common::{check_each, choice, parse_f64_list, parse_range, OutputArgs, TyreArgs};
+use super::common::{check_each, choice, parse_f64_list, parse_range, read_file, OutputArgs, TyreArgs};
 use crate::common::emit;
 use clap::{Args, Subcommand};
 use serde::Serialize;
 use std::f64::consts::PI;
 use std::path::PathBuf;
-use tirevib::output::{ensure_finite, render_rows, Format};
+use tirevib::output::{ensure_finite, render_json, render_rows, Format};
 use tirevib::rolling::unloaded::{self, Direction};
 use tirevib::rolling::{campbell, frequency, identify, quartic, shape, special, RollingParams};
 use tirevib::tyre::InputError;
@@ -245,8 +245,7 @@ fn special_point(a: &SpecialArgs) -> crate::Result<()> {
                     "mode_exists": false,
                 })).collect::<Vec<_>>(),
             });
-            ensure_finite(&v)?;
-            serde_json::to_string_pretty(&v).map_err(|e| tirevib::Error::Output(e.to_string()))? + "\n"
+            render_json(&v)?
         }
         f => {
             let row = s.row(p);
@@ -284,8 +283,7 @@ fn discriminant(a: &DiscriminantArgs) -> crate::Result<()> {
                 "zeros_hz": rows.iter().map(|r| r.f_hz).collect::<Vec<_>>(),
                 "coefficients_d0_to_d10": quartic::discriminant_coefficients(p, a.speed),
             });
-            ensure_finite(&v)?;
-            serde_json::to_string_pretty(&v).map_err(|e| tirevib::Error::Output(e.to_string()))? + "\n"
+            render_json(&v)?
         }
         f => render_rows(&rows, "zeros", None, f)?,
     };
@@ -353,11 +351,7 @@ fn identify_cmd(a: &IdentifyArgs) -> crate::Result<()> {
         }
         None => a.tyre.load(DEFAULT_PRESET)?.rolling().map(RollingParams::rho_r3)?,
     };
-    let text = std::fs::read_to_string(&a.frequencies).map_err(|source| tirevib::Error::Io {
-        action: "cannot read frequencies file",
-        path: a.frequencies.clone(),
-        source,
-    })?;
+    let text = read_file(&a.frequencies, "cannot read frequencies file")?;
     let data = identify::parse_csv(&text, &a.frequencies.display().to_string())?;
     let id = identify::identify(&data, rho_r3)?;
     let extra = serde_json::json!({

@@ -55,7 +55,8 @@ via_model_error!(
     tirevib::shell::ShellError,
     tirevib::belt::BeltError,
     tirevib::rolling::RollingError,
-    tirevib::output::uff::UffError
+    tirevib::output::uff::UffError,
+    tirevib::output::OutputError
 );
 
 /// Shorthand for results of the report.
@@ -195,7 +196,7 @@ impl Ctx {
             }
             csv.push('\n');
         }
-        let text = serde_json::to_string(&json).map_err(|e| tirevib::Error::Output(e.to_string()))? + "\n";
+        let text = serde_json::to_string(&json).map_err(tirevib::output::OutputError::from)? + "\n";
         Ok(vec![
             ("CSV".into(), self.write(&format!("{name}.csv"), csv.as_bytes())?),
             ("JSON".into(), self.write(&format!("{name}.json"), text.as_bytes())?),

@@ -39,9 +39,22 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
-    /// A result could not be written (serialisation failure or a non-finite number).
+    /// A result could not be rendered (serialisation failure or a non-finite number).
     #[error("output: {0}")]
-    Output(String),
+    Output(#[source] crate::output::OutputError),
+}
+
+impl From<crate::output::OutputError> for Error {
+    /// File-system and UFF failures keep their own variants (and messages); the rest is
+    /// [`Error::Output`].
+    fn from(e: crate::output::OutputError) -> Self {
+        use crate::output::OutputError as O;
+        match e {
+            O::Io { action, path, source } => Error::Io { action, path, source },
+            O::Uff(u) => Error::Uff(u),
+            other => Error::Output(other),
+        }
+    }
 }
 
 /// Shorthand for results with the crate's error type.

@@ -10,10 +10,51 @@
 pub mod finite;
 pub mod uff;
 
-use crate::{Error, Result};
 use serde::Serialize;
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use thiserror::Error;
+
+/// Why a result could not be rendered or written. Every cause is kept as the error's source.
+#[derive(Debug, Error)]
+pub enum OutputError {
+    /// A NaN or infinity in the result (the path names the offending value).
+    #[error("{0}")]
+    NonFinite(#[from] finite::NonFinite),
+    /// JSON serialisation failed.
+    #[error("{0}")]
+    Json(#[from] serde_json::Error),
+    /// CSV serialisation failed.
+    #[error("{0}")]
+    Csv(#[from] csv::Error),
+    /// The CSV text is not UTF-8.
+    #[error("{0}")]
+    Utf8(#[from] std::string::FromUtf8Error),
+    /// `--format uff58` for a result that is not a frequency response function.
+    #[error(
+        "--format uff58 is only available for frequency response functions (tirevib belt mobility), not for {key}"
+    )]
+    Uff58Only {
+        /// The result's JSON key (`modes`, `map`, …).
+        key: String,
+    },
+    /// A UFF dataset could not be built.
+    #[error(transparent)]
+    Uff(#[from] uff::UffError),
+    /// Creating or writing a file failed.
+    #[error("{action} {path}: {source}", path = path.display())]
+    Io {
+        /// What was being done ("cannot write").
+        action: &'static str,
+        /// The file or directory.
+        path: PathBuf,
+        /// The operating system's error.
+        #[source]
+        source: std::io::Error,
+    },
+}
+
+type Result<T, E = OutputError> = std::result::Result<T, E>;
 
 /// Output formats of the computing commands.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -33,7 +74,7 @@ crate::input::named!(Format { "table" => Table, "csv" => Csv, "json" => Json, "u
 
 /// Fail if any number in `value` is NaN or infinite.
 pub fn ensure_finite<T: Serialize + ?Sized>(value: &T) -> Result<()> {
-    finite::check(value).map_err(|e| Error::Output(e.to_string()))
+    Ok(finite::check(value)?)
 }
 
 /// Render a list of flat rows. JSON is `{"<key>": [rows...], ...extra}`; `extra` adds
@@ -48,20 +89,15 @@ pub fn render_rows<T: Serialize>(
     match format {
         Format::Json => {
             let mut obj = serde_json::Map::new();
-            obj.insert(
-                key.to_string(),
-                serde_json::to_value(rows).map_err(|e| Error::Output(e.to_string()))?,
-            );
+            obj.insert(key.to_string(), serde_json::to_value(rows)?);
             if let Some(serde_json::Value::Object(m)) = extra {
                 obj.extend(m);
             }
-            Ok(serde_json::to_string_pretty(&obj).map_err(|e| Error::Output(e.to_string()))? + "\n")
+            Ok(serde_json::to_string_pretty(&obj)? + "\n")
         }
         Format::Csv => csv_string(rows),
         Format::Table => table_string(rows),
-        Format::Uff58 => Err(Error::Output(format!(
-            "--format uff58 is only available for frequency response functions (tirevib belt mobility), not for {key}"
-        ))),
+        Format::Uff58 => Err(OutputError::Uff58Only { key: key.to_string() }),
     }
 }
 
@@ -69,10 +105,10 @@ pub fn render_rows<T: Serialize>(
 pub fn csv_string<T: Serialize>(rows: &[T]) -> Result<String> {
     let mut w = csv::Writer::from_writer(Vec::new());
     for r in rows {
-        w.serialize(r).map_err(|e| Error::Output(e.to_string()))?;
+        w.serialize(r)?;
     }
-    let bytes = w.into_inner().map_err(|e| Error::Output(e.to_string()))?;
-    String::from_utf8(bytes).map_err(|e| Error::Output(e.to_string()))
+    let bytes = w.into_inner().map_err(|e| csv::Error::from(e.into_error()))?;
+    Ok(String::from_utf8(bytes)?)
 }
 
 /// Aligned columns: the CSV rendering, padded. Floats are shown with up to 6 significant
@@ -84,7 +120,7 @@ pub fn table_string<T: Serialize>(rows: &[T]) -> Result<String> {
         .from_reader(text.as_bytes());
     let mut cells: Vec<Vec<String>> = Vec::new();
     for rec in rdr.records() {
-        let rec = rec.map_err(|e| Error::Output(e.to_string()))?;
+        let rec = rec?;
         cells.push(rec.iter().map(pretty_cell).collect());
     }
     let ncol = cells.iter().map(Vec::len).max().unwrap_or(0);
@@ -142,7 +178,7 @@ fn pretty_cell(s: &str) -> String {
 /// synced, then renamed over the target. Parent directories are created.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     let io = |action: &'static str| {
-        move |source| Error::Io {
+        move |source| OutputError::Io {
             action,
             path: path.to_path_buf(),
             source,
@@ -168,6 +204,13 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         let _ = std::fs::remove_file(&tmp);
     }
     result.map_err(io("cannot write"))
+}
+
+/// A JSON value as pretty-printed text with a final newline, refused if it holds a NaN or an
+/// infinity (serde_json would write `null`).
+pub fn render_json(value: &serde_json::Value) -> Result<String> {
+    ensure_finite(value)?;
+    Ok(serde_json::to_string_pretty(value)? + "\n")
 }
 
 /// Print to stdout, or write atomically to `out` when given.

@@ -210,7 +210,7 @@ pub fn dataset58(frf: &Frf58) -> Result<String, UffError> {
 }
 
 /// Several datasets 58 in one file, written atomically.
-pub fn write58(path: &std::path::Path, frfs: &[Frf58]) -> crate::Result<()> {
+pub fn write58(path: &std::path::Path, frfs: &[Frf58]) -> Result<(), super::OutputError> {
     let mut text = String::new();
     for f in frfs {
         text.push_str(&dataset58(f)?);

@@ -100,16 +100,6 @@ impl ThicknessTable {
             origin: origin.to_string(),
         })
     }
-
-    /// Read a CSV file (see [`Self::from_csv`]).
-    pub fn from_file(path: &std::path::Path) -> crate::Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|source| crate::Error::Io {
-            action: "cannot read thickness table",
-            path: path.to_path_buf(),
-            source,
-        })?;
-        Ok(Self::from_csv(&text, &path.display().to_string())?)
-    }
 }
 
 /// Eq (94) by Simpson's rule on the table's grid, for belt radius `belt_radius` = R \[m\],
