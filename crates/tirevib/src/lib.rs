@@ -41,6 +41,7 @@
 
 pub mod belt;
 pub mod error;
+pub mod fe_reference;
 pub mod grid;
 pub mod input;
 pub mod labels;
