@@ -1,6 +1,6 @@
 //! `tirevib belt …`
 
-use super::common::{check_each, choice, parse_f64_list, parse_int_list, OutputArgs, TyreArgs};
+use super::common::{check_each, check_work, choice, parse_f64_list, parse_int_list, OutputArgs, TyreArgs, ROW_COST};
 use crate::common::{emit, emit_rows};
 use crate::progress::Bar;
 use clap::{Args, Subcommand};
@@ -251,6 +251,11 @@ fn run_map(a: &MapArgs) -> crate::Result<()> {
     let c = &a.common;
     let s = setup(c)?;
     let ns = map_orders(&s.model, c.nmax);
+    check_work(
+        (ns.len() * s.f_hz.len()) as f64 * (1.0 + ROW_COST),
+        "one solve and one row per order and frequency",
+        "--nmax, --fmax or raise --df",
+    )?;
     let pb = progress(ns.len() * s.f_hz.len());
     let m = sweep::map(
         &s.model,
@@ -293,6 +298,11 @@ fn flatten<K: Copy, R>(keys: &[K], f_hz: &[f64], values: &[Vec<C64>], row: impl 
 fn theta_sweep(c: &ResponseArgs, theta: &str) -> crate::Result<(Setup, Vec<f64>, sweep::ThetaMobility)> {
     let s = setup(c)?;
     let th = angles(theta)?;
+    check_work(
+        ((c.nmax as usize + 1) + th.len() * 10) as f64 * s.f_hz.len() as f64,
+        "nmax + 1 solves per frequency plus 10 per output row",
+        "--nmax, --theta, --fmax or raise --df",
+    )?;
     let rad: Vec<f64> = th.iter().map(|&t| deg(t)).collect();
     let solves = (c.nmax as usize + 1) * s.f_hz.len();
     let pb = progress(solves);
@@ -409,6 +419,11 @@ fn run_peaks(a: &PeaksArgs) -> crate::Result<()> {
     if let Some(bad) = ns.iter().find(|n| n.abs() > 2000) {
         return Err(InputError::bad_option("--n", bad.to_string(), "allowed range [-2000, 2000]").into());
     }
+    check_work(
+        (ns.len() * s.f_hz.len()) as f64,
+        "one solve per order and frequency",
+        "--n, --fmax or raise --df",
+    )?;
     let m = sweep::map(&s.model, &s.probe, &ns, &s.f_hz, None)?;
     let mut rows = Vec::new();
     for (&n, y) in ns.iter().zip(&m) {

@@ -7,6 +7,44 @@ use tirevib::input::Named;
 use tirevib::output::Format;
 use tirevib::tyre::{preset, InputError, Tyre};
 
+/// Default of `--max-work`: work units a command may need (see [`check_work`]).
+pub const DEFAULT_MAX_WORK: f64 = 1e7;
+
+/// Work units of one output row (formatting and memory cost more than one evaluation).
+pub const ROW_COST: f64 = 10.0;
+
+static MAX_WORK: std::sync::OnceLock<f64> = std::sync::OnceLock::new();
+
+/// Set the work limit of this process (from `--max-work`).
+pub fn set_max_work(limit: f64) -> Result<(), InputError> {
+    if !(limit.is_finite() && limit > 0.0) {
+        return Err(InputError::bad_option(
+            "--max-work",
+            tirevib::input::Num(limit).to_string(),
+            "must be a finite number > 0",
+        ));
+    }
+    let _ = MAX_WORK.set(limit);
+    Ok(())
+}
+
+/// Refuse, before starting, a request that needs more than `--max-work` work units: model
+/// evaluations (solves, characteristic-function evaluations, root sets) plus [`ROW_COST`] per
+/// output row. `unit` says what is counted, `narrow` which options to narrow.
+pub fn check_work(needed: f64, unit: &str, narrow: &str) -> Result<(), InputError> {
+    let limit = *MAX_WORK.get().unwrap_or(&DEFAULT_MAX_WORK);
+    if needed <= limit {
+        return Ok(());
+    }
+    Err(InputError::TooMuchWork {
+        needed,
+        limit,
+        unit: format!("work units ({unit})"),
+        how: "raise it with --max-work".into(),
+        narrow: format!("or narrow {narrow}"),
+    })
+}
+
 /// `--tire FILE | --preset NAME`.
 #[derive(Debug, Clone, Args)]
 pub struct TyreArgs {

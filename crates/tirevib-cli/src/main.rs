@@ -29,6 +29,10 @@ use tirevib::output::render_rows;
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
+    /// Work limit of a request, checked before it starts: model evaluations (solves,
+    /// characteristic-function evaluations) plus 10 per output row.
+    #[arg(long, global = true, value_name = "UNITS", default_value_t = common::DEFAULT_MAX_WORK)]
+    pub max_work: f64,
 }
 
 #[derive(Debug, Subcommand)]
@@ -92,6 +96,7 @@ fn presets(a: &PresetsArgs) -> crate::Result<()> {
 
 /// Run a parsed command.
 pub fn run(cli: &Cli) -> Result<()> {
+    common::set_max_work(cli.max_work)?;
     match &cli.command {
         Command::Ring(c) => ring::run(c),
         Command::Shell(c) => shell::run(c),

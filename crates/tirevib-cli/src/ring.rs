@@ -1,6 +1,6 @@
 //! `tirevib ring …`
 
-use super::common::{check_each, choice, parse_f64_list, parse_int_list, OutputArgs, TyreArgs};
+use super::common::{check_each, check_work, choice, parse_f64_list, parse_int_list, OutputArgs, TyreArgs, ROW_COST};
 use crate::common::{emit, emit_rows};
 use clap::{Args, Subcommand};
 use tirevib::output::{render_rows, Format};
@@ -92,6 +92,11 @@ pub fn run(cmd: &RingCommand) -> crate::Result<()> {
             let ns = wave_numbers(&a.n)?;
             let speeds = parse_f64_list("--speeds", &a.speeds)?;
             check_each("--speeds", &speeds, -1e5, 1e5, "rad/s")?;
+            check_work(
+                (ns.len() * speeds.len()) as f64 * (2.0 + 6.0 * ROW_COST),
+                "2 root sets and up to 6 rows per wave number and speed",
+                "--n or --speeds",
+            )?;
             let res = ring::modes(params, &ns, &speeds, a.model)?;
             for u in &res.unstable {
                 eprintln!("warning: {}", u.message);
@@ -125,6 +130,7 @@ pub fn run(cmd: &RingCommand) -> crate::Result<()> {
             }
             check_each("--speed", &[a.speed], -1e5, 1e5, "rad/s")?;
             check_each("--time", &[a.time], -1e6, 1e6, "s")?;
+            check_work(a.points as f64 * ROW_COST, "one row per point", "--points")?;
             let pts = ring::standing_shape(tyre.ring()?, a.n, a.speed, a.time, a.points)?;
             emit(&render_rows(&pts, "shape", None, a.format)?, a.out.as_deref())
         }

@@ -1,6 +1,6 @@
 //! `tirevib rolling …`
 
-use super::common::{check_each, choice, parse_f64_list, parse_range, OutputArgs, TyreArgs};
+use super::common::{check_each, check_work, choice, parse_f64_list, parse_range, OutputArgs, TyreArgs, ROW_COST};
 use crate::common::{emit, emit_rows};
 use clap::{Args, Subcommand};
 use serde::Serialize;
@@ -164,6 +164,11 @@ fn check_fmax(fmax: f64) -> Result<f64, InputError> {
     Ok(2.0 * PI * fmax)
 }
 
+/// Scan points of the natural-frequency search up to `fmax_hz` (one per 0.5 Hz).
+fn scan_points(fmax_hz: f64) -> f64 {
+    fmax_hz / 0.5 + 3.0
+}
+
 fn check_speeds(option: &str, v: &[f64]) -> Result<(), InputError> {
     check_each(option, v, -SPEED_LIMIT, SPEED_LIMIT, "rad/s")
 }
@@ -182,6 +187,11 @@ fn modes(a: &ModesArgs) -> crate::Result<()> {
         None => parse_f64_list("--speeds", &a.speeds)?,
     };
     check_speeds("--speeds", &speeds)?;
+    check_work(
+        speeds.len() as f64 * scan_points(a.fmax),
+        "frequency-function evaluations: speeds x scan points (one per 0.5 Hz)",
+        "--speeds or --fmax",
+    )?;
     let mut rows = Vec::new();
     for &s in &speeds {
         if a.which != Which::Unloaded {
@@ -317,6 +327,11 @@ fn campbell_cmd(a: &CampbellArgs) -> crate::Result<()> {
     if speeds.len() > 100_000 {
         return Err(InputError::bad_option("--speed-range", &a.speed_range, "count must be at most 100000").into());
     }
+    check_work(
+        speeds.len() as f64 * scan_points(a.fmax),
+        "frequency-function evaluations: speeds x scan points (one per 0.5 Hz)",
+        "--speed-range or --fmax",
+    )?;
     let c = campbell::campbell(p, &speeds, om_max)?;
     let extra = tirevib::json_object! { "tyre": tyre.name, "fmax_hz": a.fmax, "veering": c.veering }?;
     emit_rows(
@@ -338,6 +353,7 @@ fn shape_cmd(a: &ShapeArgs) -> crate::Result<()> {
     check_speeds("--speed", &[a.speed])?;
     check_fmax(a.f)
         .map_err(|_| InputError::bad_option("--f", a.f.to_string(), format!("allowed range (0, {FMAX_LIMIT}] Hz")))?;
+    check_work(a.points as f64 * ROW_COST, "one row per point", "--points")?;
     let s = shape::mode_shape(p, 2.0 * PI * a.f, a.speed)?;
     if s.bc_residual > 1e-6 {
         eprintln!(

@@ -1,6 +1,8 @@
 //! `tirevib shell …`
 
-use super::common::{check_each, choice, parse_f64_list, parse_int_list, parse_range, OutputArgs, TyreArgs};
+use super::common::{
+    check_each, check_work, choice, parse_f64_list, parse_int_list, parse_range, OutputArgs, TyreArgs, ROW_COST,
+};
 use crate::common::{emit, emit_rows};
 use clap::{Args, Subcommand};
 use tirevib::output::{render_rows, Format};
@@ -117,6 +119,16 @@ fn check_fmax(fmax: f64) -> Result<(), InputError> {
     check_each("--fmax", &[fmax], 1e-3, 1e6, "Hz")
 }
 
+/// The scan of every wave number at every speed within `--max-work`.
+fn check_scan_work(p: &ShellParams, ns: &[u32], speeds: &[f64], fmax: f64) -> Result<(), InputError> {
+    let per_speed: f64 = speeds.iter().map(|&s| shell::scan_points(p, s, fmax)).sum();
+    check_work(
+        per_speed * ns.len() as f64,
+        "characteristic-function evaluations of the scan: wave numbers x speeds x grid points",
+        "--n, --speeds/--speed-range or --fmax",
+    )
+}
+
 /// The mode of a shape request, found in the spectrum at the requested speed.
 pub fn find_mode(p: &ShellParams, a: &ShapeArgs) -> Result<ShellMode, ShellError> {
     let parity = if a.m.rem_euclid(2) == 1 {
@@ -169,6 +181,7 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
             let speeds = parse_f64_list("--speeds", &a.speeds)?;
             check_each("--speeds", &speeds, -1e4, 1e4, "rad/s")?;
             check_fmax(a.fmax)?;
+            check_scan_work(params, &ns, &speeds, a.fmax)?;
             if !a.verify {
                 note_non_self_adjoint(params);
             }
@@ -255,6 +268,12 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
                 )
                 .into());
             }
+            let rows = if a.field { a.points * a.phi_points } else { a.points };
+            check_work(
+                shell::scan_points(params, a.speed, a.fmax) + rows as f64 * ROW_COST,
+                "the scan of one wave number plus 10 per output row",
+                "--points, --phi-points or --fmax",
+            )?;
             let mode = find_mode(params, a)?;
             let shape = ModeShape::new(params, mode.n, mode.parity, a.speed, mode.omega_rad_s)?;
             let extra = tirevib::json_object! { "tyre": tyre.name, "mode": mode }?;
@@ -277,6 +296,7 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
             let speeds = parse_range("--speed-range", &a.speed_range)?;
             check_each("--speed-range", &speeds, -1e4, 1e4, "rad/s")?;
             check_fmax(a.fmax)?;
+            check_scan_work(params, &ns, &speeds, a.fmax)?;
             note_non_self_adjoint(params);
             let pts = shell::campbell(params, &ns, &speeds, a.fmax)?;
             let extra = tirevib::json_object! { "tyre": tyre.name, "edge_conditions": params.edge_conditions }?;

@@ -108,6 +108,23 @@ impl BeltParams {
         validate::closed_interval("belt.eta_b", self.eta_b, 0.0, 10.0, "")?;
         if let Some(t) = self.circumferential_tension {
             validate::non_negative("belt.circumferential_tension", t, "N/m")?;
+            crate::input::fields::physical("belt.circumferential_tension", t)?;
+        }
+        for (k, v) in [
+            ("belt.width", self.width),
+            ("belt.radius", self.radius),
+            ("belt.mass_per_area", self.mass_per_area),
+            ("belt.pressure", self.pressure),
+            ("belt.a11", self.a11),
+            ("belt.a22", self.a22),
+            ("belt.a12", self.a12),
+            ("belt.g12", self.g12),
+            ("belt.b11", self.b11),
+            ("belt.b22", self.b22),
+            ("belt.b12", self.b12),
+            ("belt.h12", self.h12),
+        ] {
+            crate::input::fields::physical(k, v)?;
         }
         Ok(())
     }
@@ -126,6 +143,17 @@ impl SidewallParams {
         validate::closed_interval("sidewall.eta_bs", self.eta_bs, 0.0, 10.0, "")?;
         validate::non_negative("sidewall.k_theta", self.k_theta, "N/m^2")?;
         validate::closed_interval("sidewall.eta_theta", self.eta_theta, 0.0, 10.0, "")?;
+        for (k, v) in [
+            ("sidewall.radius", self.radius),
+            ("sidewall.height", self.height),
+            ("sidewall.rim_offset", self.rim_offset),
+            ("sidewall.mass_per_length", self.mass_per_length),
+            ("sidewall.mass_scale", self.mass_scale),
+            ("sidewall.extensional_stiffness", self.extensional_stiffness),
+            ("sidewall.k_theta", self.k_theta),
+        ] {
+            crate::input::fields::physical(k, v)?;
+        }
         Ok(())
     }
 }

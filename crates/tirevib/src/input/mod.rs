@@ -4,6 +4,7 @@
 //!
 //! This module is a leaf: models use it, it uses no model.
 
+pub mod fields;
 pub mod validate;
 
 use thiserror::Error;
@@ -27,6 +28,15 @@ pub enum InputError {
     /// The tyre has no section for the requested model.
     #[error("{origin} has no [{section}] section (needed by this command)")]
     MissingSection { origin: String, section: String },
+    /// A request needs more work (or memory) than allowed; checked before anything starts.
+    #[error("this request needs {n} {unit}; the limit is {l} ({how}); {narrow}", n = Approx(*needed), l = Approx(*limit))]
+    TooMuchWork {
+        needed: f64,
+        limit: f64,
+        unit: String,
+        how: String,
+        narrow: String,
+    },
     /// A command-line value is invalid.
     #[error("{option} = {value:?} is invalid: {reason}")]
     BadOption {
@@ -64,11 +74,35 @@ pub struct Num(pub f64);
 impl std::fmt::Display for Num {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let plain = self.0.to_string();
-        if plain.len() <= 16 {
-            f.write_str(&plain)
+        let exp = format!("{:e}", self.0);
+        let a = self.0.abs();
+        let outside = a != 0.0 && !(1e-4..1e6).contains(&a);
+        if plain.len() > 16 || (outside && exp.len() < plain.len()) {
+            f.write_str(&exp)
         } else {
-            write!(f, "{:e}", self.0)
+            f.write_str(&plain)
         }
+    }
+}
+
+/// A count or size in three significant digits (`4.1e12`, `1e7`, `52000`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Approx(pub f64);
+
+impl std::fmt::Display for Approx {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let v = self.0;
+        if v.abs() < 1e6 && v == v.round() {
+            return write!(f, "{v}");
+        }
+        let s = format!("{v:.2e}");
+        let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
+        let m = if m.contains('.') {
+            m.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            m
+        };
+        write!(f, "{m}e{e}")
     }
 }
 
@@ -135,6 +169,13 @@ mod tests {
         assert_eq!(Num(f64::NAN).to_string(), "NaN");
         let e = InputError::out_of_range("ring.pressure", 1e308, "<= 1e9 Pa").to_string();
         assert_eq!(e, "ring.pressure = 1e308 is out of range: allowed <= 1e9 Pa");
+        assert_eq!(Num(1e13).to_string(), "1e13");
+        assert_eq!(Num(1e-6).to_string(), "1e-6");
+        assert_eq!(Num(1.5e8).to_string(), "1.5e8");
+        assert_eq!(Num(123456789.0).to_string(), "123456789");
+        assert_eq!(Approx(3.8552602903505774e11).to_string(), "3.86e11");
+        assert_eq!(Approx(1e7).to_string(), "1e7");
+        assert_eq!(Approx(52000.0).to_string(), "52000");
     }
 
     #[test]

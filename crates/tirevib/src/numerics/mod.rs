@@ -46,6 +46,10 @@ pub enum NumericsError {
     /// The root finder did not converge.
     #[error("polynomial root finder did not converge for degree {degree} after {iterations} iterations")]
     RootsNotConverged { degree: usize, iterations: u32 },
+    /// The roots are too large or too small for floating point (the bound e^{ln_bound} on
+    /// their size overflows or underflows): the coefficients span more than f64 can hold.
+    #[error("polynomial of degree {degree}: its roots are beyond the range of floating point (size about e^{ln_bound:.0}); the inputs are far outside any physical range")]
+    RootsOutOfRange { degree: usize, ln_bound: f64 },
     /// `f(a)` and `f(b)` have the same sign.
     #[error("interval [{a}, {b}] does not bracket a zero (f(a) = {fa:e}, f(b) = {fb:e})")]
     NoBracket { a: f64, b: f64, fa: f64, fb: f64 },

@@ -29,15 +29,6 @@ pub fn eval(c: &[C64], x: C64) -> C64 {
     c.iter().rev().fold(C64::new(0.0, 0.0), |p, &ck| p * x + ck)
 }
 
-fn check<const N: usize>(c: &[C64; N]) -> Result<(), NumericsError> {
-    let scale = c.iter().fold(0.0f64, |m, z| m.max(z.norm()));
-    let leading = c[N - 1].norm() / scale.max(f64::MIN_POSITIVE);
-    if leading < 1e-14 || scale == 0.0 {
-        return Err(NumericsError::DegenerateLeading { degree: N - 1, leading });
-    }
-    Ok(())
-}
-
 /// All `N − 1` complex roots of a polynomial with `N` ascending coefficients.
 ///
 /// The variable is first rescaled, x = σ y with σ = max_j (|c_j| / |c_d|)^{1/(d−j)} (a bound
@@ -52,28 +43,16 @@ pub fn roots<const N: usize>(c: &[C64; N]) -> Result<Vec<C64>, NumericsError> {
     }
     let d = N - 1;
     let lead = c[d].norm();
-    // σ = max_j (|c_j|/|c_d|)^{1/(d−j)} bounds the root magnitudes (Fujiwara-type): unlike a
-    // σ from the lowest coefficient alone it keeps the scaled leading coefficient the largest
-    // when one root is near 0 (c_0 → 0), instead of reporting a false degenerate leading term.
-    let sigma = if lead > 0.0 {
-        (0..d)
-            .map(|j| (c[j].norm() / lead).powf(1.0 / (d - j) as f64))
-            .filter(|v| v.is_finite() && *v > 0.0)
-            .fold(0.0, f64::max)
-    } else {
-        0.0
-    };
-    let sigma = if sigma > 0.0 { sigma } else { 1.0 };
-    // Scaled monic polynomial in y = x/σ: coefficients c_k σ^k / (c_d σ^d).
-    let mut scaled: [C64; N] = *c;
-    let mut pw = 1.0;
-    for z in scaled.iter_mut() {
-        *z *= pw;
-        pw *= sigma;
+    if lead == 0.0 {
+        return Err(NumericsError::DegenerateLeading {
+            degree: d,
+            leading: 0.0,
+        });
     }
-    check(&scaled)?;
-    let l = scaled[d];
-    let monic: [C64; N] = std::array::from_fn(|k| scaled[k] / l);
+    let (sigma, monic) = match direct_scaling(c) {
+        Some(sm) => sm,
+        None => log_scaling(c)?,
+    };
     let sol = aberth::aberth(&monic, MAX_ITER, 1e-15);
     let mut out: Vec<C64> = sol.roots.iter().copied().collect();
     match sol.stop_reason {
@@ -92,8 +71,84 @@ pub fn roots<const N: usize>(c: &[C64; N]) -> Result<Vec<C64>, NumericsError> {
     for z in out.iter_mut() {
         polish(&monic, z);
         *z *= sigma;
+        if !(z.re.is_finite() && z.im.is_finite()) {
+            return Err(NumericsError::RootsOutOfRange {
+                degree: d,
+                ln_bound: sigma.ln(),
+            });
+        }
     }
     Ok(out)
+}
+
+/// σ = max_j (|c_j|/|c_d|)^{1/(d−j)} bounds the root magnitudes (Fujiwara-type): unlike a
+/// σ from the lowest coefficient alone it keeps the scaled leading coefficient the largest
+/// when one root is near 0 (c_0 → 0), instead of reporting a false degenerate leading term.
+/// Returns σ and the scaled monic coefficients (c_k σ^k)/(c_d σ^d), or `None` when that
+/// direct computation overflows or underflows (then [`log_scaling`] is used).
+fn direct_scaling<const N: usize>(c: &[C64; N]) -> Option<(f64, [C64; N])> {
+    let d = N - 1;
+    let lead = c[d].norm();
+    let mut sigma = 0.0f64;
+    for j in 0..d {
+        let v = (c[j].norm() / lead).powf(1.0 / (d - j) as f64);
+        if !v.is_finite() {
+            return None;
+        }
+        if v > 0.0 {
+            sigma = sigma.max(v);
+        }
+    }
+    let sigma = if sigma > 0.0 { sigma } else { 1.0 };
+    let mut scaled: [C64; N] = *c;
+    let mut pw = 1.0;
+    for z in scaled.iter_mut() {
+        *z *= pw;
+        pw *= sigma;
+    }
+    let l = scaled[d];
+    let monic: [C64; N] = std::array::from_fn(|k| scaled[k] / l);
+    // By the choice of σ every |m_k| ≤ 1; anything else means overflow or underflow.
+    let sane = monic
+        .iter()
+        .all(|z| z.re.is_finite() && z.im.is_finite() && z.norm() <= 1.0 + 1e-9);
+    sane.then_some((sigma, monic))
+}
+
+/// The same scaling computed in logarithms, so that coefficients spanning 1e-308..1e308
+/// neither overflow nor underflow: every scaled monic coefficient is at most 1 in magnitude,
+/// which is what keeps the `aberth` crate's initial-guess search (a loop without an iteration
+/// bound, which ran forever on NaN coefficients) finite. Fails when σ itself is beyond
+/// floating point.
+fn log_scaling<const N: usize>(c: &[C64; N]) -> Result<(f64, [C64; N]), NumericsError> {
+    let d = N - 1;
+    let lead = c[d].norm();
+    let ln_lead = lead.ln();
+    let ln_sigma = (0..d)
+        .filter(|&j| c[j].norm() > 0.0)
+        .map(|j| (c[j].norm().ln() - ln_lead) / (d - j) as f64)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let ln_sigma = if ln_sigma.is_finite() { ln_sigma } else { 0.0 };
+    let sigma = ln_sigma.exp();
+    if !(sigma.is_finite() && sigma > 0.0) {
+        return Err(NumericsError::RootsOutOfRange {
+            degree: d,
+            ln_bound: ln_sigma,
+        });
+    }
+    let unit = c[d] / lead;
+    let monic: [C64; N] = std::array::from_fn(|k| {
+        let ck = c[k].norm();
+        if k == d {
+            C64::new(1.0, 0.0)
+        } else if ck == 0.0 {
+            C64::new(0.0, 0.0)
+        } else {
+            let mag = (ck.ln() - ln_lead + (k as f64 - d as f64) * ln_sigma).exp();
+            (c[k] / ck) / unit * mag
+        }
+    });
+    Ok((sigma, monic))
 }
 
 /// Two guarded Newton steps: a step is kept only if it reduces |p|.
@@ -255,6 +310,46 @@ mod tests {
             quartic_roots(&[c(f64::NAN, 0.0), z, z, z, c(1.0, 0.0)]),
             Err(NumericsError::NonFiniteCoefficient { index: 0 })
         ));
+    }
+
+    #[test]
+    fn extreme_coefficients_end_quickly_in_roots_or_an_error() {
+        // These spans made the aberth crate's initial-guess loop run forever (issue 17): the
+        // old scaling overflowed and the loop searched for a radius with NaN coefficients.
+        let cases: [[f64; 5]; 6] = [
+            [1e-300, 0.0, 1.0, 0.0, 1e-300],
+            [1.0, 1e308, -1e308, 1.0, 1e-308],
+            [5e-324, 4e127, 1.0, 3.0, 2.0],
+            [1e308, 1e308, 1e308, 1e308, 1e308],
+            [-1e308, 0.0, 1e-308, 0.0, 1.0],
+            [1.0, 0.0, 0.0, 0.0, 5e-324],
+        ];
+        for k in cases {
+            let c = k.map(|v| C64::new(v, 0.0));
+            match quartic_roots(&c) {
+                Ok(r) => {
+                    for z in r {
+                        assert!(z.re.is_finite() && z.im.is_finite(), "{k:?}: {r:?}");
+                    }
+                }
+                Err(e) => assert!(
+                    matches!(
+                        e,
+                        NumericsError::RootsOutOfRange { .. } | NumericsError::RootsNotConverged { .. }
+                    ),
+                    "{k:?}: {e}"
+                ),
+            }
+        }
+        // A well-scaled answer for huge but consistent coefficients: roots ±1e100, ±2e100.
+        let r = [c(1e100, 0.0), c(-1e100, 0.0), c(2e100, 0.0), c(-2e100, 0.0)];
+        let p: Vec<C64> = from_roots(&r.map(|z| z / 1e100))
+            .iter()
+            .enumerate()
+            .map(|(k, z)| z * 1e100f64.powi(4 - k as i32))
+            .collect();
+        let got = quartic_roots(&[p[0], p[1], p[2], p[3], p[4]]).unwrap();
+        assert!(max_matching_distance(&r, &got) < 1e88, "{got:?}");
     }
 
     #[test]

@@ -59,6 +59,16 @@ impl RingParams {
                 format!("< ring.radius = {} m (thin ring)", self.radius),
             ));
         }
+        for (k, v) in [
+            ("ring.radius", self.radius),
+            ("ring.density", self.density),
+            ("ring.youngs_modulus", self.youngs_modulus),
+            ("ring.pressure", self.pressure),
+            ("ring.foundation_stiffness", self.foundation_stiffness),
+        ] {
+            crate::input::fields::physical(k, v)?;
+        }
+        crate::input::fields::ratio("ring.thickness", self.thickness, "ring.radius", self.radius, 1e-6, 1.0)?;
         Ok(())
     }
 

@@ -41,6 +41,15 @@ impl RollingParams {
                 "in [0, 2 pi) rad",
             ));
         }
+        for (k, v) in [
+            ("rolling.a0", self.a0),
+            ("rolling.a1", self.a1),
+            ("rolling.a2", self.a2),
+            ("rolling.radius", self.radius),
+            ("rolling.linear_density", self.linear_density),
+        ] {
+            crate::input::fields::physical(k, v)?;
+        }
         Ok(())
     }
 

@@ -51,7 +51,7 @@ pub mod verify;
 pub use campbell::{campbell, CampbellPoint};
 pub use params::{EdgeConditions, ShellParams};
 pub use shape::{EnergyShares, FieldPoint, ModeShape, ShapePoint};
-pub use spectrum::spectrum;
+pub use spectrum::{scan_points, spectrum, MAX_SCAN_POINTS};
 pub use verify::{verify, ComplexMode, Recovered, Verification};
 
 use crate::input::InputError;

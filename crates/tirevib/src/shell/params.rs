@@ -84,6 +84,35 @@ impl ShellParams {
         validate::non_negative("shell.foundation_tangential", self.foundation_tangential, "N/m^3")?;
         validate::non_negative("shell.pressure", self.pressure, "Pa")?;
         validate::finite("shell.axial_tension", self.axial_tension)?;
+        // Physical bounds before the derived tension limit, so that an absurd modulus or
+        // thickness is blamed on itself, not on the axial_tension the user never set.
+        for (k, v) in [
+            ("shell.radius", self.radius),
+            ("shell.density", self.density),
+            ("shell.youngs_modulus", self.youngs_modulus),
+            ("shell.foundation_radial", self.foundation_radial),
+            ("shell.foundation_tangential", self.foundation_tangential),
+            ("shell.pressure", self.pressure),
+            ("shell.axial_tension", self.axial_tension),
+        ] {
+            crate::input::fields::physical(k, v)?;
+        }
+        if self.thickness >= self.radius {
+            return Err(InputError::out_of_range(
+                "shell.thickness",
+                self.thickness,
+                format!("< shell.radius = {} m (thin shell)", self.radius),
+            ));
+        }
+        crate::input::fields::ratio(
+            "shell.thickness",
+            self.thickness,
+            "shell.radius",
+            self.radius,
+            1e-6,
+            1.0,
+        )?;
+        crate::input::fields::ratio("shell.length", self.length, "shell.radius", self.radius, 1e-3, 1e3)?;
         // Axial compression beyond this makes the ODE's leading coefficients vanish.
         let k = self.youngs_modulus * self.thickness / (1.0 - self.poisson_ratio * self.poisson_ratio);
         let beta = self.thickness * self.thickness / (12.0 * self.radius * self.radius);
@@ -93,13 +122,6 @@ impl ShellParams {
                 "shell.axial_tension",
                 self.axial_tension,
                 format!("> {n_min:.6e} N/m (-(1-mu)(1+h^2/12a^2) E h/(2(1-mu^2)))"),
-            ));
-        }
-        if self.thickness >= self.radius {
-            return Err(InputError::out_of_range(
-                "shell.thickness",
-                self.thickness,
-                format!("< shell.radius = {} m (thin shell)", self.radius),
             ));
         }
         Ok(())

@@ -28,6 +28,42 @@ fn grid_per_unit(c: &Coeffs) -> f64 {
 }
 
 const MIN_GRID: usize = 64;
+/// Largest scan grid of one wave number (points per parity); a larger one means parameters
+/// far outside any shell (or an f_max far above the model's range) and is refused before
+/// anything is allocated.
+pub const MAX_SCAN_POINTS: f64 = 2.0e6;
+
+/// Grid points of the scan of one wave number at one speed (both signs of ω when rotating),
+/// computed in floating point so that no size overflows: the work unit of the shell's budget.
+pub fn scan_points(p: &ShellParams, speed_rad_s: f64, fmax_hz: f64) -> f64 {
+    let c = Coeffs::new(p, speed_rad_s);
+    let wmax = 2.0 * PI * fmax_hz / c.omega_c;
+    let npts = (wmax * grid_per_unit(&c)).max(MIN_GRID as f64);
+    if is_even(&c, 1) {
+        npts + 2.0
+    } else {
+        2.0 * npts + 4.0
+    }
+}
+
+/// The scan size of one wave number, refused beyond [`MAX_SCAN_POINTS`] with the numbers.
+fn checked_points(c: &Coeffs, wmax: f64) -> Result<usize, ShellError> {
+    let npts = (wmax * grid_per_unit(c)).max(MIN_GRID as f64);
+    if !(npts <= MAX_SCAN_POINTS) {
+        return Err(crate::input::InputError::TooMuchWork {
+            needed: npts,
+            limit: MAX_SCAN_POINTS,
+            unit: format!(
+                "scan points per wave number (f_max is {:e} times the shell's frequency unit omega_c = sqrt(K/(rho h))/a = {:e} rad/s)",
+                wmax, c.omega_c
+            ),
+            how: "a fixed limit of the shell scan".into(),
+            narrow: "lower --fmax, or check shell.radius, shell.youngs_modulus, shell.thickness and shell.density".into(),
+        }
+        .into());
+    }
+    Ok(npts as usize)
+}
 /// |w̄| below which a zero is a rigid-body mode at ω = 0 (≈ 1e-5 ω_c).
 const RIGID_WBAR: f64 = 1e-5;
 /// Strain/kinetic energy ratio (units of ω_c²) below which a mode is rigid.
@@ -79,7 +115,7 @@ fn scan_freq(c: &Coeffs, n: u32, t: f64) -> Freq {
 /// computed once and serve both characteristic functions.
 fn roots_of(c: &Coeffs, n: u32, wmax: f64) -> Result<Vec<Root>, ShellError> {
     let opts = scan_options();
-    let npts = ((wmax * grid_per_unit(c)) as usize).max(MIN_GRID);
+    let npts = checked_points(c, wmax)?;
     let even = is_even(c, n);
     let freq = |t: f64| scan_freq(c, n, t);
     // The grid runs two cells past ±wmax, so that a close pair of zeros just inside the range
