@@ -341,15 +341,15 @@ mod tests {
                 ),
             }
         }
-        // A well-scaled answer for huge but consistent coefficients: roots ±1e100, ±2e100.
-        let r = [c(1e100, 0.0), c(-1e100, 0.0), c(2e100, 0.0), c(-2e100, 0.0)];
-        let p: Vec<C64> = from_roots(&r.map(|z| z / 1e100))
+        // Accurate roots for huge but consistent coefficients (1 … 4e280): roots ±1e70, ±2e70.
+        let r = [c(1e70, 0.0), c(-1e70, 0.0), c(2e70, 0.0), c(-2e70, 0.0)];
+        let p: Vec<C64> = from_roots(&r.map(|z| z / 1e70))
             .iter()
             .enumerate()
-            .map(|(k, z)| z * 1e100f64.powi(4 - k as i32))
+            .map(|(k, z)| z * 1e70f64.powi(4 - k as i32))
             .collect();
         let got = quartic_roots(&[p[0], p[1], p[2], p[3], p[4]]).unwrap();
-        assert!(max_matching_distance(&r, &got) < 1e88, "{got:?}");
+        assert!(max_matching_distance(&r, &got) < 1e58, "{got:?}");
     }
 
     #[test]
