@@ -205,7 +205,7 @@ fn bad_input_is_reported_with_field_value_and_range() {
     .unwrap();
     fails_with(&["shell", "modes", "--tire", file], "edge_conditions");
     std::fs::write(&path, toml.replace("axial_tension = 0.0", "axial_tension = -1e9")).unwrap();
-    fails_with(&["shell", "modes", "--tire", file], "shell.axial_tension = -1000000000");
+    fails_with(&["shell", "modes", "--tire", file], "shell.axial_tension = -1e9");
     fails_with(&["shell", "modes", "--n", "300"], "--n");
     fails_with(&["shell", "modes", "--fmax=-5"], "--fmax");
     fails_with(&["shell", "campbell", "--speed-range", "0:200"], "--speed-range");
