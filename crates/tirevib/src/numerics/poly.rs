@@ -90,8 +90,8 @@ fn direct_scaling<const N: usize>(c: &[C64; N]) -> Option<(f64, [C64; N])> {
     let d = N - 1;
     let lead = c[d].norm();
     let mut sigma = 0.0f64;
-    for j in 0..d {
-        let v = (c[j].norm() / lead).powf(1.0 / (d - j) as f64);
+    for (j, cj) in c.iter().enumerate().take(d) {
+        let v = (cj.norm() / lead).powf(1.0 / (d - j) as f64);
         if !v.is_finite() {
             return None;
         }

@@ -49,7 +49,8 @@ pub fn scan_points(p: &ShellParams, speed_rad_s: f64, fmax_hz: f64) -> f64 {
 /// The scan size of one wave number, refused beyond [`MAX_SCAN_POINTS`] with the numbers.
 fn checked_points(c: &Coeffs, wmax: f64) -> Result<usize, ShellError> {
     let npts = (wmax * grid_per_unit(c)).max(MIN_GRID as f64);
-    if !(npts <= MAX_SCAN_POINTS) {
+    // NaN (a degenerate ω_c) is refused too.
+    if npts.is_nan() || npts > MAX_SCAN_POINTS {
         return Err(crate::input::InputError::TooMuchWork {
             needed: npts,
             limit: MAX_SCAN_POINTS,
