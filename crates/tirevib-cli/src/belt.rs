@@ -1,6 +1,6 @@
 //! `tirevib belt …`
 
-use super::common::{check_each, choice, parse_f64_list, parse_int_list, OutputArgs, TyreArgs};
+use super::common::{check_each, check_work, choice, parse_f64_list, parse_int_list, OutputArgs, TyreArgs, ROW_COST};
 use crate::common::{emit, emit_rows};
 use crate::progress::Bar;
 use clap::{Args, Subcommand};
@@ -8,7 +8,7 @@ use serde::Serialize;
 use std::f64::consts::TAU;
 use tirevib::belt::peaks::{find_peaks, Peak};
 use tirevib::belt::sweep::{self, deg, frequency_grid, impulse_response, truncation_change, Probe};
-use tirevib::belt::{solve, BeltModel, Direction, FrequencyContext};
+use tirevib::belt::{solve, BeltModel, Component, FrequencyContext};
 use tirevib::numerics::C64;
 use tirevib::output::{render_rows, Format};
 use tirevib::progress::Progress;
@@ -52,11 +52,11 @@ pub struct ResponseArgs {
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub speed: f64,
     /// Direction of the point force.
-    #[arg(long, value_parser = choice::<Direction>(), default_value_t = Direction::Radial)]
-    pub force: Direction,
+    #[arg(long, value_parser = choice::<Component>(), default_value_t = Component::Radial)]
+    pub force: Component,
     /// Direction of the response (default: the force direction).
-    #[arg(long, value_parser = choice::<Direction>())]
-    pub response: Option<Direction>,
+    #[arg(long, value_parser = choice::<Component>())]
+    pub response: Option<Component>,
     /// Axial position of the force [m from the belt centre].
     #[arg(long = "force-at", default_value_t = 0.0, allow_hyphen_values = true)]
     pub force_at: f64,
@@ -164,7 +164,7 @@ fn progress(solves: usize) -> Option<Bar> {
     Bar::on_terminal("{bar:40} {pos}/{len} frequencies {elapsed}/{duration}")
 }
 
-fn meta(s: &Setup, a: &ResponseArgs) -> tirevib::Result<serde_json::Value> {
+fn meta(s: &Setup, a: &ResponseArgs) -> Result<serde_json::Value, tirevib::output::OutputError> {
     tirevib::json_object! {
         "tyre": s.tyre_name,
         "force": s.probe.force,
@@ -185,7 +185,7 @@ fn merge(mut base: serde_json::Value, extra: serde_json::Value) -> serde_json::V
 }
 
 fn json_text(v: &serde_json::Value) -> crate::Result<String> {
-    Ok(serde_json::to_string_pretty(v).map_err(|e| tirevib::Error::Output(e.to_string()))? + "\n")
+    Ok(tirevib::output::pretty_json(v)?)
 }
 
 #[derive(Serialize)]
@@ -251,6 +251,11 @@ fn run_map(a: &MapArgs) -> crate::Result<()> {
     let c = &a.common;
     let s = setup(c)?;
     let ns = map_orders(&s.model, c.nmax);
+    check_work(
+        (ns.len() * s.f_hz.len()) as f64 * (1.0 + ROW_COST),
+        "one solve and one row per order and frequency",
+        "--nmax, --fmax or raise --df",
+    )?;
     let pb = progress(ns.len() * s.f_hz.len());
     let m = sweep::map(
         &s.model,
@@ -293,6 +298,11 @@ fn flatten<K: Copy, R>(keys: &[K], f_hz: &[f64], values: &[Vec<C64>], row: impl 
 fn theta_sweep(c: &ResponseArgs, theta: &str) -> crate::Result<(Setup, Vec<f64>, sweep::ThetaMobility)> {
     let s = setup(c)?;
     let th = angles(theta)?;
+    check_work(
+        ((c.nmax as usize + 1) + th.len() * 10) as f64 * s.f_hz.len() as f64,
+        "nmax + 1 solves per frequency plus 10 per output row",
+        "--nmax, --theta, --fmax or raise --df",
+    )?;
     let rad: Vec<f64> = th.iter().map(|&t| deg(t)).collect();
     let solves = (c.nmax as usize + 1) * s.f_hz.len();
     let pb = progress(solves);
@@ -361,11 +371,11 @@ fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
 
 /// UFF58 direction code of a force or response direction: axial +X, circumferential +Y,
 /// radial +Z.
-fn uff_direction(d: tirevib::belt::Direction) -> i32 {
+fn uff_direction(d: tirevib::belt::Component) -> i32 {
     match d {
-        tirevib::belt::Direction::Axial => 1,
-        tirevib::belt::Direction::Circumferential => 2,
-        tirevib::belt::Direction::Radial => 3,
+        tirevib::belt::Component::Axial => 1,
+        tirevib::belt::Component::Circumferential => 2,
+        tirevib::belt::Component::Radial => 3,
     }
 }
 
@@ -409,6 +419,11 @@ fn run_peaks(a: &PeaksArgs) -> crate::Result<()> {
     if let Some(bad) = ns.iter().find(|n| n.abs() > 2000) {
         return Err(InputError::bad_option("--n", bad.to_string(), "allowed range [-2000, 2000]").into());
     }
+    check_work(
+        (ns.len() * s.f_hz.len()) as f64,
+        "one solve per order and frequency",
+        "--n, --fmax or raise --df",
+    )?;
     let m = sweep::map(&s.model, &s.probe, &ns, &s.f_hz, None)?;
     let mut rows = Vec::new();
     for (&n, y) in ns.iter().zip(&m) {

@@ -39,13 +39,27 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
-    /// A result could not be written (serialisation failure).
+    /// A result could not be rendered (a serialisation failure).
     #[error("output: {0}")]
-    Output(String),
+    Output(#[source] crate::output::OutputError),
     /// A result holds NaN or infinity (a numerical failure): nothing is written. `path` names
     /// the quantity (`modes[3].f_fixed_hz`).
     #[error("the result {path} is not a finite number (NaN or infinity): the model cannot compute it for these inputs; nothing was written")]
     NonFinite { path: String },
+}
+
+impl From<crate::output::OutputError> for Error {
+    /// Non-finite results, file-system and UFF failures keep their own variants (and
+    /// messages); the rest is [`Error::Output`].
+    fn from(e: crate::output::OutputError) -> Self {
+        use crate::output::OutputError as O;
+        match e {
+            O::NonFinite { path } => Error::NonFinite { path },
+            O::Io { action, path, source } => Error::Io { action, path, source },
+            O::Uff(u) => Error::Uff(u),
+            other => Error::Output(other),
+        }
+    }
 }
 
 /// The class of a failure, for exit codes: the user's input, the numerics, or a file.

@@ -42,7 +42,9 @@
 pub mod belt;
 pub mod error;
 pub mod fe_reference;
+pub mod grid;
 pub mod input;
+pub mod labels;
 pub mod numerics;
 pub mod output;
 pub mod progress;

@@ -150,10 +150,8 @@ fn shell_ring_limit_agrees_with_the_ring_with_spin_tension() {
                     .f_rotating_hz
             };
             let (fr, fp) = (pick(&ring), pick(&ring_paper));
-            let sdir = match dir {
-                Direction::Forward => shell::Direction::Forward,
-                Direction::Backward => shell::Direction::Backward,
-            };
+            // One Direction for every model (tirevib::labels).
+            let sdir = dir;
             let fs = modes
                 .iter()
                 .filter(|m| m.n == s && m.direction == sdir && m.parity == Parity::Symmetric)

@@ -230,13 +230,6 @@ fn opt_num(v: Option<f64>) -> String {
     v.map_or_else(|| "none".into(), fmt_num)
 }
 
-fn dir_name(d: Direction) -> String {
-    match d {
-        Direction::Forward => "forward".into(),
-        Direction::Backward => "backward".into(),
-    }
-}
-
 /// The inextensible modes at a representative speed (half the Campbell range, rounded).
 #[allow(clippy::type_complexity)]
 fn speed_table(
@@ -259,10 +252,10 @@ fn speed_table(
         .map(|m| {
             vec![
                 m.n.to_string(),
-                dir_name(m.direction),
+                m.direction.to_string(),
                 fmt_num(m.f_rotating_hz),
                 fmt_num(m.f_fixed_hz),
-                dir_name(m.direction_fixed),
+                m.direction_fixed.to_string(),
             ]
         })
         .collect();

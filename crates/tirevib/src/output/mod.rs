@@ -13,10 +13,57 @@ pub mod write;
 
 pub use write::write_atomic;
 
-use crate::{Error, Result};
 use serde::Serialize;
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use thiserror::Error;
+
+/// Why a result could not be rendered or written. Every cause is kept as the error's source;
+/// it converts into [`crate::Error`] with the same message.
+#[derive(Debug, Error)]
+pub enum OutputError {
+    /// A result holds NaN or infinity (a numerical failure): nothing is written. `path` names
+    /// the quantity (`modes[3].f_fixed_hz`).
+    #[error("the result {path} is not a finite number (NaN or infinity): the model cannot compute it for these inputs; nothing was written")]
+    NonFinite {
+        /// The offending value's path in the result.
+        path: String,
+    },
+    /// JSON serialisation failed.
+    #[error("{0}")]
+    Json(#[from] serde_json::Error),
+    /// CSV serialisation failed.
+    #[error("{0}")]
+    Csv(#[from] csv::Error),
+    /// The CSV text is not UTF-8.
+    #[error("{0}")]
+    Utf8(#[from] std::string::FromUtf8Error),
+    /// `--format uff58` for a result that is not a frequency response function.
+    #[error(
+        "--format uff58 is only available for frequency response functions (tirevib belt mobility), not for {key}"
+    )]
+    Uff58Only {
+        /// The result's JSON key (`modes`, `map`, …).
+        key: String,
+    },
+    /// A UFF dataset could not be built.
+    #[error(transparent)]
+    Uff(#[from] uff::UffError),
+    /// Creating or writing a file failed.
+    #[error("{action} {path}: {source}", path = path.display())]
+    Io {
+        /// What was being done ("cannot write").
+        action: &'static str,
+        /// The file or directory.
+        path: PathBuf,
+        /// The operating system's error.
+        #[source]
+        source: std::io::Error,
+    },
+}
+
+/// Results of this module.
+pub type Result<T, E = OutputError> = std::result::Result<T, E>;
 
 /// Output formats of the computing commands.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -38,13 +85,13 @@ crate::input::named!(Format { "table" => Table, "csv" => Csv, "json" => Json, "u
 /// `serde_json::Value` has already turned NaN into `null` (use [`value`] or
 /// [`json_object!`](crate::json_object) to build JSON).
 pub fn ensure_finite<T: Serialize + ?Sized>(value: &T) -> Result<()> {
-    finite::check(value).map_err(|e| Error::NonFinite { path: e.0 })
+    finite::check(value).map_err(|e| OutputError::NonFinite { path: e.0 })
 }
 
 /// `serde_json::to_value`, refusing NaN and infinity (which serde_json would turn into
 /// `null`): the error names `key` and the path inside it (`p1[1]`).
 pub fn value<T: Serialize + ?Sized>(key: &str, v: &T) -> Result<serde_json::Value> {
-    finite::check(v).map_err(|e| Error::NonFinite {
+    finite::check(v).map_err(|e| OutputError::NonFinite {
         path: if e.0 == "<value>" {
             key.to_string()
         } else if e.0.starts_with('[') {
@@ -53,11 +100,12 @@ pub fn value<T: Serialize + ?Sized>(key: &str, v: &T) -> Result<serde_json::Valu
             format!("{key}.{}", e.0)
         },
     })?;
-    serde_json::to_value(v).map_err(|e| Error::Output(e.to_string()))
+    Ok(serde_json::to_value(v)?)
 }
 
 /// A JSON object `{ "key": value, … }` whose values are checked to be finite (see
-/// [`output::value`](crate::output::value)); evaluates to `tirevib::Result<serde_json::Value>`.
+/// [`output::value`](crate::output::value)); evaluates to
+/// `Result<serde_json::Value, tirevib::output::OutputError>`.
 /// Use it instead of `serde_json::json!`, which writes NaN and infinity as `null`. Values may
 /// be nested `json_object!{…}?` calls.
 ///
@@ -69,7 +117,7 @@ pub fn value<T: Serialize + ?Sized>(key: &str, v: &T) -> Result<serde_json::Valu
 #[macro_export]
 macro_rules! json_object {
     ($($key:literal : $value:expr),* $(,)?) => {
-        (|| -> $crate::Result<$crate::output::JsonValue> {
+        (|| -> ::std::result::Result<$crate::output::JsonValue, $crate::output::OutputError> {
             #[allow(unused_mut)]
             let mut m = $crate::output::JsonMap::new();
             $( m.insert($key.to_string(), $crate::output::value($key, &$value)?); )*
@@ -93,20 +141,15 @@ pub fn render_rows<T: Serialize>(
     match format {
         Format::Json => {
             let mut obj = serde_json::Map::new();
-            obj.insert(
-                key.to_string(),
-                serde_json::to_value(rows).map_err(|e| Error::Output(e.to_string()))?,
-            );
+            obj.insert(key.to_string(), serde_json::to_value(rows)?);
             if let Some(serde_json::Value::Object(m)) = extra {
                 obj.extend(m);
             }
-            Ok(serde_json::to_string_pretty(&obj).map_err(|e| Error::Output(e.to_string()))? + "\n")
+            Ok(serde_json::to_string_pretty(&obj)? + "\n")
         }
         Format::Csv => csv_string(rows),
         Format::Table => table_string(rows),
-        Format::Uff58 => Err(Error::Output(format!(
-            "--format uff58 is only available for frequency response functions (tirevib belt mobility), not for {key}"
-        ))),
+        Format::Uff58 => Err(OutputError::Uff58Only { key: key.to_string() }),
     }
 }
 
@@ -131,10 +174,10 @@ pub fn render_rows_or_header<T: Serialize + Default>(
 pub fn csv_string<T: Serialize>(rows: &[T]) -> Result<String> {
     let mut w = csv::Writer::from_writer(Vec::new());
     for r in rows {
-        w.serialize(r).map_err(|e| Error::Output(e.to_string()))?;
+        w.serialize(r)?;
     }
-    let bytes = w.into_inner().map_err(|e| Error::Output(e.to_string()))?;
-    String::from_utf8(bytes).map_err(|e| Error::Output(e.to_string()))
+    let bytes = w.into_inner().map_err(|e| csv::Error::from(e.into_error()))?;
+    Ok(String::from_utf8(bytes)?)
 }
 
 /// Aligned columns: the CSV rendering, padded. Floats are shown with up to 6 significant
@@ -146,7 +189,7 @@ pub fn table_string<T: Serialize>(rows: &[T]) -> Result<String> {
         .from_reader(text.as_bytes());
     let mut cells: Vec<Vec<String>> = Vec::new();
     for rec in rdr.records() {
-        let rec = rec.map_err(|e| Error::Output(e.to_string()))?;
+        let rec = rec?;
         cells.push(rec.iter().map(pretty_cell).collect());
     }
     let ncol = cells.iter().map(Vec::len).max().unwrap_or(0);
@@ -198,6 +241,12 @@ fn pretty_cell(s: &str) -> String {
         }
     }
     s.to_string()
+}
+
+/// A JSON value as pretty-printed text with a final newline (the layout of every JSON output).
+/// Build the value with [`json_object!`](crate::json_object) so that NaN is refused.
+pub fn pretty_json(value: &serde_json::Value) -> Result<String> {
+    Ok(serde_json::to_string_pretty(value)? + "\n")
 }
 
 /// Print to stdout, or write atomically to `out` when given.

@@ -19,7 +19,7 @@
 //! no debris. SIGKILL cannot be caught: it can leave one `.NAME.tmp-PID` file (or a
 //! `.DIR.tmp-PID` folder of a report) next to the target, never a partial target.
 
-use crate::{Error, Result};
+use super::{OutputError, Result};
 use std::fs::{self, File, OpenOptions};
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
@@ -187,7 +187,7 @@ pub enum Target {
 
 /// Classify an output path by the rules of the module documentation; a directory is an error.
 pub fn target(path: &Path) -> Result<Target> {
-    let err = |source: io::Error| Error::Io {
+    let err = |source: io::Error| OutputError::Io {
         action: "cannot write",
         path: path.to_path_buf(),
         source,
@@ -221,7 +221,7 @@ pub fn target(path: &Path) -> Result<Target> {
 /// of a new file are created.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     let io_err = |action: &'static str| {
-        move |source| Error::Io {
+        move |source| OutputError::Io {
             action,
             path: path.to_path_buf(),
             source,
