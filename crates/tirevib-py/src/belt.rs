@@ -14,7 +14,7 @@ use std::path::PathBuf;
 use tirevib::belt::closed_form::{report, ReportOptions, ThicknessTable};
 use tirevib::belt::peaks::{find_peaks, Peak};
 use tirevib::belt::sweep::{self, deg, frequency_grid, impulse_response, truncation_change, Probe};
-use tirevib::belt::{solve, BeltError, BeltModel, Direction, FrequencyContext};
+use tirevib::belt::{solve, BeltError, BeltModel, Component, FrequencyContext};
 use tirevib::input::InputError;
 use tirevib::numerics::C64;
 
@@ -97,8 +97,8 @@ impl Belt {
             half,
             unit,
         )?;
-        let force: Direction = choice("force", o.force)?;
-        let response: Direction = match o.response {
+        let force: Component = choice("force", o.force)?;
+        let response: Component = match o.response {
             Some(r) => choice("response", r)?,
             None => force,
         };
@@ -231,11 +231,11 @@ impl PeakRow {
 
 /// UFF58 direction code of a force or response direction: axial +X, circumferential +Y,
 /// radial +Z (as `tirevib belt mobility --format uff58`).
-fn uff_direction(d: Direction) -> i32 {
+fn uff_direction(d: Component) -> i32 {
     match d {
-        Direction::Axial => 1,
-        Direction::Circumferential => 2,
-        Direction::Radial => 3,
+        Component::Axial => 1,
+        Component::Circumferential => 2,
+        Component::Radial => 3,
     }
 }
 

@@ -171,9 +171,9 @@ fn _rust_seconds(
                         let (b, s) = t.belt()?;
                         let model = tirevib::belt::BeltModel::new(b, s, 0.0)?;
                         let probe = tirevib::belt::sweep::Probe {
-                            force: tirevib::belt::Direction::Radial,
+                            force: tirevib::belt::Component::Radial,
                             force_at: 0.0,
-                            response: tirevib::belt::Direction::Radial,
+                            response: tirevib::belt::Component::Radial,
                             response_at: 0.0,
                         };
                         let ns: Vec<i64> = (0..=nmax as i64).collect();

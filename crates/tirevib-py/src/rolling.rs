@@ -177,7 +177,7 @@ impl Rolling {
                     "mode_exists": false,
                 }
             })
-            .collect::<tirevib::Result<Vec<_>>>()
+            .collect::<Result<Vec<_>, _>>()
             .map_err(py_err)?;
         let v = tirevib::json_object! {
             "tyre": self.tyre.tyre.name,
