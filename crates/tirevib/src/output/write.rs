@@ -64,9 +64,12 @@ pub struct Temporary {
 }
 
 impl Temporary {
-    /// Create (and register) a new temporary file; fails if the path exists.
+    /// Create (and register) a new temporary file, and the folders above it; fails if the
+    /// path exists. The folders are created while the registry is locked, so a signal handler
+    /// that is removing a temporary folder never sees it recreated under it.
     pub fn create_file(path: PathBuf) -> io::Result<(Temporary, File)> {
         let mut reg = registry();
+        fs::create_dir_all(parent_dir(&path))?;
         let f = OpenOptions::new().write(true).create_new(true).open(&path)?;
         reg.push(path.clone());
         Ok((Temporary { path, armed: true }, f))
@@ -236,8 +239,6 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
             f.write_all(bytes).map_err(io_err("cannot write"))
         }
         Target::Replace(real) => {
-            let dir = parent_dir(&real);
-            fs::create_dir_all(&dir).map_err(io_err("cannot create directory for"))?;
             let keep_mode = fs::metadata(&real).ok().map(|m| m.permissions());
             let tmp_path = sibling(&real, "tmp");
             // A stale temporary of a killed process with our PID (PIDs are reused) is ours to
