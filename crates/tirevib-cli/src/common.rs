@@ -189,22 +189,10 @@ pub fn parse_range(option: &str, text: &str) -> Result<Vec<f64>, InputError> {
     Ok(tirevib::numerics::bracket::linspace(a, b, n))
 }
 
-/// Check that every value of a list lies in `[lo, hi]`.
+/// Check that every value of a list lies in `[lo, hi]` (the library's check, named as the
+/// option).
 pub fn check_each(option: &str, values: &[f64], lo: f64, hi: f64, unit: &str) -> Result<(), InputError> {
-    for &v in values {
-        if !(lo..=hi).contains(&v) {
-            return Err(InputError::bad_option(
-                option,
-                tirevib::input::Num(v).to_string(),
-                format!(
-                    "allowed range [{}, {}] {unit}",
-                    tirevib::input::Num(lo),
-                    tirevib::input::Num(hi)
-                ),
-            ));
-        }
-    }
-    Ok(())
+    tirevib::input::validate::each_in_range(option, values, lo, hi, unit)
 }
 
 #[cfg(test)]

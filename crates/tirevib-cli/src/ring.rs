@@ -1,10 +1,10 @@
 //! `tirevib ring …`
 
-use super::common::{check_each, check_work, choice, parse_f64_list, parse_int_list, OutputArgs, TyreArgs, ROW_COST};
+use super::common::{check_work, choice, parse_f64_list, parse_int_list, OutputArgs, TyreArgs, ROW_COST};
 use crate::common::{emit, emit_rows};
 use clap::{Args, Subcommand};
 use tirevib::output::{render_rows, Format};
-use tirevib::ring::{self, RingModel};
+use tirevib::ring::{self, RingModel, RingSettings, ShapeSettings};
 use tirevib::tyre::InputError;
 
 /// Default preset of the ring commands.
@@ -100,16 +100,9 @@ fn with_spin_flag(p: &ring::RingParams, mut extra: serde_json::Value) -> serde_j
     extra
 }
 
-fn wave_numbers(text: &str) -> Result<Vec<u32>, InputError> {
-    parse_int_list("--n", text)?
-        .into_iter()
-        .map(|s| {
-            u32::try_from(s)
-                .ok()
-                .filter(|&s| (1..=10_000).contains(&s))
-                .ok_or_else(|| InputError::bad_option("--n", s.to_string(), "allowed range [1, 10000]"))
-        })
-        .collect()
+/// The settings with `--n` parsed and checked (the library's range, named as the option).
+fn with_n(settings: RingSettings, text: &str) -> Result<RingSettings, InputError> {
+    settings.n(parse_int_list("--n", text)?).map_err(|e| e.for_field("--n"))
 }
 
 pub fn run(cmd: &RingCommand) -> crate::Result<()> {
@@ -117,15 +110,16 @@ pub fn run(cmd: &RingCommand) -> crate::Result<()> {
         RingCommand::Modes(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
             let params = ring_params(&tyre, a.spin_tension)?;
-            let ns = wave_numbers(&a.n)?;
-            let speeds = parse_f64_list("--speeds", &a.speeds)?;
-            check_each("--speeds", &speeds, -1e5, 1e5, "rad/s")?;
+            let settings = with_n(RingSettings::default(), &a.n)?
+                .speeds_rad_s(&parse_f64_list("--speeds", &a.speeds)?)
+                .map_err(|e| e.for_field("--speeds"))?
+                .model(a.model);
             check_work(
-                (ns.len() * speeds.len()) as f64 * (2.0 + 6.0 * ROW_COST),
+                (settings.get_n().len() * settings.get_speeds_rad_s().len()) as f64 * (2.0 + 6.0 * ROW_COST),
                 "2 root sets and up to 6 rows per wave number and speed",
                 "--n or --speeds",
             )?;
-            let res = ring::modes(&params, &ns, &speeds, a.model)?;
+            let res = ring::modes(&params, &settings)?;
             for u in &res.unstable {
                 eprintln!("warning: {}", u.message);
             }
@@ -141,8 +135,7 @@ pub fn run(cmd: &RingCommand) -> crate::Result<()> {
         RingCommand::CriticalSpeeds(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
             let params = ring_params(&tyre, a.spin_tension)?;
-            let ns = wave_numbers(&a.n)?;
-            let rows = ring::critical_speeds(&params, &ns);
+            let rows = ring::critical_speeds(&params, &with_n(RingSettings::default(), &a.n)?);
             if rows.iter().any(|r| r.note.is_some()) {
                 eprintln!("note: critical speeds: {}", ring::NO_CRITICAL_SPEED);
             }
@@ -158,15 +151,16 @@ pub fn run(cmd: &RingCommand) -> crate::Result<()> {
         }
         RingCommand::Shape(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
-            if !(2..=1_000_000).contains(&a.points) {
-                return Err(
-                    InputError::bad_option("--points", a.points.to_string(), "allowed range [2, 1000000]").into(),
-                );
-            }
-            check_each("--speed", &[a.speed], -1e5, 1e5, "rad/s")?;
-            check_each("--time", &[a.time], -1e6, 1e6, "s")?;
+            let settings = ShapeSettings::default()
+                .n(a.n)
+                .points(a.points)
+                .map_err(|e| e.for_field("--points"))?
+                .speed_rad_s(a.speed)
+                .map_err(|e| e.for_field("--speed"))?
+                .time_s(a.time)
+                .map_err(|e| e.for_field("--time"))?;
             check_work(a.points as f64 * ROW_COST, "one row per point", "--points")?;
-            let pts = ring::standing_shape(&ring_params(&tyre, a.spin_tension)?, a.n, a.speed, a.time, a.points)?;
+            let pts = ring::shape(&ring_params(&tyre, a.spin_tension)?, &settings)?;
             emit(&render_rows(&pts, "shape", None, a.format)?, a.out.as_deref())
         }
     }

@@ -160,12 +160,11 @@ fn _rust_seconds(
                 match what {
                     "ring_modes" => {
                         let p = t.ring()?;
-                        std::hint::black_box(tirevib::ring::modes(
-                            p,
-                            &[2],
-                            &[0.0],
-                            tirevib::ring::RingModel::Inextensible,
-                        )?);
+                        let settings = tirevib::ring::RingSettings::default()
+                            .n([2])?
+                            .speeds_rad_s(&[0.0])?
+                            .model(tirevib::ring::RingModel::Inextensible);
+                        std::hint::black_box(tirevib::ring::modes(p, &settings)?);
                     }
                     _ => {
                         let (b, s) = t.belt()?;

@@ -1,11 +1,11 @@
 //! `t.ring`: the rotating ring on an elastic foundation (Tielking 1965,
 //! `ring-inextensible-rotating.txt`), as `tirevib ring …`.
 
-use crate::args::{check_each, count, float, floats, wave_numbers};
+use crate::args::{float, floats, ints};
 use crate::tyre::Tyre;
 use crate::{py_err, table, table_nodefault};
 use pyo3::prelude::*;
-use tirevib::ring::{self, RingModel};
+use tirevib::ring::{self, RingModel, RingSettings, ShapeSettings};
 
 /// The ring model of a tyre (its `[ring]` section).
 #[pyclass(module = "tirevib", frozen)]
@@ -50,17 +50,15 @@ impl Ring {
         spin_tension: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
         let p = self.params(spin_tension)?;
-        let ns = match n {
-            Some(n) => wave_numbers(n, "n", 1, 10_000)?,
-            None => (2..=8).collect(),
-        };
-        let speeds = match speeds_rad_s {
-            Some(s) => floats(s, "speeds_rad_s")?,
-            None => vec![0.0, 50.0, 100.0],
-        };
-        check_each("speeds_rad_s", &speeds, -1e5, 1e5, "rad/s")?;
+        let mut settings = RingSettings::default();
+        if let Some(n) = n {
+            settings = settings.n(ints(n, "n")?).map_err(py_err)?;
+        }
+        if let Some(s) = speeds_rad_s {
+            settings = settings.speeds_rad_s(&floats(s, "speeds_rad_s")?).map_err(py_err)?;
+        }
         let model: RingModel = crate::args::choice("model", model)?;
-        let res = ring::modes(&p, &ns, &speeds, model).map_err(py_err)?;
+        let res = ring::modes(&p, &settings.model(model)).map_err(py_err)?;
         let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name, "unstable": res.unstable }.map_err(py_err)?;
         table_nodefault(py, "modes", &res.modes, Some(with_spin_flag(&p, meta)))
     }
@@ -76,11 +74,11 @@ impl Ring {
         spin_tension: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
         let p = self.params(spin_tension)?;
-        let ns = match n {
-            Some(n) => wave_numbers(n, "n", 1, 10_000)?,
-            None => (2..=8).collect(),
-        };
-        let rows = ring::critical_speeds(&p, &ns);
+        let mut settings = RingSettings::default();
+        if let Some(n) = n {
+            settings = settings.n(ints(n, "n")?).map_err(py_err)?;
+        }
+        let rows = ring::critical_speeds(&p, &settings);
         let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name }.map_err(py_err)?;
         table(py, "critical_speeds", &rows, Some(with_spin_flag(&p, meta)))
     }
@@ -98,12 +96,14 @@ impl Ring {
         spin_tension: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
         let p = self.params(spin_tension)?;
-        count("points", points, 2, 1_000_000)?;
-        check_each("speed_rad_s", &[float(speed_rad_s, "speed_rad_s")?], -1e5, 1e5, "rad/s")?;
-        check_each("time_s", &[float(time_s, "time_s")?], -1e6, 1e6, "s")?;
-        let pts = py
-            .detach(|| ring::standing_shape(&p, n, speed_rad_s, time_s, points))
+        let (speed_rad_s, time_s) = (float(speed_rad_s, "speed_rad_s")?, float(time_s, "time_s")?);
+        let settings = ShapeSettings::default()
+            .n(n)
+            .points(points)
+            .and_then(|s| s.speed_rad_s(speed_rad_s))
+            .and_then(|s| s.time_s(time_s))
             .map_err(py_err)?;
+        let pts = py.detach(|| ring::shape(&p, &settings)).map_err(py_err)?;
         table_nodefault(py, "shape", &pts, None)
     }
 

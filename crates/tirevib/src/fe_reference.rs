@@ -10,7 +10,7 @@
 //! frequencies are in the co-rotating frame (`f_rotating_hz` of the ring, `f_hz` of the
 //! shell). See the README's ring and shell sections for the set-up and the agreement.
 
-use crate::ring::{self, Direction, RingError, RingModel, RingParams};
+use crate::ring::{self, Direction, RingError, RingParams};
 use crate::shell::ShellParams;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -211,7 +211,11 @@ pub fn ring_comparison(name: &str, ns: &[u32]) -> Result<Vec<RingComparison>, Fe
     let mut out = Vec::new();
     for &speed in &c.fe.speeds {
         for &n in ns {
-            let model = |p: &RingParams| ring::modes(p, &[n], &[speed], RingModel::Both);
+            let settings = ring::RingSettings::default()
+                .n([n])
+                .and_then(|s| s.speeds_rad_s(&[speed]))
+                .map_err(RingError::from)?;
+            let model = |p: &RingParams| ring::modes(p, &settings);
             let (mp, mt) = (model(&paper)?, model(&tension)?);
             let dirs: &[&str] = if speed == 0.0 {
                 &["standing"]

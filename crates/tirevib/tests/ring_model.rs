@@ -2,7 +2,17 @@
 
 use proptest::prelude::*;
 use std::f64::consts::PI;
-use tirevib::ring::{self, extensible, inextensible, Direction, RingModel, RingParams};
+use tirevib::ring::{self, extensible, inextensible, Direction, RingModel, RingParams, RingSettings};
+
+/// The settings of one ring sweep.
+fn settings<const K: usize>(n: [u32; K], speeds: &[f64], model: RingModel) -> RingSettings {
+    RingSettings::default()
+        .n(n)
+        .unwrap()
+        .speeds_rad_s(speeds)
+        .unwrap()
+        .model(model)
+}
 
 fn wrangler() -> RingParams {
     tirevib::tyre::preset("ring-wrangler").unwrap().tyre.ring.unwrap()
@@ -155,7 +165,7 @@ fn critical_speed_is_where_pbar_vanishes() {
 fn modes_list_unstable_speeds_instead_of_nan() {
     let p = wrangler();
     let c = inextensible::critical_speed(&p, 2).unwrap();
-    let res = ring::modes(&p, &[2, 3], &[0.0, 1.5 * c], RingModel::Inextensible).unwrap();
+    let res = ring::modes(&p, &settings([2, 3], &[0.0, 1.5 * c], RingModel::Inextensible)).unwrap();
     assert!(res
         .modes
         .iter()
@@ -271,4 +281,50 @@ proptest! {
             prop_assert!(v.abs() <= 1e-9 * scale);
         }
     }
+}
+
+#[test]
+fn settings_check_their_ranges_and_name_the_field() {
+    let e = RingSettings::default().speeds_rad_s(&[0.0, 2e5]).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        r#"speeds_rad_s = "200000" is invalid: allowed range [-100000, 100000] rad/s"#
+    );
+    assert_eq!(
+        e.for_field("--speeds").to_string(),
+        r#"--speeds = "200000" is invalid: allowed range [-100000, 100000] rad/s"#
+    );
+    let e = RingSettings::default().n([2, 0]).unwrap_err().to_string();
+    assert_eq!(e, r#"n = "0" is invalid: allowed range [1, 10000]"#);
+    assert!(RingSettings::default().n([-3i64]).is_err());
+    assert!(RingSettings::default().n(Vec::<u32>::new()).is_err());
+    assert!(RingSettings::default().speeds_rad_s(&[f64::NAN]).is_err());
+    let e = ring::ShapeSettings::default().points(1).unwrap_err().to_string();
+    assert_eq!(e, r#"points = "1" is invalid: allowed range [2, 1000000]"#);
+    assert!(ring::ShapeSettings::default().time_s(2e6).is_err());
+    let d = RingSettings::default();
+    assert_eq!(
+        (d.get_n(), d.get_speeds_rad_s(), d.get_model()),
+        (&[2, 3, 4, 5, 6, 7, 8][..], &[0.0, 50.0, 100.0][..], RingModel::Both)
+    );
+}
+
+#[test]
+fn campbell_points_are_the_inextensible_modes_with_gaps_beyond_the_critical_speed() {
+    let p = wrangler();
+    let c = inextensible::critical_speed(&p, 2).unwrap();
+    let speeds = [0.0, 0.5 * c, 1.5 * c];
+    let res = ring::campbell(&p, &settings([2, 3], &speeds, RingModel::Both)).unwrap();
+    let modes = ring::modes(&p, &settings([2, 3], &speeds, RingModel::Inextensible)).unwrap();
+    assert_eq!(res.points.len(), modes.modes.len());
+    for (q, m) in res.points.iter().zip(&modes.modes) {
+        assert_eq!(
+            (q.n, q.speed_rad_s, q.direction, q.direction_fixed),
+            (m.n, m.speed_rad_s, m.direction, m.direction_fixed)
+        );
+        assert_eq!((q.f_rotating_hz, q.f_fixed_hz), (m.f_rotating_hz, m.f_fixed_hz));
+    }
+    assert!(res.unstable.iter().any(|u| u.n == 2 && u.speed_rad_s == 1.5 * c));
+    assert!(!res.points.iter().any(|q| q.n == 2 && q.speed_rad_s == 1.5 * c));
+    assert_eq!(res.unstable, modes.unstable);
 }

@@ -3,8 +3,18 @@
 //! limit, and the critical speeds that disappear.
 
 use std::f64::consts::PI;
-use tirevib::ring::{self, extensible, inextensible, Direction, RingModel, RingParams};
+use tirevib::ring::{self, extensible, inextensible, Direction, RingModel, RingParams, RingSettings};
 use tirevib::shell::{self, EdgeConditions, Parity, ShellParams};
+
+/// The settings of one ring sweep.
+fn settings<const K: usize>(n: [u32; K], speeds: &[f64], model: RingModel) -> RingSettings {
+    RingSettings::default()
+        .n(n)
+        .unwrap()
+        .speeds_rad_s(speeds)
+        .unwrap()
+        .model(model)
+}
 
 /// The ring of issue 14 (a = 0.3 m, h = b = 0.01 m, E = 0.5 GPa, ρ = 1100 kg/m³, k = 1e6 N/m³).
 fn issue_ring() -> RingParams {
@@ -139,8 +149,8 @@ fn shell_ring_limit_agrees_with_the_ring_with_spin_tension() {
     let modes = shell::spectrum(&shell_p, &[2, 3, 4, 5, 6, 7, 8], om, 400.0).unwrap();
     let (mut worst, mut worst_paper) = (0.0f64, f64::INFINITY);
     for s in 2..=8u32 {
-        let ring = ring::modes(&ring_p, &[s], &[om], RingModel::Extensible).unwrap();
-        let ring_paper = ring::modes(&paper, &[s], &[om], RingModel::Extensible).unwrap();
+        let ring = ring::modes(&ring_p, &settings([s], &[om], RingModel::Extensible)).unwrap();
+        let ring_paper = ring::modes(&paper, &settings([s], &[om], RingModel::Extensible)).unwrap();
         for dir in [Direction::Forward, Direction::Backward] {
             let pick = |rows: &ring::RingModes| {
                 rows.modes
@@ -172,7 +182,7 @@ fn shell_ring_limit_agrees_with_the_ring_with_spin_tension() {
 fn critical_speeds_disappear_with_the_spin_tension() {
     for base in [issue_ring(), wrangler()] {
         let p = base.with_spin_tension(true);
-        let rows = ring::critical_speeds(&p, &[1, 2, 3, 8]);
+        let rows = ring::critical_speeds(&p, &RingSettings::default().n([1, 2, 3, 8]).unwrap());
         assert_eq!(rows.iter().map(|r| r.n).collect::<Vec<_>>(), vec![2, 3, 8]);
         for r in &rows {
             assert!(r.instability_rad_s.is_none() && r.standing_wave_rad_s.is_none() && r.standing_wave_kmh.is_none());
@@ -180,13 +190,13 @@ fn critical_speeds_disappear_with_the_spin_tension() {
             assert!(r.f0_hz > 0.0);
         }
         // The paper's form has both at every s ≥ 2 and no note.
-        for r in ring::critical_speeds(&base, &[2, 3, 8]) {
+        for r in ring::critical_speeds(&base, &RingSettings::default().n([2, 3, 8]).unwrap()) {
             assert!(r.instability_rad_s.is_some() && r.standing_wave_rad_s.is_some() && r.note.is_none());
         }
         // Far beyond the paper's critical speed every mode is real, and the backward wave
         // still runs backward in space (f_fixed > 0 from p̄ > sΩ(s²−1)/(s²+1)).
         let c = inextensible::critical_speed(&base, 2).unwrap();
-        let res = ring::modes(&p, &[2, 3, 4], &[3.0 * c], RingModel::Both).unwrap();
+        let res = ring::modes(&p, &settings([2, 3, 4], &[3.0 * c], RingModel::Both)).unwrap();
         assert!(res.unstable.is_empty(), "{:?}", res.unstable);
         for m in res.modes.iter().filter(|m| m.model == "inextensible") {
             assert!(m.f_fixed_hz > 0.0 && m.direction_fixed == m.direction, "{m:?}");
@@ -199,7 +209,7 @@ fn critical_speeds_disappear_with_the_spin_tension() {
 #[test]
 fn issue_ring_n2_forward_at_100_rad_s() {
     let f = |p: &RingParams, model| {
-        ring::modes(p, &[2], &[100.0], model)
+        ring::modes(p, &settings([2], &[100.0], model))
             .unwrap()
             .modes
             .into_iter()

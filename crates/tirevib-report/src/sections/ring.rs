@@ -8,7 +8,7 @@ use crate::plot::{self, ColourMap, Corner, Dash, Hue, LinePlot, PolarPanel, Seri
 use crate::{fmt_num, Built, Ctx, InputRow};
 use serde::Serialize;
 use std::f64::consts::PI;
-use tirevib::ring::{self, inextensible, Direction, RingModel, RingParams};
+use tirevib::ring::{self, inextensible, RingModel, RingParams, RingSettings, ShapeSettings};
 use tirevib::tyre::Tyre;
 
 /// Wave numbers of the Campbell diagrams.
@@ -78,17 +78,6 @@ struct RestRow {
     extensional_hz: f64,
 }
 
-/// One point of a Campbell figure.
-#[derive(Debug, Clone, Serialize)]
-struct CampbellPoint {
-    n: u32,
-    speed_rad_s: f64,
-    direction: Direction,
-    f_rotating_hz: f64,
-    f_fixed_hz: f64,
-    direction_fixed: Direction,
-}
-
 /// One point of a polar mode-shape figure.
 #[derive(Debug, Clone, Serialize)]
 struct PolarPoint {
@@ -112,7 +101,8 @@ pub fn build(tyre: &Tyre, ctx: &mut Ctx) -> crate::Result<Option<Built>> {
     )];
     blocks.push(rest_table(p, ctx)?);
     blocks.push(critical_table(p, ctx)?);
-    let omega_max = campbell_speed_limit(p);
+    // Within the settings' range (only a tiny, stiff ring would reach it).
+    let omega_max = campbell_speed_limit(p).min(ring::MAX_SPEED_RAD_S);
     let speeds = tirevib::numerics::bracket::linspace(0.0, omega_max, SPEEDS);
     let (table_speed, rows) = speed_table(p, omega_max, ctx)?;
     blocks.push(table(
@@ -198,8 +188,7 @@ fn rest_table(p: &RingParams, ctx: &mut Ctx) -> crate::Result<Block> {
 }
 
 fn critical_table(p: &RingParams, ctx: &mut Ctx) -> crate::Result<Block> {
-    let ns: Vec<u32> = (2..=8).collect();
-    let rows = ring::critical_speeds(p, &ns);
+    let rows = ring::critical_speeds(p, &RingSettings::default().n(2..=8)?);
     let data = ctx.data("ring_critical_speeds", "critical_speeds", &rows, None)?;
     Ok(table(
         "Critical speeds: standing wave in space (backward wave at zero fixed-frame frequency) and p̄ = 0",
@@ -238,8 +227,11 @@ fn speed_table(
     ctx: &mut Ctx,
 ) -> crate::Result<(f64, (Vec<Vec<String>>, Vec<(String, String)>))> {
     let speed = (omega_max / 2.0 / 10.0).round().max(1.0) * 10.0;
-    let ns: Vec<u32> = TABLE_N.collect();
-    let res = ring::modes(p, &ns, &[speed], RingModel::Inextensible)?;
+    let settings = RingSettings::default()
+        .n(TABLE_N)?
+        .speeds_rad_s(&[speed])?
+        .model(RingModel::Inextensible);
+    let res = ring::modes(p, &settings)?;
     let data = ctx.data(
         "ring_modes_at_speed",
         "modes",
@@ -263,38 +255,31 @@ fn speed_table(
 }
 
 fn campbell(p: &RingParams, speeds: &[f64], ctx: &mut Ctx) -> crate::Result<Vec<Block>> {
-    let mut pts = Vec::new();
-    // (n, forward, backward) curves in the rotating and the fixed frame.
+    let settings = RingSettings::default().n(CAMPBELL_N)?.speeds_rad_s(speeds)?;
+    let pts = ring::campbell(p, &settings)?.points;
+    // (n, forward, backward) curves in the rotating and the fixed frame; the points come two per
+    // stable (n, speed), in the settings' order, and an unstable speed has none (a gap).
     let mut rot: Vec<Series> = Vec::new();
     let mut fix: Vec<Series> = Vec::new();
+    let mut next = pts.iter().peekable();
     for (k, s) in CAMPBELL_N.enumerate() {
         let mut fwd = (Vec::new(), Vec::new());
         let mut bwd = (Vec::new(), Vec::new());
         for &om in speeds {
-            match ring::inextensible_modes(p, s, om) {
-                Ok(m) => {
-                    for mode in &m {
-                        pts.push(CampbellPoint {
-                            n: s,
-                            speed_rad_s: om,
-                            direction: mode.direction,
-                            f_rotating_hz: mode.f_rotating_hz,
-                            f_fixed_hz: mode.f_fixed_hz,
-                            direction_fixed: mode.direction_fixed,
-                        });
-                    }
-                    // m[0] = p₊ (backward on the tyre), m[1] = p₋ (forward).
-                    bwd.0.push((om, m[0].f_rotating_hz));
-                    bwd.1.push((om, m[0].f_fixed_hz));
-                    fwd.0.push((om, m[1].f_rotating_hz));
-                    fwd.1.push((om, m[1].f_fixed_hz));
+            match next.next_if(|q| q.n == s && q.speed_rad_s == om) {
+                Some(plus) => {
+                    let minus = next.next().expect("two points per stable speed");
+                    // p₊ (backward on the tyre), then p₋ (forward).
+                    bwd.0.push((om, plus.f_rotating_hz));
+                    bwd.1.push((om, plus.f_fixed_hz));
+                    fwd.0.push((om, minus.f_rotating_hz));
+                    fwd.1.push((om, minus.f_fixed_hz));
                 }
-                Err(ring::RingError::Unstable { .. }) => {
+                None => {
                     for c in [&mut fwd.0, &mut fwd.1, &mut bwd.0, &mut bwd.1] {
                         c.push((f64::NAN, f64::NAN));
                     }
                 }
-                Err(e) => return Err(e.into()),
             }
         }
         rot.push(Series::line(format!("n = {s} forward"), fwd.0, k));
@@ -369,8 +354,7 @@ fn campbell(p: &RingParams, speeds: &[f64], ctx: &mut Ctx) -> crate::Result<Vec<
 }
 
 fn models_figure(p: &RingParams, ctx: &mut Ctx) -> crate::Result<Block> {
-    let ns: Vec<u32> = (1..=12).collect();
-    let res = ring::modes(p, &ns, &[0.0], RingModel::Both)?;
+    let res = ring::modes(p, &RingSettings::default().n(1..=12)?.speeds_rad_s(&[0.0])?)?;
     let pick = |model: &str| -> Vec<(f64, f64)> {
         let mut v: Vec<(f64, f64)> = res
             .modes
@@ -412,7 +396,7 @@ fn polar_figure(p: &RingParams, ctx: &mut Ctx) -> crate::Result<Block> {
     let mut rows = Vec::new();
     let mut panels = Vec::new();
     for s in 2..=5u32 {
-        let shape = ring::standing_shape(p, s, 0.0, 0.0, points)?;
+        let shape = ring::shape(p, &ShapeSettings::default().n(s).points(points)?)?;
         let f = inextensible::pbar(p, s, 0.0)? / (2.0 * PI);
         let samples: Vec<(f64, f64, f64)> = shape.iter().map(|q| (q.phi_deg.to_radians(), q.w, q.v)).collect();
         rows.extend(shape.iter().map(|q| PolarPoint {

@@ -56,6 +56,28 @@ impl InputError {
         }
     }
 
+    /// The same error naming `name` instead of its field: the command line shows its option
+    /// names (`speeds_rad_s` → `--speeds`), the Python package its keywords.
+    pub fn for_field(self, name: &str) -> Self {
+        match self {
+            InputError::OutOfRange { value, allowed, .. } => InputError::OutOfRange {
+                field: name.to_string(),
+                value,
+                allowed,
+            },
+            InputError::NotFinite { value, .. } => InputError::NotFinite {
+                field: name.to_string(),
+                value,
+            },
+            InputError::BadOption { value, reason, .. } => InputError::BadOption {
+                option: name.to_string(),
+                value,
+                reason,
+            },
+            other => other,
+        }
+    }
+
     /// An [`InputError::BadOption`].
     pub fn bad_option(option: &str, value: impl Into<String>, reason: impl Into<String>) -> Self {
         InputError::BadOption {

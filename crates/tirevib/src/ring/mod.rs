@@ -55,9 +55,13 @@
 pub mod extensible;
 pub mod inextensible;
 mod params;
+mod settings;
 
 pub use crate::labels::Direction;
 pub use params::RingParams;
+pub use settings::{RingSettings, ShapeSettings, MAX_N, MAX_POINTS, MAX_SPEED_RAD_S, MAX_TIME_S};
+
+use crate::input::InputError;
 
 use crate::numerics::NumericsError;
 use serde::Serialize;
@@ -84,6 +88,9 @@ pub enum RingError {
     /// A numerical kernel failed.
     #[error("ring: {0}")]
     Numerics(#[from] NumericsError),
+    /// Invalid settings.
+    #[error(transparent)]
+    Input(#[from] InputError),
 }
 
 /// Which ring model.
@@ -216,9 +223,22 @@ pub fn extensible_modes(params: &RingParams, s: u32, omega: f64) -> Result<[Ring
     ])
 }
 
-/// All modes for the wave numbers `ns` and speeds `speeds` \[rad/s\]. Speeds at which a model has
-/// no real frequency are listed in `unstable` instead of producing NaN.
-pub fn modes(params: &RingParams, ns: &[u32], speeds: &[f64], model: RingModel) -> Result<RingModes, RingError> {
+/// All modes of the settings' model(s) for its wave numbers and speeds (`tirevib ring modes`):
+/// per wave number s and speed Ω, the inextensible pair p = 2Ωs/(s²+1) ± p̄ (Eqs 31, 40) and/or
+/// the extensible ring's four roots of Eqs (18)–(19), rows in the order s, Ω, model. Speeds at
+/// which a model has no real frequency are listed in `unstable` instead of producing NaN.
+///
+/// ```
+/// use tirevib::ring::{self, RingModel, RingParams, RingSettings};
+/// let params = RingParams::new(0.3, 0.01, 1100.0, 0.5e9, 2.0e5, 2.0e6)?;
+/// let settings = RingSettings::default().speeds_rad_s(&[0.0])?.n([2])?.model(RingModel::Inextensible);
+/// let modes = ring::modes(&params, &settings)?.modes;
+/// assert_eq!(modes.len(), 2); // backward and forward, equal at rest
+/// assert!((modes[0].f_rotating_hz - modes[1].f_rotating_hz).abs() < 1e-9);
+/// # Ok::<(), tirevib::Error>(())
+/// ```
+pub fn modes(params: &RingParams, settings: &RingSettings) -> Result<RingModes, RingError> {
+    let (ns, speeds, model) = (settings.get_n(), settings.get_speeds_rad_s(), settings.get_model());
     let mut out = RingModes::default();
     let want_in = matches!(model, RingModel::Inextensible | RingModel::Both);
     let want_ex = matches!(model, RingModel::Extensible | RingModel::Both);
@@ -276,10 +296,15 @@ pub struct CriticalSpeed {
 /// Why the ring with the spin tension has no critical speed (the `note` of its rows).
 pub const NO_CRITICAL_SPEED: &str = "none with the spin tension: pbar^2 = A + Omega^2 s^2 (s^2-1)^2/(s^2+1)^2 grows with the speed, so pbar never reaches 0 and the backward wave never stands still in space";
 
-/// Critical speeds for every s ≥ 2 in `ns` (s = 1 has none). In the paper's form both speeds
-/// exist for every s ≥ 2; with the spin tension neither does, and each row says so in `note`.
-pub fn critical_speeds(params: &RingParams, ns: &[u32]) -> Vec<CriticalSpeed> {
-    ns.iter()
+/// Critical speeds for every s ≥ 2 of the settings' wave numbers (s = 1 has none;
+/// `tirevib ring critical-speeds`; the speeds and the model of the settings are not used):
+/// Ω_c where p̄ = 0 (Eq 40) and the speed where the backward wave stands still in space
+/// (p̄ = sΩ(s²−1)/(s²+1), Eqs 31, 33). In the paper's form both speeds exist for every s ≥ 2;
+/// with the spin tension neither does, and each row says so in `note`.
+pub fn critical_speeds(params: &RingParams, settings: &RingSettings) -> Vec<CriticalSpeed> {
+    settings
+        .get_n()
+        .iter()
         .filter(|&&s| s >= 2)
         .map(|&s| {
             let c = inextensible::critical_speed(params, s);
@@ -308,14 +333,15 @@ pub struct ShapePoint {
 }
 
 /// The standing wave of Eq (39), w = 2A sin(s[φ − Ω't]) cos(p̄t), with A = 1/2 (unit peak), and
-/// its inextensible tangential displacement, at time `t` on `points` angles.
-pub fn standing_shape(
-    params: &RingParams,
-    s: u32,
-    omega: f64,
-    t: f64,
-    points: usize,
-) -> Result<Vec<ShapePoint>, RingError> {
+/// its inextensible tangential displacement v, at the settings' time on its angles from 0° to
+/// 360° (`tirevib ring shape`).
+pub fn shape(params: &RingParams, settings: &ShapeSettings) -> Result<Vec<ShapePoint>, RingError> {
+    let (s, omega, t, points) = (
+        settings.get_n(),
+        settings.get_speed_rad_s(),
+        settings.get_time_s(),
+        settings.get_points(),
+    );
     inextensible::pbar(params, s, omega)?;
     let sf = s as f64;
     let ratio = inextensible::node_speed_ratio(s);
@@ -332,4 +358,60 @@ pub fn standing_shape(
             })
         })
         .collect()
+}
+
+/// One point of the ring's Campbell diagram: a row of the report's `ring_campbell` data.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct CampbellPoint {
+    /// Circumferential wave number s.
+    pub n: u32,
+    /// Ω \[rad/s\].
+    pub speed_rad_s: f64,
+    /// Direction of travel on the tyre, relative to the sense of rotation.
+    pub direction: Direction,
+    /// |p| / 2π \[Hz\] (rotating frame).
+    pub f_rotating_hz: f64,
+    /// |p − sΩ| / 2π \[Hz\] (space-fixed frame).
+    pub f_fixed_hz: f64,
+    /// Direction of travel in the space-fixed frame.
+    pub direction_fixed: Direction,
+}
+
+/// The inextensible ring's Campbell diagram (Eqs 31, 33, 40): for every wave number and speed of
+/// the settings, in that order, the two waves p₊ (first) and p₋, in the rotating and the fixed
+/// frame. Speeds beyond a wave number's critical speed (no real frequency) have no points and
+/// are listed in `unstable`. The settings' model is not used.
+pub fn campbell(params: &RingParams, settings: &RingSettings) -> Result<RingCampbell, RingError> {
+    let mut out = RingCampbell::default();
+    for &s in settings.get_n() {
+        for &omega in settings.get_speeds_rad_s() {
+            match inextensible_modes(params, s, omega) {
+                Ok(m) => out.points.extend(m.iter().map(|mode| CampbellPoint {
+                    n: s,
+                    speed_rad_s: omega,
+                    direction: mode.direction,
+                    f_rotating_hz: mode.f_rotating_hz,
+                    f_fixed_hz: mode.f_fixed_hz,
+                    direction_fixed: mode.direction_fixed,
+                })),
+                Err(e @ RingError::Unstable { .. }) => out.unstable.push(Unstable {
+                    model: "inextensible",
+                    n: s,
+                    speed_rad_s: omega,
+                    message: e.to_string(),
+                }),
+                Err(e) => return Err(e),
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The points of [`campbell`] and the (n, speed) pairs without a real frequency.
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct RingCampbell {
+    /// Two points per stable (n, speed), p₊ first.
+    pub points: Vec<CampbellPoint>,
+    /// The (n, speed) pairs beyond the critical speed.
+    pub unstable: Vec<Unstable>,
 }

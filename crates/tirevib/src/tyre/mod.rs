@@ -120,6 +120,14 @@ impl Tyre {
     }
 }
 
+impl RingParams {
+    /// The `[ring]` section of a tyre (validated when the tyre was read), or an error naming the
+    /// tyre and the missing section.
+    pub fn from_tyre(tyre: &Tyre) -> Result<Self, InputError> {
+        tyre.ring().copied()
+    }
+}
+
 /// toml's messages span several lines (with a caret under the offending text); fold them so
 /// the command line can print one line.
 fn one_line(msg: &str) -> String {
