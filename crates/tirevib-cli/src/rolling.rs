@@ -1,25 +1,17 @@
 //! `tirevib rolling …`
 
-use super::common::{
-    check_each, check_work, choice, parse_f64_list, parse_range, read_file, OutputArgs, TyreArgs, ROW_COST,
-};
+use super::common::{check_work, choice, parse_f64_list, parse_range, read_file, OutputArgs, TyreArgs, ROW_COST};
 use crate::common::{emit, emit_rows};
 use clap::{Args, Subcommand};
 use serde::Serialize;
 use std::f64::consts::PI;
 use std::path::PathBuf;
 use tirevib::output::{render_rows, Format};
-use tirevib::rolling::unloaded::{self, Direction};
-use tirevib::rolling::{campbell, frequency, identify, quartic, shape, special, RollingParams};
+use tirevib::rolling::{self, identify, quartic, special, RollingParams, RollingSettings, ShapeSettings, Which};
 use tirevib::tyre::InputError;
 
 /// Default preset of the rolling commands.
 pub const DEFAULT_PRESET: &str = "input-i";
-
-/// Largest f_max accepted [Hz] (the exponentials of the free arc stay far from overflow).
-const FMAX_LIMIT: f64 = 5000.0;
-/// Largest |speed| accepted [rad/s].
-const SPEED_LIMIT: f64 = 2000.0;
 
 #[derive(Debug, Subcommand)]
 pub enum RollingCommand {
@@ -56,18 +48,10 @@ pub struct ModesArgs {
     #[arg(long, default_value_t = 200.0)]
     pub fmax: f64,
     /// Which tyre states.
-    #[arg(long, value_enum, default_value_t = Which::Both)]
+    #[arg(long, value_parser = choice::<Which>(), default_value_t = Which::Both)]
     pub which: Which,
     #[command(flatten)]
     pub output: OutputArgs,
-}
-
-/// Loaded (contact patch), unloaded (free ring) or both.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum Which {
-    Loaded,
-    Unloaded,
-    Both,
 }
 
 #[derive(Debug, Args)]
@@ -143,27 +127,9 @@ pub struct IdentifyArgs {
     pub output: OutputArgs,
 }
 
-/// A row of `rolling modes`.
-#[derive(Debug, Clone, Serialize, Default)]
-struct ModeRow {
-    speed_rad_s: f64,
-    speed_kmh: f64,
-    f_hz: f64,
-    omega_rad_s: f64,
-    loaded: bool,
-    n: Option<u32>,
-    direction: Option<Direction>,
-}
-
-fn check_fmax(fmax: f64) -> Result<f64, InputError> {
-    if !(fmax > 0.0 && fmax <= FMAX_LIMIT) {
-        return Err(InputError::bad_option(
-            "--fmax",
-            fmax.to_string(),
-            format!("allowed range (0, {FMAX_LIMIT}] Hz"),
-        ));
-    }
-    Ok(2.0 * PI * fmax)
+/// The settings with `--fmax` checked (the library's range, named as the option).
+fn with_fmax(settings: RollingSettings, fmax: f64) -> Result<RollingSettings, InputError> {
+    settings.fmax_hz(fmax).map_err(|e| e.for_field("--fmax"))
 }
 
 /// Scan points of the natural-frequency search up to `fmax_hz` (one per 0.5 Hz).
@@ -171,58 +137,25 @@ fn scan_points(fmax_hz: f64) -> f64 {
     fmax_hz / 0.5 + 3.0
 }
 
-fn check_speeds(option: &str, v: &[f64]) -> Result<(), InputError> {
-    check_each(option, v, -SPEED_LIMIT, SPEED_LIMIT, "rad/s")
-}
-
 fn modes(a: &ModesArgs) -> crate::Result<()> {
     let tyre = a.tyre.load(DEFAULT_PRESET)?;
     let p = tyre.rolling()?;
-    let om_max = check_fmax(a.fmax)?;
-    let speeds = match &a.speeds_kmh {
-        Some(text) => {
-            let kmh = parse_f64_list("--speeds-kmh", text)?;
-            let lim = p.speed_kmh(SPEED_LIMIT);
-            check_each("--speeds-kmh", &kmh, -lim, lim, "km/h")?;
-            kmh.iter().map(|v| v / 3.6 / p.radius).collect()
-        }
-        None => parse_f64_list("--speeds", &a.speeds)?,
-    };
-    check_speeds("--speeds", &speeds)?;
+    let settings = with_fmax(RollingSettings::default(), a.fmax)?;
+    let settings = match &a.speeds_kmh {
+        Some(text) => settings
+            .speeds_kmh(&parse_f64_list("--speeds-kmh", text)?, p)
+            .map_err(|e| e.for_field("--speeds-kmh"))?,
+        None => settings
+            .speeds_rad_s(&parse_f64_list("--speeds", &a.speeds)?)
+            .map_err(|e| e.for_field("--speeds"))?,
+    }
+    .which(a.which);
     check_work(
-        speeds.len() as f64 * scan_points(a.fmax),
+        settings.get_speeds_rad_s().len() as f64 * scan_points(a.fmax),
         "frequency-function evaluations: speeds x scan points (one per 0.5 Hz)",
         "--speeds or --fmax",
     )?;
-    let mut rows = Vec::new();
-    for &s in &speeds {
-        if a.which != Which::Unloaded {
-            for w in frequency::natural_frequencies(p, s, om_max)? {
-                rows.push(ModeRow {
-                    speed_rad_s: s,
-                    speed_kmh: p.speed_kmh(s),
-                    f_hz: w / (2.0 * PI),
-                    omega_rad_s: w,
-                    loaded: true,
-                    n: None,
-                    direction: None,
-                });
-            }
-        }
-        if a.which != Which::Loaded {
-            for m in unloaded::modes(p, s, om_max) {
-                rows.push(ModeRow {
-                    speed_rad_s: s,
-                    speed_kmh: p.speed_kmh(s),
-                    f_hz: m.omega / (2.0 * PI),
-                    omega_rad_s: m.omega,
-                    loaded: false,
-                    n: Some(m.n),
-                    direction: Some(m.direction),
-                });
-            }
-        }
-    }
+    let rows = rolling::modes(p, &settings)?;
     let extra =
         tirevib::json_object! { "tyre": tyre.name, "fmax_hz": a.fmax, "frame": "space-fixed (Eulerian alpha)" }?;
     emit_rows(
@@ -287,9 +220,10 @@ struct ZeroRow {
 fn discriminant(a: &DiscriminantArgs) -> crate::Result<()> {
     let tyre = a.tyre.load(DEFAULT_PRESET)?;
     let p = tyre.rolling()?;
-    let om_max = check_fmax(a.fmax)?;
-    check_speeds("--speed", &[a.speed])?;
-    let zeros = quartic::discriminant_zeros(p, a.speed, om_max).map_err(tirevib::rolling::RollingError::from)?;
+    let settings = with_fmax(RollingSettings::default(), a.fmax)?
+        .speeds_rad_s(&[a.speed])
+        .map_err(|e| e.for_field("--speed"))?;
+    let zeros = rolling::discriminant(p, &settings)?;
     let rows: Vec<ZeroRow> = zeros
         .iter()
         .map(|&w| ZeroRow {
@@ -323,9 +257,10 @@ fn discriminant(a: &DiscriminantArgs) -> crate::Result<()> {
 fn campbell_cmd(a: &CampbellArgs) -> crate::Result<()> {
     let tyre = a.tyre.load(DEFAULT_PRESET)?;
     let p = tyre.rolling()?;
-    let om_max = check_fmax(a.fmax)?;
     let speeds = parse_range("--speed-range", &a.speed_range)?;
-    check_speeds("--speed-range", &speeds)?;
+    let settings = with_fmax(RollingSettings::default(), a.fmax)?
+        .speeds_rad_s(&speeds)
+        .map_err(|e| e.for_field("--speed-range"))?;
     if speeds.len() > 100_000 {
         return Err(InputError::bad_option("--speed-range", &a.speed_range, "count must be at most 100000").into());
     }
@@ -334,7 +269,7 @@ fn campbell_cmd(a: &CampbellArgs) -> crate::Result<()> {
         "frequency-function evaluations: speeds x scan points (one per 0.5 Hz)",
         "--speed-range or --fmax",
     )?;
-    let c = campbell::campbell(p, &speeds, om_max)?;
+    let c = rolling::campbell(p, &settings)?;
     let extra = tirevib::json_object! { "tyre": tyre.name, "fmax_hz": a.fmax, "veering": c.veering }?;
     emit_rows(
         &c.points,
@@ -349,14 +284,16 @@ fn campbell_cmd(a: &CampbellArgs) -> crate::Result<()> {
 fn shape_cmd(a: &ShapeArgs) -> crate::Result<()> {
     let tyre = a.tyre.load(DEFAULT_PRESET)?;
     let p = tyre.rolling()?;
-    if !(2..=1_000_000).contains(&a.points) {
-        return Err(InputError::bad_option("--points", a.points.to_string(), "allowed range [2, 1000000]").into());
-    }
-    check_speeds("--speed", &[a.speed])?;
-    check_fmax(a.f)
-        .map_err(|_| InputError::bad_option("--f", a.f.to_string(), format!("allowed range (0, {FMAX_LIMIT}] Hz")))?;
+    // The command line's order of checks: --points, --speed, --f.
+    tirevib::input::validate::count_in_range("--points", a.points, 2, rolling::MAX_POINTS)?;
+    let settings = ShapeSettings::new(a.speed, a.f)
+        .map_err(|e| {
+            let f = matches!(&e, InputError::BadOption { option, .. } if option == "f_hz");
+            e.for_field(if f { "--f" } else { "--speed" })
+        })?
+        .points(a.points)?;
     check_work(a.points as f64 * ROW_COST, "one row per point", "--points")?;
-    let s = shape::mode_shape(p, 2.0 * PI * a.f, a.speed)?;
+    let s = rolling::shape(p, &settings)?;
     if s.bc_residual > 1e-6 {
         eprintln!(
             "warning: {} Hz is not a natural frequency at {} rad/s (boundary-condition residual {:.3e}); the shape is the best approximate solution",

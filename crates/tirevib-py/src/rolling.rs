@@ -1,55 +1,23 @@
 //! `t.rolling`: the loaded rolling tyre with a contact patch (`rolling-contact-patch.txt`), as
 //! `tirevib rolling …`.
 
-use crate::args::{check_each, count, float, floats, ints, speeds_or_range};
+use crate::args::{float, floats, ints, speeds_or_range};
 use crate::tyre::Tyre;
 use crate::work::{background, chunked};
 use crate::{py_err, py_value, table, table_nodefault};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
-use serde::Serialize;
 use std::f64::consts::PI;
 use std::path::PathBuf;
 use tirevib::input::InputError;
-use tirevib::rolling::unloaded::{self, Direction};
-use tirevib::rolling::{campbell, frequency, identify, quartic, shape, special, RollingError, RollingParams};
-
-/// Largest f_max accepted \[Hz\] (as the CLI).
-const FMAX_LIMIT: f64 = 5000.0;
-/// Largest |speed| accepted \[rad/s\].
-const SPEED_LIMIT: f64 = 2000.0;
+use tirevib::rolling::{
+    self, identify, quartic, special, RollingError, RollingParams, RollingSettings, ShapeSettings, Which,
+};
 
 /// The rolling-tyre model of a tyre (its `[rolling]` section).
 #[pyclass(module = "tirevib", frozen)]
 pub struct Rolling {
     pub tyre: Tyre,
-}
-
-/// A row of `tirevib rolling modes`.
-#[derive(Debug, Clone, Serialize, Default)]
-struct ModeRow {
-    speed_rad_s: f64,
-    speed_kmh: f64,
-    f_hz: f64,
-    omega_rad_s: f64,
-    loaded: bool,
-    n: Option<u32>,
-    direction: Option<Direction>,
-}
-
-fn check_fmax(field: &str, fmax: f64) -> PyResult<f64> {
-    if !(fmax > 0.0 && fmax <= FMAX_LIMIT) {
-        return Err(py_err(InputError::bad_option(
-            field,
-            fmax.to_string(),
-            format!("allowed range (0, {FMAX_LIMIT}] Hz"),
-        )));
-    }
-    Ok(2.0 * PI * fmax)
-}
-
-fn check_speeds(field: &str, v: &[f64]) -> PyResult<()> {
-    check_each(field, v, -SPEED_LIMIT, SPEED_LIMIT, "rad/s")
 }
 
 impl Rolling {
@@ -78,20 +46,9 @@ impl Rolling {
         speeds_kmh: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let p = *self.params()?;
-        let om_max = check_fmax("fmax_hz", fmax_hz)?;
-        let (loaded, unloaded_too) = match which {
-            "loaded" => (true, false),
-            "unloaded" => (false, true),
-            "both" => (true, true),
-            other => {
-                return Err(py_err(InputError::bad_option(
-                    "which",
-                    other,
-                    "expected one of loaded, unloaded, both",
-                )))
-            }
-        };
-        let speeds = match (speeds_rad_s, speeds_kmh) {
+        let settings = RollingSettings::default().fmax_hz(fmax_hz).map_err(py_err)?;
+        let which: Which = crate::args::choice("which", which)?;
+        let settings = match (speeds_rad_s, speeds_kmh) {
             (Some(_), Some(_)) => {
                 return Err(py_err(InputError::bad_option(
                     "speeds_kmh",
@@ -99,50 +56,19 @@ impl Rolling {
                     "give speeds_rad_s or speeds_kmh, not both",
                 )))
             }
-            (_, Some(k)) => {
-                let kmh = floats(k, "speeds_kmh")?;
-                let lim = p.speed_kmh(SPEED_LIMIT);
-                check_each("speeds_kmh", &kmh, -lim, lim, "km/h")?;
-                kmh.iter().map(|v| v / 3.6 / p.radius).collect()
-            }
-            (Some(s), None) => floats(s, "speeds_rad_s")?,
-            (None, None) => vec![0.0, 151.0, 154.0],
-        };
-        check_speeds("speeds_rad_s", &speeds)?;
+            (_, Some(k)) => settings.speeds_kmh(&floats(k, "speeds_kmh")?, &p),
+            (Some(s), None) => settings.speeds_rad_s(&floats(s, "speeds_rad_s")?),
+            (None, None) => Ok(settings),
+        }
+        .map_err(py_err)?
+        .which(which);
+        // One speed per chunk, so Ctrl-C is seen between speeds.
         let rows = chunked(
             py,
-            &speeds,
+            settings.get_speeds_rad_s(),
             1,
-            |s| -> Result<Vec<ModeRow>, RollingError> {
-                let s = s[0];
-                let mut rows = Vec::new();
-                if loaded {
-                    for w in frequency::natural_frequencies(&p, s, om_max)? {
-                        rows.push(ModeRow {
-                            speed_rad_s: s,
-                            speed_kmh: p.speed_kmh(s),
-                            f_hz: w / (2.0 * PI),
-                            omega_rad_s: w,
-                            loaded: true,
-                            n: None,
-                            direction: None,
-                        });
-                    }
-                }
-                if unloaded_too {
-                    for m in unloaded::modes(&p, s, om_max) {
-                        rows.push(ModeRow {
-                            speed_rad_s: s,
-                            speed_kmh: p.speed_kmh(s),
-                            f_hz: m.omega / (2.0 * PI),
-                            omega_rad_s: m.omega,
-                            loaded: false,
-                            n: Some(m.n),
-                            direction: Some(m.direction),
-                        });
-                    }
-                }
-                Ok(rows)
+            |s| -> Result<Vec<rolling::RollingMode>, RollingError> {
+                rolling::modes(&p, &settings.clone().speeds_rad_s(s)?)
             },
             py_err,
         )?;
@@ -206,11 +132,11 @@ impl Rolling {
     #[pyo3(signature = (speed_rad_s = 152.55, fmax_hz = 200.0))]
     fn discriminant<'py>(&self, py: Python<'py>, speed_rad_s: f64, fmax_hz: f64) -> PyResult<Bound<'py, PyAny>> {
         let p = *self.params()?;
-        let om_max = check_fmax("fmax_hz", fmax_hz)?;
-        check_speeds("speed_rad_s", &[float(speed_rad_s, "speed_rad_s")?])?;
-        let zeros = py
-            .detach(|| quartic::discriminant_zeros(&p, speed_rad_s, om_max))
-            .map_err(|e| py_err(RollingError::from(e)))?;
+        let settings = RollingSettings::default().fmax_hz(fmax_hz).map_err(py_err)?;
+        let settings = settings
+            .speeds_rad_s(&[float(speed_rad_s, "speed_rad_s")?])
+            .map_err(py_err)?;
+        let zeros = py.detach(|| rolling::discriminant(&p, &settings)).map_err(py_err)?;
         let v = tirevib::json_object! {
             "tyre": self.tyre.tyre.name,
             "speed_rad_s": speed_rad_s,
@@ -235,14 +161,14 @@ impl Rolling {
         speed_range: Option<&Bound<'py, PyTuple>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let p = *self.params()?;
-        let om_max = check_fmax("fmax_hz", fmax_hz)?;
+        let settings = RollingSettings::default().fmax_hz(fmax_hz).map_err(py_err)?;
         let speeds = speeds_or_range(speeds_rad_s, speed_range, "0:200:401")?;
         let field = if speeds_rad_s.is_some() {
             "speeds_rad_s"
         } else {
             "speed_range"
         };
-        check_speeds(field, &speeds)?;
+        let settings = settings.speeds_rad_s(&speeds).map_err(|e| py_err(e.for_field(field)))?;
         if speeds.len() > 100_000 {
             return Err(py_err(InputError::bad_option(
                 field,
@@ -250,7 +176,7 @@ impl Rolling {
                 "count must be at most 100000",
             )));
         }
-        let c = background(py, move || campbell::campbell(&p, &speeds, om_max))?.map_err(py_err)?;
+        let c = background(py, move || rolling::campbell(&p, &settings))?.map_err(py_err)?;
         let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name, "fmax_hz": fmax_hz, "veering": c.veering }
             .map_err(py_err)?;
         table(py, "campbell", &c.points, Some(meta))
@@ -262,12 +188,12 @@ impl Rolling {
     #[pyo3(signature = (speed_rad_s, f_hz, points = 361))]
     fn shape<'py>(&self, py: Python<'py>, speed_rad_s: f64, f_hz: f64, points: usize) -> PyResult<Bound<'py, PyAny>> {
         let p = *self.params()?;
-        count("points", points, 2, 1_000_000)?;
-        check_speeds("speed_rad_s", &[float(speed_rad_s, "speed_rad_s")?])?;
-        check_fmax("f_hz", f_hz)?;
-        let s = py
-            .detach(|| shape::mode_shape(&p, 2.0 * PI * f_hz, speed_rad_s))
+        // The order of checks: points, speed_rad_s, f_hz.
+        tirevib::input::validate::count_in_range("points", points, 2, rolling::MAX_POINTS).map_err(py_err)?;
+        let settings = ShapeSettings::new(float(speed_rad_s, "speed_rad_s")?, f_hz)
+            .and_then(|s| s.points(points))
             .map_err(py_err)?;
+        let s = py.detach(|| rolling::shape(&p, &settings)).map_err(py_err)?;
         if s.bc_residual > 1e-6 {
             crate::shell::warn(
                 py,

@@ -86,7 +86,9 @@ impl Error {
             Error::Ring(crate::ring::RingError::Input(_)) => ErrorKind::Input,
             Error::Numerics(_) | Error::NonFinite { .. } | Error::Ring(_) => ErrorKind::Numerical,
             Error::Rolling(e) => match e {
-                RollingError::TooFewFrequencies { .. } | RollingError::BadFrequency { .. } => ErrorKind::Input,
+                RollingError::TooFewFrequencies { .. } | RollingError::BadFrequency { .. } | RollingError::Input(_) => {
+                    ErrorKind::Input
+                }
                 _ => ErrorKind::Numerical,
             },
             Error::Belt(e) => match e {

@@ -238,3 +238,48 @@ mod invariants {
         }
     }
 }
+
+#[test]
+fn settings_check_their_ranges_and_modes_follow_them() {
+    use tirevib::rolling::{self, RollingSettings, ShapeSettings, Which};
+    let e = RollingSettings::default().fmax_hz(-5.0).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        r#"fmax_hz = "-5" is invalid: allowed range (0, 5000] Hz"#
+    );
+    assert_eq!(
+        e.for_field("--fmax").to_string(),
+        r#"--fmax = "-5" is invalid: allowed range (0, 5000] Hz"#
+    );
+    let e = RollingSettings::default()
+        .speeds_rad_s(&[3000.0])
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        e,
+        r#"speeds_rad_s = "3000" is invalid: allowed range [-2000, 2000] rad/s"#
+    );
+    assert!(ShapeSettings::new(0.0, 0.0).is_err());
+    assert!(ShapeSettings::new(0.0, 90.0).unwrap().points(1).is_err());
+    let p = input_i();
+    // km/h and rad/s give the same speeds; loaded rows are the zeros of F, unloaded the ring's.
+    let kmh = RollingSettings::default()
+        .speeds_kmh(&[p.speed_kmh(151.0)], &p)
+        .unwrap();
+    assert!((kmh.get_speeds_rad_s()[0] - 151.0).abs() < 1e-12);
+    let s = RollingSettings::default()
+        .speeds_rad_s(&[151.0])
+        .unwrap()
+        .fmax_hz(200.0)
+        .unwrap();
+    let both = rolling::modes(&p, &s).unwrap();
+    let loaded = rolling::modes(&p, &s.clone().which(Which::Loaded)).unwrap();
+    let unloaded = rolling::modes(&p, &s.clone().which(Which::Unloaded)).unwrap();
+    assert_eq!(both.len(), loaded.len() + unloaded.len());
+    let direct = frequency::natural_frequencies(&p, 151.0, OM200).unwrap();
+    assert_eq!(loaded.iter().map(|m| m.omega_rad_s).collect::<Vec<_>>(), direct);
+    assert!(unloaded
+        .iter()
+        .all(|m| !m.loaded && m.n.is_some() && m.direction.is_some()));
+    assert!(!loaded.is_empty() && !unloaded.is_empty());
+}

@@ -36,13 +36,20 @@ pub mod frequency;
 pub mod identify;
 mod params;
 pub mod quartic;
+mod settings;
 pub mod shape;
 pub mod special;
 pub mod unloaded;
 
+pub use crate::labels::Direction;
 pub use params::RollingParams;
+pub use settings::{RollingSettings, ShapeSettings, Which, MAX_FMAX_HZ, MAX_POINTS, MAX_SPEED_RAD_S};
+pub use special::special_point;
 
+use crate::input::InputError;
 use crate::numerics::NumericsError;
+use serde::Serialize;
+use std::f64::consts::PI;
 use thiserror::Error;
 
 /// Failures of the rolling-tyre model.
@@ -63,6 +70,103 @@ pub enum RollingError {
     /// A numerical kernel failed.
     #[error("rolling: {0}")]
     Numerics(#[from] NumericsError),
+    /// Invalid settings.
+    #[error(transparent)]
+    Input(#[from] InputError),
+}
+
+/// One natural frequency of the loaded or the unloaded tyre at one speed: a row of `tirevib
+/// rolling modes` (space-fixed frame, Eulerian α).
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct RollingMode {
+    /// Ω \[rad/s\].
+    pub speed_rad_s: f64,
+    /// The tread speed r Ω \[km/h\].
+    pub speed_kmh: f64,
+    /// Natural frequency \[Hz\].
+    pub f_hz: f64,
+    /// The same as an angular frequency ω = 2π f \[rad/s\].
+    pub omega_rad_s: f64,
+    /// With the contact patch (zeros of F, Eqs 3.8–3.9) or the free ring.
+    pub loaded: bool,
+    /// Wave number (unloaded modes only; `null` in JSON for loaded ones).
+    pub n: Option<u32>,
+    /// Direction relative to the rotation (unloaded modes only).
+    pub direction: Option<Direction>,
+}
+
+/// The natural frequencies 0 < f ≤ f_max at every speed of the settings (`tirevib rolling
+/// modes`): per speed, the loaded tyre's (zeros of the spurious-free frequency function F,
+/// Eqs 3.8–3.9, ascending) then the unloaded ring's (n = 0, 1, 2, …), as the settings' `which`
+/// asks.
+///
+/// ```
+/// use tirevib::rolling::{self, RollingSettings, Which};
+/// let params = *tirevib::tyre::preset("input-i")?.tyre.rolling()?;
+/// let settings = RollingSettings::default().speeds_rad_s(&[0.0])?.fmax_hz(100.0)?.which(Which::Loaded);
+/// let modes = rolling::modes(&params, &settings)?;
+/// assert!(modes.iter().all(|m| m.loaded && m.f_hz > 0.0 && m.f_hz <= 100.0));
+/// # Ok::<(), tirevib::Error>(())
+/// ```
+pub fn modes(params: &RollingParams, settings: &RollingSettings) -> Result<Vec<RollingMode>, RollingError> {
+    let om_max = settings.get_omega_max_rad_s();
+    let which = settings.get_which();
+    let mut rows = Vec::new();
+    for &s in settings.get_speeds_rad_s() {
+        if which != Which::Unloaded {
+            for w in frequency::natural_frequencies(params, s, om_max)? {
+                rows.push(RollingMode {
+                    speed_rad_s: s,
+                    speed_kmh: params.speed_kmh(s),
+                    f_hz: w / (2.0 * PI),
+                    omega_rad_s: w,
+                    loaded: true,
+                    n: None,
+                    direction: None,
+                });
+            }
+        }
+        if which != Which::Loaded {
+            for m in unloaded::modes(params, s, om_max) {
+                rows.push(RollingMode {
+                    speed_rad_s: s,
+                    speed_kmh: params.speed_kmh(s),
+                    f_hz: m.omega / (2.0 * PI),
+                    omega_rad_s: m.omega,
+                    loaded: false,
+                    n: Some(m.n),
+                    direction: Some(m.direction),
+                });
+            }
+        }
+    }
+    Ok(rows)
+}
+
+/// The Campbell diagram over the settings' speeds up to its f_max (`tirevib rolling campbell`):
+/// tracked loaded branches `L1`, `L2`, … with their veering points, and the unloaded branches
+/// (see [`campbell`](mod@campbell)). The settings' `which` is not used.
+pub fn campbell(params: &RollingParams, settings: &RollingSettings) -> Result<campbell::Campbell, RollingError> {
+    campbell::campbell(params, settings.get_speeds_rad_s(), settings.get_omega_max_rad_s())
+}
+
+/// The zeros of the discriminant D(ω) of the quartic (3.6) (Appendix D) in (0, ω_max] at the
+/// first speed of the settings \[rad/s, ascending\] (`tirevib rolling discriminant`): where two
+/// roots p of (3.6) coincide.
+pub fn discriminant(params: &RollingParams, settings: &RollingSettings) -> Result<Vec<f64>, RollingError> {
+    Ok(quartic::discriminant_zeros(
+        params,
+        settings.get_speeds_rad_s()[0],
+        settings.get_omega_max_rad_s(),
+    )?)
+}
+
+/// The mode shape X(α) at the settings' speed and frequency (Eqs 3.7, 3.8, or the confluent
+/// basis 3.11 at multiple roots; `tirevib rolling shape`); sample it with
+/// [`Shape::sample`](shape::Shape::sample)`(settings.get_points())`. Its `bc_residual` says how
+/// far the frequency is from a natural one.
+pub fn shape(params: &RollingParams, settings: &ShapeSettings) -> Result<shape::Shape, RollingError> {
+    shape::mode_shape(params, 2.0 * PI * settings.get_f_hz(), settings.get_speed_rad_s())
 }
 
 /// The paper's Input I (the `input-i` preset), for tests.

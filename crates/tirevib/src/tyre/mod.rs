@@ -128,6 +128,14 @@ impl RingParams {
     }
 }
 
+impl RollingParams {
+    /// The `[rolling]` section of a tyre (validated when the tyre was read), or an error naming
+    /// the tyre and the missing section.
+    pub fn from_tyre(tyre: &Tyre) -> Result<Self, InputError> {
+        tyre.rolling().copied()
+    }
+}
+
 /// toml's messages span several lines (with a caret under the offending text); fold them so
 /// the command line can print one line.
 fn one_line(msg: &str) -> String {
