@@ -1,12 +1,10 @@
 //! `tirevib shell …`
 
-use super::common::{
-    check_each, check_work, choice, parse_f64_list, parse_int_list, parse_range, OutputArgs, TyreArgs, ROW_COST,
-};
+use super::common::{check_work, choice, parse_f64_list, parse_int_list, parse_range, OutputArgs, TyreArgs, ROW_COST};
 use crate::common::{emit, emit_rows};
 use clap::{Args, Subcommand};
 use tirevib::output::{render_rows, Format};
-use tirevib::shell::{self, Direction, Kind, ModeShape, Parity, ShellError, ShellMode, ShellParams};
+use tirevib::shell::{self, Direction, ShapeSettings, ShellParams, ShellSettings};
 use tirevib::tyre::InputError;
 
 /// Default preset of the shell commands.
@@ -104,59 +102,38 @@ pub struct CampbellArgs {
     pub output: OutputArgs,
 }
 
-fn wave_numbers(text: &str) -> Result<Vec<u32>, InputError> {
-    parse_int_list("--n", text)?
-        .into_iter()
-        .map(|n| {
-            u32::try_from(n).ok().filter(|&n| n <= shell::MAX_N).ok_or_else(|| {
-                InputError::bad_option("--n", n.to_string(), format!("allowed range [0, {}]", shell::MAX_N))
-            })
-        })
-        .collect()
-}
-
-fn check_fmax(fmax: f64) -> Result<(), InputError> {
-    check_each("--fmax", &[fmax], 1e-3, 1e6, "Hz")
-}
-
 /// The scan of every wave number at every speed within `--max-work`.
-fn check_scan_work(p: &ShellParams, ns: &[u32], speeds: &[f64], fmax: f64) -> Result<(), InputError> {
-    let per_speed: f64 = speeds.iter().map(|&s| shell::scan_points(p, s, fmax)).sum();
+fn check_scan_work(p: &ShellParams, s: &ShellSettings) -> Result<(), InputError> {
+    let fmax = s.get_fmax_hz();
+    let per_speed: f64 = s
+        .get_speeds_rad_s()
+        .iter()
+        .map(|&v| shell::scan_points(p, v, fmax))
+        .sum();
     check_work(
-        per_speed * ns.len() as f64,
+        per_speed * s.get_n().len() as f64,
         "characteristic-function evaluations of the scan: wave numbers x speeds x grid points",
         "--n, --speeds/--speed-range or --fmax",
     )
 }
 
-/// The mode of a shape request, found in the spectrum at the requested speed.
-pub fn find_mode(p: &ShellParams, a: &ShapeArgs) -> Result<ShellMode, ShellError> {
-    let parity = if a.m.rem_euclid(2) == 1 {
-        Parity::Symmetric
-    } else {
-        Parity::Antisymmetric
-    };
-    let direction = a.direction.unwrap_or(if a.speed == 0.0 || a.n == 0 {
-        Direction::Standing
-    } else {
-        Direction::Backward
-    });
-    shell::spectrum(p, &[a.n], a.speed, a.fmax)?
-        .into_iter()
-        .find(|m| {
-            m.m == a.m
-                && m.parity == parity
-                && m.direction == direction
-                && (m.kind == Kind::InPlane || (m.kind == Kind::Rigid && m.w_share < 0.25)) == a.in_plane
-        })
-        .ok_or_else(|| ShellError::NoSuchMode {
-            n: a.n,
-            m: a.m,
-            parity: parity.to_string(),
-            direction: direction.to_string(),
-            speed_rad_s: a.speed,
-            fmax_hz: a.fmax,
-        })
+/// The settings of a shape request (the library's ranges, named as the options).
+pub fn shape_settings(a: &ShapeArgs) -> Result<ShapeSettings, InputError> {
+    ShapeSettings::default()
+        .n(a.n)
+        .map_err(|e| e.for_field("--n"))?
+        .m(a.m)
+        .speed_rad_s(a.speed)
+        .map_err(|e| e.for_field("--speed"))?
+        .time_s(a.time)
+        .map_err(|e| e.for_field("--time"))?
+        .fmax_hz(a.fmax)
+        .map_err(|e| e.for_field("--fmax"))?
+        .points(a.points)
+        .map_err(|e| e.for_field("--points"))?
+        .phi_points(a.phi_points)
+        .map_err(|e| e.for_field("--phi-points"))
+        .map(|s| s.direction(a.direction).in_plane(a.in_plane))
 }
 
 /// The printed edge conditions with N_x,i ≠ 0 are not self-adjoint: complex eigenvalues
@@ -177,26 +154,24 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
         ShellCommand::Modes(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
             let params = tyre.shell()?;
-            let ns = wave_numbers(&a.n)?;
-            let speeds = parse_f64_list("--speeds", &a.speeds)?;
-            check_each("--speeds", &speeds, -1e4, 1e4, "rad/s")?;
-            check_fmax(a.fmax)?;
-            check_scan_work(params, &ns, &speeds, a.fmax)?;
+            // The command line's order of checks: --n, --speeds, --fmax.
+            let ns = ShellSettings::default()
+                .n(parse_int_list("--n", &a.n)?)
+                .map_err(|e| e.for_field("--n"))?;
+            let settings = ns
+                .speeds_rad_s(&parse_f64_list("--speeds", &a.speeds)?)
+                .map_err(|e| e.for_field("--speeds"))?
+                .fmax_hz(a.fmax)
+                .map_err(|e| e.for_field("--fmax"))?;
+            check_scan_work(params, &settings)?;
             if !a.verify {
                 note_non_self_adjoint(params);
             }
-            let mut modes = Vec::new();
             let mut checks = Vec::new();
-            for &s in &speeds {
-                let mut m = shell::spectrum(params, &ns, s, a.fmax)?;
-                if a.verify {
-                    let v = shell::verify(params, &mut m, &ns, s, a.fmax)?;
-                    if !v.mismatches.is_empty() {
-                        return Err(ShellError::VerifyFailed {
-                            details: v.mismatches.join("; "),
-                        }
-                        .into());
-                    }
+            let modes = if a.verify {
+                let res = shell::verified_modes(params, &settings)?;
+                for c in &res.checks {
+                    let (s, v) = (c.speed_rad_s, &c.verification);
                     for r in &v.recovered {
                         eprintln!(
                             "warning: n={} {} mode at {:.6} Hz was missed by the scan and recovered from the Ritz bracket at {:.6} Hz",
@@ -217,8 +192,10 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
                     );
                     checks.push(tirevib::json_object! { "speed_rad_s": s, "verification": v }?);
                 }
-                modes.extend(m);
-            }
+                res.modes
+            } else {
+                shell::modes(params, &settings)?
+            };
             let mut extra = tirevib::json_object! {
                 "tyre": tyre.name,
                 "edge_conditions": params.edge_conditions,
@@ -244,38 +221,14 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
         ShellCommand::Shape(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
             let params = tyre.shell()?;
-            if a.n > shell::MAX_N {
-                return Err(InputError::bad_option(
-                    "--n",
-                    a.n.to_string(),
-                    format!("allowed range [0, {}]", shell::MAX_N),
-                )
-                .into());
-            }
-            check_each("--speed", &[a.speed], -1e4, 1e4, "rad/s")?;
-            check_each("--time", &[a.time], -1e6, 1e6, "s")?;
-            check_fmax(a.fmax)?;
-            if !(2..=100_000).contains(&a.points) {
-                return Err(
-                    InputError::bad_option("--points", a.points.to_string(), "allowed range [2, 100000]").into(),
-                );
-            }
-            if !(2..=10_000).contains(&a.phi_points) {
-                return Err(InputError::bad_option(
-                    "--phi-points",
-                    a.phi_points.to_string(),
-                    "allowed range [2, 10000]",
-                )
-                .into());
-            }
+            let settings = shape_settings(a)?;
             let rows = if a.field { a.points * a.phi_points } else { a.points };
             check_work(
                 shell::scan_points(params, a.speed, a.fmax) + rows as f64 * ROW_COST,
                 "the scan of one wave number plus 10 per output row",
                 "--points, --phi-points or --fmax",
             )?;
-            let mode = find_mode(params, a)?;
-            let shape = ModeShape::new(params, mode.n, mode.parity, a.speed, mode.omega_rad_s)?;
+            let (mode, shape) = shell::mode_shape(params, &settings)?;
             let extra = tirevib::json_object! { "tyre": tyre.name, "mode": mode }?;
             let text = if a.field {
                 render_rows(
@@ -292,13 +245,17 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
         ShellCommand::Campbell(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
             let params = tyre.shell()?;
-            let ns = wave_numbers(&a.n)?;
-            let speeds = parse_range("--speed-range", &a.speed_range)?;
-            check_each("--speed-range", &speeds, -1e4, 1e4, "rad/s")?;
-            check_fmax(a.fmax)?;
-            check_scan_work(params, &ns, &speeds, a.fmax)?;
+            let ns = ShellSettings::default()
+                .n(parse_int_list("--n", &a.n)?)
+                .map_err(|e| e.for_field("--n"))?;
+            let settings = ns
+                .speeds_rad_s(&parse_range("--speed-range", &a.speed_range)?)
+                .map_err(|e| e.for_field("--speed-range"))?
+                .fmax_hz(a.fmax)
+                .map_err(|e| e.for_field("--fmax"))?;
+            check_scan_work(params, &settings)?;
             note_non_self_adjoint(params);
-            let pts = shell::campbell(params, &ns, &speeds, a.fmax)?;
+            let pts = shell::campbell(params, &settings)?;
             let extra = tirevib::json_object! { "tyre": tyre.name, "edge_conditions": params.edge_conditions }?;
             emit_rows(
                 &pts,

@@ -1,14 +1,16 @@
 //! `t.shell`: the rotating cylindrical shell with free edges
 //! (`shell-free-edges-rotating.txt`), as `tirevib shell …`.
 
-use crate::args::{check_each, choice, count, float, floats, speeds_or_range, wave_numbers};
+use crate::args::{choice, float, floats, ints, speeds_or_range};
 use crate::tyre::Tyre;
 use crate::work::{background, chunked};
 use crate::{py_err, table, table_nodefault};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use tirevib::input::InputError;
-use tirevib::shell::{self, Direction, EdgeConditions, Kind, ModeShape, Parity, ShellError, ShellMode, ShellParams};
+use tirevib::shell::{
+    self, Direction, EdgeConditions, ShapeSettings, ShellError, ShellMode, ShellParams, ShellSettings,
+};
 
 /// The spectrum at one speed and its verification (with `verify=True`).
 type SpeedModes = (Vec<ShellMode>, Option<shell::Verification>);
@@ -51,15 +53,11 @@ impl Shell {
     }
 }
 
-fn check_fmax(fmax_hz: f64) -> PyResult<f64> {
-    check_each("fmax_hz", &[float(fmax_hz, "fmax_hz")?], 1e-3, 1e6, "Hz")?;
-    Ok(fmax_hz)
-}
-
-fn shell_ns(n: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<u32>> {
+/// The default settings with the wave numbers `n` (when given).
+fn shell_ns(n: Option<&Bound<'_, PyAny>>) -> PyResult<ShellSettings> {
     match n {
-        Some(n) => wave_numbers(n, "n", 0, shell::MAX_N),
-        None => Ok((0..=16).collect()),
+        Some(n) => ShellSettings::default().n(ints(n, "n")?).map_err(py_err),
+        None => Ok(ShellSettings::default()),
     }
 }
 
@@ -87,7 +85,7 @@ impl Shell {
         speeds_rad_s: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let p = self.params(edge_conditions)?;
-        let ns = shell_ns(n)?;
+        let settings = shell_ns(n)?;
         let speeds = match (speed_rad_s, speeds_rad_s) {
             (Some(_), Some(_)) => {
                 return Err(py_err(InputError::bad_option(
@@ -100,18 +98,16 @@ impl Shell {
             (None, Some(s)) => floats(s, "speeds_rad_s")?,
             (None, None) => vec![0.0],
         };
-        check_each(
-            if speeds_rad_s.is_some() {
-                "speeds_rad_s"
-            } else {
-                "speed_rad_s"
-            },
-            &speeds,
-            -1e4,
-            1e4,
-            "rad/s",
-        )?;
-        check_fmax(fmax_hz)?;
+        let field = if speeds_rad_s.is_some() {
+            "speeds_rad_s"
+        } else {
+            "speed_rad_s"
+        };
+        let settings = settings
+            .speeds_rad_s(&speeds)
+            .map_err(|e| py_err(e.for_field(field)))?
+            .fmax_hz(float(fmax_hz, "fmax_hz")?)
+            .map_err(py_err)?;
         if !verify {
             Shell::note_non_self_adjoint(py, &p)?;
         }
@@ -120,14 +116,15 @@ impl Shell {
             &speeds,
             1,
             |s| -> Result<Vec<SpeedModes>, ShellError> {
-                let s = s[0];
-                let mut m = shell::spectrum(&p, &ns, s, fmax_hz)?;
-                let v = if verify {
-                    Some(shell::verify(&p, &mut m, &ns, s, fmax_hz)?)
+                // One speed per chunk, so Ctrl-C is seen between speeds; a failed verification
+                // is an error (ShellError::VerifyFailed), as `--verify`.
+                let one = settings.clone().speeds_rad_s(s)?;
+                Ok(vec![if verify {
+                    let r = shell::verified_modes(&p, &one)?;
+                    (r.modes, r.checks.into_iter().next().map(|c| c.verification))
                 } else {
-                    None
-                };
-                Ok(vec![(m, v)])
+                    (shell::modes(&p, &one)?, None)
+                }])
             },
             py_err,
         )?;
@@ -135,11 +132,6 @@ impl Shell {
         let mut checks = Vec::new();
         for (&s, (m, v)) in speeds.iter().zip(per_speed) {
             if let Some(v) = v {
-                if !v.mismatches.is_empty() {
-                    return Err(py_err(ShellError::VerifyFailed {
-                        details: v.mismatches.join("; "),
-                    }));
-                }
                 for r in &v.recovered {
                     warn(py, &format!(
                         "n={} {} mode at {:.6} Hz was missed by the scan and recovered from the Ritz bracket at {:.6} Hz",
@@ -190,23 +182,21 @@ impl Shell {
         edge_conditions: Option<&str>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let p = self.params(edge_conditions)?;
-        if n > shell::MAX_N {
-            return Err(py_err(InputError::bad_option(
-                "n",
-                n.to_string(),
-                format!("allowed range [0, {}]", shell::MAX_N),
-            )));
-        }
-        check_each("speed_rad_s", &[float(speed_rad_s, "speed_rad_s")?], -1e4, 1e4, "rad/s")?;
-        check_each("time_s", &[float(time_s, "time_s")?], -1e6, 1e6, "s")?;
-        check_fmax(fmax_hz)?;
-        count("points", points, 2, 100_000)?;
-        count("phi_points", phi_points, 2, 10_000)?;
+        let settings = ShapeSettings::default().n(n).map_err(py_err)?.m(m);
+        let settings = settings
+            .speed_rad_s(float(speed_rad_s, "speed_rad_s")?)
+            .map_err(py_err)?
+            .time_s(float(time_s, "time_s")?)
+            .map_err(py_err)?
+            .fmax_hz(float(fmax_hz, "fmax_hz")?)
+            .and_then(|s| s.points(points))
+            .and_then(|s| s.phi_points(phi_points))
+            .map_err(py_err)?;
         let direction = direction.map(|d| choice::<Direction>("direction", d)).transpose()?;
+        let settings = settings.direction(direction).in_plane(in_plane);
         let (mode, rows) = py
             .detach(|| -> Result<_, ShellError> {
-                let mode = find_mode(&p, n, m, speed_rad_s, direction, in_plane, fmax_hz)?;
-                let shape = ModeShape::new(&p, mode.n, mode.parity, speed_rad_s, mode.omega_rad_s)?;
+                let (mode, shape) = shell::mode_shape(&p, &settings)?;
                 let rows = if field {
                     Samples::Field(shape.field(points, phi_points, time_s, speed_rad_s))
                 } else {
@@ -238,22 +228,20 @@ impl Shell {
         edge_conditions: Option<&str>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let p = self.params(edge_conditions)?;
-        let ns = shell_ns(n)?;
+        let settings = shell_ns(n)?;
         let speeds = speeds_or_range(speeds_rad_s, speed_range, "0:200:41")?;
-        check_each(
-            if speeds_rad_s.is_some() {
-                "speeds_rad_s"
-            } else {
-                "speed_range"
-            },
-            &speeds,
-            -1e4,
-            1e4,
-            "rad/s",
-        )?;
-        check_fmax(fmax_hz)?;
+        let field = if speeds_rad_s.is_some() {
+            "speeds_rad_s"
+        } else {
+            "speed_range"
+        };
+        let settings = settings
+            .speeds_rad_s(&speeds)
+            .map_err(|e| py_err(e.for_field(field)))?
+            .fmax_hz(float(fmax_hz, "fmax_hz")?)
+            .map_err(py_err)?;
         Shell::note_non_self_adjoint(py, &p)?;
-        let pts = background(py, move || shell::campbell(&p, &ns, &speeds, fmax_hz))?.map_err(py_err)?;
+        let pts = background(py, move || shell::campbell(&p, &settings))?.map_err(py_err)?;
         let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name, "edge_conditions": p.edge_conditions }
             .map_err(py_err)?;
         table(py, "branches", &pts, Some(meta))
@@ -268,45 +256,6 @@ impl Shell {
 enum Samples {
     Axial(Vec<shell::ShapePoint>),
     Field(Vec<shell::FieldPoint>),
-}
-
-/// The mode of a shape request, found in the spectrum at the requested speed (the CLI's
-/// `shell shape` lookup; moves into the library with its settings API).
-fn find_mode(
-    p: &ShellParams,
-    n: u32,
-    m: i32,
-    speed: f64,
-    direction: Option<Direction>,
-    in_plane: bool,
-    fmax: f64,
-) -> Result<ShellMode, ShellError> {
-    let parity = if m.rem_euclid(2) == 1 {
-        Parity::Symmetric
-    } else {
-        Parity::Antisymmetric
-    };
-    let direction = direction.unwrap_or(if speed == 0.0 || n == 0 {
-        Direction::Standing
-    } else {
-        Direction::Backward
-    });
-    shell::spectrum(p, &[n], speed, fmax)?
-        .into_iter()
-        .find(|x| {
-            x.m == m
-                && x.parity == parity
-                && x.direction == direction
-                && (x.kind == Kind::InPlane || (x.kind == Kind::Rigid && x.w_share < 0.25)) == in_plane
-        })
-        .ok_or_else(|| ShellError::NoSuchMode {
-            n,
-            m,
-            parity: parity.to_string(),
-            direction: direction.to_string(),
-            speed_rad_s: speed,
-            fmax_hz: fmax,
-        })
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

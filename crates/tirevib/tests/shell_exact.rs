@@ -426,3 +426,43 @@ fn long_and_thick_shells_do_not_overflow() {
         }
     }
 }
+
+#[test]
+fn settings_check_their_ranges_and_entry_functions_follow_them() {
+    use tirevib::shell::{self, ShapeSettings, ShellSettings};
+    let e = ShellSettings::default().fmax_hz(0.0).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        r#"fmax_hz = "0" is invalid: allowed range [0.001, 1e6] Hz"#
+    );
+    assert_eq!(
+        ShellSettings::default().n([201]).unwrap_err().to_string(),
+        r#"n = "201" is invalid: allowed range [0, 200]"#
+    );
+    assert!(ShellSettings::default().speeds_rad_s(&[2e4]).is_err());
+    assert!(ShapeSettings::default().points(1).is_err());
+    assert!(ShapeSettings::default().phi_points(10_001).is_err());
+    let p = *tirevib::tyre::preset("shell-example").unwrap().tyre.shell().unwrap();
+    // modes = the spectrum per speed, concatenated.
+    let s = ShellSettings::default()
+        .n([2, 9])
+        .unwrap()
+        .speeds_rad_s(&[0.0, 100.0])
+        .unwrap()
+        .fmax_hz(600.0)
+        .unwrap();
+    let all = shell::modes(&p, &s).unwrap();
+    let mut direct = shell::spectrum(&p, &[2, 9], 0.0, 600.0).unwrap();
+    direct.extend(shell::spectrum(&p, &[2, 9], 100.0, 600.0).unwrap());
+    assert_eq!(all, direct);
+    // The Love mode n = 9, m = 0 of Table 2 by its name, and a request with no such mode.
+    let (mode, shape) = shell::mode_shape(&p, &ShapeSettings::default()).unwrap();
+    assert_eq!((mode.n, mode.m), (9, 0));
+    assert!((mode.f_hz - 455.16).abs() < 0.01, "{}", mode.f_hz);
+    assert_eq!(shape.sample(11).len(), 11);
+    let none = ShapeSettings::default().m(40).fmax_hz(500.0).unwrap();
+    assert!(matches!(
+        shell::find_mode(&p, &none),
+        Err(shell::ShellError::NoSuchMode { .. })
+    ));
+}

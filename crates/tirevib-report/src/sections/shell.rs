@@ -150,9 +150,13 @@ fn json_name<T: Serialize>(v: &T) -> String {
 }
 
 fn campbell_figure(p: &ShellParams, ctx: &mut Ctx) -> crate::Result<Block> {
-    let ns: Vec<u32> = (1..=5).collect();
     let speeds: Vec<f64> = (0..=20).map(|k| 10.0 * k as f64).collect();
-    let pts = shell::campbell(p, &ns, &speeds, F_MAX_HZ)?;
+    let ns: Vec<u32> = (1..=5).collect();
+    let settings = shell::ShellSettings::default()
+        .n(ns.iter().copied())?
+        .speeds_rad_s(&speeds)?
+        .fmax_hz(F_MAX_HZ)?;
+    let pts = shell::campbell(p, &settings)?;
     let mut branches: Vec<usize> = pts.iter().map(|q| q.branch).collect();
     branches.sort_unstable();
     branches.dedup();

@@ -44,13 +44,17 @@ pub mod charfn;
 pub mod coeffs;
 mod params;
 pub mod ritz;
+mod settings;
 pub mod shape;
 mod spectrum;
 pub mod verify;
 
 pub use crate::labels::{Direction, Parity};
-pub use campbell::{campbell, CampbellPoint};
+pub use campbell::CampbellPoint;
 pub use params::{EdgeConditions, ShellParams};
+pub use settings::{
+    ShapeSettings, ShellSettings, MAX_FMAX_HZ, MAX_PHI_POINTS, MAX_POINTS, MAX_SPEED_RAD_S, MAX_TIME_S, MIN_FMAX_HZ,
+};
 pub use shape::{EnergyShares, FieldPoint, ModeShape, ShapePoint};
 pub use spectrum::{scan_points, spectrum, MAX_SCAN_POINTS};
 pub use verify::{verify, ComplexMode, Recovered, Verification};
@@ -159,4 +163,138 @@ pub struct ShellMode {
     pub bending_share: f64,
     /// Kinetic energy share of the radial motion w.
     pub w_share: f64,
+}
+
+/// The exact spectrum at every speed of the settings (`tirevib shell modes`): per speed, the
+/// zeros of the spurious-free characteristic function F(ω) (Eqs 26–35) of every wave number
+/// and parity below f_max, labelled as [`spectrum`](fn@spectrum) does; rows in the order speed,
+/// then the spectrum's order.
+///
+/// ```
+/// use tirevib::shell::{self, ShellSettings};
+/// let params = *tirevib::tyre::preset("shell-example")?.tyre.shell()?;
+/// let settings = ShellSettings::default().n([9])?.fmax_hz(500.0)?;
+/// let love = shell::modes(&params, &settings)?.into_iter().find(|m| m.m == 0).unwrap();
+/// assert!((love.f_hz - 455.16).abs() < 0.01); // Table 2 of the paper
+/// # Ok::<(), tirevib::Error>(())
+/// ```
+pub fn modes(params: &ShellParams, settings: &ShellSettings) -> Result<Vec<ShellMode>, ShellError> {
+    let mut out = Vec::new();
+    for &s in settings.get_speeds_rad_s() {
+        out.extend(spectrum(params, settings.get_n(), s, settings.get_fmax_hz())?);
+    }
+    Ok(out)
+}
+
+/// The verification of the spectrum at one speed (an entry of `verify` in the JSON of
+/// `tirevib shell modes --verify`).
+#[derive(Debug, Clone, Serialize)]
+pub struct SpeedVerification {
+    /// Ω \[rad/s\].
+    pub speed_rad_s: f64,
+    /// The comparison with the Rayleigh–Ritz solver at this speed.
+    pub verification: Verification,
+}
+
+/// The spectrum checked against the independent Rayleigh–Ritz solver, and the checks.
+#[derive(Debug, Clone)]
+pub struct VerifiedModes {
+    /// The modes, with those the scan missed recovered from Ritz brackets.
+    pub modes: Vec<ShellMode>,
+    /// One verification per speed, in the settings' order.
+    pub checks: Vec<SpeedVerification>,
+}
+
+/// [`modes`] checked against the Rayleigh–Ritz solver at every speed (`tirevib shell modes
+/// --verify`, see [`verify`](fn@verify)): modes the scan missed are recovered from Ritz
+/// brackets, complex eigenvalues of the paper form are refined exactly and reported, and any
+/// remaining missing or extra mode or a relative difference above 1e-5 is an error
+/// ([`ShellError::VerifyFailed`], at the first speed that has one).
+pub fn verified_modes(params: &ShellParams, settings: &ShellSettings) -> Result<VerifiedModes, ShellError> {
+    let (ns, fmax) = (settings.get_n(), settings.get_fmax_hz());
+    let mut out = VerifiedModes {
+        modes: Vec::new(),
+        checks: Vec::new(),
+    };
+    for &s in settings.get_speeds_rad_s() {
+        let mut m = spectrum(params, ns, s, fmax)?;
+        let v = verify(params, &mut m, ns, s, fmax)?;
+        if !v.mismatches.is_empty() {
+            return Err(ShellError::VerifyFailed {
+                details: v.mismatches.join("; "),
+            });
+        }
+        out.modes.extend(m);
+        out.checks.push(SpeedVerification {
+            speed_rad_s: s,
+            verification: v,
+        });
+    }
+    Ok(out)
+}
+
+/// The Campbell diagram over the settings' speeds (`tirevib shell campbell`): the spectrum of
+/// every wave number at each speed, branches tracked by the MAC of their mode shapes between
+/// successive speeds (see [`campbell`](mod@campbell)).
+pub fn campbell(params: &ShellParams, settings: &ShellSettings) -> Result<Vec<CampbellPoint>, ShellError> {
+    campbell::campbell(
+        params,
+        settings.get_n(),
+        settings.get_speeds_rad_s(),
+        settings.get_fmax_hz(),
+    )
+}
+
+/// The mode the settings name, found in the spectrum of its wave number at its speed below its
+/// f_max: the (n, m) with the parity of m, the direction (default: standing at Ω = 0 or n = 0,
+/// backward otherwise) and the family (in-plane, or bending with the rigid modes whose radial
+/// kinetic share is at least 1/4). [`ShellError::NoSuchMode`] when there is none.
+pub fn find_mode(params: &ShellParams, settings: &ShapeSettings) -> Result<ShellMode, ShellError> {
+    let (n, m, speed, fmax) = (
+        settings.get_n(),
+        settings.get_m(),
+        settings.get_speed_rad_s(),
+        settings.get_fmax_hz(),
+    );
+    let parity = if m.rem_euclid(2) == 1 {
+        Parity::Symmetric
+    } else {
+        Parity::Antisymmetric
+    };
+    let direction = settings.get_direction().unwrap_or(if speed == 0.0 || n == 0 {
+        Direction::Standing
+    } else {
+        Direction::Backward
+    });
+    let in_plane = settings.get_in_plane();
+    spectrum(params, &[n], speed, fmax)?
+        .into_iter()
+        .find(|x| {
+            x.m == m
+                && x.parity == parity
+                && x.direction == direction
+                && (x.kind == Kind::InPlane || (x.kind == Kind::Rigid && x.w_share < 0.25)) == in_plane
+        })
+        .ok_or_else(|| ShellError::NoSuchMode {
+            n,
+            m,
+            parity: parity.to_string(),
+            direction: direction.to_string(),
+            speed_rad_s: speed,
+            fmax_hz: fmax,
+        })
+}
+
+/// The mode of [`find_mode`] and its shape U, V, W(x) (Eqs 12–14); sample it with
+/// [`ModeShape::sample`]`(settings.get_points())` or [`ModeShape::field`].
+pub fn mode_shape(params: &ShellParams, settings: &ShapeSettings) -> Result<(ShellMode, ModeShape), ShellError> {
+    let mode = find_mode(params, settings)?;
+    let shape = ModeShape::new(
+        params,
+        mode.n,
+        mode.parity,
+        settings.get_speed_rad_s(),
+        mode.omega_rad_s,
+    )?;
+    Ok((mode, shape))
 }

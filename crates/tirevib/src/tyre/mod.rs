@@ -136,6 +136,14 @@ impl RollingParams {
     }
 }
 
+impl ShellParams {
+    /// The `[shell]` section of a tyre (validated when the tyre was read), or an error naming
+    /// the tyre and the missing section.
+    pub fn from_tyre(tyre: &Tyre) -> Result<Self, InputError> {
+        tyre.shell().copied()
+    }
+}
+
 /// toml's messages span several lines (with a caret under the offending text); fold them so
 /// the command line can print one line.
 fn one_line(msg: &str) -> String {
