@@ -1,14 +1,13 @@
 //! `tirevib belt …`
 
-use super::common::{check_each, check_work, choice, parse_f64_list, parse_int_list, OutputArgs, TyreArgs, ROW_COST};
+use super::common::{check_work, choice, parse_f64_list, parse_int_list, OutputArgs, TyreArgs, ROW_COST};
 use crate::common::{emit, emit_rows};
 use crate::progress::Bar;
 use clap::{Args, Subcommand};
 use serde::Serialize;
-use std::f64::consts::TAU;
-use tirevib::belt::peaks::{find_peaks, Peak};
-use tirevib::belt::sweep::{self, deg, frequency_grid, impulse_response, truncation_change, Probe};
-use tirevib::belt::{solve, BeltModel, Component, FrequencyContext};
+use tirevib::belt::sweep::Probe;
+use tirevib::belt::{self, BeltModel, BeltSettings, BeltTyre, Component};
+use tirevib::grid::Grid;
 use tirevib::numerics::C64;
 use tirevib::output::{render_rows, Format};
 use tirevib::progress::Progress;
@@ -100,60 +99,55 @@ pub struct ImpulseArgs {
     pub theta: String,
 }
 
+/// The library's names of the settings and the options that set them.
+const OPTIONS: &[(&str, &str)] = &[
+    ("nmax", "--nmax"),
+    ("fmax_hz", "--fmax"),
+    ("df_hz", "--df"),
+    ("speed_rad_s", "--speed"),
+    ("force_at_m", "--force-at"),
+    ("response_at_m", "--response-at"),
+    ("theta_deg", "--theta"),
+];
+
 struct Setup {
     tyre_name: String,
+    tyre: BeltTyre,
+    settings: BeltSettings,
     model: BeltModel,
     probe: Probe,
     f_hz: Vec<f64>,
 }
 
-fn setup(a: &ResponseArgs) -> crate::Result<Setup> {
+/// The tyre and the checked settings of a response command (the library's checks, named as
+/// the options; `theta` is the `--theta` list of mobility and impulse).
+fn setup(a: &ResponseArgs, theta: Option<&str>) -> crate::Result<Setup> {
     let tyre = a.tyre.load(DEFAULT_PRESET)?;
-    let (b, s) = tyre.belt()?;
-    if a.nmax > 2000 {
-        return Err(InputError::bad_option("--nmax", a.nmax.to_string(), "allowed range [0, 2000]").into());
+    let belt_tyre = BeltTyre::from_tyre(&tyre)?;
+    let named = |e: InputError| e.for_options(OPTIONS);
+    let mut settings = BeltSettings::default()
+        .nmax(a.nmax)
+        .and_then(|s| s.fmax_hz(a.fmax))
+        .and_then(|s| s.df_hz(a.df))
+        .and_then(|s| s.speed_rad_s(a.speed))
+        .map_err(named)?
+        .force(a.force)
+        .response(a.response)
+        .force_at_m(a.force_at)
+        .response_at_m(a.response_at);
+    settings.check(&belt_tyre.belt).map_err(named)?;
+    let model = belt_tyre.model(a.speed)?;
+    if let Some(text) = theta {
+        settings = settings.theta_deg(&parse_f64_list("--theta", text)?).map_err(named)?;
     }
-    check_each("--fmax", &[a.fmax], 1e-6, 1e6, "Hz")?;
-    check_each("--df", &[a.df], 1e-6, a.fmax, "Hz (and <= --fmax)")?;
-    if a.fmax / a.df > 1e6 {
-        return Err(
-            InputError::bad_option("--df", a.df.to_string(), "more than 1000000 frequencies: increase --df").into(),
-        );
-    }
-    check_each("--speed", &[a.speed], -1e4, 1e4, "rad/s")?;
-    let half = 0.5 * b.width;
-    check_each(
-        "--force-at",
-        &[a.force_at],
-        -half,
-        half,
-        "m (the belt is b = belt.width wide)",
-    )?;
-    check_each(
-        "--response-at",
-        &[a.response_at],
-        -half,
-        half,
-        "m (the belt is b = belt.width wide)",
-    )?;
-    let model = BeltModel::new(b, s, a.speed)?;
     Ok(Setup {
         tyre_name: tyre.name.clone(),
+        tyre: belt_tyre,
+        probe: settings.probe(),
+        f_hz: settings.frequencies_hz(),
+        settings,
         model,
-        probe: Probe {
-            force: a.force,
-            force_at: a.force_at,
-            response: a.response.unwrap_or(a.force),
-            response_at: a.response_at,
-        },
-        f_hz: frequency_grid(a.fmax, a.df),
     })
-}
-
-fn angles(text: &str) -> crate::Result<Vec<f64>> {
-    let t = parse_f64_list("--theta", text)?;
-    check_each("--theta", &t, -360.0, 360.0, "deg")?;
-    Ok(t)
 }
 
 /// A progress bar on stderr for long sweeps (≥ 20 000 solves), only when stderr is a terminal.
@@ -206,31 +200,6 @@ struct ThetaRow {
     mobility_abs: f64,
 }
 
-#[derive(Serialize, Default)]
-struct PeakRow {
-    n: i64,
-    f_hz: f64,
-    height: f64,
-    f_lower_hz: Option<f64>,
-    f_upper_hz: Option<f64>,
-    bandwidth_hz: Option<f64>,
-    loss_factor: Option<f64>,
-}
-
-impl PeakRow {
-    fn new(n: i64, p: Peak) -> Self {
-        Self {
-            n,
-            f_hz: p.f_hz,
-            height: p.height,
-            f_lower_hz: p.f_lower_hz,
-            f_upper_hz: p.f_upper_hz,
-            bandwidth_hz: p.bandwidth_hz,
-            loss_factor: p.loss_factor,
-        }
-    }
-}
-
 #[derive(Serialize)]
 struct ImpulseRow {
     theta_deg: f64,
@@ -238,40 +207,25 @@ struct ImpulseRow {
     velocity: f64,
 }
 
-fn map_orders(model: &BeltModel, nmax: u32) -> Vec<i64> {
-    let n = nmax as i64;
-    if model.belt.speed == 0.0 {
-        (0..=n).collect()
-    } else {
-        (-n..=n).collect()
-    }
-}
-
 fn run_map(a: &MapArgs) -> crate::Result<()> {
     let c = &a.common;
-    let s = setup(c)?;
-    let ns = map_orders(&s.model, c.nmax);
+    let s = setup(c, None)?;
+    let ns = belt::orders(&s.model, c.nmax);
     check_work(
         (ns.len() * s.f_hz.len()) as f64 * (1.0 + ROW_COST),
         "one solve and one row per order and frequency",
         "--nmax, --fmax or raise --df",
     )?;
     let pb = progress(ns.len() * s.f_hz.len());
-    let m = sweep::map(
-        &s.model,
-        &s.probe,
-        &ns,
-        &s.f_hz,
-        pb.as_ref().map(|b| b as &dyn Progress),
-    )?;
+    let m = belt::map(&s.tyre, &s.settings, pb.as_ref().map(|b| b as &dyn Progress))?;
     drop(pb);
     let text = match c.output.format {
         Format::Json => json_text(&merge(
             meta(&s, c)?,
-            tirevib::json_object! { "f_hz": s.f_hz, "n": ns, "mobility": m }?,
+            tirevib::json_object! { "f_hz": m.f_hz, "n": m.n, "mobility": m.mobility }?,
         ))?,
         f => {
-            let rows = flatten(&ns, &s.f_hz, &m, |n, f_hz, y| MapRow {
+            let rows = flatten(&m.n, &m.f_hz, &m.mobility, |n, f_hz, y| MapRow {
                 n,
                 f_hz,
                 mobility_re: y.re,
@@ -285,9 +239,9 @@ fn run_map(a: &MapArgs) -> crate::Result<()> {
 }
 
 /// Rows of a (key × frequency) table of complex values, key-major, for CSV and table output.
-fn flatten<K: Copy, R>(keys: &[K], f_hz: &[f64], values: &[Vec<C64>], row: impl Fn(K, f64, C64) -> R) -> Vec<R> {
+fn flatten<K: Copy, R>(keys: &[K], f_hz: &[f64], values: &Grid<C64>, row: impl Fn(K, f64, C64) -> R) -> Vec<R> {
     keys.iter()
-        .zip(values)
+        .zip(values.rows())
         .flat_map(|(&k, vals)| f_hz.iter().zip(vals).map(move |(&f, &y)| (k, f, y)))
         .map(|(k, f, y)| row(k, f, y))
         .collect()
@@ -295,25 +249,17 @@ fn flatten<K: Copy, R>(keys: &[K], f_hz: &[f64], values: &[Vec<C64>], row: impl 
 
 /// The set-up, the angles θ [deg] of `--theta` and the mobility synthesised at them (with a
 /// progress bar on a terminal): the common part of `belt mobility` and `belt impulse`.
-fn theta_sweep(c: &ResponseArgs, theta: &str) -> crate::Result<(Setup, Vec<f64>, sweep::ThetaMobility)> {
-    let s = setup(c)?;
-    let th = angles(theta)?;
+fn theta_sweep(c: &ResponseArgs, theta: &str) -> crate::Result<(Setup, Vec<f64>, belt::ThetaMobility)> {
+    let s = setup(c, Some(theta))?;
+    let th = s.settings.get_theta_deg().to_vec();
     check_work(
         ((c.nmax as usize + 1) + th.len() * 10) as f64 * s.f_hz.len() as f64,
         "nmax + 1 solves per frequency plus 10 per output row",
         "--nmax, --theta, --fmax or raise --df",
     )?;
-    let rad: Vec<f64> = th.iter().map(|&t| deg(t)).collect();
     let solves = (c.nmax as usize + 1) * s.f_hz.len();
     let pb = progress(solves);
-    let r = sweep::theta_mobility(
-        &s.model,
-        &s.probe,
-        c.nmax,
-        &rad,
-        &s.f_hz,
-        pb.as_ref().map(|b| b as &dyn Progress),
-    )?;
+    let r = belt::mobility(&s.tyre, &s.settings, pb.as_ref().map(|b| b as &dyn Progress))?;
     drop(pb);
     Ok((s, th, r))
 }
@@ -321,13 +267,8 @@ fn theta_sweep(c: &ResponseArgs, theta: &str) -> crate::Result<(Setup, Vec<f64>,
 fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
     let c = &a.common;
     let (s, th, r) = theta_sweep(c, &a.theta)?;
-    let change: Vec<f64> = r
-        .mobility
-        .iter()
-        .zip(&r.mobility_half)
-        .map(|(f, h)| truncation_change(f, h))
-        .collect();
-    for (t, ch) in th.iter().zip(&change) {
+    let change = &r.truncation_change;
+    for (t, ch) in th.iter().zip(change) {
         if *ch > 0.05 {
             eprintln!(
                 "note: theta = {t} deg: truncating the sum at N = {} instead of {} changes the mobility by up to {:.1} % of its peak; raise --nmax to check convergence",
@@ -380,10 +321,10 @@ fn uff_direction(d: tirevib::belt::Component) -> i32 {
 }
 
 /// One dataset 58 per angle: node 1 is the forcing point (θ = 0), node k + 1 the k-th angle.
-fn mobility_uff58(s: &Setup, theta_deg: &[f64], mobility: &[Vec<C64>]) -> crate::Result<String> {
+fn mobility_uff58(s: &Setup, theta_deg: &[f64], mobility: &Grid<C64>) -> crate::Result<String> {
     let date = tirevib::output::uff::uff_date_now();
     let mut text = String::new();
-    for (k, (t, y)) in theta_deg.iter().zip(mobility).enumerate() {
+    for (k, (t, y)) in theta_deg.iter().zip(mobility.rows()).enumerate() {
         let frf = tirevib::output::uff::Frf58 {
             description: format!(
                 "{:?} mobility at theta = {t} deg, l = {} m, force {:?} at l = {} m",
@@ -405,33 +346,21 @@ fn mobility_uff58(s: &Setup, theta_deg: &[f64], mobility: &[Vec<C64>]) -> crate:
     Ok(text)
 }
 
-fn point_mobility(s: &Setup, n: i64, f: f64) -> crate::Result<C64> {
-    let w = TAU * f;
-    let ctx = FrequencyContext::new(&s.model, w)?;
-    let sol = solve(&s.model, &ctx, n, s.probe.force, s.probe.force_at)?;
-    Ok(C64::new(0.0, w) * sol.displacement(s.probe.response, s.probe.response_at))
-}
-
 fn run_peaks(a: &PeaksArgs) -> crate::Result<()> {
     let c = &a.common;
-    let s = setup(c)?;
-    let ns = parse_int_list("--n", &a.n)?;
-    if let Some(bad) = ns.iter().find(|n| n.abs() > 2000) {
-        return Err(InputError::bad_option("--n", bad.to_string(), "allowed range [-2000, 2000]").into());
-    }
+    let mut s = setup(c, None)?;
+    s.settings = s
+        .settings
+        .n(&parse_int_list("--n", &a.n)?)
+        .map_err(|e| e.for_field("--n"))?;
+    let ns = s.settings.get_n();
     check_work(
         (ns.len() * s.f_hz.len()) as f64,
         "one solve per order and frequency",
         "--n, --fmax or raise --df",
     )?;
-    let m = sweep::map(&s.model, &s.probe, &ns, &s.f_hz, None)?;
-    let mut rows = Vec::new();
-    for (&n, y) in ns.iter().zip(&m) {
-        let v: Vec<f64> = y.iter().map(|z| z.norm()).collect();
-        // A failure inside the refinement is reported as NaN and refused by the output check.
-        let mag = |f: f64| point_mobility(&s, n, f).map(|z| z.norm()).unwrap_or(f64::NAN);
-        rows.extend(find_peaks(mag, &s.f_hz, &v).into_iter().map(|p| PeakRow::new(n, p)));
-    }
+    // A failure inside the refinement is NaN in a row, refused by the output check.
+    let rows = belt::peaks(&s.tyre, &s.settings)?;
     let extra = merge(meta(&s, c)?, tirevib::json_object! { "f_hz_grid_step": c.df }?);
     emit_rows(
         &rows,
@@ -446,13 +375,8 @@ fn run_peaks(a: &PeaksArgs) -> crate::Result<()> {
 fn run_impulse(a: &ImpulseArgs) -> crate::Result<()> {
     let c = &a.common;
     let (s, th, r) = theta_sweep(c, &a.theta)?;
-    let mut t_s = Vec::new();
-    let mut vel = Vec::new();
-    for y in &r.mobility {
-        let (t, v) = impulse_response(y, c.df);
-        t_s = t;
-        vel.push(v);
-    }
+    let imp = belt::impulse_of(&r, c.df);
+    let (t_s, vel) = (imp.t_s, imp.velocity);
     let text = match c.output.format {
         Format::Json => json_text(&merge(
             meta(&s, c)?,
@@ -467,7 +391,7 @@ fn run_impulse(a: &ImpulseArgs) -> crate::Result<()> {
         f => {
             let rows: Vec<ImpulseRow> = th
                 .iter()
-                .zip(&vel)
+                .zip(vel.rows())
                 .flat_map(|(&theta, v)| {
                     t_s.iter().zip(v).map(move |(&t, &x)| ImpulseRow {
                         theta_deg: theta,

@@ -189,12 +189,6 @@ pub fn parse_range(option: &str, text: &str) -> Result<Vec<f64>, InputError> {
     Ok(tirevib::numerics::bracket::linspace(a, b, n))
 }
 
-/// Check that every value of a list lies in `[lo, hi]` (the library's check, named as the
-/// option).
-pub fn check_each(option: &str, values: &[f64], lo: f64, hi: f64, unit: &str) -> Result<(), InputError> {
-    tirevib::input::validate::each_in_range(option, values, lo, hi, unit)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

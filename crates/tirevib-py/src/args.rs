@@ -84,48 +84,6 @@ pub fn ints(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<Vec<i64>> {
     Ok(values)
 }
 
-/// Wave numbers in `[lo, hi]` as u32.
-pub fn wave_numbers(obj: &Bound<'_, PyAny>, field: &str, lo: u32, hi: u32) -> PyResult<Vec<u32>> {
-    ints(obj, field)?
-        .into_iter()
-        .map(|n| {
-            u32::try_from(n).ok().filter(|n| (lo..=hi).contains(n)).ok_or_else(|| {
-                py_err(InputError::bad_option(
-                    field,
-                    n.to_string(),
-                    format!("allowed range [{lo}, {hi}]"),
-                ))
-            })
-        })
-        .collect()
-}
-
-/// Every value in `[lo, hi]` (the CLI's `check_each`).
-pub fn check_each(field: &str, values: &[f64], lo: f64, hi: f64, unit: &str) -> PyResult<()> {
-    for &v in values {
-        if !(lo..=hi).contains(&v) {
-            return Err(py_err(InputError::bad_option(
-                field,
-                Num(v).to_string(),
-                format!("allowed range [{}, {}] {unit}", Num(lo), Num(hi)),
-            )));
-        }
-    }
-    Ok(())
-}
-
-/// A count in `[lo, hi]`.
-pub fn count(field: &str, v: usize, lo: usize, hi: usize) -> PyResult<usize> {
-    if !(lo..=hi).contains(&v) {
-        return Err(py_err(InputError::bad_option(
-            field,
-            v.to_string(),
-            format!("allowed range [{lo}, {hi}]"),
-        )));
-    }
-    Ok(v)
-}
-
 /// A library enum by its name (`"radial"`, `"both"`).
 pub fn choice<T: Named>(field: &str, name: &str) -> PyResult<T> {
     T::from_name(name).ok_or_else(|| {

@@ -1,20 +1,17 @@
 //! `t.belt`: the orthotropic rotating belt with membrane sidewalls (`belt-sidewall-shell.txt`),
 //! as `tirevib belt …`.
 
-use crate::args::{check_each, choice, float, floats, ints};
+use crate::args::{choice, float, floats, ints};
 use crate::tyre::Tyre;
 use crate::work::chunked;
 use crate::{py_err, py_object, result, table, table_nodefault};
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use serde::Serialize;
-use std::f64::consts::TAU;
 use std::path::PathBuf;
 use tirevib::belt::closed_form::{report, ReportOptions, ThicknessTable};
-use tirevib::belt::peaks::{find_peaks, Peak};
-use tirevib::belt::sweep::{self, deg, frequency_grid, impulse_response, truncation_change, Probe};
-use tirevib::belt::{solve, BeltError, BeltModel, Component, FrequencyContext};
+use tirevib::belt::sweep::{self, deg, impulse_response, truncation_change, Probe};
+use tirevib::belt::{self, BeltError, BeltModel, BeltSettings, BeltTyre, Component};
 use tirevib::input::InputError;
 use tirevib::numerics::C64;
 
@@ -57,61 +54,25 @@ struct Options<'a> {
 
 impl Belt {
     fn setup(&self, o: &Options) -> PyResult<Setup> {
-        let (b, s) = self.tyre.tyre.belt().map_err(py_err)?;
-        if o.nmax > 2000 {
-            return Err(py_err(InputError::bad_option(
-                "nmax",
-                o.nmax.to_string(),
-                "allowed range [0, 2000]",
-            )));
-        }
-        check_each("fmax_hz", &[float(o.fmax_hz, "fmax_hz")?], 1e-6, 1e6, "Hz")?;
-        check_each(
-            "df_hz",
-            &[float(o.df_hz, "df_hz")?],
-            1e-6,
-            o.fmax_hz,
-            "Hz (and <= fmax_hz)",
-        )?;
-        if o.fmax_hz / o.df_hz > 1e6 {
-            return Err(py_err(InputError::bad_option(
-                "df_hz",
-                o.df_hz.to_string(),
-                "more than 1000000 frequencies: increase df_hz",
-            )));
-        }
-        check_each(
-            "speed_rad_s",
-            &[float(o.speed_rad_s, "speed_rad_s")?],
-            -1e4,
-            1e4,
-            "rad/s",
-        )?;
-        let half = 0.5 * b.width;
-        let unit = "m (the belt is b = belt.width wide)";
-        check_each("force_at_m", &[float(o.force_at_m, "force_at_m")?], -half, half, unit)?;
-        check_each(
-            "response_at_m",
-            &[float(o.response_at_m, "response_at_m")?],
-            -half,
-            half,
-            unit,
-        )?;
+        let tyre = BeltTyre::from_tyre(&self.tyre.tyre).map_err(py_err)?;
+        // The library's checks, in the order of the CLI; non-finite numbers first.
+        let settings = BeltSettings::default().nmax(o.nmax).map_err(py_err)?;
+        let settings = settings.fmax_hz(float(o.fmax_hz, "fmax_hz")?).map_err(py_err)?;
+        let settings = settings.df_hz(float(o.df_hz, "df_hz")?).map_err(py_err)?;
+        let settings = settings
+            .speed_rad_s(float(o.speed_rad_s, "speed_rad_s")?)
+            .map_err(py_err)?
+            .force_at_m(float(o.force_at_m, "force_at_m")?)
+            .response_at_m(float(o.response_at_m, "response_at_m")?);
+        settings.check(&tyre.belt).map_err(py_err)?;
         let force: Component = choice("force", o.force)?;
-        let response: Component = match o.response {
-            Some(r) => choice("response", r)?,
-            None => force,
-        };
-        let model = BeltModel::new(b, s, o.speed_rad_s).map_err(py_err)?;
+        let response = o.response.map(|r| choice::<Component>("response", r)).transpose()?;
+        let settings = settings.force(force).response(response);
+        let model = tyre.model(o.speed_rad_s).map_err(py_err)?;
         Ok(Setup {
             model,
-            probe: Probe {
-                force,
-                force_at: o.force_at_m,
-                response,
-                response_at: o.response_at_m,
-            },
-            f_hz: frequency_grid(o.fmax_hz, o.df_hz),
+            probe: settings.probe(),
+            f_hz: settings.frequencies_hz(),
             speed: o.speed_rad_s,
         })
     }
@@ -184,7 +145,7 @@ impl Belt {
 
     fn angles(theta_deg: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
         let t = floats(theta_deg, "theta_deg")?;
-        check_each("theta_deg", &t, -360.0, 360.0, "deg")?;
+        BeltSettings::default().theta_deg(&t).map_err(py_err)?;
         Ok(t)
     }
 }
@@ -201,32 +162,6 @@ fn real_grid<'py>(py: Python<'py>, rows: &[Vec<f64>], cols: usize) -> PyResult<B
     tirevib::output::ensure_finite(rows).map_err(py_err)?;
     let flat: Vec<f64> = rows.iter().flatten().copied().collect();
     Ok(PyArray1::from_vec(py, flat).reshape([rows.len(), cols])?.into_any())
-}
-
-/// A row of `tirevib belt peaks`.
-#[derive(Serialize, Default)]
-struct PeakRow {
-    n: i64,
-    f_hz: f64,
-    height: f64,
-    f_lower_hz: Option<f64>,
-    f_upper_hz: Option<f64>,
-    bandwidth_hz: Option<f64>,
-    loss_factor: Option<f64>,
-}
-
-impl PeakRow {
-    fn new(n: i64, p: Peak) -> Self {
-        Self {
-            n,
-            f_hz: p.f_hz,
-            height: p.height,
-            f_lower_hz: p.f_lower_hz,
-            f_upper_hz: p.f_upper_hz,
-            bandwidth_hz: p.bandwidth_hz,
-            loss_factor: p.loss_factor,
-        }
-    }
 }
 
 /// UFF58 direction code of a force or response direction: axial +X, circumferential +Y,
@@ -466,30 +401,10 @@ impl Belt {
             Some(n) => ints(n, "n")?,
             None => vec![0],
         };
-        if let Some(bad) = ns.iter().find(|n| n.abs() > 2000) {
-            return Err(py_err(InputError::bad_option(
-                "n",
-                bad.to_string(),
-                "allowed range [-2000, 2000]",
-            )));
-        }
+        BeltSettings::default().n(&ns).map_err(py_err)?;
         let m = Belt::map_chunked(py, &s, &ns)?;
-        let point = |n: i64, f: f64| -> Result<C64, BeltError> {
-            let w = TAU * f;
-            let ctx = FrequencyContext::new(&s.model, w)?;
-            let sol = solve(&s.model, &ctx, n, s.probe.force, s.probe.force_at)?;
-            Ok(C64::new(0.0, w) * sol.displacement(s.probe.response, s.probe.response_at))
-        };
-        let rows = py.detach(|| {
-            let mut rows = Vec::new();
-            for (&n, y) in ns.iter().zip(&m) {
-                let v: Vec<f64> = y.iter().map(|z| z.norm()).collect();
-                // A failure inside the refinement is NaN, refused by the finiteness check.
-                let mag = |f: f64| point(n, f).map(|z| z.norm()).unwrap_or(f64::NAN);
-                rows.extend(find_peaks(mag, &s.f_hz, &v).into_iter().map(|p| PeakRow::new(n, p)));
-            }
-            rows
-        });
+        // A failure inside the refinement is NaN, refused by the finiteness check.
+        let rows = py.detach(|| belt::peaks_of_map(&s.model, &s.probe, &ns, &s.f_hz, &m));
         let meta = tirevib::json_object! {
             "tyre": self.tyre.tyre.name,
             "force": s.probe.force,

@@ -217,3 +217,59 @@ fn rotation_splits_the_bounce_like_a_rotating_ring() {
         "split {split} Hz vs ring {ring} Hz"
     );
 }
+
+#[test]
+fn settings_check_their_ranges_and_entry_functions_follow_them() {
+    use tirevib::belt::{self, BeltSettings, BeltTyre, Component};
+    let e = BeltSettings::default()
+        .fmax_hz(100.0)
+        .unwrap()
+        .df_hz(200.0)
+        .unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        r#"df_hz = "200" is invalid: allowed range [1e-6, 100] Hz (and <= fmax_hz)"#
+    );
+    assert_eq!(
+        e.for_options(&[("df_hz", "--df"), ("fmax_hz", "--fmax")]).to_string(),
+        r#"--df = "200" is invalid: allowed range [1e-6, 100] Hz (and <= --fmax)"#
+    );
+    assert!(BeltSettings::default().nmax(2001).is_err());
+    assert!(BeltSettings::default().n(&[3000]).is_err());
+    assert!(BeltSettings::default().theta_deg(&[400.0]).is_err());
+    let tyre = BeltTyre::from_tyre(&tirevib::tyre::preset("wrangler-fig13").unwrap().tyre).unwrap();
+    let off = BeltSettings::default().force_at_m(1.0);
+    assert!(off
+        .check(&tyre.belt)
+        .unwrap_err()
+        .to_string()
+        .starts_with("force_at_m = \"1\""));
+    // map = the sweep of the orders 0..N at rest; the θ = 0 mobility is their synthesis.
+    let s = BeltSettings::default()
+        .nmax(4)
+        .unwrap()
+        .fmax_hz(200.0)
+        .unwrap()
+        .df_hz(20.0)
+        .unwrap()
+        .force(Component::Radial)
+        .theta_deg(&[0.0])
+        .unwrap();
+    let m = belt::map(&tyre, &s, None).unwrap();
+    assert_eq!(
+        (m.n.clone(), m.mobility.shape()),
+        ((0..=4).collect::<Vec<i64>>(), (5, 10))
+    );
+    let model = tyre.model(0.0).unwrap();
+    let direct = belt::sweep::map(&model, &s.probe(), &m.n, &m.f_hz, None).unwrap();
+    assert_eq!(tirevib::grid::Grid::from_rows(direct), m.mobility);
+    let y = belt::point_mobility(&model, &s.probe(), 2, m.f_hz[3]).unwrap();
+    assert_eq!(y, m.mobility[(2, 3)]);
+    let r = belt::mobility(&tyre, &s, None).unwrap();
+    let k = 5;
+    let synth = (m.mobility[(0, k)] + 2.0 * (1..=4).map(|i| m.mobility[(i, k)]).sum::<tirevib::numerics::C64>())
+        / std::f64::consts::TAU;
+    assert!((r.mobility[(0, k)] - synth).norm() <= 1e-12 * synth.norm());
+    let imp = belt::impulse(&tyre, &s, None).unwrap();
+    assert_eq!(imp.velocity.shape(), (1, 20));
+}

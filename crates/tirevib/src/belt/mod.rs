@@ -8,7 +8,7 @@
 //! * [`response`] — the coupled forced response per (n, ω);
 //! * [`transfer`] — an independent transfer-matrix formulation (cross-checks);
 //! * [`sweep`] — frequency–wavenumber maps, mobilities in θ, impulse responses;
-//! * [`peaks`] — resonance peaks and half-power loss factors.
+//! * [`peaks`](mod@peaks) — resonance peaks and half-power loss factors.
 //!
 //! ## Conventions
 //!
@@ -27,6 +27,7 @@
 //! B54 Δv̂′/b11 in ŵ‴ — B54 couples them, a consequence of Eq 57 not stated in the paper);
 //! d_s in Eqs (51), (65) is a_s; Eq (70)'s exponential is e^{∓Λb/2} at l = ±b/2.
 
+mod api;
 pub mod closed_form;
 pub mod junction;
 pub mod model;
@@ -34,14 +35,22 @@ pub mod modes;
 mod params;
 pub mod peaks;
 pub mod response;
+mod settings;
 pub mod sidewall;
 pub mod sweep;
 pub mod transfer;
 
+pub use api::{
+    impulse, impulse_of, map, mobility, orders, peaks, peaks_of_map, point_mobility, BeltTyre, ImpulseResponse,
+    MobilityMap, PeakRow, ThetaMobility,
+};
 pub use junction::Component;
 pub use model::BeltModel;
 pub use params::{BeltParams, SidewallForm, SidewallParams};
 pub use response::{solve, FrequencyContext, Solution};
+pub use settings::{
+    BeltSettings, MAX_FMAX_HZ, MAX_FREQUENCIES, MAX_N, MAX_NMAX, MAX_SPEED_RAD_S, MAX_THETA_DEG, MIN_HZ,
+};
 
 use crate::numerics::NumericsError;
 use thiserror::Error;

@@ -78,6 +78,41 @@ impl InputError {
         }
     }
 
+    /// The same error with the library's field names replaced by `names` (pairs of library
+    /// name and option name), in the field and in the explanation: the command line's
+    /// `df_hz = "3" is invalid: allowed range [1e-6, 2] Hz (and <= fmax_hz)` becomes
+    /// `--df = "3" is invalid: allowed range [1e-6, 2] Hz (and <= --fmax)`.
+    pub fn for_options(self, names: &[(&str, &str)]) -> Self {
+        let rename = |text: &str| {
+            let mut out = text.to_string();
+            for (lib, opt) in names {
+                out = out.replace(lib, opt);
+            }
+            out
+        };
+        let field = match &self {
+            InputError::OutOfRange { field, .. } | InputError::NotFinite { field, .. } => field.clone(),
+            InputError::BadOption { option, .. } => option.clone(),
+            _ => return self,
+        };
+        let Some((_, opt)) = names.iter().find(|(lib, _)| *lib == field) else {
+            return self;
+        };
+        match self.for_field(opt) {
+            InputError::OutOfRange { field, value, allowed } => InputError::OutOfRange {
+                field,
+                value,
+                allowed: rename(&allowed),
+            },
+            InputError::BadOption { option, value, reason } => InputError::BadOption {
+                option,
+                value,
+                reason: rename(&reason),
+            },
+            other => other,
+        }
+    }
+
     /// An [`InputError::BadOption`].
     pub fn bad_option(option: &str, value: impl Into<String>, reason: impl Into<String>) -> Self {
         InputError::BadOption {

@@ -15,11 +15,11 @@
 //! * [`frequency`] — the paper's f (3.9) and the spurious-free F = M e^{imΩωL/a0}, M the 2×2
 //!   minor of the transfer matrix over the free arc (real for real ω, only the true zeros);
 //!   natural frequencies below f_max.
-//! * [`shape`] — X(α) in the basis (3.7)/(3.8), or the confluent basis (3.11) at multiple
+//! * [`shape`](mod@shape) — X(α) in the basis (3.7)/(3.8), or the confluent basis (3.11) at multiple
 //!   roots; radial displacement U_vib = −X′ from linearised inextensibility.
 //! * [`special`] — the special point of two double roots (3.10)–(3.14), Remarks 3 and 4.
 //! * [`unloaded`] — the free ring X = e^{inα}: forward/backward frequencies per n.
-//! * [`campbell`] — loaded and unloaded branches versus speed, tracking and veering.
+//! * [`campbell`](mod@campbell) — loaded and unloaded branches versus speed, tracking and veering.
 //! * [`identify`] — a0, a1, a2 from unloaded non-rotating frequencies (Remark 1).
 //!
 //! Patch placement: α1 = −π − Δα/2, α2 = −π + Δα/2 (centred at α = −π ≡ π); α1 changes only

@@ -1,6 +1,6 @@
 //! Sweep options of the rolling model: [`RollingSettings`] (speeds, f_max, which tyre states)
-//! for [`modes`](super::modes), [`campbell`](super::campbell) and the discriminant, and
-//! [`ShapeSettings`] for [`shape`](super::shape).
+//! for [`modes`](super::modes), [`campbell`](fn@super::campbell) and the discriminant, and
+//! [`ShapeSettings`] for [`shape`](fn@super::shape).
 //!
 //! Every builder method validates its argument; the error names the field as the method does
 //! (`speeds_rad_s`, `fmax_hz`, …), and the command line renames it to its option

@@ -144,6 +144,18 @@ impl ShellParams {
     }
 }
 
+impl crate::belt::BeltTyre {
+    /// The `[belt]` and `[sidewall]` sections of a tyre (validated when the tyre was read), or
+    /// an error naming the tyre and the missing section.
+    pub fn from_tyre(tyre: &Tyre) -> Result<Self, InputError> {
+        let (belt, sidewall) = tyre.belt()?;
+        Ok(Self {
+            belt: *belt,
+            sidewall: *sidewall,
+        })
+    }
+}
+
 /// toml's messages span several lines (with a caret under the offending text); fold them so
 /// the command line can print one line.
 fn one_line(msg: &str) -> String {

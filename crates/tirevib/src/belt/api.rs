@@ -1,0 +1,228 @@
+//! The entry functions of the belt model: a tyre ([`BeltTyre`]) and its settings
+//! ([`BeltSettings`]) in, plain data out ([`MobilityMap`], [`ThetaMobility`], [`PeakRow`],
+//! [`ImpulseResponse`]), the rows and grids of `tirevib belt map | mobility | peaks | impulse`.
+
+use super::peaks::{find_peaks, Peak};
+use super::sweep::{self, deg, impulse_response, truncation_change, Probe};
+use super::{solve, BeltError, BeltModel, BeltParams, BeltSettings, FrequencyContext, SidewallParams};
+use crate::grid::Grid;
+use crate::input::InputError;
+use crate::numerics::C64;
+use crate::progress::Progress;
+use serde::Serialize;
+use std::f64::consts::TAU;
+
+/// The belt and its sidewalls: the two tyre-file sections the belt model needs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BeltTyre {
+    /// The `[belt]` section (Table 1 of the paper).
+    pub belt: BeltParams,
+    /// The `[sidewall]` section.
+    pub sidewall: SidewallParams,
+}
+
+impl BeltTyre {
+    /// Both sections, validated; the error names the field, its value and the allowed range.
+    pub fn new(belt: BeltParams, sidewall: SidewallParams) -> Result<Self, InputError> {
+        belt.validate()?;
+        sidewall.validate()?;
+        Ok(Self { belt, sidewall })
+    }
+
+    /// The model at rotation speed Ω \[rad/s\]: damped constants (Eq 74) and the sidewall
+    /// arc (Eq 72).
+    pub fn model(&self, speed_rad_s: f64) -> Result<BeltModel, BeltError> {
+        BeltModel::new(&self.belt, &self.sidewall, speed_rad_s)
+    }
+
+    /// The settings checked against this tyre, and the model at their speed.
+    fn setup(&self, settings: &BeltSettings) -> Result<BeltModel, BeltError> {
+        settings.check(&self.belt)?;
+        self.model(settings.get_speed_rad_s())
+    }
+}
+
+/// The Fourier orders of a map or a θ synthesis up to N: n = 0…N at rest (ĝ(−n) = ±ĝ(n)),
+/// −N…N when rotating.
+pub fn orders(model: &BeltModel, nmax: u32) -> Vec<i64> {
+    let n = nmax as i64;
+    if model.belt.speed == 0.0 {
+        (0..=n).collect()
+    } else {
+        (-n..=n).collect()
+    }
+}
+
+/// The mobility iω ĝ(n, l_r, ω) \[m/s/N\] of one Fourier order n at one frequency f \[Hz\]
+/// (one coupled solve, Section 2): the response to the probe's force.
+pub fn point_mobility(model: &BeltModel, probe: &Probe, n: i64, f_hz: f64) -> Result<C64, BeltError> {
+    let w = TAU * f_hz;
+    let ctx = FrequencyContext::new(model, w)?;
+    let sol = solve(model, &ctx, n, probe.force, probe.force_at)?;
+    Ok(C64::new(0.0, w) * sol.displacement(probe.response, probe.response_at))
+}
+
+/// A frequency–wavenumber map: `mobility[(i, k)]` = iω ĝ(n\[i\], l_r, 2π f\[k\]) \[m/s/N\].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MobilityMap {
+    /// The orders n (rows).
+    pub n: Vec<i64>,
+    /// The frequencies \[Hz\] (columns).
+    pub f_hz: Vec<f64>,
+    /// The mobility, n × f.
+    pub mobility: Grid<C64>,
+}
+
+/// The frequency–wavenumber map of the mobility iω ĝ(n, l, ω) (`tirevib belt map`), the
+/// transform of Eq (25) without 1/2π, for the orders of [`orders`] up to the settings' N.
+pub fn map(
+    tyre: &BeltTyre,
+    settings: &BeltSettings,
+    progress: Option<&dyn Progress>,
+) -> Result<MobilityMap, BeltError> {
+    let model = tyre.setup(settings)?;
+    let n = orders(&model, settings.get_nmax());
+    let f_hz = settings.frequencies_hz();
+    let m = sweep::map(&model, &settings.probe(), &n, &f_hz, progress)?;
+    Ok(MobilityMap {
+        n,
+        f_hz,
+        mobility: Grid::from_rows(m),
+    })
+}
+
+/// Transfer mobilities at the angles θ with their truncation estimate.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ThetaMobility {
+    /// The angles θ \[deg\] (rows).
+    pub theta_deg: Vec<f64>,
+    /// The frequencies \[Hz\] (columns).
+    pub f_hz: Vec<f64>,
+    /// The mobility at θ \[m/s/N\], (1/2π) Σ_{n=−N..N} iω ĝ(n) e^{inθ}, θ × f.
+    pub mobility: Grid<C64>,
+    /// The same with the sum truncated at N/2 (rounded down).
+    pub mobility_half: Grid<C64>,
+    /// Per angle, max over f of |Y_N − Y_{N/2}| / max over f of |Y_N|.
+    pub truncation_change: Vec<f64>,
+}
+
+/// The transfer mobility at the settings' angles θ (`tirevib belt mobility`): the inverse DFT
+/// over n = −N…N of the map (Eq 25's inverse).
+pub fn mobility(
+    tyre: &BeltTyre,
+    settings: &BeltSettings,
+    progress: Option<&dyn Progress>,
+) -> Result<ThetaMobility, BeltError> {
+    let model = tyre.setup(settings)?;
+    let f_hz = settings.frequencies_hz();
+    let theta_deg = settings.get_theta_deg().to_vec();
+    let rad: Vec<f64> = theta_deg.iter().map(|&t| deg(t)).collect();
+    let r = sweep::theta_mobility(&model, &settings.probe(), settings.get_nmax(), &rad, &f_hz, progress)?;
+    let truncation_change = r
+        .mobility
+        .iter()
+        .zip(&r.mobility_half)
+        .map(|(f, h)| truncation_change(f, h))
+        .collect();
+    Ok(ThetaMobility {
+        theta_deg,
+        f_hz,
+        mobility: Grid::from_rows(r.mobility),
+        mobility_half: Grid::from_rows(r.mobility_half),
+        truncation_change,
+    })
+}
+
+/// One resonance peak of one Fourier order: a row of `tirevib belt peaks`.
+#[derive(Debug, Clone, PartialEq, Serialize, Default)]
+pub struct PeakRow {
+    /// The Fourier order n.
+    pub n: i64,
+    /// Frequency of the maximum of |Y| \[Hz\].
+    pub f_hz: f64,
+    /// |Y| at the maximum \[m/s/N\].
+    pub height: f64,
+    /// Lower half-power frequency \[Hz\].
+    pub f_lower_hz: Option<f64>,
+    /// Upper half-power frequency \[Hz\].
+    pub f_upper_hz: Option<f64>,
+    /// f_upper − f_lower \[Hz\].
+    pub bandwidth_hz: Option<f64>,
+    /// Δf / f0, the half-power loss factor of Section 4.2.2.
+    pub loss_factor: Option<f64>,
+}
+
+impl PeakRow {
+    /// The row of a peak of order n.
+    pub fn new(n: i64, p: Peak) -> Self {
+        Self {
+            n,
+            f_hz: p.f_hz,
+            height: p.height,
+            f_lower_hz: p.f_lower_hz,
+            f_upper_hz: p.f_upper_hz,
+            bandwidth_hz: p.bandwidth_hz,
+            loss_factor: p.loss_factor,
+        }
+    }
+}
+
+/// The peaks of |Y(n, f)| given the map `map[i][k]` of the orders `ns` on `f_hz`: each local
+/// maximum refined by golden-section search on [`point_mobility`] and its half-power points.
+/// A failed solve inside the refinement is NaN in the row (refused by the output check).
+pub fn peaks_of_map(model: &BeltModel, probe: &Probe, ns: &[i64], f_hz: &[f64], map: &[Vec<C64>]) -> Vec<PeakRow> {
+    let mut rows = Vec::new();
+    for (&n, y) in ns.iter().zip(map) {
+        let v: Vec<f64> = y.iter().map(|z| z.norm()).collect();
+        let mag = |f: f64| point_mobility(model, probe, n, f).map(|z| z.norm()).unwrap_or(f64::NAN);
+        rows.extend(find_peaks(mag, f_hz, &v).into_iter().map(|p| PeakRow::new(n, p)));
+    }
+    rows
+}
+
+/// The resonance peaks of the settings' orders n (`tirevib belt peaks`): location, height,
+/// half-power band and loss factor of each local maximum of |Y(n, f)| on the grid.
+pub fn peaks(tyre: &BeltTyre, settings: &BeltSettings) -> Result<Vec<PeakRow>, BeltError> {
+    let model = tyre.setup(settings)?;
+    let (probe, ns, f_hz) = (settings.probe(), settings.get_n(), settings.frequencies_hz());
+    let m = sweep::map(&model, &probe, ns, &f_hz, None)?;
+    Ok(peaks_of_map(&model, &probe, ns, &f_hz, &m))
+}
+
+/// Velocity impulse responses at the angles θ.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ImpulseResponse {
+    /// The angles θ \[deg\] (rows).
+    pub theta_deg: Vec<f64>,
+    /// The times t \[s\] (columns), 0, Δt, …, with Δt = 1/(2 K Δf).
+    pub t_s: Vec<f64>,
+    /// The velocity per unit impulse \[m/s per N s\], θ × t.
+    pub velocity: Grid<f64>,
+}
+
+/// The velocity impulse response at the settings' angles θ (`tirevib belt impulse`): the
+/// inverse FFT of the transfer mobility over f = Δf…f_max (see
+/// [`sweep::impulse_response`]).
+pub fn impulse(
+    tyre: &BeltTyre,
+    settings: &BeltSettings,
+    progress: Option<&dyn Progress>,
+) -> Result<ImpulseResponse, BeltError> {
+    Ok(impulse_of(&mobility(tyre, settings, progress)?, settings.get_df_hz()))
+}
+
+/// The impulse responses of transfer mobilities computed on the grid Δf, 2Δf, … (`df_hz`).
+pub fn impulse_of(mobility: &ThetaMobility, df_hz: f64) -> ImpulseResponse {
+    let mut t_s = Vec::new();
+    let mut rows = Vec::new();
+    for y in mobility.mobility.rows() {
+        let (t, v) = impulse_response(y, df_hz);
+        t_s = t;
+        rows.push(v);
+    }
+    ImpulseResponse {
+        theta_deg: mobility.theta_deg.clone(),
+        t_s,
+        velocity: Grid::from_rows(rows),
+    }
+}
