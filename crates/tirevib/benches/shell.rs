@@ -20,7 +20,7 @@ fn benches(c: &mut Criterion) {
     let speeds: Vec<f64> = (0..41).map(|k| 5.0 * k as f64).collect();
     g.sample_size(10).measurement_time(Duration::from_secs(20));
     g.bench_function("campbell_41_speeds_n0-16_1500Hz", |b| {
-        b.iter(|| campbell(black_box(&p), &ns, &speeds, 1500.0).unwrap())
+        b.iter(|| campbell::campbell(black_box(&p), &ns, &speeds, 1500.0).unwrap())
     });
     g.finish();
 }
