@@ -12,6 +12,62 @@
 //! The HTML report with figures lives in the `tirevib-report` crate and the command line in
 //! `tirevib-cli`; this crate depends on neither.
 //!
+//! Every model has one shape: a validated parameter struct (`XParams::from_tyre`), a settings
+//! struct whose builder methods check ranges, entry functions `model::f(&params, &settings)`
+//! and plain-data results that serialise to the command line's JSON. Complete programs are in
+//! `crates/tirevib/examples/` (a Campbell diagram to CSV, a belt mobility sweep, a parameter
+//! study).
+//!
+//! **Ring modes** (Tielking's Eqs 31, 40: forward and backward waves at speed):
+//!
+//! ```
+//! use tirevib::{ring, tyre};
+//! let params = ring::RingParams::from_tyre(&tyre::preset("ring-wrangler")?.tyre)?;
+//! let settings = ring::RingSettings::default().speeds_rad_s(&[0.0, 50.0])?.n(2..=4)?;
+//! let res = ring::modes(&params, &settings)?;
+//! for m in res.modes.iter().filter(|m| m.model == "inextensible") {
+//!     println!("n = {} {} {:.3} Hz", m.n, m.direction, m.f_rotating_hz);
+//! }
+//! assert!(res.unstable.is_empty());
+//! # Ok::<(), tirevib::Error>(())
+//! ```
+//!
+//! **Shell spectrum** (the exact zeros of F(ω), Eqs 26–35; Table 2's Love mode n = 9):
+//!
+//! ```
+//! use tirevib::{shell, tyre};
+//! let params = shell::ShellParams::from_tyre(&tyre::preset("shell-example")?.tyre)?;
+//! let settings = shell::ShellSettings::default().n([9])?.fmax_hz(500.0)?;
+//! let modes = shell::modes(&params, &settings)?;
+//! let love = modes.iter().find(|m| m.m == 0 && m.kind == shell::Kind::Bending).expect("Love mode");
+//! assert!((love.f_hz - 455.16).abs() < 0.01);
+//! # Ok::<(), tirevib::Error>(())
+//! ```
+//!
+//! **Belt mobility at one angle** (Eq 25's inverse over n = −N…N, radial force and response):
+//!
+//! ```
+//! use tirevib::{belt, tyre};
+//! let tyre = belt::BeltTyre::from_tyre(&tyre::preset("wrangler-fig13")?.tyre)?;
+//! let settings = belt::BeltSettings::default().nmax(12)?.fmax_hz(150.0)?.df_hz(5.0)?.theta_deg(&[0.0])?;
+//! let y = belt::mobility(&tyre, &settings, None)?;
+//! assert_eq!(y.mobility.shape(), (1, 30)); // one angle, f = 5, 10, …, 150 Hz
+//! let peak = y.mobility.row(0).iter().map(|z| z.norm()).fold(0.0, f64::max);
+//! println!("max |Y(θ = 0)| = {peak:.3e} m/s/N");
+//! # Ok::<(), tirevib::Error>(())
+//! ```
+//!
+//! **Rolling special point** (two double roots, Eqs 3.10–3.14; the paper's Input I):
+//!
+//! ```
+//! use tirevib::{rolling, tyre};
+//! let params = rolling::RollingParams::from_tyre(&tyre::preset("input-i")?.tyre)?;
+//! let s = rolling::special_point(&params)?;
+//! let f_hz = s.omega / (2.0 * std::f64::consts::PI);
+//! assert!((f_hz - 92.019909).abs() < 1e-5 && (s.speed - 152.55167).abs() < 1e-4);
+//! # Ok::<(), tirevib::Error>(())
+//! ```
+//!
 //! Shared pieces: [`numerics`] (polynomial roots, Brent and grid scans, scaled exponentials,
 //! small complex linear algebra), [`tyre`] (TOML tyre files and built-in presets),
 //! [`output`] (tables, CSV, JSON, atomic writes).
