@@ -265,3 +265,83 @@ fn output_is_identical_whatever_the_number_of_threads() {
         assert_eq!(outs[0], outs[2], "{args:?}: 1 vs 3 threads");
     }
 }
+
+/// Issue 17: the belt model stopped with "matrix of size 8 is singular" at n = 0 below
+/// ≈ 0.34 Hz (every f ≤ 0.21 Hz), in map, mobility and peaks, both sidewall forms. Every f > 0
+/// is now solved (the accuracy against the transfer-matrix formulation is a library test).
+#[test]
+fn the_belt_works_at_every_frequency_down_to_the_static_limit() {
+    let dir = tempfile::tempdir().unwrap();
+    let consistent = {
+        let out = Command::new(assert_cmd::cargo::cargo_bin("tirevib"))
+            .args(["presets", "--show", "wrangler-fig13"])
+            .output()
+            .unwrap();
+        let text = String::from_utf8(out.stdout)
+            .unwrap()
+            .replace("form = \"paper\"", "form = \"consistent\"");
+        assert!(text.contains("\"consistent\""));
+        let p = dir.path().join("consistent.toml");
+        std::fs::write(&p, text).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    for tire in [None, Some(consistent.as_str())] {
+        let with = |args: &[&str]| -> Vec<String> {
+            let mut v: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+            if let Some(t) = tire {
+                v.extend(["--tire".to_string(), t.to_string()]);
+            }
+            v
+        };
+        for args in [
+            with(&["belt", "map", "--df", "0.2", "--fmax", "10", "--format", "csv"]),
+            with(&[
+                "belt", "map", "--df", "0.01", "--fmax", "0.5", "--nmax", "2", "--speed", "30",
+            ]),
+            with(&["belt", "map", "--df", "1e-6", "--fmax", "1e-6", "--nmax", "0"]),
+            with(&["belt", "mobility", "--df", "0.01", "--fmax", "1", "--nmax", "4"]),
+            with(&[
+                "belt",
+                "peaks",
+                "--n",
+                "0",
+                "--df",
+                "0.05",
+                "--fmax",
+                "60",
+                "--force",
+                "circumferential",
+            ]),
+        ] {
+            let a: Vec<&str> = args.iter().map(|s| s.as_str()).collect();
+            let (code, e) = ends_cleanly(&a);
+            assert_eq!(code, 0, "{a:?}: {e}");
+        }
+    }
+    // A force exactly at the left edge acts on the belt (the modal solution lost it: the
+    // response was ~1e-20 instead of ~1e-6 m/s/N).
+    let out = run_limited(&[
+        "belt",
+        "map",
+        "--nmax",
+        "0",
+        "--fmax",
+        "2",
+        "--force",
+        "radial",
+        "--response",
+        "axial",
+        "--force-at",
+        "-0.1005",
+        "--response-at",
+        "0.1005",
+        "--format",
+        "csv",
+    ]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    for line in text.lines().skip(1) {
+        let abs: f64 = line.rsplit(',').next().unwrap().parse().unwrap();
+        assert!(abs > 1e-8, "edge load lost: {line}");
+    }
+}

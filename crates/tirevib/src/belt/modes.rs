@@ -88,7 +88,13 @@ fn norm3(a: &[C64; 3]) -> f64 {
     (a[0].norm_sqr() + a[1].norm_sqr() + a[2].norm_sqr()).sqrt()
 }
 
-/// Null vector (Ũ, V, W) of P̃(x), normalised to unit largest modulus.
+/// Below this size of the best cross product of term-scaled rows the null vector is chosen by
+/// the residual of the unscaled matrix (see [`null_vector`]).
+const NEAR_RANK_ONE: f64 = 1e-8;
+
+/// Null vector (Ũ, V, W) of P̃(x), normalised to unit largest modulus: the cross product of the
+/// best-conditioned pair of term-scaled rows, or, where P̃ is near rank one (every scaled
+/// cross product below 1e-8), the candidate with the smallest unscaled residual.
 pub fn null_vector(c: &Coefficients, x: C64) -> [C64; 3] {
     null_vector_of(&ptilde(c), x)
 }
@@ -96,6 +102,7 @@ pub fn null_vector(c: &Coefficients, x: C64) -> [C64; 3] {
 fn null_vector_of(p: &[[P5; 3]; 3], x: C64) -> [C64; 3] {
     let xa = x.norm();
     let mut rows = [[C64::new(0.0, 0.0); 3]; 3];
+    let mut unscaled = rows;
     for (i, row) in rows.iter_mut().enumerate() {
         // Scale each row by the size of its terms (not of its value: a row that vanishes to
         // rounding at this root must stay negligible). Entries are of degree ≤ 2 in x.
@@ -103,6 +110,7 @@ fn null_vector_of(p: &[[P5; 3]; 3], x: C64) -> [C64; 3] {
         for (j, e) in row.iter_mut().enumerate() {
             let q = &p[i][j];
             *e = q[0] + x * (q[1] + x * q[2]);
+            unscaled[i][j] = *e;
             nr += q[0].l1_norm() + q[1].l1_norm() * xa + q[2].l1_norm() * xa * xa;
         }
         if nr > 0.0 {
@@ -118,13 +126,32 @@ fn null_vector_of(p: &[[P5; 3]; 3], x: C64) -> [C64; 3] {
         cross(&rows[1], &rows[2]),
     ];
     let norms = cands.map(|v| norm3(&v));
-    let k = if norms[0] >= norms[1] && norms[0] >= norms[2] {
+    let mut k = if norms[0] >= norms[1] && norms[0] >= norms[2] {
         0
     } else if norms[1] >= norms[2] {
         1
     } else {
         2
     };
+    if norms[k] < NEAR_RANK_ONE {
+        // The term-scaled rows are nearly parallel: P̃ is close to rank one, as at n = 0 for
+        // ω → 0 and x → 0, where the axial and the circumferential direction are both nearly
+        // null and the scaled cross products are rounding noise. The candidate with the
+        // smallest residual of the unscaled matrix is the null vector.
+        let residual = |v: &[C64; 3]| -> f64 {
+            let n = v.iter().map(|z| z.l1_norm()).sum::<f64>();
+            if n == 0.0 {
+                return f64::INFINITY;
+            }
+            unscaled
+                .iter()
+                .map(|r| (r[0] * v[0] + r[1] * v[1] + r[2] * v[2]).l1_norm())
+                .sum::<f64>()
+                / n
+        };
+        let res = cands.map(|v| residual(&v));
+        k = (0..3).min_by(|&a, &b| res[a].total_cmp(&res[b])).unwrap_or(k);
+    }
     let best = cands[k];
     let m = best.iter().fold(0.0f64, |m, z| m.max(z.l1_norm()));
     if m > 0.0 {

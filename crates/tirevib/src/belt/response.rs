@@ -14,6 +14,14 @@
 //!
 //! This is algebraically the paper's 24×24 system (c^± = h + (particular), d^± eliminated),
 //! but never forms an exponential larger than one, so it stays accurate at any n and ω.
+//!
+//! **Near-zero exponents.** A pair ±s with |s| b below [`REGULAR_PAIR`] (n = 0 as ω → 0,
+//! where the axial and circumferential strip modes become rigid translations, or a wave at
+//! its cut-on) makes e^{±sl} nearly equal and the 8×8 systems singular. Such a pair is
+//! replaced by the regular combinations `C(ξ) = cosh(sξ) E + s sinh(sξ) O` and
+//! `S(ξ) = (sinh(sξ)/s) E + cosh(sξ) O` of its even and odd parts (φ(±s) = E ± sO), which
+//! tend to E and ξE + O as s → 0; its homogeneous part is referenced to the belt centre and
+//! its particular part is one-sided (l > l_d). So every f > 0 is solved.
 
 #![allow(clippy::needless_range_loop)] // index-heavy small dense numerics
 
@@ -47,21 +55,81 @@ impl FrequencyContext {
     }
 }
 
+/// Below this |s| b a pair of exponents ±s is represented by its regular combinations
+/// (module docs). Far below where the exponential form loses accuracy (|s| b ≈ 1e-4 costs it
+/// ≈ 1e-11 relative) and far above where it fails (≈ 1e-6).
+pub const REGULAR_PAIR: f64 = 1e-4;
+
 /// The solved response to a unit point force: evaluates ĝ(n, l, ω) anywhere on the belt.
 #[derive(Debug, Clone, Copy)]
 pub struct Solution {
     modes: Modes,
+    /// Pairs k (modes k and k + 4) in the regular form.
+    regular: [bool; 4],
     q: [C64; 8],
     h: [C64; 8],
     l_d: f64,
     half: f64,
 }
 
+/// sinh(z)/z, by its series near 0.
+fn sinhc(z: C64) -> C64 {
+    if z.norm() < 1e-3 {
+        let z2 = z * z;
+        1.0 + z2 / 6.0 * (1.0 + z2 / 20.0)
+    } else {
+        z.sinh() / z
+    }
+}
+
 impl Solution {
+    /// The regular pair k at ξ: (C(ξ), S(ξ)) of the module docs.
+    fn regular_basis(&self, k: usize, xi: f64) -> ([C64; 8], [C64; 8]) {
+        let s = self.modes.s[k];
+        let (p, m) = (&self.modes.phi[k], &self.modes.phi[k + 4]);
+        let z = s * xi;
+        let (ch, sh) = (z.cosh(), sinhc(z) * xi);
+        let x = s * s;
+        let mut c = [C64::new(0.0, 0.0); 8];
+        let mut d = [C64::new(0.0, 0.0); 8];
+        for i in 0..8 {
+            // φ(±s) = E ± s O: E and s O are the even and odd parts, each exact.
+            let e = 0.5 * (p[i] + m[i]);
+            let so = 0.5 * (p[i] - m[i]);
+            let o = if s.norm() > 0.0 { so / s } else { C64::new(0.0, 0.0) };
+            c[i] = ch * e + x * sh * o;
+            d[i] = sh * e + ch * o;
+        }
+        (c, d)
+    }
+
+    /// Column j of the jump matrix (the state each unknown q_j adds at l = l_d).
+    fn jump_column(&self, j: usize) -> [C64; 8] {
+        if self.regular[j % 4] {
+            let (c, d) = self.regular_basis(j % 4, 0.0);
+            if j < 4 {
+                c
+            } else {
+                d
+            }
+        } else {
+            self.modes.phi[j]
+        }
+    }
+
     fn particular(&self, l: f64) -> [C64; 8] {
+        self.particular_on(l, l >= self.l_d)
+    }
+
+    /// The particular part at l on the side `above` (l > l_d) or below the load; at the left
+    /// edge it is always taken below, so that a load at l_d = −b/2 acts on the belt (as at the
+    /// right edge, where it is taken above).
+    fn particular_on(&self, l: f64, above: bool) -> [C64; 8] {
         let mut g = [C64::new(0.0, 0.0); 8];
-        let above = l >= self.l_d;
         for j in 0..8 {
+            if self.regular[j % 4] {
+                continue;
+            }
             let growing = self.modes.s[j].re >= 0.0;
             if above == growing {
                 continue;
@@ -72,9 +140,18 @@ impl Solution {
                 *gi += c * pi;
             }
         }
+        if above {
+            for k in (0..4).filter(|&k| self.regular[k]) {
+                let (c, d) = self.regular_basis(k, l - self.l_d);
+                for i in 0..8 {
+                    g[i] += self.q[k] * c[i] + self.q[k + 4] * d[i];
+                }
+            }
+        }
         g
     }
 
+    /// The factor e^{s_j (l − l_j)} of an exponential homogeneous mode (|·| ≤ 1 on the belt).
     fn homogeneous_factor(&self, j: usize, l: f64) -> C64 {
         let s = self.modes.s[j];
         let l_ref = if s.re >= 0.0 { self.half } else { -self.half };
@@ -86,9 +163,18 @@ impl Solution {
     pub fn state(&self, l: f64) -> [C64; 8] {
         let mut g = self.particular(l);
         for j in 0..8 {
+            if self.regular[j % 4] {
+                continue;
+            }
             let c = self.h[j] * self.homogeneous_factor(j, l);
             for (gi, pi) in g.iter_mut().zip(self.modes.phi[j].iter()) {
                 *gi += c * pi;
+            }
+        }
+        for k in (0..4).filter(|&k| self.regular[k]) {
+            let (c, d) = self.regular_basis(k, l);
+            for i in 0..8 {
+                g[i] += self.h[k] * c[i] + self.h[k + 4] * d[i];
             }
         }
         g
@@ -131,33 +217,48 @@ pub fn solve(
     };
     let c = model.coefficients(nf, ctx.omega);
     let md = modes(&c).map_err(err)?;
-    let mut phi_t: Mat<8> = [[C64::new(0.0, 0.0); 8]; 8];
-    for j in 0..8 {
-        for i in 0..8 {
-            phi_t[i][j] = md.phi[j][i];
-        }
-    }
-    let q = small::solve(phi_t, load_jump(&c, &model.belt, force)).map_err(err)?;
     let half = 0.5 * model.belt.width;
+    let regular = std::array::from_fn(|k| md.s[k].norm() * model.belt.width < REGULAR_PAIR);
     let mut sol = Solution {
         modes: md,
-        q,
+        regular,
+        q: [C64::new(0.0, 0.0); 8],
         h: [C64::new(0.0, 0.0); 8],
         l_d,
         half,
     };
+    let mut phi_t: Mat<8> = [[C64::new(0.0, 0.0); 8]; 8];
+    for j in 0..8 {
+        let col = sol.jump_column(j);
+        for i in 0..8 {
+            phi_t[i][j] = col[i];
+        }
+    }
+    sol.q = small::solve(phi_t, load_jump(&c, &model.belt, force)).map_err(err)?;
     let mut a: Mat<8> = [[C64::new(0.0, 0.0); 8]; 8];
     let mut rhs = [C64::new(0.0, 0.0); 8];
     for (e, eps) in [-1.0f64, 1.0].into_iter().enumerate() {
         let l = eps * half;
         let rows = edge_rows(&model.belt, &c, nf, &ctx.k, model.sidewall.k_theta, eps);
-        let gp = sol.particular(l);
+        let gp = sol.particular_on(l, eps > 0.0);
         let f: [C64; 8] = std::array::from_fn(|j| sol.homogeneous_factor(j, l));
+        let reg: [([C64; 8], [C64; 8]); 4] = std::array::from_fn(|k| {
+            if sol.regular[k] {
+                sol.regular_basis(k, l)
+            } else {
+                Default::default()
+            }
+        });
         for (r, row) in rows.iter().enumerate() {
             let i = 4 * e + r;
             for j in 0..8 {
-                let cphi: C64 = (0..8).map(|k| row[k] * md.phi[j][k]).sum();
-                a[i][j] = cphi * f[j];
+                a[i][j] = if sol.regular[j % 4] {
+                    let col = if j < 4 { &reg[j].0 } else { &reg[j - 4].1 };
+                    (0..8).map(|k| row[k] * col[k]).sum()
+                } else {
+                    let cphi: C64 = (0..8).map(|k| row[k] * md.phi[j][k]).sum();
+                    cphi * f[j]
+                };
             }
             rhs[i] = -(0..8).map(|k| row[k] * gp[k]).sum::<C64>();
         }
@@ -212,6 +313,51 @@ mod tests {
             }
         }
         eprintln!("worst relative difference modal vs transfer: {worst:e}");
+    }
+
+    /// Every f > 0 is solved: 1e-6 Hz to 2 Hz, where n = 0 has a pair of near-zero exponents
+    /// (issue 17: the direct solve was singular below ≈ 0.34 Hz), agrees with the independent
+    /// transfer-matrix formulation, for both sidewall forms, at rest and rotating.
+    #[test]
+    fn low_frequencies_match_transfer_matrices() {
+        let (b, mut s) = fig13();
+        let mut worst = 0.0f64;
+        let mut regular_used = false;
+        for form in [SidewallForm::Paper, SidewallForm::Consistent] {
+            s.form = form;
+            for speed in [0.0, 30.0] {
+                let m = BeltModel::new(&b, &s, speed).unwrap();
+                for f in [
+                    1e-6, 1e-4, 1e-3, 0.01, 0.02, 0.05, 0.1, 0.2, 0.21, 0.3, 0.33, 0.5, 1.0, 2.0,
+                ] {
+                    let ctx = FrequencyContext::new(&m, TAU * f).unwrap();
+                    for n in [0i64, 1, -1, 2, 5] {
+                        for force in [Component::Radial, Component::Circumferential, Component::Axial] {
+                            for (ld, lr) in [(0.0, 0.0), (0.03, -0.05), (-0.1005, 0.1005)] {
+                                let sol = solve(&m, &ctx, n, force, ld)
+                                    .unwrap_or_else(|e| panic!("{form:?} Ω={speed} f={f} n={n} {force:?}: {e}"));
+                                regular_used |= sol.regular.iter().any(|&r| r);
+                                let g = sol.state(lr);
+                                let t = transfer_state(&m, TAU * f, n, force, ld, lr).unwrap();
+                                let scale = [0, 2, 4].iter().map(|&i| t[i].norm()).fold(0.0, f64::max);
+                                for i in [0, 2, 4] {
+                                    let e = (g[i] - t[i]).norm() / scale;
+                                    worst = worst.max(e);
+                                    assert!(
+                                        e < 1e-8,
+                                        "{form:?} Ω={speed} f={f} n={n} {force:?} ld={ld} lr={lr} i={i}: {} vs {}",
+                                        g[i],
+                                        t[i]
+                                    );
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(regular_used, "the regular pair form was never exercised");
+        eprintln!("worst relative difference modal vs transfer below 2 Hz: {worst:e}");
     }
 
     #[test]

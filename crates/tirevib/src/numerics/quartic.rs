@@ -5,6 +5,15 @@
 //! quartics of the semi-analytical models. The closed form gives every root to an absolute
 //! accuracy of about ε × (largest root); the Newton steps then restore full relative accuracy
 //! of simple roots, also of roots many orders of magnitude smaller than the largest.
+//!
+//! The result is verified: the polynomial rebuilt from the roots must reproduce every
+//! coefficient to 1e-10 of the size of its terms ([`backward_error`]). When two roots are
+//! many orders smaller than the other two (the belt at n = 0 below ≈ 0.34 Hz: 1e-9 against
+//! 3e3) the closed form can lose them entirely and Newton's few steps do not recover them;
+//! the quartic is then split into two quadratics (c2 + c3 x + c4 x² for the large pair,
+//! c0 + c1 x + c2 x² for the small one) and polished, and if that does not verify either, the
+//! iterative solver [`super::poly::quartic_roots`] runs. The best result within 1e-6 is
+//! returned; beyond that the roots are an error.
 
 use super::{poly, NumericsError, C64};
 
@@ -55,20 +64,120 @@ fn quadratic(b: C64, c: C64) -> [C64; 2] {
     }
 }
 
-/// The four roots of `c0 + c1 x + c2 x² + c3 x³ + c4 x⁴` (ascending coefficients).
+/// Backward error of computed roots `r` of the quartic `c`: the largest difference between a
+/// coefficient of `c` and the same coefficient of c4 Π (x − r_k), relative to the size of its
+/// terms (|c4| times the elementary symmetric function of the root moduli). About 1e-16 for
+/// roots that are exact for a nearby polynomial; of order one when a root is lost.
+pub fn backward_error(c: &[C64; 5], r: &[C64; 4]) -> f64 {
+    let z = C64::new(0.0, 0.0);
+    let mut e = [C64::new(1.0, 0.0), z, z, z, z];
+    let mut m = [1.0f64, 0.0, 0.0, 0.0, 0.0];
+    for (d, &rk) in r.iter().enumerate() {
+        let a = rk.norm();
+        for j in (1..=d + 1).rev() {
+            e[j] = e[j - 1] - rk * e[j];
+            m[j] = m[j - 1] + a * m[j];
+        }
+        e[0] = -rk * e[0];
+        m[0] *= a;
+    }
+    // e: ascending coefficients of Π (x − r_k); m: the same with every r_k replaced by |r_k|.
+    let lead = c[4].norm();
+    let mut worst = 0.0f64;
+    for k in 0..5 {
+        let diff = (c[4] * e[k] - c[k]).norm();
+        let size = lead * m[k];
+        let rel = if diff == 0.0 { 0.0 } else { diff / size };
+        worst = worst.max(if rel.is_nan() { f64::INFINITY } else { rel });
+    }
+    worst
+}
+
+/// The four roots of `c0 + c1 x + c2 x² + c3 x³ + c4 x⁴` (ascending coefficients), by the
+/// closed form, verified, with two fallbacks (module docs): the split into two quadratics
+/// for a pair of roots far below the other two, then the iterative solver.
 pub fn quartic_roots(c: &[C64; 5]) -> Result<[C64; 4], NumericsError> {
-    let scale = c.iter().map(|z| z.norm()).fold(0.0f64, f64::max);
     for (index, z) in c.iter().enumerate() {
         if !(z.re.is_finite() && z.im.is_finite()) {
             return Err(NumericsError::NonFiniteCoefficient { index });
         }
     }
-    if scale == 0.0 || c[4].norm() < 1e-14 * scale {
-        return Err(NumericsError::DegenerateLeading {
-            degree: 4,
-            leading: c[4].norm() / scale.max(f64::MIN_POSITIVE),
-        });
+    let scale = c.iter().map(|z| z.norm()).fold(0.0f64, f64::max);
+    let leading = c[4].norm() / scale.max(f64::MIN_POSITIVE);
+    if c[4].norm() == 0.0 {
+        return Err(NumericsError::DegenerateLeading { degree: 4, leading });
     }
+    const ACCEPT: f64 = 1e-10;
+    let mut best: Option<([C64; 4], f64)> = None;
+    let mut consider = |r: [C64; 4]| -> bool {
+        let e = backward_error(c, &r);
+        if best.map_or(true, |(_, b)| e < b) {
+            best = Some((r, e));
+        }
+        e <= ACCEPT
+    };
+    // The closed form needs a leading coefficient that is not negligible after dividing by it.
+    if leading >= 1e-14 {
+        if let Some(r) = closed_form(c) {
+            if consider(r) {
+                return Ok(r);
+            }
+        }
+    }
+    if let Some(r) = split(c) {
+        if consider(r) {
+            return Ok(r);
+        }
+    }
+    if let Ok(r) = poly::quartic_roots(c) {
+        if consider(r) {
+            return Ok(r);
+        }
+    }
+    match best {
+        Some((r, e)) if e <= 1e-6 => Ok(r),
+        _ if leading < 1e-14 => Err(NumericsError::DegenerateLeading { degree: 4, leading }),
+        _ => Err(NumericsError::RootsNotConverged {
+            degree: 4,
+            iterations: 0,
+        }),
+    }
+}
+
+/// Guarded Newton steps on the full polynomial: a step is kept only if it reduces |p|.
+fn polish(c: &[C64; 5], z: &mut C64, steps: usize) {
+    for _ in 0..steps {
+        let (f, df) = poly::eval_with_derivative(c, *z);
+        if df.norm() == 0.0 || f.norm() == 0.0 {
+            break;
+        }
+        let t = *z - f / df;
+        if poly::eval(c, t).norm() < f.norm() {
+            *z = t;
+        } else {
+            break;
+        }
+    }
+}
+
+/// Two widely separated pairs: the large roots from c2 + c3 x + c4 x², the small ones from
+/// c0 + c1 x + c2 x² (each exact up to the ratio of the pairs' sizes), then Newton on the
+/// quartic. `None` when c2 vanishes or a root is not finite.
+fn split(c: &[C64; 5]) -> Option<[C64; 4]> {
+    if c[2].norm() == 0.0 {
+        return None;
+    }
+    let [b1, b2] = quadratic(c[3] / c[4], c[2] / c[4]);
+    let [s1, s2] = quadratic(c[1] / c[2], c[0] / c[2]);
+    let mut r = [b1, b2, s1, s2];
+    for z in r.iter_mut() {
+        polish(c, z, 8);
+    }
+    r.iter().all(|z| z.re.is_finite() && z.im.is_finite()).then_some(r)
+}
+
+/// Ferrari's roots, Newton-polished; `None` when they are not finite.
+fn closed_form(c: &[C64; 5]) -> Option<[C64; 4]> {
     let inv = 1.0 / c[4];
     let (a, b, cc, d) = (c[3] * inv, c[2] * inv, c[1] * inv, c[0] * inv);
     let a2 = a * a;
@@ -101,26 +210,12 @@ pub fn quartic_roots(c: &[C64; 5]) -> Result<[C64; 4], NumericsError> {
         [y1 + shift, y2 + shift, y3 + shift, y4 + shift]
     };
     for z in roots.iter_mut() {
-        for _ in 0..3 {
-            let (f, df) = poly::eval_with_derivative(c, *z);
-            if df.norm() == 0.0 || f.norm() == 0.0 {
-                break;
-            }
-            let t = *z - f / df;
-            if poly::eval(c, t).norm() < f.norm() {
-                *z = t;
-            } else {
-                break;
-            }
-        }
+        polish(c, z, 3);
     }
-    if roots.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
-        return Err(NumericsError::RootsNotConverged {
-            degree: 4,
-            iterations: 0,
-        });
-    }
-    Ok(roots)
+    roots
+        .iter()
+        .all(|z| z.re.is_finite() && z.im.is_finite())
+        .then_some(roots)
 }
 
 #[cfg(test)]
@@ -157,6 +252,42 @@ mod tests {
             ],
             1e-12,
         );
+    }
+
+    #[test]
+    fn roots_eleven_orders_below_the_largest_are_not_lost() {
+        // The belt's n = 0 quartic at 0.01 Hz (balanced): two roots ≈ 1e-8, two ≈ 3e3. The
+        // closed form alone loses the small pair (this is what made the belt fail below
+        // 0.34 Hz); the verified result keeps full relative accuracy.
+        let r = [
+            C64::new(-8.517e-9, 8.515e-10),
+            C64::new(-4.109e-8, 4.039e-9),
+            C64::new(378.118, 2758.956),
+            C64::new(444.380, -2758.956),
+        ];
+        let c = poly::from_roots(&r);
+        let c: [C64; 5] = std::array::from_fn(|k| c[k] * C64::new(-3.4e14, -9.5e13));
+        let ferrari = closed_form(&c).unwrap();
+        assert!(backward_error(&c, &ferrari) > 1e-6, "{ferrari:?}");
+        check(r, 1e-10);
+        assert!(backward_error(&c, &quartic_roots(&c).unwrap()) < 1e-12);
+    }
+
+    #[test]
+    fn backward_error_sees_a_lost_root() {
+        let r = [
+            C64::new(1e-6, 0.0),
+            C64::new(-5e-6, 1e-7),
+            C64::new(2.0, 3.0),
+            C64::new(-1.0, 0.5),
+        ];
+        let c = poly::from_roots(&r);
+        let c: [C64; 5] = std::array::from_fn(|k| c[k]);
+        assert!(backward_error(&c, &r) < 1e-15);
+        // The second small root replaced by a copy of the first: coefficient c0 is wrong by
+        // a factor 5.
+        let lost = [r[0], r[0], r[2], r[3]];
+        assert!(backward_error(&c, &lost) > 0.5);
     }
 
     #[test]
