@@ -111,7 +111,7 @@ pub fn quartic_roots(c: &[C64; 5]) -> Result<[C64; 4], NumericsError> {
     let mut best: Option<([C64; 4], f64)> = None;
     let mut consider = |r: [C64; 4]| -> bool {
         let e = backward_error(c, &r);
-        if best.map_or(true, |(_, b)| e < b) {
+        if !matches!(best, Some((_, b)) if b <= e) {
             best = Some((r, e));
         }
         e <= ACCEPT
