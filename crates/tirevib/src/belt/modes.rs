@@ -149,7 +149,7 @@ pub fn modes(c: &Coefficients) -> Result<Modes, NumericsError> {
     let p = ptilde(c);
     for (k, &x) in xs.iter().enumerate() {
         let [u, v, w] = null_vector_of(&p, x);
-        let sk = x.sqrt();
+        let sk = crate::numerics::complex::sqrt(x);
         for (j, sj) in [(k, sk), (k + 4, -sk)] {
             s[j] = sj;
             phi[j] = [sj * u, x * u, v, sj * v, w, sj * w, x * w, sj * x * w];

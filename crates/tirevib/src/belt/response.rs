@@ -23,7 +23,7 @@ use super::modes::{modes, Modes};
 use super::sidewall::{junction_stiffness, sidewall_stiffness, M2};
 use super::BeltError;
 use crate::numerics::small::{self, Mat};
-use crate::numerics::C64;
+use crate::numerics::{NumericsError, C64};
 
 /// What depends on the frequency only: ω and the sidewall junction stiffness.
 #[derive(Debug, Clone, Copy)]
@@ -47,6 +47,58 @@ impl FrequencyContext {
     }
 }
 
+/// Complex exponentials of one solve, remembered by their argument. The ± pairs of exponents
+/// (s_{k+4} = −s_k) at mirrored positions give bit-identical arguments — e^{s_k(−b)} at the
+/// edge l = −b/2 is e^{s_{k+4} b} at l = +b/2, and with the load or the response at l = 0 the
+/// particular and homogeneous parts share theirs — so a solve needs about a third of the
+/// exponentials it evaluates, and every value is exactly the one `exp` returns.
+#[derive(Debug, Clone, Copy)]
+struct ExpMemo {
+    len: usize,
+    arg: [C64; EXP_MEMO],
+    val: [C64; EXP_MEMO],
+}
+
+/// Distinct arguments of one solve: at most 8 (particular) + 16 (homogeneous) at the edges.
+const EXP_MEMO: usize = 24;
+
+impl ExpMemo {
+    fn new() -> Self {
+        let z = C64::new(0.0, 0.0);
+        Self {
+            len: 0,
+            arg: [z; EXP_MEMO],
+            val: [z; EXP_MEMO],
+        }
+    }
+
+    fn find(&self, z: C64) -> Option<C64> {
+        let (re, im) = (z.re.to_bits(), z.im.to_bits());
+        (0..self.len)
+            .find(|&i| self.arg[i].re.to_bits() == re && self.arg[i].im.to_bits() == im)
+            .map(|i| self.val[i])
+    }
+
+    /// e^z, remembered.
+    fn exp(&mut self, z: C64) -> C64 {
+        if let Some(v) = self.find(z) {
+            return v;
+        }
+        let v = z.exp();
+        if self.len < EXP_MEMO {
+            self.arg[self.len] = z;
+            self.val[self.len] = v;
+            self.len += 1;
+        }
+        v
+    }
+
+    /// e^z from the memo if it is there (a solved [`Solution`] no longer records).
+    fn get(&self, z: C64) -> C64 {
+        self.find(z).unwrap_or_else(|| z.exp())
+    }
+}
+
 /// The solved response to a unit point force: evaluates ĝ(n, l, ω) anywhere on the belt.
 #[derive(Debug, Clone, Copy)]
 pub struct Solution {
@@ -55,11 +107,14 @@ pub struct Solution {
     h: [C64; 8],
     l_d: f64,
     half: f64,
+    memo: ExpMemo,
 }
 
 impl Solution {
-    fn particular(&self, l: f64) -> [C64; 8] {
-        let mut g = [C64::new(0.0, 0.0); 8];
+    /// Coefficients c_j of the particular solution at l: ĝ_p(l) = Σ_j c_j φ_j (zero for the
+    /// modes that do not appear on that side of the load).
+    fn particular_coefficients(&self, l: f64, exp: &mut impl FnMut(C64) -> C64) -> [C64; 8] {
+        let mut c = [C64::new(0.0, 0.0); 8];
         let above = l >= self.l_d;
         for j in 0..8 {
             let growing = self.modes.s[j].re >= 0.0;
@@ -67,26 +122,43 @@ impl Solution {
                 continue;
             }
             let sign = if above { 1.0 } else { -1.0 };
-            let c = self.q[j] * (self.modes.s[j] * (l - self.l_d)).exp() * sign;
+            c[j] = self.q[j] * exp(self.modes.s[j] * (l - self.l_d)) * sign;
+        }
+        c
+    }
+
+    fn particular_with(&self, l: f64, exp: &mut impl FnMut(C64) -> C64) -> [C64; 8] {
+        let c = self.particular_coefficients(l, exp);
+        let mut g = [C64::new(0.0, 0.0); 8];
+        for j in 0..8 {
+            if self.skipped(l, j) {
+                continue;
+            }
             for (gi, pi) in g.iter_mut().zip(self.modes.phi[j].iter()) {
-                *gi += c * pi;
+                *gi += c[j] * pi;
             }
         }
         g
     }
 
-    fn homogeneous_factor(&self, j: usize, l: f64) -> C64 {
+    /// Mode j does not enter the particular solution at l.
+    fn skipped(&self, l: f64, j: usize) -> bool {
+        (l >= self.l_d) == (self.modes.s[j].re >= 0.0)
+    }
+
+    fn homogeneous_argument(&self, j: usize, l: f64) -> C64 {
         let s = self.modes.s[j];
         let l_ref = if s.re >= 0.0 { self.half } else { -self.half };
-        (s * (l - l_ref)).exp()
+        s * (l - l_ref)
     }
 
     /// The state ĝ = (û, û′, v̂, v̂′, ŵ, ŵ′, ŵ″, ŵ‴) at position l (m from the belt centre).
     /// At l = l_d the displacements are continuous; derivatives are taken from l > l_d.
     pub fn state(&self, l: f64) -> [C64; 8] {
-        let mut g = self.particular(l);
+        let mut exp = |z: C64| self.memo.get(z);
+        let mut g = self.particular_with(l, &mut exp);
         for j in 0..8 {
-            let c = self.h[j] * self.homogeneous_factor(j, l);
+            let c = self.h[j] * exp(self.homogeneous_argument(j, l));
             for (gi, pi) in g.iter_mut().zip(self.modes.phi[j].iter()) {
                 *gi += c * pi;
             }
@@ -94,10 +166,52 @@ impl Solution {
         g
     }
 
-    /// One displacement component at l: the receptance ĝ (m/N, transform of Eq 25).
+    /// One displacement component at l: the receptance ĝ (m/N, transform of Eq 25). The same
+    /// sums as [`Self::state`], for one component only.
     pub fn displacement(&self, dir: Component, l: f64) -> C64 {
-        self.state(l)[dir.index()]
+        let i = dir.index();
+        let mut exp = |z: C64| self.memo.get(z);
+        let c = self.particular_coefficients(l, &mut exp);
+        let mut g = C64::new(0.0, 0.0);
+        for j in 0..8 {
+            if !self.skipped(l, j) {
+                g += c[j] * self.modes.phi[j][i];
+            }
+        }
+        for j in 0..8 {
+            g += self.h[j] * exp(self.homogeneous_argument(j, l)) * self.modes.phi[j][i];
+        }
+        g
     }
+}
+
+/// The amplitudes q of Φ q = Δĝ (the particular solution's jump at the load).
+///
+/// The mirrored modes k and k + 4 (exponents ±s_k, one null vector, [`super::modes`]) have
+/// equal even components (û′, v̂, ŵ, ŵ″: rows 1, 2, 4, 6 of Eq 27) and opposite odd ones (û,
+/// v̂′, ŵ′, ŵ‴), so with α_k = q_k + q_{k+4} and β_k = q_k − q_{k+4} the 8×8 system splits into
+/// E α = Δĝ_even and O β = Δĝ_odd, two 4×4 systems — of which a point load needs one: its jump
+/// is odd for a radial or circumferential force and even for an axial one.
+fn particular_amplitudes(md: &Modes, d: &[C64; 8]) -> Result<[C64; 8], NumericsError> {
+    const EVEN: [usize; 4] = [1, 2, 4, 6];
+    const ODD: [usize; 4] = [0, 3, 5, 7];
+    let zero = C64::new(0.0, 0.0);
+    let half = |rows: [usize; 4]| -> Result<[C64; 4], NumericsError> {
+        let rhs: [C64; 4] = rows.map(|i| d[i]);
+        if rhs.iter().all(|z| *z == zero) {
+            return Ok([zero; 4]);
+        }
+        let a: Mat<4> = std::array::from_fn(|r| std::array::from_fn(|k| md.phi[k][rows[r]]));
+        small::solve(a, rhs)
+    };
+    let (alpha, beta) = (half(EVEN)?, half(ODD)?);
+    Ok(std::array::from_fn(|j| {
+        if j < 4 {
+            0.5 * (alpha[j] + beta[j])
+        } else {
+            0.5 * (alpha[j - 4] - beta[j - 4])
+        }
+    }))
 }
 
 /// Check that a position lies on the belt.
@@ -131,13 +245,7 @@ pub fn solve(
     };
     let c = model.coefficients(nf, ctx.omega);
     let md = modes(&c).map_err(err)?;
-    let mut phi_t: Mat<8> = [[C64::new(0.0, 0.0); 8]; 8];
-    for j in 0..8 {
-        for i in 0..8 {
-            phi_t[i][j] = md.phi[j][i];
-        }
-    }
-    let q = small::solve(phi_t, load_jump(&c, &model.belt, force)).map_err(err)?;
+    let q = particular_amplitudes(&md, &load_jump(&c, &model.belt, force)).map_err(err)?;
     let half = 0.5 * model.belt.width;
     let mut sol = Solution {
         modes: md,
@@ -145,24 +253,45 @@ pub fn solve(
         h: [C64::new(0.0, 0.0); 8],
         l_d,
         half,
+        memo: ExpMemo::new(),
     };
+    let mut memo = ExpMemo::new();
     let mut a: Mat<8> = [[C64::new(0.0, 0.0); 8]; 8];
     let mut rhs = [C64::new(0.0, 0.0); 8];
+    let zero = C64::new(0.0, 0.0);
     for (e, eps) in [-1.0f64, 1.0].into_iter().enumerate() {
         let l = eps * half;
         let rows = edge_rows(&model.belt, &c, nf, &ctx.k, model.sidewall.k_theta, eps);
-        let gp = sol.particular(l);
-        let f: [C64; 8] = std::array::from_fn(|j| sol.homogeneous_factor(j, l));
+        let gp = sol.particular_with(l, &mut |z| memo.exp(z));
+        let f: [C64; 8] = std::array::from_fn(|j| memo.exp(sol.homogeneous_argument(j, l)));
         for (r, row) in rows.iter().enumerate() {
             let i = 4 * e + r;
+            // The edge rows are sparse: a zero entry adds an exact zero to the sums, skip it.
+            let mut nz = [0usize; 8];
+            let mut m = 0;
+            for k in 0..8 {
+                if row[k] != zero {
+                    nz[m] = k;
+                    m += 1;
+                }
+            }
+            let nz = &nz[..m];
             for j in 0..8 {
-                let cphi: C64 = (0..8).map(|k| row[k] * md.phi[j][k]).sum();
+                let mut cphi = zero;
+                for &k in nz {
+                    cphi += row[k] * md.phi[j][k];
+                }
                 a[i][j] = cphi * f[j];
             }
-            rhs[i] = -(0..8).map(|k| row[k] * gp[k]).sum::<C64>();
+            let mut t = zero;
+            for &k in nz {
+                t += row[k] * gp[k];
+            }
+            rhs[i] = -t;
         }
     }
     sol.h = small::solve(a, rhs).map_err(err)?;
+    sol.memo = memo;
     Ok(sol)
 }
 

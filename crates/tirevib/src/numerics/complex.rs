@@ -31,6 +31,25 @@ pub fn sqrt(z: C64) -> C64 {
     }
 }
 
+/// Ordering of the moduli |a| and |b|, from the squared moduli when those are representable
+/// (no `hypot`), otherwise from `norm`.
+#[inline]
+pub fn modulus_cmp(a: C64, b: C64) -> std::cmp::Ordering {
+    let (ra, rb) = (a.norm_sqr(), b.norm_sqr());
+    let safe = |r: f64| r == 0.0 || (SQ_MIN..=SQ_MAX).contains(&r);
+    if safe(ra) && safe(rb) {
+        ra.total_cmp(&rb)
+    } else {
+        a.norm().total_cmp(&b.norm())
+    }
+}
+
+/// |a| < |b| (see [`modulus_cmp`]).
+#[inline]
+pub fn modulus_lt(a: C64, b: C64) -> bool {
+    modulus_cmp(a, b) == std::cmp::Ordering::Less
+}
+
 /// |Re z| + |Im z|: within a factor √2 of |z|, for tolerances and scales.
 #[inline]
 pub fn abs1(z: C64) -> f64 {

@@ -4,12 +4,17 @@
 //! About 10× faster than the iterative [`super::poly::quartic_roots`] for the per-(n, ω)
 //! quartics of the semi-analytical models. The closed form gives every root to an absolute
 //! accuracy of about ε × (largest root); the Newton steps then restore full relative accuracy
-//! of simple roots, also of roots many orders of magnitude smaller than the largest.
+//! of simple roots, also of roots many orders of magnitude smaller than the largest. Square
+//! roots are algebraic and moduli are compared squared ([`super::complex`]): `hypot`, `atan2`
+//! and `sin_cos` of the polar forms had been a fifth of a belt solve.
 
+use super::complex::{modulus_cmp, modulus_lt, sqrt};
 use super::{poly, NumericsError, C64};
 
+const ZERO: C64 = C64::new(0.0, 0.0);
+
 fn cbrt(z: C64) -> C64 {
-    if z.norm() == 0.0 {
+    if z == ZERO {
         z
     } else {
         C64::from_polar(z.norm().cbrt(), z.arg() / 3.0)
@@ -21,20 +26,16 @@ pub fn cubic_roots(a: C64, b: C64, c: C64) -> [C64; 3] {
     let third = 1.0 / 3.0;
     let p = b - a * a * third;
     let q = 2.0 * a * a * a / 27.0 - a * b * third + c;
-    let disc = (q * q * 0.25 + p * p * p / 27.0).sqrt();
+    let disc = sqrt(q * q * 0.25 + p * p * p / 27.0);
     let s1 = -0.5 * q + disc;
     let s2 = -0.5 * q - disc;
-    let s = cbrt(if s1.norm() >= s2.norm() { s1 } else { s2 });
+    let s = cbrt(if !modulus_lt(s1, s2) { s1 } else { s2 });
     let w = C64::new(-0.5, 0.75f64.sqrt());
     let shift = -a * third;
     let mut out = [C64::new(0.0, 0.0); 3];
     let mut sk = s;
     for o in out.iter_mut() {
-        *o = if sk.norm() == 0.0 {
-            shift
-        } else {
-            sk - p / (3.0 * sk) + shift
-        };
+        *o = if sk == ZERO { shift } else { sk - p / (3.0 * sk) + shift };
         sk *= w;
     }
     out
@@ -42,13 +43,9 @@ pub fn cubic_roots(a: C64, b: C64, c: C64) -> [C64; 3] {
 
 fn quadratic(b: C64, c: C64) -> [C64; 2] {
     // y² + b y + c = 0, stable form.
-    let d = (b * b - 4.0 * c).sqrt();
-    let big = if (-b + d).norm() >= (-b - d).norm() {
-        -b + d
-    } else {
-        -b - d
-    } * 0.5;
-    if big.norm() == 0.0 {
+    let d = sqrt(b * b - 4.0 * c);
+    let big = if !modulus_lt(-b + d, -b - d) { -b + d } else { -b - d } * 0.5;
+    if big == ZERO {
         [big, big]
     } else {
         [big, c / big]
@@ -80,21 +77,12 @@ pub fn quartic_roots(c: &[C64; 5]) -> Result<[C64; 4], NumericsError> {
     let mut roots = if q.norm() <= 1e-14 * pscale.powf(1.5) {
         // Biquadratic: y² = z, z² + p z + r = 0.
         let [z1, z2] = quadratic(p, r);
-        [
-            z1.sqrt() + shift,
-            -z1.sqrt() + shift,
-            z2.sqrt() + shift,
-            -z2.sqrt() + shift,
-        ]
+        [sqrt(z1) + shift, -sqrt(z1) + shift, sqrt(z2) + shift, -sqrt(z2) + shift]
     } else {
         // Resolvent 8m³ + 8p m² + (2p² − 8r) m − q² = 0; take the root of largest modulus.
         let ms = cubic_roots(p, 0.25 * p * p - r, -0.125 * q * q);
-        let m = ms
-            .iter()
-            .copied()
-            .max_by(|x, y| x.norm().total_cmp(&y.norm()))
-            .unwrap_or(ms[0]);
-        let alpha = (2.0 * m).sqrt();
+        let m = ms.iter().copied().max_by(|x, y| modulus_cmp(*x, *y)).unwrap_or(ms[0]);
+        let alpha = sqrt(2.0 * m);
         let h = q / (2.0 * alpha);
         let [y1, y2] = quadratic(-alpha, 0.5 * p + m + h);
         let [y3, y4] = quadratic(alpha, 0.5 * p + m - h);
@@ -103,11 +91,11 @@ pub fn quartic_roots(c: &[C64; 5]) -> Result<[C64; 4], NumericsError> {
     for z in roots.iter_mut() {
         for _ in 0..3 {
             let (f, df) = poly::eval_with_derivative(c, *z);
-            if df.norm() == 0.0 || f.norm() == 0.0 {
+            if df == ZERO || f == ZERO {
                 break;
             }
             let t = *z - f / df;
-            if poly::eval(c, t).norm() < f.norm() {
+            if modulus_lt(poly::eval(c, t), f) {
                 *z = t;
             } else {
                 break;

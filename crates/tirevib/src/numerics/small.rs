@@ -49,26 +49,32 @@ pub fn solve_multi<const N: usize, const K: usize>(a: &mut Mat<N>, b: &mut [[C64
             }
         }
         let inv = 1.0 / a[k][k];
-        for i in k + 1..N {
-            let f = a[i][k] * inv;
+        // Slices instead of indices (no bounds checks in the inner loop); the operations and
+        // their order are those of the textbook loops.
+        let (top, bottom) = a.split_at_mut(k + 1);
+        let pivot = &top[k][k + 1..];
+        for (off, row) in bottom.iter_mut().enumerate() {
+            let i = k + 1 + off;
+            let f = row[k] * inv;
             if f == C64::new(0.0, 0.0) {
                 continue;
             }
-            for j in k + 1..N {
-                let t = a[k][j];
-                a[i][j] -= f * t;
+            for (x, &t) in row[k + 1..].iter_mut().zip(pivot) {
+                *x -= f * t;
             }
             for col in b.iter_mut() {
                 let t = col[k];
-                col[i] -= f * t;
+                if t != C64::new(0.0, 0.0) {
+                    col[i] -= f * t;
+                }
             }
         }
     }
     for col in b.iter_mut() {
         for i in (0..N).rev() {
             let mut s = col[i];
-            for j in i + 1..N {
-                s -= a[i][j] * col[j];
+            for (&aij, &xj) in a[i][i + 1..].iter().zip(&col[i + 1..]) {
+                s -= aij * xj;
             }
             col[i] = s / a[i][i];
         }
