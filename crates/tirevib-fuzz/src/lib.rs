@@ -17,8 +17,8 @@
 //! many orders of magnitude (and NaN, infinities, subnormals, the physical bounds and their
 //! neighbours), so most inputs are tyres that pass validation with extreme values. Settings
 //! (wave numbers, speeds, f_max) stay inside the command line's option ranges, and the work of
-//! a request is bounded like `--max-work` does, with a smaller limit ([`WORK_LIMIT`]) so that
-//! one input takes milliseconds.
+//! a request is bounded like `--max-work` does, with smaller limits ([`SHELL_WORK_LIMIT`],
+//! [`ROLLING_FMAX_HZ`], a few belt solves) so that one input takes milliseconds.
 
 pub mod bytes;
 pub mod harness;
@@ -33,12 +33,13 @@ use tirevib::rolling::{self, frequency, special, unloaded};
 use tirevib::shell::{self, EdgeConditions, ModeShape};
 use tirevib::tyre::{self, Tyre};
 
-/// Work of one model input, in the units of `--max-work` (characteristic-function
-/// evaluations, solves): 1/50 of the command line's default limit.
-pub const WORK_LIMIT: f64 = 2e5;
+/// Scan points of one shell input (wave numbers × speeds × grid points, the units of
+/// `--max-work`; the command line allows 1e7): one input takes a few milliseconds at most.
+pub const SHELL_WORK_LIMIT: f64 = 3000.0;
 
-/// Highest f_max of the rolling target [Hz] (the command line allows 5000).
-pub const ROLLING_FMAX_HZ: f64 = 2000.0;
+/// Highest f_max of the rolling target [Hz] (the command line allows 5000): at most 803
+/// frequency-function evaluations per input.
+pub const ROLLING_FMAX_HZ: f64 = 400.0;
 
 /// The body of a target.
 pub type Target = fn(&[u8]);
@@ -237,7 +238,8 @@ pub fn shell(data: &[u8]) {
     let fmax = b.log_range(1e-3, 1e6);
     let work: f64 = speeds.iter().map(|&s| shell::scan_points(&p, s, fmax)).sum::<f64>() * ns.len() as f64;
     trace!("shell ns = {ns:?} speeds = {speeds:?} fmax = {fmax} Hz: {work} scan points");
-    if !(work <= WORK_LIMIT) {
+    // (NaN when a parameter makes the grid meaningless: the library refuses that itself.)
+    if work.is_nan() || work > SHELL_WORK_LIMIT {
         return;
     }
     let modes = if speeds.len() == 2 {
@@ -275,7 +277,7 @@ impl<T> Serialize for Wrap<T> {
 
 /// The belt + sidewall model: a small frequency–wavenumber map (`belt::sweep::map`) for a
 /// force and response anywhere on the belt, and the closed forms, as `tirevib belt map` and
-/// `tirevib belt closed-form`.
+/// `tirevib belt closed-form` (see there for what is checked of the closed forms).
 pub fn belt(data: &[u8]) {
     let mut b = Bytes::new(data);
     let presets = ["wrangler-fig13", "wrangler-fig9", "wrangler-fig10", "wrangler-fig12"];
@@ -284,10 +286,6 @@ pub fn belt(data: &[u8]) {
     };
     let (bp, sw) = t.belt().expect("belt preset");
     let (bp, sw) = (*bp, *sw);
-    outcome(
-        "belt::closed_form::report",
-        belt::closed_form::report(&bp, &sw, &belt::closed_form::ReportOptions::default()),
-    );
     let speed = b.symmetric(1e4);
     let Some(model) = outcome("BeltModel::new", BeltModel::new(&bp, &sw, speed).map(Wrap)) else {
         return;
@@ -315,6 +313,19 @@ pub fn belt(data: &[u8]) {
     let f_hz = belt::sweep::frequency_grid(fmax, fmax / count as f64);
     trace!("belt speed = {speed} {probe:?} ns = {ns:?} f = {f_hz:?} Hz");
     outcome("belt::sweep::map", belt::sweep::map(&model.0, &probe, &ns, &f_hz, None));
+    // The closed forms are a table of formulas, some without a value outside their domain
+    // (Eq 85 once the azimuthal stiffness G = g12 + 9 h12/16R^2 + s_i <= 0): the output refuses
+    // such a table with an error naming the quantity (`tirevib belt closed-form`, exit 3). That
+    // refusal is the contract checked here.
+    match belt::closed_form::report(&bp, &sw, &belt::closed_form::ReportOptions::default()) {
+        Err(e) => one_line("belt::closed_form::report", &e),
+        Ok(q) => {
+            if let Err(e) = tirevib::output::ensure_finite(&q) {
+                trace!("belt::closed_form::report refused: {e}");
+                one_line("belt::closed_form::report refused", &e);
+            }
+        }
+    }
 }
 
 /// The loaded rolling tyre: natural frequencies (loaded and unloaded), the shape of the first
@@ -327,7 +338,7 @@ pub fn rolling(data: &[u8]) {
     };
     let p = *t.rolling().expect("rolling preset");
     let speed = b.symmetric(2000.0);
-    // One frequency-function evaluation per 0.5 Hz (the command line's estimate): 4000 at most.
+    // One frequency-function evaluation per 0.5 Hz (the command line's estimate).
     let fmax = b.log_range(1e-3, ROLLING_FMAX_HZ);
     let om_max = std::f64::consts::TAU * fmax;
     trace!("rolling speed = {speed} rad/s fmax = {fmax} Hz");
@@ -370,11 +381,12 @@ pub fn identify_csv(data: &[u8]) {
                 .tyre
                 .rolling()
                 .expect("rolling");
-            outcome(
+            if let Some(id) = outcome(
                 "rolling::identify",
                 rolling::identify::identify(&rows, p.rho_r3()).map(Wrap),
-            )
-            .map(|id| finite("Identified", &(id.0.a, id.0.rms_hz, id.0.sensitivity, &id.0.residuals)));
+            ) {
+                finite("Identified", &(id.0.a, id.0.rms_hz, id.0.sensitivity, &id.0.residuals));
+            }
         }
     }
 }
