@@ -38,8 +38,9 @@ const fn f(
     }
 }
 
-/// Largest size of a structure [m].
-const SIZE: f64 = 100.0;
+/// Sizes of a structure [m]: from a micrometre (below it a continuum model of a tyre means
+/// nothing, and the closed forms and scans overflow) to 100 m.
+const SIZE: (f64, f64) = (1e-6, 100.0);
 /// Density range of solids and foams [kg/m³].
 const DENSITY: (f64, f64) = (1e-2, 1e5);
 /// Elastic moduli [Pa]: from the softest gels to beyond diamond.
@@ -53,7 +54,7 @@ const BENDING: f64 = 1e9;
 
 /// Every numeric field, in tyre-file order.
 pub const FIELDS: &[Field] = &[
-    f("ring.radius", "m", "> 0", None, Some(SIZE)),
+    f("ring.radius", "m", "> 0", Some(SIZE.0), Some(SIZE.1)),
     f(
         "ring.thickness",
         "m",
@@ -65,7 +66,7 @@ pub const FIELDS: &[Field] = &[
     f("ring.youngs_modulus", "Pa", "> 0", Some(MODULUS.0), Some(MODULUS.1)),
     f("ring.pressure", "Pa", ">= 0", None, Some(PRESSURE)),
     f("ring.foundation_stiffness", "N/m^3", ">= 0", None, Some(FOUNDATION)),
-    f("shell.radius", "m", "> 0", None, Some(SIZE)),
+    f("shell.radius", "m", "> 0", Some(SIZE.0), Some(SIZE.1)),
     f(
         "shell.thickness",
         "m",
@@ -87,8 +88,8 @@ pub const FIELDS: &[Field] = &[
         None,
         Some(MEMBRANE),
     ),
-    f("belt.width", "m", "> 0", None, Some(SIZE)),
-    f("belt.radius", "m", "> 0", None, Some(SIZE)),
+    f("belt.width", "m", "> 0", Some(SIZE.0), Some(SIZE.1)),
+    f("belt.radius", "m", "> 0", Some(SIZE.0), Some(SIZE.1)),
     f("belt.mass_per_area", "kg/m^2", "> 0", Some(1e-6), Some(1e6)),
     f("belt.pressure", "Pa", ">= 0", None, Some(PRESSURE)),
     f("belt.a11", "N/m", "> 0", Some(1.0), Some(MEMBRANE)),
@@ -102,9 +103,9 @@ pub const FIELDS: &[Field] = &[
     f("belt.eta_a", "-", "in [0, 10]", None, None),
     f("belt.eta_b", "-", "in [0, 10]", None, None),
     f("belt.circumferential_tension", "N/m", ">= 0", None, Some(MEMBRANE)),
-    f("sidewall.radius", "m", "> 0", None, Some(SIZE)),
-    f("sidewall.height", "m", "> 0", None, Some(SIZE)),
-    f("sidewall.rim_offset", "m", "any", None, Some(SIZE)),
+    f("sidewall.radius", "m", "> 0", Some(SIZE.0), Some(SIZE.1)),
+    f("sidewall.height", "m", "> 0", Some(SIZE.0), Some(SIZE.1)),
+    f("sidewall.rim_offset", "m", "any", None, Some(SIZE.1)),
     f("sidewall.mass_per_length", "kg/m", ">= 0", None, Some(1e6)),
     f("sidewall.mass_scale", "-", ">= 0", None, Some(1e3)),
     f(
@@ -121,7 +122,7 @@ pub const FIELDS: &[Field] = &[
     f("rolling.a0", "N m", "nonzero", Some(1e-6), Some(1e10)),
     f("rolling.a1", "N m", "any", None, Some(1e10)),
     f("rolling.a2", "N m", "any", None, Some(1e10)),
-    f("rolling.radius", "m", "> 0", None, Some(SIZE)),
+    f("rolling.radius", "m", "> 0", Some(SIZE.0), Some(SIZE.1)),
     f("rolling.linear_density", "kg/m", "> 0", Some(1e-6), Some(1e6)),
     f("rolling.contact_angle", "rad", "in [0, 2 pi)", None, None),
 ];
