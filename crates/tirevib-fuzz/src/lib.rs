@@ -37,7 +37,7 @@ use tirevib::tyre::{self, Tyre};
 /// `--max-work`; the command line allows 1e7): one input takes a few milliseconds at most.
 pub const SHELL_WORK_LIMIT: f64 = 3000.0;
 
-/// Highest f_max of the rolling target [Hz] (the command line allows 5000): at most 803
+/// Highest f_max of the rolling target \[Hz\] (the command line allows 5000): at most 803
 /// frequency-function evaluations per input.
 pub const ROLLING_FMAX_HZ: f64 = 400.0;
 
