@@ -11,6 +11,7 @@ mod belt;
 mod belt_closed;
 mod common;
 mod error;
+mod identify;
 mod progress;
 mod report;
 mod ring;
@@ -51,6 +52,9 @@ pub enum Command {
     /// Loaded rolling tyre with a contact patch: spectrum versus speed, discriminant, shapes.
     #[command(subcommand)]
     Rolling(rolling::RollingCommand),
+    /// Fit tyre-file parameters to measured natural frequencies or mobilities.
+    #[command(subcommand)]
+    Identify(identify::IdentifyCommand),
     /// List the built-in presets, or print one as a tyre file.
     Presets(PresetsArgs),
 }
@@ -106,6 +110,7 @@ pub fn run(cli: &Cli) -> Result<()> {
         Command::Belt(c) => belt::run(c),
         Command::Report(a) => report::run(a),
         Command::Rolling(c) => rolling::run(c),
+        Command::Identify(c) => identify::run(c),
         Command::Presets(a) => presets(a),
     }
 }

@@ -43,6 +43,7 @@ pub mod belt;
 pub mod error;
 pub mod fe_reference;
 pub mod grid;
+pub mod identify;
 pub mod input;
 pub mod labels;
 pub mod numerics;

@@ -13,6 +13,7 @@
 //! * [`quad`] — Simpson quadrature of tabulated data on irregular grids.
 //! * [`linalg`] — small dense complex linear algebra (LU solve, determinant, null vectors,
 //!   generalized eigenproblem) through `faer`.
+//! * [`lsq`] — bounded Levenberg–Marquardt least squares with standard errors (identification).
 //!
 //! Tolerances are relative to the size of the problem (largest coefficient, bracket width,
 //! matrix norm), never absolute.
@@ -22,6 +23,7 @@ pub mod complex;
 pub mod expm;
 pub mod legendre;
 pub mod linalg;
+pub mod lsq;
 pub mod mac;
 pub mod poly;
 pub mod quad;

@@ -1,0 +1,283 @@
+//! Command-line tests of `tirevib identify ring|shell|rolling`: synthetic measurements made by
+//! tirevib itself from a tyre that differs from the start preset, fitted back, and the fitted
+//! tyre file accepted by the model commands; bad inputs fail with one-line errors.
+
+use assert_cmd::Command;
+use serde_json::Value;
+use std::path::Path;
+
+fn tirevib() -> Command {
+    Command::cargo_bin("tirevib").unwrap()
+}
+
+fn run_json(args: &[&str]) -> Value {
+    let out = tirevib()
+        .args(args)
+        .args(["--format", "json"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    serde_json::from_slice(&out).unwrap()
+}
+
+fn failure(args: &[&str]) -> (i32, String) {
+    let out = tirevib().args(args).assert().failure().get_output().clone();
+    (out.status.code().unwrap(), String::from_utf8(out.stderr).unwrap())
+}
+
+/// The preset's TOML with `key = old` lines replaced.
+fn perturbed(preset: &str, changes: &[(&str, f64)]) -> String {
+    let toml = String::from_utf8(tirevib().args(["presets", "--show", preset]).output().unwrap().stdout).unwrap();
+    let mut t: toml::Table = toml::from_str(&toml).unwrap();
+    for (path, v) in changes {
+        let (s, k) = path.split_once('.').unwrap();
+        t[s].as_table_mut().unwrap()[k] = toml::Value::Float(*v);
+    }
+    toml::to_string(&t).unwrap()
+}
+
+fn param<'a>(v: &'a Value, name: &str) -> &'a Value {
+    v["parameters"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["name"] == name)
+        .unwrap()
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+#[test]
+fn ring_fit_recovers_e_and_k_and_writes_a_usable_tyre() {
+    let dir = tempfile::tempdir().unwrap();
+    let truth = dir.path().join("truth.toml");
+    // ring-wrangler: E = 6.455e9 Pa, k = 1.904e7 N/m^3; the truth differs by +15 % / -12 %.
+    std::fs::write(
+        &truth,
+        perturbed(
+            "ring-wrangler",
+            &[
+                ("ring.youngs_modulus", 7.42325e9),
+                ("ring.foundation_stiffness", 1.67552e7),
+            ],
+        ),
+    )
+    .unwrap();
+    let modes = run_json(&[
+        "ring",
+        "modes",
+        "--tire",
+        s(&truth),
+        "--speeds",
+        "0",
+        "--n",
+        "2..8",
+        "--model",
+        "inextensible",
+    ]);
+    let mut csv = String::from("n,f_hz\n");
+    for m in modes["modes"].as_array().unwrap().iter().step_by(2) {
+        csv += &format!("{},{}\n", m["n"], m["f_rotating_hz"]);
+    }
+    let measured = dir.path().join("ring.csv");
+    std::fs::write(&measured, csv).unwrap();
+    let fitted = dir.path().join("fitted.toml");
+    let v = run_json(&[
+        "identify",
+        "ring",
+        "--measured",
+        s(&measured),
+        "--preset",
+        "ring-wrangler",
+        "--out",
+        s(&fitted),
+    ]);
+    let e = param(&v, "ring.youngs_modulus");
+    assert_eq!(e["start"].as_f64().unwrap(), 6.455e9);
+    assert!((e["fitted"].as_f64().unwrap() / 7.42325e9 - 1.0).abs() < 1e-6, "{v}");
+    let k = param(&v, "ring.foundation_stiffness");
+    assert!((k["fitted"].as_f64().unwrap() / 1.67552e7 - 1.0).abs() < 1e-6, "{v}");
+    assert!(e["std_error"].as_f64().unwrap() >= 0.0);
+    assert!(v["rms_rel"].as_f64().unwrap() < 1e-8 && v["start_rms_rel"].as_f64().unwrap() > 0.01);
+    let names: Vec<&str> = v["derived"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| d["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["K", "H", "E_h3", "p0_over_a_plus_k"]);
+    assert_eq!(v["correlation"].as_array().unwrap().len(), 2);
+    assert!(!v.to_string().contains("null"));
+    // The fitted tyre reproduces the measured frequencies through `ring modes`.
+    let again = run_json(&[
+        "ring",
+        "modes",
+        "--tire",
+        s(&fitted),
+        "--speeds",
+        "0",
+        "--n",
+        "2..8",
+        "--model",
+        "inextensible",
+    ]);
+    for (a, b) in again["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(modes["modes"].as_array().unwrap())
+    {
+        let (fa, fb) = (
+            a["f_rotating_hz"].as_f64().unwrap(),
+            b["f_rotating_hz"].as_f64().unwrap(),
+        );
+        assert!((fa / fb - 1.0).abs() < 1e-7, "{fa} vs {fb}");
+    }
+    // Table output names the sections.
+    let out = tirevib()
+        .args(["identify", "ring", "--measured", s(&measured)])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("ring.youngs_modulus") && text.contains("f_measured_hz"),
+        "{text}"
+    );
+}
+
+#[test]
+fn shell_fit_recovers_youngs_modulus_from_labelled_modes() {
+    let dir = tempfile::tempdir().unwrap();
+    let truth = dir.path().join("truth.toml");
+    // shell-example: E = 0.45 GPa; the truth is 12 % stiffer and k_z = 2e6 N/m^3.
+    std::fs::write(
+        &truth,
+        perturbed(
+            "shell-example",
+            &[("shell.youngs_modulus", 0.504e9), ("shell.foundation_radial", 2.0e6)],
+        ),
+    )
+    .unwrap();
+    let modes = run_json(&[
+        "shell",
+        "modes",
+        "--tire",
+        s(&truth),
+        "--speeds",
+        "0",
+        "--n",
+        "2..9",
+        "--fmax",
+        "700",
+    ]);
+    let mut csv = String::from("n,m,parity,f_hz\n");
+    for m in modes["modes"].as_array().unwrap() {
+        if m["kind"] == "bending" && (m["m"] == -1 || m["m"] == 0) {
+            csv += &format!(
+                "{},{},{},{}\n",
+                m["n"],
+                m["m"],
+                m["parity"].as_str().unwrap(),
+                m["f_hz"]
+            );
+        }
+    }
+    let measured = dir.path().join("shell.csv");
+    std::fs::write(&measured, &csv).unwrap();
+    let fitted = dir.path().join("fitted.toml");
+    let v = run_json(&[
+        "identify",
+        "shell",
+        "--measured",
+        s(&measured),
+        "--preset",
+        "shell-example",
+        "--fit",
+        "shell.youngs_modulus,shell.foundation_radial",
+        "--out",
+        s(&fitted),
+    ]);
+    assert!(
+        (param(&v, "shell.youngs_modulus")["fitted"].as_f64().unwrap() / 0.504e9 - 1.0).abs() < 1e-5,
+        "{v}"
+    );
+    assert!(
+        (param(&v, "shell.foundation_radial")["fitted"].as_f64().unwrap() / 2.0e6 - 1.0).abs() < 1e-3,
+        "{v}"
+    );
+    assert_eq!(v["residuals"][0]["parity"].as_str().unwrap().len() > 0, true);
+    tirevib()
+        .args(["shell", "modes", "--tire", s(&fitted), "--speeds", "0", "--n", "2"])
+        .assert()
+        .success();
+}
+
+#[test]
+fn rolling_fit_starts_from_remark_1_and_writes_a0_a1_a2() {
+    let dir = tempfile::tempdir().unwrap();
+    let measured = dir.path().join("rolling.csv");
+    // The frequencies of `rolling identify`'s test (Input I).
+    std::fs::write(
+        &measured,
+        "n,f_hz\n0,99.13841513741201\n1,101.49766226\n2,117.69287738\n3,143.10115097\n4,173.00344113\n",
+    )
+    .unwrap();
+    let fitted = dir.path().join("fitted.toml");
+    let v = run_json(&["identify", "rolling", "--measured", s(&measured), "--out", s(&fitted)]);
+    assert!(
+        (param(&v, "rolling.a0")["fitted"].as_f64().unwrap() + 8045.37).abs() < 1e-2,
+        "{v}"
+    );
+    assert!(
+        (param(&v, "rolling.a1")["fitted"].as_f64().unwrap() - 55661.5).abs() < 0.1,
+        "{v}"
+    );
+    assert!(
+        (param(&v, "rolling.a2")["fitted"].as_f64().unwrap() + 58109.6).abs() < 0.1,
+        "{v}"
+    );
+    tirevib()
+        .args(["rolling", "modes", "--tire", s(&fitted), "--speeds", "0"])
+        .assert()
+        .success();
+}
+
+#[test]
+fn bad_inputs_fail_with_one_line_naming_the_problem() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(&bad, "mode,f_hz\n2,100\n").unwrap();
+    let (code, e) = failure(&["identify", "ring", "--measured", s(&bad)]);
+    assert_eq!(code, 1);
+    assert!(e.contains("missing column 'n'") && e.trim().lines().count() == 1, "{e}");
+    std::fs::write(&bad, "n,f_hz\n2,100\n3,nan\n").unwrap();
+    let (_, e) = failure(&["identify", "ring", "--measured", s(&bad)]);
+    assert!(e.contains("line 3") && e.contains("f_hz"), "{e}");
+    std::fs::write(&bad, "n,f_hz\n2,100\n3,120\n").unwrap();
+    let (_, e) = failure(&["identify", "ring", "--measured", s(&bad), "--fit", "ring.colour"]);
+    assert!(
+        e.contains("--fit") && e.contains("ring.colour") && e.contains("ring.youngs_modulus"),
+        "{e}"
+    );
+    let (_, e) = failure(&[
+        "identify",
+        "ring",
+        "--measured",
+        s(&bad),
+        "--fit",
+        "ring.pressure,ring.foundation_stiffness",
+    ]);
+    assert!(e.contains("do not determine"), "{e}");
+    std::fs::write(&bad, "n,f_hz\n2,100\n").unwrap();
+    let (_, e) = failure(&["identify", "ring", "--measured", s(&bad)]);
+    assert!(
+        e.contains("1 measured frequencies cannot determine 2 parameters"),
+        "{e}"
+    );
+    let (_, e) = failure(&["identify", "shell", "--measured", s(&bad)]);
+    assert!(e.contains("missing column 'm'"), "{e}");
+}

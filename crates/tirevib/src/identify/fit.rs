@@ -1,0 +1,114 @@
+//! The fit driver shared by every identification: tyre-file fields in, the bounded
+//! Levenberg–Marquardt solver of [`crate::numerics::lsq`] on a residual function of the tyre,
+//! fitted values with standard errors and correlations out.
+
+use super::params::{set, FitParam};
+use crate::input::InputError;
+use crate::numerics::lsq::{self, LsqError, LsqOptions};
+use crate::tyre::Tyre;
+use serde::Serialize;
+
+/// One fitted parameter: a row of the `parameters` list of `tirevib identify …`.
+#[derive(Debug, Clone, Serialize, PartialEq, Default)]
+pub struct FittedParam {
+    /// Tyre-file field (`belt.a22`).
+    pub name: String,
+    pub unit: String,
+    pub start: f64,
+    pub fitted: f64,
+    /// One standard error (from the Jacobian at the solution and the residual variance).
+    pub std_error: f64,
+    /// Whether the value ended at a bound (its standard error then means little).
+    pub at_bound: bool,
+}
+
+/// The outcome of a fit.
+#[derive(Debug, Clone)]
+pub struct Fitted {
+    /// The start tyre with the fitted values.
+    pub tyre: Tyre,
+    pub params: Vec<FittedParam>,
+    /// Correlation matrix of the fitted parameters (order of `params`).
+    pub correlation: Vec<Vec<f64>>,
+    /// Covariance in the tyre-file units.
+    pub covariance: Vec<Vec<f64>>,
+    /// RMS of the residuals at the start and at the solution.
+    pub start_rms: f64,
+    pub rms: f64,
+    pub residuals: Vec<f64>,
+    pub iterations: usize,
+    pub evaluations: usize,
+    /// Why the solver stopped (`cost`, `step`, `damping`, `iterations`).
+    pub termination: &'static str,
+}
+
+/// Fit `params` of `start` by minimising Σ r² of `residuals(tyre)` (None where the model
+/// cannot be evaluated for a trial tyre). `what` names the residuals in errors.
+pub fn fit<F>(start: &Tyre, params: &[FitParam], residuals: F, opts: LsqOptions) -> Result<Fitted, InputError>
+where
+    F: Fn(&Tyre) -> Option<Vec<f64>> + Sync,
+{
+    let names: Vec<&str> = params.iter().map(|p| p.name).collect();
+    let x0: Vec<f64> = params.iter().map(|p| p.to_internal(p.start)).collect();
+    let (lo, hi): (Vec<f64>, Vec<f64>) = params.iter().map(|p| p.internal_bounds()).unzip();
+    let values = |x: &[f64]| -> Vec<f64> { params.iter().zip(x).map(|(p, &x)| p.to_value(x)).collect() };
+    let f = |x: &[f64]| -> Option<Vec<f64>> {
+        let t = set(start, &names, &values(x)).ok()?;
+        residuals(&t)
+    };
+    let r = lsq::minimize(f, &x0, &lo, &hi, opts).map_err(|e| match e {
+        LsqError::BadStart => InputError::bad_option(
+            "--fit",
+            names.join(","),
+            "the model cannot be evaluated for the start tyre and these data",
+        ),
+        LsqError::TooFewResiduals { m, p } => InputError::bad_option(
+            "--fit",
+            names.join(","),
+            format!("{m} measured values cannot determine {p} parameters"),
+        ),
+        LsqError::Undetermined(idx) => {
+            let which: Vec<&str> = idx.iter().map(|&j| names[j]).collect();
+            InputError::bad_option(
+                "--fit",
+                names.join(","),
+                format!(
+                    "the data do not determine {} (no effect on the fitted quantities, or the same effect as another parameter); drop it from --fit",
+                    which.join(", ")
+                ),
+            )
+        }
+    })?;
+    let fitted = values(&r.x);
+    let tyre = set(start, &names, &fitted)?;
+    let d: Vec<f64> = params.iter().zip(&fitted).map(|(p, &v)| p.derivative(v)).collect();
+    let p = params.len();
+    let covariance: Vec<Vec<f64>> = (0..p)
+        .map(|i| (0..p).map(|j| r.covariance[i][j] * d[i] * d[j]).collect())
+        .collect();
+    let rows = params
+        .iter()
+        .enumerate()
+        .map(|(j, pp)| FittedParam {
+            name: pp.name.to_string(),
+            unit: pp.unit.to_string(),
+            start: pp.start,
+            fitted: fitted[j],
+            std_error: covariance[j][j].max(0.0).sqrt(),
+            at_bound: r.at_bound.contains(&j),
+        })
+        .collect();
+    let m = r.residuals.len().max(1) as f64;
+    Ok(Fitted {
+        tyre,
+        params: rows,
+        correlation: r.correlation(),
+        covariance,
+        start_rms: (2.0 * r.start_cost / m).sqrt(),
+        rms: (2.0 * r.cost / m).sqrt(),
+        residuals: r.residuals,
+        iterations: r.iterations,
+        evaluations: r.evaluations,
+        termination: r.termination.name(),
+    })
+}

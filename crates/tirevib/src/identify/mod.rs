@@ -1,0 +1,22 @@
+//! Identification: fit tyre-file parameters to measured natural frequencies and mobilities
+//! (issue 11; the belt paper's Section 4 as a tool).
+//!
+//! * [`csv`] — readers of measured mobilities and natural frequencies;
+//! * [`fourier`] — θ × f grids and their Fourier components (mirror + DFT, Section 3.3);
+//! * [`params`] — the fittable tyre-file fields and their scaling;
+//! * [`fit`](mod@fit) — the driver around the bounded Levenberg–Marquardt solver
+//!   ([`crate::numerics::lsq`]) with standard errors and correlations;
+//! * [`frequencies`] — ring (K, H of Tielking's Eq 26), shell and rolling fits to natural
+//!   frequencies.
+//!
+//! This module sits in the aggregation layer: it uses the models, `tyre` and `input`; no
+//! model uses it.
+
+pub mod csv;
+pub mod fit;
+pub mod fourier;
+pub mod frequencies;
+pub mod params;
+
+pub use fit::{fit, Fitted, FittedParam};
+pub use frequencies::{fit_frequencies, FrequencyFit, FrequencyModel};
