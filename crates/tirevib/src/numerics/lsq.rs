@@ -185,7 +185,7 @@ fn covariance(jac: &Mat<f64>, cost: f64) -> Result<Vec<Vec<f64>>, LsqError> {
     let norms: Vec<f64> = (0..p)
         .map(|j| (0..m).map(|i| jac[(i, j)].powi(2)).sum::<f64>().sqrt())
         .collect();
-    let zero: Vec<usize> = (0..p).filter(|&j| !(norms[j] > 0.0)).collect();
+    let zero: Vec<usize> = (0..p).filter(|&j| norms[j].is_nan() || norms[j] <= 0.0).collect();
     if !zero.is_empty() {
         return Err(LsqError::Undetermined(zero));
     }
@@ -261,7 +261,7 @@ where
         let delta = a.qr().solve_lstsq(&b);
         let trial: Vec<f64> = (0..p).map(|j| (x[j] + delta[(j, 0)]).clamp(lo[j], hi[j])).collect();
         let step = (0..p).map(|j| (trial[j] - x[j]).abs()).fold(0.0, f64::max);
-        if !(step > opts.step_tolerance) {
+        if step.is_nan() || step <= opts.step_tolerance {
             termination = Termination::Step;
             break;
         }
