@@ -209,7 +209,12 @@ fn shell_fit_recovers_youngs_modulus_from_labelled_modes() {
         (param(&v, "shell.foundation_radial")["fitted"].as_f64().unwrap() / 2.0e6 - 1.0).abs() < 1e-3,
         "{v}"
     );
-    assert_eq!(v["residuals"][0]["parity"].as_str().unwrap().len() > 0, true);
+    let first = &v["residuals"][0];
+    assert_eq!(
+        (first["n"].as_u64(), first["m"].as_i64(), first["parity"].as_str()),
+        (Some(2), Some(-1), Some("symmetric")),
+        "{v}"
+    );
     tirevib()
         .args(["shell", "modes", "--tire", s(&fitted), "--speeds", "0", "--n", "2"])
         .assert()
