@@ -332,8 +332,8 @@ mod tests {
         };
         let inf = f64::INFINITY;
         let r = minimize(f, &[1.0, 0.5, 0.0], &[-inf; 3], &[inf; 3], LsqOptions::default()).unwrap();
-        for k in 0..3 {
-            assert!((r.x[k] - truth[k]).abs() < 1e-7, "{:?}", r.x);
+        for (x, t) in r.x.iter().zip(truth) {
+            assert!((x - t).abs() < 1e-7, "{:?}", r.x);
         }
         assert!(r.cost < 1e-16);
     }
