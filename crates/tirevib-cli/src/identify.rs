@@ -4,7 +4,8 @@ use crate::common::{choice, emit, read_file, TyreArgs};
 use clap::{Args, Subcommand};
 use serde::Serialize;
 use std::path::PathBuf;
-use tirevib::identify::csv::read_frequency_csv;
+use tirevib::identify::belt::{identify_belt, BeltData, Stages};
+use tirevib::identify::csv::{read_frequency_csv, read_mobility_csv};
 use tirevib::identify::frequencies::{self, default_fit, fit_frequencies, FrequencyFit, FrequencyModel};
 use tirevib::identify::params::{parse_list, to_toml};
 use tirevib::labels::Frame;
@@ -13,6 +14,8 @@ use tirevib::ring::RingModel;
 
 #[derive(Debug, Subcommand)]
 pub enum IdentifyCommand {
+    /// Belt + sidewall: the paper's Section 4.2 stages and a global fit to measured mobilities.
+    Belt(BeltArgs),
     /// Ring: Tielking's K and H (Eq 26) and the chosen fields from natural frequencies per n.
     Ring(RingArgs),
     /// Free-edge shell: chosen fields from natural frequencies labelled (n, m, parity).
@@ -153,6 +156,7 @@ fn render(fit: &FrequencyFit, a: &CommonArgs, seconds: f64) -> crate::Result<Str
 
 pub fn run(cmd: &IdentifyCommand) -> crate::Result<()> {
     match cmd {
+        IdentifyCommand::Belt(a) => belt_cmd(a),
         IdentifyCommand::Ring(a) => run_fit(
             &a.common,
             FrequencyModel::Ring {
@@ -172,4 +176,127 @@ pub fn run(cmd: &IdentifyCommand) -> crate::Result<()> {
             run_fit(&a.common, FrequencyModel::Rolling, crate::rolling::DEFAULT_PRESET, true)
         }
     }
+}
+
+#[derive(Debug, Args)]
+pub struct BeltArgs {
+    /// Measured mobilities (CSV `f_hz,theta_deg,l_m,force,response,re,im[,force_l_m]`).
+    #[arg(long, value_name = "FILE.csv")]
+    pub measured: PathBuf,
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+    /// Tyre-file fields of the global fit, comma-separated (default: the fields the stages set).
+    #[arg(long, value_name = "LIST")]
+    pub fit: Option<String>,
+    /// The paper's stages (Section 4.2), the global fit, or both (stages first).
+    #[arg(long, value_parser = choice::<Stages>(), default_value_t = Stages::Both)]
+    pub stages: Stages,
+    /// Highest wave number of the model's synthesis in θ (n = −N..N).
+    #[arg(long, default_value_t = 36)]
+    pub nmax: u32,
+    /// Write the fitted tyre (the start tyre with the fitted values) to this TOML file.
+    #[arg(long, value_name = "FILE.toml")]
+    pub out: Option<PathBuf>,
+    /// Output format of the fit report (stdout).
+    #[arg(long, value_parser = choice::<Format>(), default_value_t = Format::Table)]
+    pub format: Format,
+}
+
+#[derive(Serialize)]
+struct StageRow<'a> {
+    stage: &'a str,
+    skipped: bool,
+    residual_rms: f64,
+    feature: &'a str,
+}
+
+fn belt_cmd(a: &BeltArgs) -> crate::Result<()> {
+    let start = a.tyre.load(crate::belt::DEFAULT_PRESET)?;
+    if !(1..=200).contains(&a.nmax) {
+        return Err(
+            tirevib::input::InputError::bad_option("--nmax", a.nmax.to_string(), "allowed range [1, 200]").into(),
+        );
+    }
+    let origin = a.measured.display().to_string();
+    let text = read_file(&a.measured, "cannot read measured file")?;
+    let points = read_mobility_csv(&text, &origin)?;
+    let data = BeltData::new(&points, &origin, &start)?;
+    let solves = data.len() as f64 / data.sets.len().max(1) as f64 * (a.nmax as f64 + 1.0);
+    crate::common::check_work(
+        solves * 200.0,
+        "coupled solves of the fit, about 200 model evaluations",
+        "--nmax or the measured data",
+    )?;
+    let t0 = std::time::Instant::now();
+    let r = identify_belt(&start, &data, a.fit.as_deref(), a.stages, a.nmax)?;
+    let list: Vec<&str> = r.global.params.iter().map(|p| p.name.as_str()).collect();
+    let list = list.join(",");
+    let seconds = t0.elapsed().as_secs_f64();
+    if let Some(path) = &a.out {
+        let mut tyre = r.tyre.clone();
+        tyre.description = Some(format!(
+            "fitted by tirevib identify belt (stages {}) from {} to {}: {} (RMS of ln(Y_model/Y_measured) {:.4} -> {:.4})",
+            a.stages, start.origin, origin, list, r.start_residual_rms, r.final_residual_rms
+        ));
+        tirevib::output::write_atomic(path, to_toml(&tyre)?.as_bytes())?;
+    }
+    let g = &r.global;
+    let text = match a.format {
+        Format::Json => {
+            let mut extra = tirevib::json_object! {
+                "stages": r.stages,
+                "correlation": g.correlation,
+                "start_residual_rms": r.start_residual_rms,
+                "final_residual_rms": r.final_residual_rms,
+                "iterations": g.iterations,
+                "evaluations": g.evaluations,
+                "termination": g.termination,
+                "measured_values": data.len(),
+                "nmax": a.nmax,
+                "seconds": seconds,
+                "measured": origin,
+            }?;
+            if let Some(p) = &a.out {
+                extra["out"] = serde_json::Value::String(p.display().to_string());
+            }
+            render_rows(&g.params, "parameters", Some(extra), Format::Json)?
+        }
+        f => {
+            let rows: Vec<StageRow> = r
+                .stages
+                .iter()
+                .map(|s| StageRow {
+                    stage: &s.stage,
+                    skipped: s.skipped,
+                    residual_rms: s.residual_rms,
+                    feature: &s.feature,
+                })
+                .collect();
+            format!(
+                "{}\n{}\n{}",
+                render_rows(&g.params, "parameters", None, f)?,
+                render_rows(&rows, "stages", None, f)?,
+                render_rows(
+                    &[BeltSummary {
+                        start_residual_rms: r.start_residual_rms,
+                        final_residual_rms: r.final_residual_rms,
+                        measured_values: data.len(),
+                        seconds,
+                    }],
+                    "summary",
+                    None,
+                    f
+                )?
+            )
+        }
+    };
+    emit(&text, None)
+}
+
+#[derive(Serialize)]
+struct BeltSummary {
+    start_residual_rms: f64,
+    final_residual_rms: f64,
+    measured_values: usize,
+    seconds: f64,
 }

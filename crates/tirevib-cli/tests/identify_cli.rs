@@ -286,3 +286,117 @@ fn bad_inputs_fail_with_one_line_naming_the_problem() {
     let (_, e) = failure(&["identify", "shell", "--measured", s(&bad)]);
     assert!(e.contains("missing column 'm'"), "{e}");
 }
+
+/// Radial/radial mobilities of `tyre` on a θ × l × f grid as a measured CSV (rows shuffled by
+/// writing frequency-major).
+fn belt_csv(tyre: &tirevib::tyre::Tyre, path: &Path, positions: &[f64], nmax: u32) {
+    use tirevib::belt::Component;
+    use tirevib::identify::fourier::MeasuredSet;
+    let theta: Vec<f64> = (0..=18).map(|j| j as f64 * 10.0).collect();
+    let f: Vec<f64> = (1..=60).map(|k| k as f64 * 8.0).collect();
+    let sets: Vec<MeasuredSet> = positions
+        .iter()
+        .map(|&l| MeasuredSet {
+            force: Component::Radial,
+            force_l_m: 0.0,
+            response: Component::Radial,
+            l_m: l,
+            theta_deg: theta.clone(),
+            f_hz: f.clone(),
+            y: vec![vec![num_complex::Complex64::new(0.0, 0.0); f.len()]; theta.len()],
+        })
+        .collect();
+    let y = tirevib::identify::belt::model_mobilities(tyre, &sets, nmax).unwrap();
+    let mut csv = String::from("f_hz,theta_deg,l_m,force,response,re,im\n");
+    for (k, fk) in f.iter().enumerate() {
+        for (s, ys) in sets.iter().zip(&y) {
+            for (j, th) in theta.iter().enumerate() {
+                csv += &format!(
+                    "{fk},{th},{},radial,radial,{:e},{:e}\n",
+                    s.l_m, ys[j][k].re, ys[j][k].im
+                );
+            }
+        }
+    }
+    std::fs::write(path, csv).unwrap();
+}
+
+#[test]
+fn belt_fit_from_a_measured_csv_writes_a_usable_tyre() {
+    let dir = tempfile::tempdir().unwrap();
+    let start = tirevib::tyre::preset("wrangler-fig13").unwrap().tyre;
+    let truth = tirevib::identify::params::set(&start, &["belt.a22", "belt.b22"], &[23e6, 14.0]).unwrap();
+    let measured = dir.path().join("measured.csv");
+    belt_csv(&truth, &measured, &[0.0, 0.06], 18);
+    let fitted = dir.path().join("fitted.toml");
+    let v = run_json(&[
+        "identify",
+        "belt",
+        "--measured",
+        s(&measured),
+        "--preset",
+        "wrangler-fig13",
+        "--fit",
+        "belt.a22,belt.b22",
+        "--stages",
+        "global",
+        "--nmax",
+        "18",
+        "--out",
+        s(&fitted),
+    ]);
+    let a22 = param(&v, "belt.a22");
+    assert_eq!(a22["start"].as_f64().unwrap(), 20e6);
+    assert!((a22["fitted"].as_f64().unwrap() / 23e6 - 1.0).abs() < 1e-5, "{v}");
+    assert!(
+        (param(&v, "belt.b22")["fitted"].as_f64().unwrap() / 14.0 - 1.0).abs() < 1e-5,
+        "{v}"
+    );
+    assert_eq!(v["stages"].as_array().unwrap().len(), 1);
+    assert_eq!(v["stages"][0]["stage"], "global");
+    assert!(
+        v["final_residual_rms"].as_f64().unwrap() < 1e-6 && v["start_residual_rms"].as_f64().unwrap() > 0.05,
+        "{v}"
+    );
+    assert_eq!(v["measured_values"].as_u64().unwrap(), 2 * 19 * 60);
+    assert!(!v.to_string().contains("null"));
+    tirevib()
+        .args(["belt", "mobility", "--tire", s(&fitted)])
+        .assert()
+        .success();
+    // The paper's stages run and report a residual each.
+    let v = run_json(&[
+        "identify",
+        "belt",
+        "--measured",
+        s(&measured),
+        "--stages",
+        "paper",
+        "--nmax",
+        "18",
+    ]);
+    let stages = v["stages"].as_array().unwrap();
+    assert_eq!(stages.len(), 7);
+    assert!(stages[0]["skipped"].as_bool().unwrap(), "{v}");
+    assert!(stages.iter().all(|s| s["residual_rms"].as_f64().unwrap() >= 0.0));
+    // Bad data: a missing force column, a wrong direction, angles in radians.
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(&bad, "f_hz,theta_deg,l_m,response,re,im\n10,0,0,radial,1,0\n").unwrap();
+    let (code, e) = failure(&["identify", "belt", "--measured", s(&bad)]);
+    assert!(
+        code == 1 && e.contains("missing column 'force'") && e.trim().lines().count() == 1,
+        "{e}"
+    );
+    std::fs::write(&bad, "f_hz,theta_deg,l_m,force,response,re,im\n10,0,0,up,radial,1,0\n").unwrap();
+    let (_, e) = failure(&["identify", "belt", "--measured", s(&bad)]);
+    assert!(e.contains("line 2") && e.contains("force = \"up\""), "{e}");
+    let mut csv = String::from("f_hz,theta_deg,l_m,force,response,re,im\n");
+    for f in [10, 20] {
+        for t in [0.0, 1.5707963, 3.1415927] {
+            csv += &format!("{f},{t},0,radial,radial,1,0.5\n");
+        }
+    }
+    std::fs::write(&bad, csv).unwrap();
+    let (_, e) = failure(&["identify", "belt", "--measured", s(&bad), "--stages", "paper"]);
+    assert!(e.contains("radians"), "{e}");
+}
