@@ -447,7 +447,7 @@ impl Pipeline<'_> {
 pub fn identify_belt(
     start: &Tyre,
     data: &BeltData,
-    fit_list: &str,
+    fit_list: Option<&str>,
     stages: Stages,
     nmax: u32,
 ) -> Result<BeltFit, crate::Error> {
