@@ -1,0 +1,402 @@
+//! Command-line tests of `tirevib identify ring|shell|rolling`: synthetic measurements made by
+//! tirevib itself from a tyre that differs from the start preset, fitted back, and the fitted
+//! tyre file accepted by the model commands; bad inputs fail with one-line errors.
+
+use assert_cmd::Command;
+use serde_json::Value;
+use std::path::Path;
+
+fn tirevib() -> Command {
+    Command::cargo_bin("tirevib").unwrap()
+}
+
+fn run_json(args: &[&str]) -> Value {
+    let out = tirevib()
+        .args(args)
+        .args(["--format", "json"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    serde_json::from_slice(&out).unwrap()
+}
+
+fn failure(args: &[&str]) -> (i32, String) {
+    let out = tirevib().args(args).assert().failure().get_output().clone();
+    (out.status.code().unwrap(), String::from_utf8(out.stderr).unwrap())
+}
+
+/// The preset's TOML with `key = old` lines replaced.
+fn perturbed(preset: &str, changes: &[(&str, f64)]) -> String {
+    let toml = String::from_utf8(tirevib().args(["presets", "--show", preset]).output().unwrap().stdout).unwrap();
+    let mut t: toml::Table = toml::from_str(&toml).unwrap();
+    for (path, v) in changes {
+        let (s, k) = path.split_once('.').unwrap();
+        t[s].as_table_mut().unwrap()[k] = toml::Value::Float(*v);
+    }
+    toml::to_string(&t).unwrap()
+}
+
+fn param<'a>(v: &'a Value, name: &str) -> &'a Value {
+    v["parameters"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|p| p["name"] == name)
+        .unwrap()
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+#[test]
+fn ring_fit_recovers_e_and_k_and_writes_a_usable_tyre() {
+    let dir = tempfile::tempdir().unwrap();
+    let truth = dir.path().join("truth.toml");
+    // ring-wrangler: E = 6.455e9 Pa, k = 1.904e7 N/m^3; the truth differs by +15 % / -12 %.
+    std::fs::write(
+        &truth,
+        perturbed(
+            "ring-wrangler",
+            &[
+                ("ring.youngs_modulus", 7.42325e9),
+                ("ring.foundation_stiffness", 1.67552e7),
+            ],
+        ),
+    )
+    .unwrap();
+    let modes = run_json(&[
+        "ring",
+        "modes",
+        "--tire",
+        s(&truth),
+        "--speeds",
+        "0",
+        "--n",
+        "2..8",
+        "--model",
+        "inextensible",
+    ]);
+    let mut csv = String::from("n,f_hz\n");
+    for m in modes["modes"].as_array().unwrap().iter().step_by(2) {
+        csv += &format!("{},{}\n", m["n"], m["f_rotating_hz"]);
+    }
+    let measured = dir.path().join("ring.csv");
+    std::fs::write(&measured, csv).unwrap();
+    let fitted = dir.path().join("fitted.toml");
+    let v = run_json(&[
+        "identify",
+        "ring",
+        "--measured",
+        s(&measured),
+        "--preset",
+        "ring-wrangler",
+        "--out",
+        s(&fitted),
+    ]);
+    let e = param(&v, "ring.youngs_modulus");
+    assert_eq!(e["start"].as_f64().unwrap(), 6.455e9);
+    assert!((e["fitted"].as_f64().unwrap() / 7.42325e9 - 1.0).abs() < 1e-6, "{v}");
+    let k = param(&v, "ring.foundation_stiffness");
+    assert!((k["fitted"].as_f64().unwrap() / 1.67552e7 - 1.0).abs() < 1e-6, "{v}");
+    assert!(e["std_error"].as_f64().unwrap() >= 0.0);
+    assert!(v["rms_rel"].as_f64().unwrap() < 1e-8 && v["start_rms_rel"].as_f64().unwrap() > 0.01);
+    let names: Vec<&str> = v["derived"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| d["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["K", "H", "E_h3", "p0_over_a_plus_k"]);
+    assert_eq!(v["correlation"].as_array().unwrap().len(), 2);
+    assert!(!v.to_string().contains("null"));
+    // The fitted tyre reproduces the measured frequencies through `ring modes`.
+    let again = run_json(&[
+        "ring",
+        "modes",
+        "--tire",
+        s(&fitted),
+        "--speeds",
+        "0",
+        "--n",
+        "2..8",
+        "--model",
+        "inextensible",
+    ]);
+    for (a, b) in again["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(modes["modes"].as_array().unwrap())
+    {
+        let (fa, fb) = (
+            a["f_rotating_hz"].as_f64().unwrap(),
+            b["f_rotating_hz"].as_f64().unwrap(),
+        );
+        assert!((fa / fb - 1.0).abs() < 1e-7, "{fa} vs {fb}");
+    }
+    // Table output names the sections.
+    let out = tirevib()
+        .args(["identify", "ring", "--measured", s(&measured)])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("ring.youngs_modulus") && text.contains("f_measured_hz"),
+        "{text}"
+    );
+}
+
+#[test]
+fn shell_fit_recovers_youngs_modulus_from_labelled_modes() {
+    let dir = tempfile::tempdir().unwrap();
+    let truth = dir.path().join("truth.toml");
+    // shell-example: E = 0.45 GPa; the truth is 12 % stiffer and k_z = 2e6 N/m^3.
+    std::fs::write(
+        &truth,
+        perturbed(
+            "shell-example",
+            &[("shell.youngs_modulus", 0.504e9), ("shell.foundation_radial", 2.0e6)],
+        ),
+    )
+    .unwrap();
+    let modes = run_json(&[
+        "shell",
+        "modes",
+        "--tire",
+        s(&truth),
+        "--speeds",
+        "0",
+        "--n",
+        "2..9",
+        "--fmax",
+        "700",
+    ]);
+    let mut csv = String::from("n,m,parity,f_hz\n");
+    for m in modes["modes"].as_array().unwrap() {
+        if m["kind"] == "bending" && (m["m"] == -1 || m["m"] == 0) {
+            csv += &format!(
+                "{},{},{},{}\n",
+                m["n"],
+                m["m"],
+                m["parity"].as_str().unwrap(),
+                m["f_hz"]
+            );
+        }
+    }
+    let measured = dir.path().join("shell.csv");
+    std::fs::write(&measured, &csv).unwrap();
+    let fitted = dir.path().join("fitted.toml");
+    let v = run_json(&[
+        "identify",
+        "shell",
+        "--measured",
+        s(&measured),
+        "--preset",
+        "shell-example",
+        "--fit",
+        "shell.youngs_modulus,shell.foundation_radial",
+        "--out",
+        s(&fitted),
+    ]);
+    assert!(
+        (param(&v, "shell.youngs_modulus")["fitted"].as_f64().unwrap() / 0.504e9 - 1.0).abs() < 1e-5,
+        "{v}"
+    );
+    assert!(
+        (param(&v, "shell.foundation_radial")["fitted"].as_f64().unwrap() / 2.0e6 - 1.0).abs() < 1e-3,
+        "{v}"
+    );
+    let first = &v["residuals"][0];
+    assert_eq!(
+        (first["n"].as_u64(), first["m"].as_i64(), first["parity"].as_str()),
+        (Some(2), Some(-1), Some("symmetric")),
+        "{v}"
+    );
+    tirevib()
+        .args(["shell", "modes", "--tire", s(&fitted), "--speeds", "0", "--n", "2"])
+        .assert()
+        .success();
+}
+
+#[test]
+fn rolling_fit_starts_from_remark_1_and_writes_a0_a1_a2() {
+    let dir = tempfile::tempdir().unwrap();
+    let measured = dir.path().join("rolling.csv");
+    // The frequencies of `rolling identify`'s test (Input I).
+    std::fs::write(
+        &measured,
+        "n,f_hz\n0,99.13841513741201\n1,101.49766226\n2,117.69287738\n3,143.10115097\n4,173.00344113\n",
+    )
+    .unwrap();
+    let fitted = dir.path().join("fitted.toml");
+    let v = run_json(&["identify", "rolling", "--measured", s(&measured), "--out", s(&fitted)]);
+    assert!(
+        (param(&v, "rolling.a0")["fitted"].as_f64().unwrap() + 8045.37).abs() < 1e-2,
+        "{v}"
+    );
+    assert!(
+        (param(&v, "rolling.a1")["fitted"].as_f64().unwrap() - 55661.5).abs() < 0.1,
+        "{v}"
+    );
+    assert!(
+        (param(&v, "rolling.a2")["fitted"].as_f64().unwrap() + 58109.6).abs() < 0.1,
+        "{v}"
+    );
+    tirevib()
+        .args(["rolling", "modes", "--tire", s(&fitted), "--speeds", "0"])
+        .assert()
+        .success();
+}
+
+#[test]
+fn bad_inputs_fail_with_one_line_naming_the_problem() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(&bad, "mode,f_hz\n2,100\n").unwrap();
+    let (code, e) = failure(&["identify", "ring", "--measured", s(&bad)]);
+    assert_eq!(code, 1);
+    assert!(e.contains("missing column 'n'") && e.trim().lines().count() == 1, "{e}");
+    std::fs::write(&bad, "n,f_hz\n2,100\n3,nan\n").unwrap();
+    let (_, e) = failure(&["identify", "ring", "--measured", s(&bad)]);
+    assert!(e.contains("line 3") && e.contains("f_hz"), "{e}");
+    std::fs::write(&bad, "n,f_hz\n2,100\n3,120\n").unwrap();
+    let (_, e) = failure(&["identify", "ring", "--measured", s(&bad), "--fit", "ring.colour"]);
+    assert!(
+        e.contains("--fit") && e.contains("ring.colour") && e.contains("ring.youngs_modulus"),
+        "{e}"
+    );
+    let (_, e) = failure(&[
+        "identify",
+        "ring",
+        "--measured",
+        s(&bad),
+        "--fit",
+        "ring.pressure,ring.foundation_stiffness",
+    ]);
+    assert!(e.contains("do not determine"), "{e}");
+    std::fs::write(&bad, "n,f_hz\n2,100\n").unwrap();
+    let (_, e) = failure(&["identify", "ring", "--measured", s(&bad)]);
+    assert!(
+        e.contains("1 measured frequencies cannot determine 2 parameters"),
+        "{e}"
+    );
+    let (_, e) = failure(&["identify", "shell", "--measured", s(&bad)]);
+    assert!(e.contains("missing column 'm'"), "{e}");
+}
+
+/// Radial/radial mobilities of `tyre` on a θ × l × f grid as a measured CSV (rows shuffled by
+/// writing frequency-major).
+fn belt_csv(tyre: &tirevib::tyre::Tyre, path: &Path, positions: &[f64], nmax: u32) {
+    use tirevib::belt::Component;
+    use tirevib::identify::fourier::MeasuredSet;
+    let theta: Vec<f64> = (0..=18).map(|j| j as f64 * 10.0).collect();
+    let f: Vec<f64> = (1..=60).map(|k| k as f64 * 8.0).collect();
+    let sets: Vec<MeasuredSet> = positions
+        .iter()
+        .map(|&l| MeasuredSet {
+            force: Component::Radial,
+            force_l_m: 0.0,
+            response: Component::Radial,
+            l_m: l,
+            theta_deg: theta.clone(),
+            f_hz: f.clone(),
+            y: vec![vec![num_complex::Complex64::new(0.0, 0.0); f.len()]; theta.len()],
+        })
+        .collect();
+    let y = tirevib::identify::belt::model_mobilities(tyre, &sets, nmax).unwrap();
+    let mut csv = String::from("f_hz,theta_deg,l_m,force,response,re,im\n");
+    for (k, fk) in f.iter().enumerate() {
+        for (s, ys) in sets.iter().zip(&y) {
+            for (j, th) in theta.iter().enumerate() {
+                csv += &format!(
+                    "{fk},{th},{},radial,radial,{:e},{:e}\n",
+                    s.l_m, ys[j][k].re, ys[j][k].im
+                );
+            }
+        }
+    }
+    std::fs::write(path, csv).unwrap();
+}
+
+#[test]
+fn belt_fit_from_a_measured_csv_writes_a_usable_tyre() {
+    let dir = tempfile::tempdir().unwrap();
+    let start = tirevib::tyre::preset("wrangler-fig13").unwrap().tyre;
+    let truth = tirevib::identify::params::set(&start, &["belt.a22", "belt.b22"], &[23e6, 14.0]).unwrap();
+    let measured = dir.path().join("measured.csv");
+    belt_csv(&truth, &measured, &[0.0, 0.06], 18);
+    let fitted = dir.path().join("fitted.toml");
+    let v = run_json(&[
+        "identify",
+        "belt",
+        "--measured",
+        s(&measured),
+        "--preset",
+        "wrangler-fig13",
+        "--fit",
+        "belt.a22,belt.b22",
+        "--stages",
+        "global",
+        "--nmax",
+        "18",
+        "--out",
+        s(&fitted),
+    ]);
+    let a22 = param(&v, "belt.a22");
+    assert_eq!(a22["start"].as_f64().unwrap(), 20e6);
+    assert!((a22["fitted"].as_f64().unwrap() / 23e6 - 1.0).abs() < 1e-5, "{v}");
+    assert!(
+        (param(&v, "belt.b22")["fitted"].as_f64().unwrap() / 14.0 - 1.0).abs() < 1e-5,
+        "{v}"
+    );
+    assert_eq!(v["stages"].as_array().unwrap().len(), 1);
+    assert_eq!(v["stages"][0]["stage"], "global");
+    assert!(
+        v["final_residual_rms"].as_f64().unwrap() < 1e-6 && v["start_residual_rms"].as_f64().unwrap() > 0.05,
+        "{v}"
+    );
+    assert_eq!(v["measured_values"].as_u64().unwrap(), 2 * 19 * 60);
+    assert!(!v.to_string().contains("null"));
+    tirevib()
+        .args(["belt", "mobility", "--tire", s(&fitted)])
+        .assert()
+        .success();
+    // The paper's stages run and report a residual each.
+    let v = run_json(&[
+        "identify",
+        "belt",
+        "--measured",
+        s(&measured),
+        "--stages",
+        "paper",
+        "--nmax",
+        "18",
+    ]);
+    let stages = v["stages"].as_array().unwrap();
+    assert_eq!(stages.len(), 7);
+    assert!(stages[0]["skipped"].as_bool().unwrap(), "{v}");
+    assert!(stages.iter().all(|s| s["residual_rms"].as_f64().unwrap() >= 0.0));
+    // Bad data: a missing force column, a wrong direction, angles in radians.
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(&bad, "f_hz,theta_deg,l_m,response,re,im\n10,0,0,radial,1,0\n").unwrap();
+    let (code, e) = failure(&["identify", "belt", "--measured", s(&bad)]);
+    assert!(
+        code == 1 && e.contains("missing column 'force'") && e.trim().lines().count() == 1,
+        "{e}"
+    );
+    std::fs::write(&bad, "f_hz,theta_deg,l_m,force,response,re,im\n10,0,0,up,radial,1,0\n").unwrap();
+    let (_, e) = failure(&["identify", "belt", "--measured", s(&bad)]);
+    assert!(e.contains("line 2") && e.contains("force = \"up\""), "{e}");
+    let mut csv = String::from("f_hz,theta_deg,l_m,force,response,re,im\n");
+    for f in [10, 20] {
+        for t in [0.0, 1.5707963, 3.1415927] {
+            csv += &format!("{f},{t},0,radial,radial,1,0.5\n");
+        }
+    }
+    std::fs::write(&bad, csv).unwrap();
+    let (_, e) = failure(&["identify", "belt", "--measured", s(&bad), "--stages", "paper"]);
+    assert!(e.contains("radians"), "{e}");
+}
