@@ -76,6 +76,40 @@ fn default_report_is_complete_and_self_contained() {
     );
 }
 
+/// The page and the images it shows stay small (each SVG carries only the glyphs it uses, as
+/// WOFF), and every image's alt text is its whole caption (not cut at a decimal point).
+#[test]
+fn default_report_is_small_and_alt_texts_are_whole() {
+    let dir = tempfile::tempdir().unwrap();
+    let (html, _) = report(&[], dir.path());
+    let mut shown = html.len() as u64;
+    let mut svgs = 0;
+    for r in references(&html) {
+        let len = std::fs::metadata(dir.path().join(&r)).unwrap().len();
+        if r.ends_with(".svg") {
+            let svg = std::fs::read_to_string(dir.path().join(&r)).unwrap();
+            assert!(svg.contains("src:url(data:font/woff;base64,"), "{r}: subset WOFF font");
+            let font = svg.split("base64,").nth(1).unwrap().split(')').next().unwrap().len();
+            assert!(font < 160_000, "{r}: embedded font of {font} bytes");
+            svgs += 1;
+        }
+        if r.ends_with(".svg") || r.ends_with(".png") {
+            shown += len;
+        }
+    }
+    assert!(svgs >= 10, "{svgs} SVG figures");
+    assert!(shown <= 3_000_000, "page and images: {shown} bytes");
+    // Alt texts: the caption in full, including sentences after numbers like "1.5".
+    let mut figures = 0;
+    for fig in html.split("<figure>").skip(1) {
+        let alt = fig.split("alt=\"").nth(1).unwrap().split('"').next().unwrap();
+        let caption = fig.split("<figcaption>").nth(1).unwrap().split("<div").next().unwrap();
+        assert_eq!(alt, caption, "alt text is the whole caption");
+        figures += 1;
+    }
+    assert!(figures >= 10);
+}
+
 #[test]
 fn ring_campbell_svg_has_axes_legend_and_all_series() {
     let dir = tempfile::tempdir().unwrap();

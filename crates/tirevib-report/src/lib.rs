@@ -11,6 +11,7 @@
 //! atomically under `DIR/<tyre>/`, then writes `DIR/index.html`. A progress bar is drawn on
 //! stderr only when stderr is a terminal.
 
+pub mod font;
 pub mod html;
 pub mod plot;
 pub mod sections;

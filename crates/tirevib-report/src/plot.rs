@@ -404,18 +404,25 @@ fn svg_of(
 /// Family name under which the embedded font is declared inside every SVG.
 const SVG_FONT_FAMILY: &str = "TirevibSans";
 
-/// Make an SVG render with the crate's own font on any machine: declare DejaVu Sans as an
-/// `@font-face` with a `data:` URI (an SVG shown as an image may not load other files) and
-/// point every text element at it, with the generic sans-serif only as a fallback.
+/// Make an SVG render with the crate's own font on any machine: declare DejaVu Sans, cut down
+/// to the glyphs of this SVG's text ([`crate::font`]), as an `@font-face` with a `data:` URI
+/// (an SVG shown as an image may not load other files) and point every text element at it,
+/// with the generic sans-serif only as a fallback.
 fn embed_font(svg: &str) -> String {
     use base64::Engine;
-    static FACE: std::sync::OnceLock<String> = std::sync::OnceLock::new();
-    let face = FACE.get_or_init(|| {
-        let b64 = base64::engine::general_purpose::STANDARD.encode(FONT_BYTES);
-        format!(
-            "<defs><style>@font-face{{font-family:'{SVG_FONT_FAMILY}';src:url(data:font/ttf;base64,{b64}) format('truetype');}}</style></defs>"
-        )
-    });
+    // Entities svg_texts does not decode stand for these characters.
+    let used = svg_texts(svg).concat() + "\"'";
+    let face = match crate::font::subset_woff(FONT_BYTES, &used) {
+        Some(woff) => format!(
+            "<defs><style>@font-face{{font-family:'{SVG_FONT_FAMILY}';src:url(data:font/woff;base64,{}) format('woff');}}</style></defs>",
+            base64::engine::general_purpose::STANDARD.encode(woff)
+        ),
+        // Not reached with the crate's own font (tested); the whole font is the safe fallback.
+        None => format!(
+            "<defs><style>@font-face{{font-family:'{SVG_FONT_FAMILY}';src:url(data:font/ttf;base64,{}) format('truetype');}}</style></defs>",
+            base64::engine::general_purpose::STANDARD.encode(FONT_BYTES)
+        ),
+    };
     let text = svg.replace(
         "font-family=\"sans-serif\"",
         &format!("font-family=\"{SVG_FONT_FAMILY}, sans-serif\""),
@@ -687,6 +694,9 @@ fn encode_png(rgb: &[u8], w: u32, h: u32) -> Result<Vec<u8>, String> {
         let mut enc = png::Encoder::new(&mut out, w, h);
         enc.set_color(png::ColorType::Rgb);
         enc.set_depth(png::BitDepth::Eight);
+        enc.set_compression(png::Compression::Best);
+        enc.set_filter(png::FilterType::Paeth);
+        enc.set_adaptive_filter(png::AdaptiveFilterType::Adaptive);
         let mut writer = enc.write_header().map_err(|x| x.to_string())?;
         writer.write_image_data(rgb).map_err(|x| x.to_string())?;
     }
@@ -713,7 +723,8 @@ mod tests {
             legend: Corner::UpperLeft,
         };
         let svg = line_svg(&p, (300, 200)).unwrap();
-        assert!(svg.contains("@font-face{font-family:'TirevibSans';src:url(data:font/ttf;base64,"));
+        assert!(svg.contains("@font-face{font-family:'TirevibSans';src:url(data:font/woff;base64,"));
+        assert!(svg.len() < 100_000, "subset font: {} bytes", svg.len());
         assert!(!svg.contains("font-family=\"sans-serif\""));
         assert!(svg.contains("font-family=\"TirevibSans, sans-serif\""));
         assert!(svg.find("<defs>").unwrap() < svg.find("<text").unwrap());

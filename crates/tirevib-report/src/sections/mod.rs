@@ -20,7 +20,7 @@ pub fn svg_figure(
     let src = ctx.write(&format!("{name}.svg"), svg.as_bytes())?;
     Ok(Block::Figure(Figure {
         src,
-        alt: caption.split('.').next().unwrap_or(caption).to_string(),
+        alt: caption.to_string(),
         caption: caption.to_string(),
         data,
     }))
@@ -37,7 +37,7 @@ pub fn png_figure(
     let src = ctx.write(&format!("{name}.png"), png)?;
     Ok(Block::Figure(Figure {
         src,
-        alt: caption.split('.').next().unwrap_or(caption).to_string(),
+        alt: caption.to_string(),
         caption: caption.to_string(),
         data,
     }))
