@@ -44,10 +44,7 @@ fn components(glyph: &[u8]) -> Vec<u16> {
         return out;
     }
     let mut o = 10;
-    loop {
-        let (Some(flags), Some(id)) = (u16_at(glyph, o), u16_at(glyph, o + 2)) else {
-            break;
-        };
+    while let (Some(flags), Some(id)) = (u16_at(glyph, o), u16_at(glyph, o + 2)) {
         out.push(id);
         o += 4 + if flags & 0x0001 != 0 { 4 } else { 2 };
         o += if flags & 0x0008 != 0 {
@@ -157,7 +154,7 @@ pub fn subset_sfnt(font: &[u8], text: &str) -> Option<Vec<u8>> {
         };
         tables.push((tag, new));
     }
-    tables.sort_by(|a, b| a.0.cmp(&b.0));
+    tables.sort_by_key(|a| a.0);
 
     // The sfnt: offset table, table records, 4-byte aligned table data.
     let n = tables.len() as u16;
