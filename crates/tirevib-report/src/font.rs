@@ -333,6 +333,11 @@ mod tests {
                 w[off..off + comp].to_vec()
             };
             assert_eq!(data.len(), orig);
+            // The head table's checksum is taken with its checkSumAdjustment zeroed.
+            let mut data = data;
+            if &w[e..e + 4] == b"head" {
+                data[8..12].copy_from_slice(&[0; 4]);
+            }
             assert_eq!(checksum(&data), u32_at(&w, e + 16).unwrap());
         }
         assert!(w.len() < 60_000, "{} bytes", w.len());

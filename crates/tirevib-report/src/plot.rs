@@ -93,7 +93,8 @@ pub struct LinePlot {
     /// Axis ranges; `None` = from the data (with a small margin).
     pub x_range: Option<(f64, f64)>,
     pub y_range: Option<(f64, f64)>,
-    /// Corner of the legend box.
+    /// Where the legend goes: it is drawn in a column right of the plotting area (never over
+    /// the data), next to the upper or the lower corner.
     pub legend: Corner,
 }
 
@@ -108,13 +109,10 @@ pub enum Corner {
 }
 
 impl Corner {
-    fn position(self) -> SeriesLabelPosition {
-        match self {
-            Corner::UpperRight => SeriesLabelPosition::UpperRight,
-            Corner::LowerRight => SeriesLabelPosition::LowerRight,
-            Corner::UpperLeft => SeriesLabelPosition::UpperLeft,
-            Corner::LowerLeft => SeriesLabelPosition::LowerLeft,
-        }
+    /// The legend column right of the plot is aligned with the plot's bottom for the lower
+    /// corners, with its top otherwise.
+    fn is_lower(self) -> bool {
+        matches!(self, Corner::LowerRight | Corner::LowerLeft)
     }
 }
 
@@ -202,7 +200,7 @@ const PALETTE: [RGBColor; 10] = [
 fn colour(h: Hue) -> RGBColor {
     match h {
         Hue::Palette(i) => PALETTE[i % PALETTE.len()],
-        Hue::Grey => RGBColor(150, 150, 150),
+        Hue::Grey => RGBColor(95, 95, 95),
         Hue::White => RGBColor(255, 255, 255),
     }
 }
@@ -256,14 +254,19 @@ fn draw_series<'a, DB: DrawingBackend + 'a>(
     name: &str,
 ) -> Result<(), Error> {
     let e = err(name);
-    for s in series {
+    // Single-point marker series (special points) last, so nothing hides them.
+    let lone = |s: &Series| s.markers && runs(&s.points).iter().map(Vec::len).sum::<usize>() == 1;
+    let ordered = series
+        .iter()
+        .filter(|s| !lone(s))
+        .chain(series.iter().filter(|s| lone(s)));
+    for s in ordered {
         let c = colour(s.hue);
-        let style = match s.dash {
-            Dash::Dotted => c.stroke_width(1),
-            _ => c.stroke_width(2),
-        };
+        let style = c.stroke_width(2);
         let mut first = true;
-        for run in runs(&s.points) {
+        let all = runs(&s.points);
+        let single = all.len() == 1 && all[0].len() == 1;
+        for run in all {
             let anno = match s.dash {
                 Dash::Solid => chart
                     .draw_series(LineSeries::new(run.clone(), style))
@@ -272,7 +275,7 @@ fn draw_series<'a, DB: DrawingBackend + 'a>(
                     .draw_series(DashedLineSeries::new(run.clone(), 7, 5, style))
                     .map_err(|x| e(x.to_string()))?,
                 Dash::Dotted => chart
-                    .draw_series(DashedLineSeries::new(run.clone(), 2, 3, style))
+                    .draw_series(DashedLineSeries::new(run.clone(), 2, 4, style))
                     .map_err(|x| e(x.to_string()))?,
             };
             if first {
@@ -289,11 +292,21 @@ fn draw_series<'a, DB: DrawingBackend + 'a>(
                 first = false;
             }
             if s.markers {
-                // Isolated points (marker-only series) get larger markers.
-                let r = if run.len() == 1 { 4 } else { 2 };
-                chart
-                    .draw_series(run.iter().map(|&p| Circle::new(p, r, c.filled())))
-                    .map_err(|x| e(x.to_string()))?;
+                if single {
+                    // A series of one point (a special point) stands out on top of the others.
+                    chart
+                        .draw_series(run.iter().map(|&p| Circle::new(p, 7, BLACK.filled())))
+                        .map_err(|x| e(x.to_string()))?;
+                    chart
+                        .draw_series(run.iter().map(|&p| Circle::new(p, 5, c.filled())))
+                        .map_err(|x| e(x.to_string()))?;
+                } else {
+                    // Isolated points (marker-only series) get larger markers.
+                    let r = if run.len() == 1 { 3 } else { 2 };
+                    chart
+                        .draw_series(run.iter().map(|&p| Circle::new(p, r, c.filled())))
+                        .map_err(|x| e(x.to_string()))?;
+                }
             }
         }
     }
@@ -312,24 +325,167 @@ fn has_labels(series: &[Series]) -> bool {
     series.iter().any(|s| s.label.is_some() && !runs(&s.points).is_empty())
 }
 
-/// Draw a line plot into a drawing area.
-fn line_on<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &LinePlot) -> Result<(), Error> {
+/// The series that set the axis ranges: the data, not the dotted reference lines (engine
+/// orders, …), which are clipped to the data's ranges instead; all series if every one is a
+/// reference line.
+fn ranging(series: &[Series]) -> Vec<&Series> {
+    let data: Vec<&Series> = series.iter().filter(|s| s.dash != Dash::Dotted).collect();
+    if data.is_empty() {
+        series.iter().collect()
+    } else {
+        data
+    }
+}
+
+/// Whether every finite value is an integer and there are at least two of them: such an axis
+/// (circumferential order n, engine order) gets integer ticks only.
+fn integer_valued(values: impl Iterator<Item = f64>) -> bool {
+    let mut distinct = (f64::NAN, false);
+    for v in values.filter(|v| v.is_finite()) {
+        if (v - v.round()).abs() > 1e-9 {
+            return false;
+        }
+        if distinct.0.is_nan() {
+            distinct.0 = v;
+        } else if v != distinct.0 {
+            distinct.1 = true;
+        }
+    }
+    distinct.1
+}
+
+/// A tick label: as few digits as the value needs ("2", "0.5", "-40", "1.5e-5"), never "2.0".
+pub fn tick_label(v: f64) -> String {
+    let a = v.abs();
+    if a < 1e-12 {
+        return "0".into();
+    }
+    if !(1e-3..1e6).contains(&a) {
+        let t = format!("{v:.3e}");
+        let (m, e) = t.split_once('e').unwrap_or((&t, "0"));
+        let m = if m.contains('.') {
+            m.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            m
+        };
+        return format!("{m}e{e}");
+    }
+    let digits = (6 - a.log10().floor() as i32 - 1).clamp(0, 9) as usize;
+    let t = format!("{v:.digits$}");
+    let t = if t.contains('.') {
+        t.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        t
+    };
+    if t == "-0" {
+        "0".into()
+    } else {
+        t
+    }
+}
+
+/// Ticks of an integer axis: integers only (plotters picks 1-2-5 steps of at most `n` labels).
+fn integer_tick(v: f64) -> String {
+    if (v - v.round()).abs() < 1e-6 {
+        tick_label(v.round())
+    } else {
+        String::new()
+    }
+}
+
+/// Width in pixels of the legend column a line plot needs on its right (0 without labels).
+fn legend_width<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, series: &[Series]) -> u32 {
+    let font = TextStyle::from((FONT, LEGEND_FONT).into_font());
+    let widest = series
+        .iter()
+        .filter(|s| s.label.is_some() && !runs(&s.points).is_empty())
+        .filter_map(|s| area.estimate_text_size(s.label.as_deref().unwrap_or(""), &font).ok())
+        .map(|(w, _)| w)
+        .max();
+    match widest {
+        Some(w) => (w + 48).min(area.dim_in_pixel().0 * 2 / 5),
+        None => 0,
+    }
+}
+
+const LEGEND_FONT: u32 = 12;
+
+/// The legend, outside the plotting area: one row per labelled series (line sample in its
+/// colour and dash, a marker if it has markers, the label), top-aligned with the plot.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    series: &[Series],
+    lower: bool,
+    name: &str,
+) -> Result<(), Error> {
+    use plotters::style::text_anchor::{HPos, Pos, VPos};
+    let e = err(name);
+    let labelled: Vec<&Series> = series
+        .iter()
+        .filter(|s| s.label.is_some() && !runs(&s.points).is_empty())
+        .collect();
+    let (_, h) = area.dim_in_pixel();
+    let row = (LEGEND_FONT as i32 + 6).min(((h as i32 - 60) / labelled.len().max(1) as i32).max(10));
+    let style = TextStyle::from((FONT, LEGEND_FONT).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
+    let top = if lower {
+        (h as i32 - 56 - row * labelled.len() as i32).max(44)
+    } else {
+        44
+    };
+    for (k, s) in labelled.iter().enumerate() {
+        let y = top + row * k as i32;
+        let c = colour(s.hue);
+        for (a, b) in legend_segments(s.dash) {
+            area.draw(&PathElement::new(vec![(6 + a, y), (6 + b, y)], c.stroke_width(2)))
+                .map_err(|x| e(x.to_string()))?;
+        }
+        if s.markers {
+            area.draw(&Circle::new((18, y), 3, c.filled()))
+                .map_err(|x| e(x.to_string()))?;
+        }
+        area.draw(&Text::new(s.label.clone().unwrap_or_default(), (36, y), style.clone()))
+            .map_err(|x| e(x.to_string()))?;
+    }
+    Ok(())
+}
+
+/// Draw a line plot into a drawing area, its legend in a column `legend_w` pixels wide on the
+/// right (none when 0): legends never cover data.
+fn line_on<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &LinePlot, legend_w: u32) -> Result<(), Error> {
     let e = err(&p.title);
+    let data = ranging(&p.series);
     let xr = p
         .x_range
-        .unwrap_or_else(|| data_range(p.series.iter().flat_map(|s| s.points.iter().map(|q| q.0))));
+        .unwrap_or_else(|| data_range(data.iter().flat_map(|s| s.points.iter().map(|q| q.0))));
     let yr = p
         .y_range
-        .unwrap_or_else(|| data_range(p.series.iter().flat_map(|s| s.points.iter().map(|q| q.1))));
-    let mut chart = ChartBuilder::on(area)
+        .unwrap_or_else(|| data_range(data.iter().flat_map(|s| s.points.iter().map(|q| q.1))));
+    let int_x = integer_valued(data.iter().flat_map(|s| s.points.iter().map(|q| q.0)));
+    let int_y = integer_valued(data.iter().flat_map(|s| s.points.iter().map(|q| q.1)));
+    let (w, _) = area.dim_in_pixel();
+    let (plot_area, legend_area) = if legend_w > 0 {
+        let (a, b) = area.split_horizontally(w.saturating_sub(legend_w));
+        (a, Some(b))
+    } else {
+        (area.clone(), None)
+    };
+    let mut chart = ChartBuilder::on(&plot_area)
         .caption(&p.title, (FONT, 18))
         .margin(12)
+        .margin_right(if legend_w > 0 { 8 } else { 24 })
         .x_label_area_size(44)
         .y_label_area_size(64)
         .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
         .map_err(|x| e(x.to_string()))?;
+    let span = |r: (f64, f64)| ((r.1 - r.0).abs().floor() as usize + 1).clamp(2, 10);
+    let fx = |v: &f64| if int_x { integer_tick(*v) } else { tick_label(*v) };
+    let fy = |v: &f64| if int_y { integer_tick(*v) } else { tick_label(*v) };
     chart
         .configure_mesh()
+        .x_labels(if int_x { span(xr) } else { 10 })
+        .y_labels(if int_y { span(yr) } else { 10 })
+        .x_label_formatter(&fx)
+        .y_label_formatter(&fy)
         .x_desc(&p.x_label)
         .y_desc(&p.y_label)
         .label_style((FONT, 13))
@@ -338,16 +494,21 @@ fn line_on<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &LinePlot) -> R
         .bold_line_style(RGBColor(215, 215, 215))
         .draw()
         .map_err(|x| e(x.to_string()))?;
-    draw_clipped(&mut chart, &p.series, (xr, yr), p.legend.position(), &p.title)
+    draw_clipped(&mut chart, &p.series, (xr, yr), None, &p.title)?;
+    if let Some(l) = legend_area {
+        draw_legend(&l, &p.series, p.legend.is_lower(), &p.title)?;
+    }
+    Ok(())
 }
 
 /// Draw `series` clipped to the ranges (plotters draws outside the plotting area otherwise
-/// when x/y ranges are given), with a legend at `legend` when any series has a label.
+/// when x/y ranges are given), with a legend inside at `legend` (if given) when any series has
+/// a label.
 fn draw_clipped<'a, DB: DrawingBackend + 'a>(
     chart: &mut Chart<'a, DB>,
     series: &[Series],
     (xr, yr): ((f64, f64), (f64, f64)),
-    legend: SeriesLabelPosition,
+    legend: Option<SeriesLabelPosition>,
     name: &str,
 ) -> Result<(), Error> {
     let clipped: Vec<Series> = series
@@ -358,7 +519,7 @@ fn draw_clipped<'a, DB: DrawingBackend + 'a>(
         })
         .collect();
     draw_series(chart, &clipped, name)?;
-    if has_labels(&clipped) {
+    if let (true, Some(legend)) = (has_labels(&clipped), legend) {
         chart
             .configure_series_labels()
             .label_font((FONT, 12))
@@ -371,18 +532,71 @@ fn draw_clipped<'a, DB: DrawingBackend + 'a>(
     Ok(())
 }
 
-/// Points outside the ranges become breaks (NaN), so no line leaves the plotting area.
+/// The parts of a polyline inside the ranges: every segment is cut at the border (so a
+/// reference line from (0, 0) to far above the plot still shows where it crosses it), with
+/// breaks (NaN) where the line leaves; isolated points outside are dropped.
 fn clip(points: &[(f64, f64)], xr: (f64, f64), yr: (f64, f64)) -> Vec<(f64, f64)> {
-    points
-        .iter()
-        .map(|&(x, y)| {
-            if (xr.0..=xr.1).contains(&x) && (yr.0..=yr.1).contains(&y) {
-                (x, y)
-            } else {
-                (f64::NAN, f64::NAN)
+    let inside = |(x, y): (f64, f64)| (xr.0..=xr.1).contains(&x) && (yr.0..=yr.1).contains(&y);
+    let brk = (f64::NAN, f64::NAN);
+    let mut out: Vec<(f64, f64)> = Vec::with_capacity(points.len());
+    let push = |out: &mut Vec<(f64, f64)>, p: (f64, f64)| {
+        if out.last() != Some(&p) {
+            out.push(p);
+        }
+    };
+    for (k, &p) in points.iter().enumerate() {
+        let finite = p.0.is_finite() && p.1.is_finite();
+        let prev = k
+            .checked_sub(1)
+            .map(|j| points[j])
+            .filter(|q| q.0.is_finite() && q.1.is_finite());
+        match (prev, finite) {
+            (Some(q), true) => {
+                // Liang–Barsky: the parameter interval of the segment q→p inside the box.
+                let (dx, dy) = (p.0 - q.0, p.1 - q.1);
+                let (mut t0, mut t1) = (0.0f64, 1.0f64);
+                let mut visible = true;
+                for (pk, qk) in [(-dx, q.0 - xr.0), (dx, xr.1 - q.0), (-dy, q.1 - yr.0), (dy, yr.1 - q.1)] {
+                    if pk == 0.0 {
+                        if qk < 0.0 {
+                            visible = false;
+                        }
+                    } else {
+                        let t = qk / pk;
+                        if pk < 0.0 {
+                            t0 = t0.max(t);
+                        } else {
+                            t1 = t1.min(t);
+                        }
+                    }
+                }
+                if visible && t0 <= t1 {
+                    let a = (q.0 + t0 * dx, q.1 + t0 * dy);
+                    let b = (q.0 + t1 * dx, q.1 + t1 * dy);
+                    if t0 > 0.0 && out.last().is_some_and(|l| l.0.is_finite()) {
+                        out.push(brk);
+                    }
+                    push(&mut out, a);
+                    push(&mut out, b);
+                    if t1 < 1.0 {
+                        out.push(brk);
+                    }
+                } else if out.last().is_some_and(|l| l.0.is_finite()) {
+                    out.push(brk);
+                }
             }
-        })
-        .collect()
+            (None, true) => {
+                if out.last().is_some_and(|l| l.0.is_finite()) {
+                    out.push(brk);
+                }
+                if inside(p) {
+                    out.push(p);
+                }
+            }
+            (_, false) => out.push(brk),
+        }
+    }
+    out
 }
 
 fn svg_of(
@@ -438,7 +652,7 @@ fn embed_font(svg: &str) -> String {
 
 /// A line plot as SVG.
 pub fn line_svg(p: &LinePlot, size: (u32, u32)) -> Result<String, Error> {
-    svg_of(size, &p.title, |root| line_on(root, p))
+    svg_of(size, &p.title, |root| line_on(root, p, legend_width(root, &p.series)))
 }
 
 /// Several line plots side by side (or stacked) in one SVG.
@@ -451,7 +665,7 @@ pub fn panels_svg(
 ) -> Result<String, Error> {
     svg_of(size, name, |root| {
         for (area, p) in root.split_evenly((rows, cols)).iter().zip(panels) {
-            line_on(area, p)?;
+            line_on(area, p, legend_width(area, &p.series))?;
         }
         Ok(())
     })
@@ -459,6 +673,25 @@ pub fn panels_svg(
 
 /// A Bode plot (magnitude in dB above, phase in degrees below) as SVG.
 pub fn bode_svg(b: &Bode, size: (u32, u32)) -> Result<String, Error> {
+    let db: Vec<Vec<(f64, f64)>> = b
+        .curves
+        .iter()
+        .map(|(_, f, y)| f.iter().zip(y).map(|(&f, y)| (f, 20.0 * y.norm().log10())).collect())
+        .collect();
+    // A curve that coincides with an earlier one (same frequencies, within 0.5 dB everywhere)
+    // is drawn dashed over it, so both stay visible.
+    let coincides = |i: usize| {
+        (0..i).any(|j| {
+            db[i].len() == db[j].len()
+                && db[i]
+                    .iter()
+                    .zip(&db[j])
+                    .all(|(a, b)| a.0 == b.0 && (a.1 - b.1).abs() <= 0.5 || !(a.1.is_finite() && b.1.is_finite()))
+        })
+    };
+    let dashes: Vec<Dash> = (0..db.len())
+        .map(|i| if coincides(i) { Dash::Dashed } else { Dash::Solid })
+        .collect();
     let mag = LinePlot {
         title: b.title.clone(),
         x_label: "frequency [Hz]".into(),
@@ -467,13 +700,7 @@ pub fn bode_svg(b: &Bode, size: (u32, u32)) -> Result<String, Error> {
             .curves
             .iter()
             .enumerate()
-            .map(|(i, (l, f, y))| {
-                Series::line(
-                    l.clone(),
-                    f.iter().zip(y).map(|(&f, y)| (f, 20.0 * y.norm().log10())).collect(),
-                    i,
-                )
-            })
+            .map(|(i, (l, _, _))| Series::line(l.clone(), db[i].clone(), i).dashed(dashes[i]))
             .collect(),
         x_range: None,
         y_range: None,
@@ -489,11 +716,7 @@ pub fn bode_svg(b: &Bode, size: (u32, u32)) -> Result<String, Error> {
             .enumerate()
             .map(|(i, (_, f, y))| Series {
                 label: None,
-                ..Series::line(
-                    "",
-                    f.iter().zip(y).map(|(&f, y)| (f, y.arg().to_degrees())).collect(),
-                    i,
-                )
+                ..Series::line("", wrapped_phase(f, y), i).dashed(dashes[i])
             })
             .collect(),
         x_range: None,
@@ -502,9 +725,29 @@ pub fn bode_svg(b: &Bode, size: (u32, u32)) -> Result<String, Error> {
     };
     svg_of(size, &b.title, |root| {
         let (top, bottom) = root.split_vertically(size.1 * 62 / 100);
-        line_on(&top, &mag)?;
-        line_on(&bottom, &phase)
+        // Both panels keep the same legend column, so their frequency axes line up.
+        let lw = legend_width(&top, &mag.series);
+        line_on(&top, &mag, lw)?;
+        line_on(&bottom, &phase, lw)
     })
+}
+
+/// Phase in degrees within ±180°, with a break (NaN point) where it wraps, so no vertical
+/// stroke joins +180° to −180°.
+fn wrapped_phase(f: &[f64], y: &[tirevib::numerics::C64]) -> Vec<(f64, f64)> {
+    let mut out = Vec::with_capacity(f.len() + 8);
+    let mut last: Option<f64> = None;
+    for (&f, y) in f.iter().zip(y) {
+        let ph = y.arg().to_degrees();
+        if let Some(l) = last {
+            if (ph - l).abs() > 180.0 {
+                out.push((f64::NAN, f64::NAN));
+            }
+        }
+        out.push((f, ph));
+        last = Some(ph);
+    }
+    out
 }
 
 /// Polar deformed-ring views, one panel per entry, as SVG. Each panel has equal axes.
@@ -616,9 +859,17 @@ pub fn colour_map_png(m: &ColourMap, size: (u32, u32)) -> Result<Vec<u8>, Error>
                 })
             }))
             .map_err(|x| e(x.to_string()))?;
+        // Rows centred on integers one apart (circumferential orders): integer ticks only.
+        let int_y =
+            m.ny > 1 && ((y1 - y0) / m.ny as f64 - 1.0).abs() < 1e-9 && (y0 + 0.5 - (y0 + 0.5).round()).abs() < 1e-9;
+        let span = ((y1 - y0).abs().floor() as usize).clamp(2, 10);
+        let fy = |v: &f64| if int_y { integer_tick(*v) } else { tick_label(*v) };
         chart
             .configure_mesh()
             .disable_mesh()
+            .y_labels(if int_y { span } else { 10 })
+            .x_label_formatter(&|v| tick_label(*v))
+            .y_label_formatter(&fy)
             .x_desc(&m.x_label)
             .y_desc(&m.y_label)
             .label_style((FONT, 13))
@@ -630,7 +881,7 @@ pub fn colour_map_png(m: &ColourMap, size: (u32, u32)) -> Result<Vec<u8>, Error>
             &mut chart,
             &m.overlays,
             ranges,
-            SeriesLabelPosition::UpperLeft,
+            Some(SeriesLabelPosition::UpperLeft),
             &m.title,
         )?;
         // Colour bar.
@@ -654,6 +905,7 @@ pub fn colour_map_png(m: &ColourMap, size: (u32, u32)) -> Result<Vec<u8>, Error>
         cb.configure_mesh()
             .disable_mesh()
             .disable_x_axis()
+            .y_label_formatter(&|v| tick_label(*v))
             .y_desc(&m.z_label)
             .label_style((FONT, 12))
             .axis_desc_style((FONT, 13))
@@ -752,6 +1004,95 @@ mod tests {
         }
         assert!(svg.matches("<polyline").count() >= 3);
         assert!(svg.matches("<circle").count() >= 50);
+    }
+
+    #[test]
+    fn tick_labels_are_short_and_integer_axes_get_integer_ticks() {
+        assert_eq!(tick_label(2.0), "2");
+        assert_eq!(tick_label(200.0), "200");
+        assert_eq!(tick_label(-40.0), "-40");
+        assert_eq!(tick_label(0.5), "0.5");
+        assert_eq!(tick_label(0.30000000000000004), "0.3");
+        assert_eq!(tick_label(-1e-17), "0");
+        assert_eq!(tick_label(1.5e-5), "1.5e-5");
+        assert_eq!(integer_tick(0.5), "");
+        assert_eq!(integer_tick(3.0000000001), "3");
+        assert!(integer_valued([1.0, 2.0, f64::NAN, 8.0].into_iter()));
+        assert!(!integer_valued([1.0, 1.5].into_iter()) && !integer_valued([3.0, 3.0].into_iter()));
+        // A plot over n = 1…8: every numeric tick label is an integer, none ends in ".0".
+        let p = LinePlot {
+            title: "t".into(),
+            x_label: "circumferential order n".into(),
+            y_label: "f [Hz]".into(),
+            series: vec![Series::line(
+                "f",
+                (1..=8).map(|n| (n as f64, 10.0 * n as f64 + 0.25)).collect(),
+                0,
+            )],
+            x_range: None,
+            y_range: None,
+            legend: Corner::UpperLeft,
+        };
+        let texts = svg_texts(&line_svg(&p, (640, 400)).unwrap());
+        let numbers: Vec<&String> = texts.iter().filter(|t| t.parse::<f64>().is_ok()).collect();
+        assert!(numbers.len() >= 8, "{texts:?}");
+        assert!(numbers.iter().all(|t| !t.ends_with(".0")), "{numbers:?}");
+        for n in 1..=8 {
+            assert!(texts.contains(&n.to_string()), "tick {n} in {texts:?}");
+        }
+    }
+
+    #[test]
+    fn clipping_cuts_segments_at_the_border() {
+        // A reference line from the origin through a window that excludes both ends.
+        let c = clip(&[(0.0, 0.0), (10.0, 10.0)], (0.0, 10.0), (4.0, 6.0));
+        let r = runs(&c);
+        assert_eq!(r.len(), 1);
+        assert!(
+            (r[0][0].0 - 4.0).abs() < 1e-12 && (r[0][0].1 - 4.0).abs() < 1e-12,
+            "{c:?}"
+        );
+        assert!(
+            (r[0][1].0 - 6.0).abs() < 1e-12 && (r[0][1].1 - 6.0).abs() < 1e-12,
+            "{c:?}"
+        );
+        // Leaving and re-entering gives two runs; points outside alone are dropped.
+        let c = clip(&[(0.0, 0.0), (1.0, 5.0), (2.0, 0.0)], (0.0, 2.0), (0.0, 1.0));
+        assert_eq!(runs(&c).len(), 2, "{c:?}");
+        assert!(runs(&clip(&[(5.0, 5.0)], (0.0, 1.0), (0.0, 1.0))).is_empty());
+    }
+
+    #[test]
+    fn legends_sit_right_of_the_plotting_area() {
+        let p = LinePlot {
+            title: "t".into(),
+            x_label: "x".into(),
+            y_label: "y".into(),
+            series: vec![Series::line("a long legend label", sine(1.0), 0)],
+            x_range: None,
+            y_range: None,
+            legend: Corner::UpperRight,
+        };
+        let svg = line_svg(&p, (640, 400)).unwrap();
+        // The label's x position is right of every point of the data polyline.
+        let at = svg.find("a long legend label").unwrap();
+        let tag = &svg[svg[..at].rfind("<text").unwrap()..at];
+        let x: f64 = tag
+            .split("x=\"")
+            .nth(1)
+            .unwrap()
+            .split('"')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap();
+        let line = svg.split("<polyline").nth(1).unwrap();
+        let pts = line.split("points=\"").nth(1).unwrap().split('"').next().unwrap();
+        let max_x = pts
+            .split_whitespace()
+            .filter_map(|p| p.split(',').next()?.parse::<f64>().ok())
+            .fold(0.0f64, f64::max);
+        assert!(x > max_x, "legend at x = {x}, data up to {max_x}");
     }
 
     #[test]

@@ -352,16 +352,24 @@ fn wavenumber_map(model: &BeltModel, b: &BeltParams, ctx: &mut Ctx) -> crate::Re
             )
         })
         .collect();
+    // Shown: the orders up to 3 above the first n whose flat-plate bending frequency, Eq (75),
+    // lies above the top of the sweep (above it no branch propagates: no ridges, only a smooth
+    // stiffness-controlled field). The CSV/JSON keep all n = 0…NMAX.
+    let n_show = branch
+        .iter()
+        .position(|&(fb, _)| fb > FMAX)
+        .map_or(NMAX as usize, |k| (k + 3).min(NMAX as usize));
+    let shown = f.len() * (n_show + 1);
     let map = ColourMap {
         title: "Frequency–wavenumber map: log10 |iω ŵ(n, 0, ω)| (radial point force at l = 0)".into(),
         x_label: "frequency [Hz]".into(),
         y_label: "circumferential order n".into(),
         z_label: "log10 |Y| [m/(N s)]".into(),
         x_range: (f[0] - 0.5 * df, FMAX + 0.5 * df),
-        y_range: (-0.5, f64::from(NMAX) + 0.5),
+        y_range: (-0.5, n_show as f64 + 0.5),
         nx: f.len(),
-        ny: ns.len(),
-        values: values.clone(),
+        ny: n_show + 1,
+        values: values[..shown].to_vec(),
         z_range: None,
         overlays: vec![Series {
             label: Some("flat-plate bending branch, Eq (75)".into()),
@@ -384,9 +392,12 @@ fn wavenumber_map(model: &BeltModel, b: &BeltParams, ctx: &mut Ctx) -> crate::Re
         ctx,
         "belt_wavenumber_map",
         &png,
-        "Frequency–wavenumber map of the radial point mobility at the belt centre (like Fig. 7 of the paper): \
+        &format!(
+            "Frequency–wavenumber map of the radial point mobility at the belt centre (like Fig. 7 of the paper): \
          bright ridges are the dispersion branches of the belt on its sidewalls; dashed: the flat-plate bending \
-         branch of Eq (75).",
+         branch of Eq (75). Shown up to n = {n_show}, three orders above the bending branch at {FMAX} Hz (no \
+         branch propagates above it); the CSV and JSON hold n = 0…{NMAX}."
+        ),
         data,
     )
 }

@@ -303,18 +303,6 @@ fn campbell(p: &RingParams, speeds: &[f64], ctx: &mut Ctx) -> crate::Result<Vec<
         fix.push(Series::line(format!("n = {s} backward"), bwd.1, k).dashed(Dash::Dashed));
     }
     let om_max = speeds.last().copied().unwrap_or(1.0);
-    let f_top = rot
-        .iter()
-        .flat_map(|s| s.points.iter().map(|q| q.1))
-        .filter(|v| v.is_finite())
-        .fold(0.0f64, f64::max)
-        * 1.05;
-    let f_top_fixed = fix
-        .iter()
-        .flat_map(|s| s.points.iter().map(|q| q.1))
-        .filter(|v| v.is_finite())
-        .fold(0.0f64, f64::max)
-        * 1.05;
     for (k, s) in CAMPBELL_N.enumerate() {
         rot.push(Series {
             label: (k == 0).then(|| format!("ω = nΩ, n = {}…{}", CAMPBELL_N.start(), CAMPBELL_N.end())),
@@ -336,7 +324,7 @@ fn campbell(p: &RingParams, speeds: &[f64], ctx: &mut Ctx) -> crate::Result<Vec<
         y_label: "frequency on the tyre |p|/2π [Hz]".into(),
         series: rot,
         x_range: Some((0.0, om_max)),
-        y_range: Some((0.0, f_top)),
+        y_range: None,
         legend: Corner::LowerRight,
     };
     let fixed = LinePlot {
@@ -345,7 +333,7 @@ fn campbell(p: &RingParams, speeds: &[f64], ctx: &mut Ctx) -> crate::Result<Vec<
         y_label: "frequency in space |p − nΩ|/2π [Hz]".into(),
         series: fix,
         x_range: Some((0.0, om_max)),
-        y_range: Some((0.0, f_top_fixed)),
+        y_range: None,
         legend: Corner::UpperLeft,
     };
     Ok(vec![

@@ -276,7 +276,7 @@ fn zeros_figure(p: &RollingParams, sp: Option<special::SpecialPoint>, ctx: &mut 
         y_label: "frequency [Hz]".into(),
         series,
         x_range: Some((0.0, SPEED_MAX)),
-        y_range: Some((0.0, F_MAX_HZ)),
+        y_range: None,
         legend: Corner::UpperLeft,
     };
     let data = ctx.data("rolling_discriminant_zeros", "zeros", &pts, None)?;

@@ -153,56 +153,71 @@ fn campbell_figure(p: &ShellParams, ctx: &mut Ctx) -> crate::Result<Block> {
     let ns: Vec<u32> = (1..=5).collect();
     let speeds: Vec<f64> = (0..=20).map(|k| 10.0 * k as f64).collect();
     let pts = shell::campbell(p, &ns, &speeds, F_MAX_HZ)?;
-    let mut branches: Vec<usize> = pts.iter().map(|q| q.branch).collect();
-    branches.sort_unstable();
-    branches.dedup();
-    let mut labelled: Vec<(u32, Direction)> = Vec::new();
-    let mut series = Vec::new();
-    for b in branches {
-        let bp: Vec<&shell::CampbellPoint> = pts.iter().filter(|q| q.branch == b).collect();
-        let (n, dir) = (bp[0].n, bp.last().map(|q| q.direction).unwrap_or(Direction::Standing));
-        let label = (!labelled.contains(&(n, dir))).then(|| {
-            labelled.push((n, dir));
-            format!("n = {n} {}", json_name(&dir))
-        });
-        series.push(Series {
-            label,
-            points: bp.iter().map(|q| (q.speed_rad_s, q.f_hz)).collect(),
-            hue: Hue::Palette(n as usize),
-            dash: if dir == Direction::Backward {
-                Dash::Dashed
-            } else {
-                Dash::Solid
-            },
-            markers: false,
-        });
-    }
     let om = speeds.last().copied().unwrap_or(1.0);
-    for (k, &n) in ns.iter().enumerate() {
-        series.push(Series {
-            label: (k == 0).then(|| "ω = nΩ, n = 1…5".to_string()),
-            points: vec![(0.0, 0.0), (om, n as f64 * om / TAU)],
-            hue: Hue::Grey,
-            dash: Dash::Dotted,
-            markers: false,
+    // One panel per axial family (the branch's m at rest), so that each shows at most five
+    // colours (n = 1…5), each with its forward (solid) and backward (dashed) branch.
+    let mut families: Vec<i32> = pts.iter().map(|q| q.branch_m).collect();
+    families.sort_unstable();
+    families.dedup();
+    let mut panels = Vec::new();
+    for &fam in &families {
+        let mut branches: Vec<usize> = pts.iter().filter(|q| q.branch_m == fam).map(|q| q.branch).collect();
+        branches.sort_unstable();
+        branches.dedup();
+        let mut labelled: Vec<(u32, Direction)> = Vec::new();
+        let mut series = Vec::new();
+        for b in branches {
+            let bp: Vec<&shell::CampbellPoint> = pts.iter().filter(|q| q.branch == b).collect();
+            let (n, dir) = (bp[0].n, bp.last().map(|q| q.direction).unwrap_or(Direction::Standing));
+            let label = (!labelled.contains(&(n, dir))).then(|| {
+                labelled.push((n, dir));
+                format!("n = {n} {}", json_name(&dir))
+            });
+            series.push(Series {
+                label,
+                points: bp.iter().map(|q| (q.speed_rad_s, q.f_hz)).collect(),
+                hue: Hue::Palette(n as usize - 1),
+                dash: if dir == Direction::Backward {
+                    Dash::Dashed
+                } else {
+                    Dash::Solid
+                },
+                markers: false,
+            });
+        }
+        for (k, &n) in ns.iter().enumerate() {
+            series.push(Series {
+                label: (k == 0).then(|| "ω = nΩ, n = 1…5".to_string()),
+                points: vec![(0.0, 0.0), (om, n as f64 * om / TAU)],
+                hue: Hue::Grey,
+                dash: Dash::Dotted,
+                markers: false,
+            });
+        }
+        panels.push(LinePlot {
+            title: format!("axial family m = {fam}"),
+            x_label: "speed Ω [rad/s]".into(),
+            y_label: "frequency |ω|/2π [Hz]".into(),
+            series,
+            x_range: Some((0.0, om)),
+            y_range: None,
+            legend: Corner::UpperRight,
         });
     }
-    let plot = LinePlot {
-        title: "Campbell diagram of the shell (rotating frame, tracked by MAC)".into(),
-        x_label: "speed Ω [rad/s]".into(),
-        y_label: "frequency |ω|/2π [Hz]".into(),
-        series,
-        x_range: Some((0.0, om)),
-        y_range: Some((0.0, F_MAX_HZ)),
-        legend: Corner::UpperRight,
-    };
+    let cols = if panels.len() > 1 { 2 } else { 1 };
+    let rows = panels.len().div_ceil(cols).max(1);
+    let size = (if cols == 2 { 1240 } else { LINE.0 }, 380 * rows as u32);
     let data = ctx.data("shell_campbell", "campbell", &pts, None)?;
     svg_figure(
         ctx,
         "shell_campbell",
-        &plot::line_svg(&plot, LINE)?,
-        "Natural frequencies of the shell versus speed for n = 1…5, each branch tracked through crossings and \
-         veering by mode-shape correlation (MAC); solid = forward, dashed = backward; dotted: ω = nΩ.",
+        &plot::panels_svg(&panels, rows, cols, size, "shell Campbell diagram")?,
+        &format!(
+            "Campbell diagram of the shell (rotating frame): natural frequencies versus speed for n = 1…5 below \
+             {F_MAX_HZ} Hz, one panel per axial family m (the branch's m at rest), each branch tracked through \
+             crossings and veering by mode-shape correlation (MAC); solid = forward, dashed = backward; dotted: \
+             the engine-order lines ω = nΩ where they cross the panel's range."
+        ),
         data,
     )
 }
