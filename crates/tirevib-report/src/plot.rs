@@ -428,9 +428,9 @@ fn draw_legend<DB: DrawingBackend>(
     let row = (LEGEND_FONT as i32 + 6).min(((h as i32 - 60) / labelled.len().max(1) as i32).max(10));
     let style = TextStyle::from((FONT, LEGEND_FONT).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
     let top = if lower {
-        (h as i32 - 56 - row * labelled.len() as i32).max(44)
+        (h as i32 - 56 - row * labelled.len() as i32).max(16)
     } else {
-        44
+        16
     };
     for (k, s) in labelled.iter().enumerate() {
         let y = top + row * k as i32;
@@ -462,6 +462,9 @@ fn line_on<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &LinePlot, lege
         .unwrap_or_else(|| data_range(data.iter().flat_map(|s| s.points.iter().map(|q| q.1))));
     let int_x = integer_valued(data.iter().flat_map(|s| s.points.iter().map(|q| q.0)));
     let int_y = integer_valued(data.iter().flat_map(|s| s.points.iter().map(|q| q.1)));
+    // The title is centred over the whole figure width (legend column included), so a long
+    // title is not cut at the left edge when the legend column narrows the plot.
+    let area = &area.titled(&p.title, (FONT, 18)).map_err(|x| e(x.to_string()))?;
     let (w, _) = area.dim_in_pixel();
     let (plot_area, legend_area) = if legend_w > 0 {
         let (a, b) = area.split_horizontally(w.saturating_sub(legend_w));
@@ -470,8 +473,8 @@ fn line_on<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &LinePlot, lege
         (area.clone(), None)
     };
     let mut chart = ChartBuilder::on(&plot_area)
-        .caption(&p.title, (FONT, 18))
         .margin(12)
+        .margin_top(8)
         .margin_right(if legend_w > 0 { 8 } else { 24 })
         .x_label_area_size(44)
         .y_label_area_size(64)
