@@ -6,7 +6,7 @@ use super::common::{
 use crate::common::{emit, emit_rows};
 use clap::{Args, Subcommand};
 use tirevib::output::{render_rows, Format};
-use tirevib::shell::{self, Direction, Kind, ModeShape, Parity, ShellError, ShellMode, ShellParams};
+use tirevib::shell::{self, Direction, Kind, ModeShape, Parity, ShellError, ShellMode, ShellParams, Theory};
 use tirevib::tyre::InputError;
 
 /// Default preset of the shell commands.
@@ -41,6 +41,11 @@ pub struct ModesArgs {
     /// above 1e-5.
     #[arg(long)]
     pub verify: bool,
+    /// Shell theory: `paper` (the paper's Love-type twist) or `sanders` (Sanders–Koiter twist,
+    /// beyond the paper; rigid-body motions carry no strain energy). Overrides the tyre file's
+    /// `[shell] theory` (default paper).
+    #[arg(long, value_parser = choice::<Theory>())]
+    pub theory: Option<Theory>,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -79,6 +84,11 @@ pub struct ShapeArgs {
     /// Time t [s] for --field.
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub time: f64,
+    /// Shell theory: `paper` (the paper's Love-type twist) or `sanders` (Sanders–Koiter twist,
+    /// beyond the paper; rigid-body motions carry no strain energy). Overrides the tyre file's
+    /// `[shell] theory` (default paper).
+    #[arg(long, value_parser = choice::<Theory>())]
+    pub theory: Option<Theory>,
     /// Output format (default CSV).
     #[arg(long, value_parser = choice::<Format>(), default_value_t = Format::Csv)]
     pub format: Format,
@@ -100,8 +110,28 @@ pub struct CampbellArgs {
     /// Highest rotating-frame frequency [Hz].
     #[arg(long, default_value_t = 1500.0)]
     pub fmax: f64,
+    /// Shell theory: `paper` (the paper's Love-type twist) or `sanders` (Sanders–Koiter twist,
+    /// beyond the paper; rigid-body motions carry no strain energy). Overrides the tyre file's
+    /// `[shell] theory` (default paper).
+    #[arg(long, value_parser = choice::<Theory>())]
+    pub theory: Option<Theory>,
     #[command(flatten)]
     pub output: OutputArgs,
+}
+
+/// The shell section of the tyre, with `--theory` overriding the file's `[shell] theory`.
+fn shell_params(tyre: &tirevib::tyre::Tyre, theory: Option<Theory>) -> Result<ShellParams, InputError> {
+    let p = *tyre.shell()?;
+    Ok(theory.map_or(p, |t| p.with_theory(t)))
+}
+
+/// JSON extras with `theory: "sanders"` added when that theory is used (the paper's form keeps
+/// its output unchanged).
+fn with_theory_flag(p: &ShellParams, mut extra: serde_json::Value) -> serde_json::Value {
+    if p.theory == Theory::Sanders {
+        extra["theory"] = serde_json::Value::String("sanders".into());
+    }
+    extra
 }
 
 fn wave_numbers(text: &str) -> Result<Vec<u32>, InputError> {
@@ -176,7 +206,7 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
     match cmd {
         ShellCommand::Modes(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
-            let params = tyre.shell()?;
+            let params = &shell_params(&tyre, a.theory)?;
             let ns = wave_numbers(&a.n)?;
             let speeds = parse_f64_list("--speeds", &a.speeds)?;
             check_each("--speeds", &speeds, -1e4, 1e4, "rad/s")?;
@@ -224,6 +254,7 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
                 "edge_conditions": params.edge_conditions,
                 "fmax_hz": a.fmax,
             }?;
+            extra = with_theory_flag(params, extra);
             if a.verify {
                 extra["verify"] = serde_json::Value::Array(checks);
             }
@@ -243,7 +274,7 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
         }
         ShellCommand::Shape(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
-            let params = tyre.shell()?;
+            let params = &shell_params(&tyre, a.theory)?;
             if a.n > shell::MAX_N {
                 return Err(InputError::bad_option(
                     "--n",
@@ -276,7 +307,7 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
             )?;
             let mode = find_mode(params, a)?;
             let shape = ModeShape::new(params, mode.n, mode.parity, a.speed, mode.omega_rad_s)?;
-            let extra = tirevib::json_object! { "tyre": tyre.name, "mode": mode }?;
+            let extra = with_theory_flag(params, tirevib::json_object! { "tyre": tyre.name, "mode": mode }?);
             let text = if a.field {
                 render_rows(
                     &shape.field(a.points, a.phi_points, a.time, a.speed),
@@ -291,7 +322,7 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
         }
         ShellCommand::Campbell(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
-            let params = tyre.shell()?;
+            let params = &shell_params(&tyre, a.theory)?;
             let ns = wave_numbers(&a.n)?;
             let speeds = parse_range("--speed-range", &a.speed_range)?;
             check_each("--speed-range", &speeds, -1e4, 1e4, "rad/s")?;
@@ -299,7 +330,10 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
             check_scan_work(params, &ns, &speeds, a.fmax)?;
             note_non_self_adjoint(params);
             let pts = shell::campbell(params, &ns, &speeds, a.fmax)?;
-            let extra = tirevib::json_object! { "tyre": tyre.name, "edge_conditions": params.edge_conditions }?;
+            let extra = with_theory_flag(
+                params,
+                tirevib::json_object! { "tyre": tyre.name, "edge_conditions": params.edge_conditions }?,
+            );
             emit_rows(
                 &pts,
                 "branches",

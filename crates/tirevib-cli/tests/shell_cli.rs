@@ -292,3 +292,75 @@ fn negative_speeds_may_follow_the_option_as_a_separate_argument() {
     ]);
     assert!(v["branches"].as_array().is_some_and(|b| !b.is_empty()), "{v}");
 }
+
+#[test]
+fn theory_sanders_from_the_option_and_the_tyre_file() {
+    // --theory sanders: the n = 1 tilt is rigid (0 Hz) and the n = 2 Love mode drops from the
+    // paper's 20.660 Hz to 19.110 Hz; JSON says which theory was used.
+    let low = |v: &serde_json::Value| -> Vec<(u64, i64, String, f64)> {
+        v["modes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|m| {
+                (
+                    m["n"].as_u64().unwrap(),
+                    m["m"].as_i64().unwrap(),
+                    m["kind"].as_str().unwrap().to_string(),
+                    m["f_hz"].as_f64().unwrap(),
+                )
+            })
+            .collect()
+    };
+    let args = ["shell", "modes", "--n", "1,2", "--fmax", "25"];
+    let paper = json(&args);
+    assert!(paper.get("theory").is_none());
+    let p = low(&paper);
+    assert!(
+        p.iter()
+            .any(|(n, m, k, f)| *n == 1 && *m == 0 && k != "rigid" && (f - 2.326).abs() < 1e-3),
+        "{p:?}"
+    );
+    assert!(
+        p.iter()
+            .any(|(n, m, _, f)| *n == 2 && *m == 0 && (f - 20.660).abs() < 1e-3),
+        "{p:?}"
+    );
+    let sanders = json(&[&args[..], &["--theory", "sanders"]].concat());
+    assert_eq!(sanders["theory"], "sanders");
+    let s = low(&sanders);
+    assert!(
+        s.iter()
+            .filter(|m| m.0 == 1)
+            .all(|(_, _, k, f)| k == "rigid" && *f == 0.0),
+        "{s:?}"
+    );
+    assert!(
+        s.iter()
+            .any(|(n, m, _, f)| *n == 2 && *m == 0 && (f - 19.110).abs() < 1e-3),
+        "{s:?}"
+    );
+    // The same from the tyre file; --theory paper overrides the file.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("t.toml");
+    let file = path.to_str().unwrap();
+    let toml = tirevib::tyre::preset("shell-example").unwrap().toml;
+    let with = toml.replace(
+        "edge_conditions = \"paper\"",
+        "edge_conditions = \"paper\"\ntheory = \"sanders\"",
+    );
+    std::fs::write(&path, &with).unwrap();
+    assert_eq!(low(&json(&[&args[..], &["--tire", file]].concat())), s);
+    let back = json(&[&args[..], &["--tire", file, "--theory", "paper"]].concat());
+    assert!(back.get("theory").is_none());
+    assert_eq!(low(&back), p);
+    let shape = json(&[
+        "shell", "shape", "--tire", file, "--n", "2", "--m", "0", "--points", "5",
+    ]);
+    assert_eq!(shape["theory"], "sanders");
+    assert!((shape["mode"]["f_hz"].as_f64().unwrap() - 19.110).abs() < 1e-3);
+    // Bad values name the key or the option.
+    std::fs::write(&path, with.replace("\"sanders\"", "\"flugge\"")).unwrap();
+    fails_with(&["shell", "modes", "--tire", file], "theory");
+    fails_with(&["shell", "modes", "--theory", "flugge"], "--theory");
+}

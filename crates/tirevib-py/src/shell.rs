@@ -8,7 +8,9 @@ use crate::{py_err, table, table_nodefault};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use tirevib::input::InputError;
-use tirevib::shell::{self, Direction, EdgeConditions, Kind, ModeShape, Parity, ShellError, ShellMode, ShellParams};
+use tirevib::shell::{
+    self, Direction, EdgeConditions, Kind, ModeShape, Parity, ShellError, ShellMode, ShellParams, Theory,
+};
 
 /// The spectrum at one speed and its verification (with `verify=True`).
 type SpeedModes = (Vec<ShellMode>, Option<shell::Verification>);
@@ -26,13 +28,24 @@ pub(crate) fn warn(py: Python<'_>, text: &str) -> PyResult<()> {
 }
 
 impl Shell {
-    /// The shell parameters, with `edge_conditions` overriding the tyre file's.
-    fn params(&self, edge_conditions: Option<&str>) -> PyResult<ShellParams> {
+    /// The shell parameters, with `edge_conditions` and `theory` overriding the tyre file's.
+    fn params(&self, edge_conditions: Option<&str>, theory: Option<&str>) -> PyResult<ShellParams> {
         let mut p = *self.tyre.tyre.shell().map_err(py_err)?;
         if let Some(e) = edge_conditions {
             p.edge_conditions = choice::<EdgeConditions>("edge_conditions", e)?;
         }
+        if let Some(t) = theory {
+            p.theory = choice::<Theory>("theory", t)?;
+        }
         Ok(p)
+    }
+
+    /// `theory: "sanders"` in the metadata when that theory is used (as the CLI's JSON).
+    fn theory_flag(p: &ShellParams, mut meta: serde_json::Value) -> serde_json::Value {
+        if p.theory == Theory::Sanders {
+            meta["theory"] = serde_json::Value::String("sanders".into());
+        }
+        meta
     }
 
     /// The printed edge conditions with N_x,i ≠ 0 are not self-adjoint (the CLI's note).
@@ -70,11 +83,12 @@ impl Shell {
     /// parity, forward and backward, below `fmax_hz` (rotating frame).
     ///
     /// `speed_rad_s` (one speed or a list; `speeds_rad_s` is the same) in rad/s;
-    /// `edge_conditions` ("paper" or "natural") overrides the tyre file's; `verify=True`
+    /// `edge_conditions` ("paper" or "natural") and `theory` ("paper" or "sanders", the CLI's
+    /// `--theory`) override the tyre file's; `verify=True`
     /// cross-checks with the Rayleigh–Ritz solver as `--verify` (`meta["verify"]`).
     /// Returns a `Table` ("modes") with columns `n, m, parity, speed_rad_s, direction, f_hz,
     /// f_fixed_hz, omega_rad_s, root_type, kind, bending_share, w_share`.
-    #[pyo3(signature = (speed_rad_s = None, n = None, fmax_hz = 1500.0, edge_conditions = None, verify = false, speeds_rad_s = None))]
+    #[pyo3(signature = (speed_rad_s = None, n = None, fmax_hz = 1500.0, edge_conditions = None, verify = false, speeds_rad_s = None, theory = None))]
     #[allow(clippy::too_many_arguments)]
     fn modes<'py>(
         &self,
@@ -85,8 +99,9 @@ impl Shell {
         edge_conditions: Option<&str>,
         verify: bool,
         speeds_rad_s: Option<&Bound<'py, PyAny>>,
+        theory: Option<&str>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let p = self.params(edge_conditions)?;
+        let p = self.params(edge_conditions, theory)?;
         let ns = shell_ns(n)?;
         let speeds = match (speed_rad_s, speeds_rad_s) {
             (Some(_), Some(_)) => {
@@ -162,6 +177,7 @@ impl Shell {
             "fmax_hz": fmax_hz,
         }
         .map_err(py_err)?;
+        meta = Shell::theory_flag(&p, meta);
         if verify {
             meta["verify"] = serde_json::Value::Array(checks);
         }
@@ -172,7 +188,7 @@ impl Shell {
     /// in the spectrum at `speed_rad_s` below `fmax_hz`, sampled as U, V, W(x) of Eqs (12)–(14)
     /// on `points` axial points (columns `x_m, u, v, w`), or with `field=True` the field
     /// u, v, w(x, φ, t) on `points` × `phi_points` at time `time_s`. `meta["mode"]` is the mode.
-    #[pyo3(signature = (n = 9, m = 0, speed_rad_s = 0.0, direction = None, in_plane = false, fmax_hz = 3000.0, points = 101, field = false, phi_points = 73, time_s = 0.0, edge_conditions = None))]
+    #[pyo3(signature = (n = 9, m = 0, speed_rad_s = 0.0, direction = None, in_plane = false, fmax_hz = 3000.0, points = 101, field = false, phi_points = 73, time_s = 0.0, edge_conditions = None, theory = None))]
     #[allow(clippy::too_many_arguments)]
     fn shape<'py>(
         &self,
@@ -188,8 +204,9 @@ impl Shell {
         phi_points: usize,
         time_s: f64,
         edge_conditions: Option<&str>,
+        theory: Option<&str>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let p = self.params(edge_conditions)?;
+        let p = self.params(edge_conditions, theory)?;
         if n > shell::MAX_N {
             return Err(py_err(InputError::bad_option(
                 "n",
@@ -215,7 +232,10 @@ impl Shell {
                 Ok((mode, rows))
             })
             .map_err(py_err)?;
-        let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name, "mode": mode }.map_err(py_err)?;
+        let meta = Shell::theory_flag(
+            &p,
+            tirevib::json_object! { "tyre": self.tyre.tyre.name, "mode": mode }.map_err(py_err)?,
+        );
         match rows {
             Samples::Axial(s) => table_nodefault(py, "shape", &s, Some(meta)),
             Samples::Field(f) => table_nodefault(py, "field", &f, Some(meta)),
@@ -227,7 +247,7 @@ impl Shell {
     /// (0, 200, 41)), each branch tracked by the MAC of its mode shapes between successive
     /// speeds. Returns a `Table` ("branches") with columns `branch, n, m, branch_m, parity,
     /// direction, kind, speed_rad_s, f_hz, f_fixed_hz, omega_rad_s, root_type, mac`.
-    #[pyo3(signature = (speeds_rad_s = None, n = None, fmax_hz = 1500.0, speed_range = None, edge_conditions = None))]
+    #[pyo3(signature = (speeds_rad_s = None, n = None, fmax_hz = 1500.0, speed_range = None, edge_conditions = None, theory = None))]
     fn campbell<'py>(
         &self,
         py: Python<'py>,
@@ -236,8 +256,9 @@ impl Shell {
         fmax_hz: f64,
         speed_range: Option<&Bound<'py, PyTuple>>,
         edge_conditions: Option<&str>,
+        theory: Option<&str>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let p = self.params(edge_conditions)?;
+        let p = self.params(edge_conditions, theory)?;
         let ns = shell_ns(n)?;
         let speeds = speeds_or_range(speeds_rad_s, speed_range, "0:200:41")?;
         check_each(
@@ -254,8 +275,11 @@ impl Shell {
         check_fmax(fmax_hz)?;
         Shell::note_non_self_adjoint(py, &p)?;
         let pts = background(py, move || shell::campbell(&p, &ns, &speeds, fmax_hz))?.map_err(py_err)?;
-        let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name, "edge_conditions": p.edge_conditions }
-            .map_err(py_err)?;
+        let meta = Shell::theory_flag(
+            &p,
+            tirevib::json_object! { "tyre": self.tyre.tyre.name, "edge_conditions": p.edge_conditions }
+                .map_err(py_err)?,
+        );
         table(py, "branches", &pts, Some(meta))
     }
 

@@ -56,6 +56,13 @@ def test_shell(preset):
     py = t.shell.modes(speed_rad_s=[0.0, 100.0], n=range(0, 17), fmax_hz=1500.0).to_json()
     assert_same(py, cli_json("shell", "modes", "--preset", preset, "--speeds", "0,100", "--n", "0..16",
                              "--fmax", "1500"))
+    py = t.shell.modes(speed_rad_s=[0.0, 100.0], n=range(0, 6), fmax_hz=600.0, theory="sanders").to_json()
+    assert py["theory"] == "sanders"
+    assert_same(py, cli_json("shell", "modes", "--preset", preset, "--speeds", "0,100", "--n", "0..5",
+                             "--fmax", "600", "--theory", "sanders"))
+    assert_same(t.shell.shape(n=2, m=0, points=21, theory="sanders").to_json(),
+                cli_json("shell", "shape", "--preset", preset, "--n", "2", "--m", "0", "--points", "21",
+                         "--theory", "sanders"))
     py = t.shell.modes(speed_rad_s=50.0, n=range(0, 5), fmax_hz=900.0, verify=True).to_json()
     assert_same(py, cli_json("shell", "modes", "--preset", preset, "--speeds", "50", "--n", "0..4",
                              "--fmax", "900", "--verify"))

@@ -134,6 +134,7 @@ fn shell_ring_limit_agrees_with_the_ring_with_spin_tension() {
         pressure: 0.0,
         axial_tension: 0.0,
         edge_conditions: EdgeConditions::Paper,
+        theory: Default::default(),
     };
     let om = 100.0;
     let modes = shell::spectrum(&shell_p, &[2, 3, 4, 5, 6, 7, 8], om, 400.0).unwrap();

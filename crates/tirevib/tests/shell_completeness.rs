@@ -106,6 +106,41 @@ fn tyre_like_shell_same_modes_as_ritz_both_edge_forms() {
     }
 }
 
+/// The Sanders–Koiter theory (`theory = "sanders"`) in both solvers: the exact characteristic
+/// function (its own matrix and edge resultants) and the Ritz energy (its own twist) must give
+/// the same modes to round-off, as the paper form does; with every term present (foundation,
+/// pressure, axial pre-tension, rotation) in both edge forms.
+#[test]
+fn sanders_theory_same_modes_as_ritz() {
+    use tirevib::shell::Theory;
+    let p = example().with_theory(Theory::Sanders);
+    let (mut total, mut worst) = (0, 0.0f64);
+    for speed in [0.0, 100.0, 200.0] {
+        for n in 0..=16 {
+            let (c, _, w) = compare(&p, n, speed, 1500.0);
+            total += c;
+            worst = worst.max(w);
+        }
+    }
+    println!("example shell, Sanders: {total} modes compared, worst relative difference {worst:.2e}");
+    assert!(total > 500, "{total}");
+    assert!(worst < 1e-9, "{worst:e}");
+    for edges in [EdgeConditions::Natural, EdgeConditions::Paper] {
+        let p = tyre_like(edges).with_theory(Theory::Sanders);
+        let (mut total, mut worst) = (0, 0.0f64);
+        for speed in [0.0, 150.0] {
+            for n in [0, 1, 2, 5, 9, 14] {
+                let (c, _, w) = compare(&p, n, speed, 400.0);
+                total += c;
+                worst = worst.max(w);
+            }
+        }
+        println!("tyre-like {edges:?}, Sanders: {total} modes compared, worst relative difference {worst:.2e}");
+        assert!(total > 50, "{edges:?}: {total}");
+        assert!(worst < 1e-9, "{edges:?}: {worst:e}");
+    }
+}
+
 /// `verify` recovers a mode the scan did not report: remove one mode from the exact spectrum
 /// (forward, backward, and standing, bending and in-plane) and the Ritz bracket must bring it
 /// back with the same frequency, labels and place in the list.
@@ -181,6 +216,7 @@ fn verify_refines_complex_eigenvalues_of_the_paper_form() {
         pressure: 4362.0,
         axial_tension: 5115.0,
         edge_conditions: EdgeConditions::Paper,
+        theory: Default::default(),
     };
     let speed = 34.2;
     let mut modes = spectrum(&p, &[4], speed, 1500.0).unwrap();
@@ -212,6 +248,7 @@ fn verify_refines_complex_eigenvalues_of_the_paper_form() {
     }
     let natural = ShellParams {
         edge_conditions: EdgeConditions::Natural,
+        theory: Default::default(),
         ..p
     };
     let mut modes = spectrum(&natural, &[4], speed, 1500.0).unwrap();
@@ -241,6 +278,7 @@ fn a_close_pair_just_below_fmax_is_found_by_the_scan() {
         pressure: 169081.70810222,
         axial_tension: 47.07418560378818,
         edge_conditions: EdgeConditions::Natural,
+        theory: Default::default(),
     };
     let speed = 162.83244629700346;
     let mut modes = spectrum(&p, &[1], speed, 1500.0).unwrap();
@@ -275,6 +313,7 @@ fn verify_refines_a_divergence_of_the_paper_form_at_rest() {
         pressure: 32270.52356068023,
         axial_tension: 14348.837894612441,
         edge_conditions: EdgeConditions::Paper,
+        theory: Default::default(),
     };
     let mut modes = spectrum(&p, &[2], 0.0, 1500.0).unwrap();
     let v = verify(&p, &mut modes, &[2], 0.0, 1500.0).unwrap();
@@ -324,6 +363,7 @@ fn random_shells_need_no_recovery() {
             } else {
                 EdgeConditions::Paper
             },
+            theory: Default::default(),
         };
         let speed = if k < 2 { 0.0 } else { 200.0 * rnd() };
         let mut modes = spectrum(&p, &ns, speed, 1500.0).unwrap();

@@ -215,6 +215,7 @@ fn n0_torsion_modes_match_the_closed_form_with_every_term() {
             pressure: 1.0e5,
             axial_tension: 2.0e3,
             edge_conditions: ec,
+            theory: Default::default(),
             ..example()
         };
         let mu = p.poisson_ratio;
@@ -256,6 +257,7 @@ fn natural_edge_conditions_are_self_adjoint_and_paper_ones_are_not() {
         let p = ShellParams {
             axial_tension: 3.0e4,
             edge_conditions: ec,
+            theory: Default::default(),
             ..example()
         };
         let modes = spectrum(&p, &[3], 0.0, 1200.0).unwrap();
@@ -375,6 +377,7 @@ fn arb_shell() -> impl Strategy<Value = (ShellParams, f64)> {
                     } else {
                         EdgeConditions::Paper
                     },
+                    theory: Default::default(),
                 },
                 speed,
             )

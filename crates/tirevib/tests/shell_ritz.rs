@@ -333,6 +333,7 @@ fn close_distinct_eigenvalues_are_not_merged() {
             pressure: p0,
             axial_tension: nx_ratio * e * h,
             edge_conditions: EdgeConditions::Natural,
+            theory: Default::default(),
         };
         let ritz = spectrum(&p, n, 0.0, fmax, &opts()).unwrap();
         let exact = tirevib::shell::spectrum(&p, &[n], 0.0, fmax).unwrap();
@@ -387,6 +388,7 @@ mod invariants {
                 pressure: p0,
                 axial_tension: nx_ratio * e * h,
                 edge_conditions: EdgeConditions::Natural,
+                theory: Default::default(),
             };
             // Up to about twice the shell's membrane ring frequency c/(2πa).
             let fmax = 2.0 * (e / 1200.0).sqrt() / (2.0 * PI * radius);

@@ -69,6 +69,7 @@ class Shell:
         edge_conditions: Optional[Literal["paper", "natural"]] = None,
         verify: bool = False,
         speeds_rad_s: Optional[Numbers] = None,
+        theory: Optional[Literal["paper", "sanders"]] = None,
     ) -> Table: ...
     def shape(
         self,
@@ -83,6 +84,7 @@ class Shell:
         phi_points: int = 73,
         time_s: float = 0.0,
         edge_conditions: Optional[Literal["paper", "natural"]] = None,
+        theory: Optional[Literal["paper", "sanders"]] = None,
     ) -> Table: ...
     def campbell(
         self,
@@ -91,6 +93,7 @@ class Shell:
         fmax_hz: float = 1500.0,
         speed_range: Optional[Tuple[float, float, int]] = None,
         edge_conditions: Optional[Literal["paper", "natural"]] = None,
+        theory: Optional[Literal["paper", "sanders"]] = None,
     ) -> Table: ...
 
 class Belt:

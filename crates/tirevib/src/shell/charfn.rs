@@ -163,6 +163,19 @@ pub fn column_state(alpha: C64, v: &[C64; 3], parity: Parity, xi: f64, half_len:
 pub fn edge_resultants(c: &Coeffs, n: u32, st: &[C64; 8]) -> [C64; 4] {
     let nn = n as f64;
     let mu = c.mu;
+    if c.sanders {
+        // Natural conditions of the Sanders–Koiter energy (see `coeffs`).
+        let b = c.beta;
+        return [
+            st[1] * (1.0 + c.e1) + st[2] * (mu * nn) + st[4] * mu,
+            st[6] - st[4] * (mu * nn * nn) - st[2] * (mu * nn),
+            st[7]
+                - st[5] * ((2.0 - mu) * nn * nn + c.e3)
+                - st[3] * (0.5 * (3.0 - mu) * nn)
+                - st[0] * (0.5 * (1.0 - mu) * nn * nn),
+            st[0] * (nn * (1.0 - 0.75 * b)) - st[3] * (1.0 + 2.25 * b + c.e4) - st[5] * (3.0 * b * nn),
+        ];
+    }
     [
         st[1] * (1.0 + c.e1) + st[2] * (mu * nn) + st[4] * mu,
         st[6] - st[4] * (mu * nn * nn) - st[2] * (mu * nn),

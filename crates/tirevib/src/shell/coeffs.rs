@@ -5,8 +5,27 @@
 //! w = W e^{αξ} cos(nφ+ωt) (Eqs 12–14) the operators (2)–(10), multiplied by a²/K, give the
 //! matrix below; the x-row is negated so that the matrix is symmetric (ERRATA). Negating a row
 //! does not change the null vector, so (U, V, W) keep their physical signs.
+//!
+//! ## Sanders–Koiter twist (`theory = "sanders"`)
+//! The paper's operators are the Euler–Lagrange equations of an energy whose twist term is
+//! β(1−μ)/2 (V′ + 2nW′)² (see [`crate::shell::ritz`]). The Sanders–Koiter twist
+//! 2κ_xφ a = −2w_xφ + (3/2)v_x − u_φ/(2a) gives β(1−μ)/2 (½nU + (3/2)V′ + 2nW′)². For a
+//! quadratic term c(Σ_j a_j f_j^{(k_j)})² the Euler–Lagrange row of field i carries
+//! c a_i a_j (−1)^{k_i} α^{k_i+k_j} on field j (x-row negated here), so with c = β(1−μ)/2 the
+//! Sanders matrix is the paper's plus
+//!
+//! ```text
+//! k11: − c n²/4        k12: − (3/4) c n α      k13: − c n² α
+//! k22: − (5/4) c α²    k23: − c n α²           k33: unchanged
+//! ```
+//!
+//! and the edge resultants (natural conditions of the same energy) become
+//! V_xz: W‴ − (2−μ)n²W′ − ((3−μ)/2) nV′ − ((1−μ)/2) n²U and
+//! T_xφ: n(1 − 3β/4)U − (1 + 9β/4)V′ − 3βnW′ (N_x and M_x unchanged; the n_x terms of the
+//! natural form are the same in both theories). The rigid tilt U = −1, V = −ξ, W = ξ (n = 1)
+//! satisfies all of them at rest.
 
-use super::params::{EdgeConditions, ShellParams};
+use super::params::{EdgeConditions, ShellParams, Theory};
 use crate::numerics::C64;
 
 /// The nondimensional groups of one shell at one speed.
@@ -35,6 +54,8 @@ pub struct Coeffs {
     pub e1: f64,
     pub e3: f64,
     pub e4: f64,
+    /// Sanders–Koiter twist instead of the paper's (module documentation).
+    pub sanders: bool,
 }
 
 impl Coeffs {
@@ -65,6 +86,7 @@ impl Coeffs {
             e1,
             e3,
             e4,
+            sanders: p.theory == Theory::Sanders,
         }
     }
 }
@@ -128,7 +150,7 @@ impl MatrixPoly {
         let (mu, b) = (c.mu, c.beta);
         let np = c.n_phi - c.o * c.o; // a p0 / K: the hoop tension from pressure only
         let re = |x: f64| C64::new(x, 0.0);
-        MatrixPoly {
+        let mut m = MatrixPoly {
             k11: [f.lambda - re(((1.0 - mu) / 2.0 + c.n_phi) * n2), re(1.0 + c.n_x)],
             c12: (1.0 + mu) / 2.0 * nn,
             c13: mu,
@@ -142,7 +164,17 @@ impl MatrixPoly {
                 re(-(2.0 * b * n2 + c.n_x)),
                 re(b),
             ],
+        };
+        if c.sanders {
+            // The Sanders–Koiter twist (module documentation), c = β(1−μ)/2.
+            let ct = 0.5 * b * (1.0 - mu);
+            m.k11[0] -= re(0.25 * ct * n2);
+            m.c12 -= 0.75 * ct * nn;
+            m.c13 -= ct * n2;
+            m.k22[1] -= re(1.25 * ct);
+            m.k23[1] -= re(ct * nn);
         }
+        m
     }
 
     /// Coefficients (ascending powers of s) of det M = A0 + A2 s + … + A8 s⁴ (Eq 16).
@@ -256,6 +288,7 @@ mod tests {
             pressure: 2e5,
             axial_tension: 3e4,
             edge_conditions: EdgeConditions::Natural,
+            theory: Default::default(),
         }
     }
 

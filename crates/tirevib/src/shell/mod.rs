@@ -33,6 +33,13 @@
 //! N_x: (1+n_x)U′ + μW + μnV; M_x unchanged; V_xz: W‴ − ((2−μ)n² + n_x/β)W′ − nV′;
 //! T_xφ: nU − (1 + β + 2n_x/(1−μ))V′ − 2βnW′.
 //!
+//! ## Shell theory
+//! `theory = "paper"` (default): the paper's Love-type operators (2)–(10) and conditions
+//! (26)–(29). `"sanders"` (beyond the paper): the Sanders–Koiter twist, which vanishes for
+//! rigid-body motions (the paper's gives the n = 1 tilt a restoring force); everything else is
+//! the same. The changed matrix entries and edge resultants are derived in [`coeffs`]; see
+//! [`Theory`].
+//!
 //! ## Errata used
 //! Eq (6)'s trailing "v" is the factor (k_φa² + N_φ,i)/a²; Eq (15) is symmetric only after
 //! negating the x-row; the α = 0 spurious point at f = n c_T/(2πa) and the degenerate null
@@ -50,7 +57,7 @@ pub mod verify;
 
 pub use crate::labels::{Direction, Parity};
 pub use campbell::{campbell, CampbellPoint};
-pub use params::{EdgeConditions, ShellParams};
+pub use params::{EdgeConditions, ShellParams, Theory};
 pub use shape::{EnergyShares, FieldPoint, ModeShape, ShapePoint};
 pub use spectrum::{scan_points, spectrum, MAX_SCAN_POINTS};
 pub use verify::{verify, ComplexMode, Recovered, Verification};

@@ -17,6 +17,30 @@ pub enum EdgeConditions {
 
 crate::input::named!(EdgeConditions { "paper" => Paper, "natural" => Natural });
 
+/// Which thin-shell theory measures the bending strains.
+///
+/// Both share the membrane strains, the curvatures κ_x = −w_xx, κ_φ = (v_φ − w_φφ)/a², the
+/// rotation, foundation, pressure and pre-tension terms and the edge forms; they differ only in
+/// the twist. With ′ = a d/dx and u = U cos, v = V sin, w = W cos (Eqs 12–14) the twist
+/// enters the bending energy as β(1−μ)/2 · t² with
+///
+/// * `Paper`: t = V′ + 2nW′ (the paper's Love-type operators (2)–(10) and edge conditions
+///   (26)–(29)); t ≠ 0 for the rigid tilt U = −1, V = −ξ, W = ξ (n = 1), hence the paper's
+///   2.33 Hz "tilt" of the example shell;
+/// * `Sanders`: t = ½nU + (3/2)V′ + 2nW′, the Sanders–Koiter twist
+///   2κ_xφ = (−2w_xφ + (3/2)v_x − u_φ/(2a))/a, which vanishes for every rigid-body motion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Theory {
+    /// The paper's Love-type form (default): reproduces the paper.
+    #[default]
+    Paper,
+    /// Sanders–Koiter twist (beyond the paper): rigid-body motions carry no strain energy.
+    Sanders,
+}
+
+crate::input::named!(Theory { "paper" => Paper, "sanders" => Sanders });
+
 /// Rotating cylindrical shell with free edges on an elastic foundation (Table 2 of the paper
 /// for the example shell).
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
@@ -49,6 +73,9 @@ pub struct ShellParams {
     /// Free-edge conditions: "paper" (default) or "natural".
     #[serde(default)]
     pub edge_conditions: EdgeConditions,
+    /// Shell theory of the bending strains: "paper" (default) or "sanders" (beyond the paper).
+    #[serde(default)]
+    pub theory: Theory,
 }
 
 impl ShellParams {
@@ -69,7 +96,13 @@ impl ShellParams {
             pressure: 2.0e5,
             axial_tension: 3.0e4,
             edge_conditions,
+            theory: Theory::Paper,
         }
+    }
+
+    /// The same shell with another shell theory.
+    pub fn with_theory(self, theory: Theory) -> Self {
+        Self { theory, ..self }
     }
 
     /// Check every field; the error names the field, its value and the allowed range.

@@ -271,7 +271,13 @@ impl ModeShape {
             let (ex, ep, g) = (du, v * nn + w, dv - u * nn);
             em += wgt
                 * (ex.norm_sqr() + ep.norm_sqr() + 2.0 * mu * (ex * ep.conj()).re + 0.5 * (1.0 - mu) * g.norm_sqr());
-            let (kx, kp, tau) = (ddw, -(w * nn * nn + v * nn), dv + dw * nn);
+            // Twist: Love's for the paper form (a diagnostic), Sanders–Koiter's for `sanders`.
+            let tau = if self.c.sanders {
+                dv * 0.75 + dw * nn + u * (0.25 * nn)
+            } else {
+                dv + dw * nn
+            };
+            let (kx, kp) = (ddw, -(w * nn * nn + v * nn));
             eb += wgt
                 * b
                 * (kx.norm_sqr() + kp.norm_sqr() + 2.0 * mu * (kx * kp.conj()).re + 2.0 * (1.0 - mu) * tau.norm_sqr());
@@ -291,6 +297,17 @@ impl ModeShape {
 fn term_magnitudes(c: &Coeffs, n: u32, st: &[C64; 8]) -> [f64; 4] {
     let nn = n as f64;
     let a = |k: usize| st[k].re;
+    if c.sanders {
+        let b = c.beta;
+        return [
+            a(1) * (1.0 + c.e1) + a(2) * c.mu * nn + a(4) * c.mu,
+            a(6) + a(4) * c.mu * nn * nn + a(2) * c.mu * nn,
+            a(7) + a(5) * ((2.0 - c.mu).abs() * nn * nn + c.e3)
+                + a(3) * 0.5 * (3.0 - c.mu).abs() * nn
+                + a(0) * 0.5 * (1.0 - c.mu).abs() * nn * nn,
+            a(0) * nn * (1.0 - 0.75 * b).abs() + a(3) * (1.0 + 2.25 * b + c.e4) + a(5) * 3.0 * b * nn,
+        ];
+    }
     [
         a(1) * (1.0 + c.e1) + a(2) * c.mu * nn + a(4) * c.mu,
         a(6) + a(4) * c.mu * nn * nn + a(2) * c.mu * nn,

@@ -213,6 +213,7 @@ mod tests {
             pressure: 1e4,
             axial_tension: 500.0,
             edge_conditions: EdgeConditions::Natural,
+            theory: Default::default(),
         };
         let asym = |m: &Mat<f64>| {
             let mut a: f64 = 0.0;

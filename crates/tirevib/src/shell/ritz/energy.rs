@@ -30,8 +30,12 @@
 //! in weak form they add the non-symmetric boundary term −n_x [ÛU′ + V̂V′ + ŴW′]_{−ℓ}^{ℓ}
 //! to the stiffness (a follower edge load). The unit tests check all of this against a direct
 //! transcription of Eqs (2)–(10) and (26)–(29).
+//!
+//! `theory = "sanders"` replaces the twist V′ + 2nW′ by the Sanders–Koiter twist
+//! ½nU + (3/2)V′ + 2nW′, which vanishes for the rigid tilt U = −1, V = −ξ, W = ξ (n = 1); the
+//! rest of the functional, and hence the treatment of the edges, is unchanged.
 
-use crate::shell::{EdgeConditions, ShellParams};
+use crate::shell::{EdgeConditions, ShellParams, Theory};
 
 /// Components of the local "strain" vector s = (U, U′, V, V′, W, W′, W″).
 pub const NS: usize = 7;
@@ -66,6 +70,8 @@ pub struct Nondim {
     pub omega_scale: f64,
     /// Edge-condition form.
     pub edges: EdgeConditions,
+    /// Shell theory (the twist measure).
+    pub theory: Theory,
 }
 
 impl Nondim {
@@ -88,6 +94,7 @@ impl Nondim {
             speed: speed_rad_s * a * (rho_h / k).sqrt(),
             omega_scale: (k / rho_h).sqrt() / a,
             edges: p.edge_conditions,
+            theory: p.theory,
         }
     }
 
@@ -119,7 +126,12 @@ impl Nondim {
         let shear = [(IV1, 1.0), (IU, -nf)];
         let w2 = [(IW2, 1.0)];
         let kappa = [(IW, nf * nf), (IV, nf)];
-        let twist = [(IV1, 1.0), (IW1, 2.0 * nf)];
+        let paper_twist = [(IV1, 1.0), (IW1, 2.0 * nf)];
+        let sanders_twist = [(IU, 0.5 * nf), (IV1, 1.5), (IW1, 2.0 * nf)];
+        let twist: &[(usize, f64)] = match self.theory {
+            Theory::Paper => &paper_twist,
+            Theory::Sanders => &sanders_twist,
+        };
         // membrane
         add(1.0, &u1, &u1);
         add(1.0, &e, &e);
@@ -129,7 +141,7 @@ impl Nondim {
         add(b, &w2, &w2);
         add(b, &kappa, &kappa);
         add(-2.0 * b * mu, &w2, &kappa);
-        add(0.5 * b * (1.0 - mu), &twist, &twist);
+        add(0.5 * b * (1.0 - mu), twist, twist);
         if !with_loads {
             return d;
         }
