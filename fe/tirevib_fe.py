@@ -62,7 +62,12 @@ def load_case(name):
                  kphi=s.get("foundation_tangential", 0.0))
         if s.get("pressure", 0.0) != 0.0 or s.get("axial_tension", 0.0) != 0.0:
             raise SystemExit(f"{path}: pressure and axial pre-tension are not modelled in the FE decks")
-    c.update(speeds=fe["speeds"], nmodes=fe["modes"], meshes={k: tuple(v) for k, v in fe["meshes"].items()})
+    c.update(speeds=fe["speeds"], nmodes=fe["modes"], meshes={k: tuple(v) for k, v in fe["meshes"].items()},
+             element=fe.get("element", "C3D20R"))
+    if c["element"] not in ("C3D20R", "S8R"):
+        raise SystemExit(f"{path}: element must be C3D20R or S8R, not {c['element']!r}")
+    if c["element"] == "S8R" and any(v[1] != 1 for v in c["meshes"].values()):
+        raise SystemExit(f"{path}: an S8R mesh has 1 element through the thickness")
     return c
 
 
@@ -148,6 +153,54 @@ class Mesh:
         return out
 
 
+class ShellMesh:
+    """8-node shell elements (S8R) on the mid-surface r = a: a lattice (j circumferential
+    0..2nc-1, periodic; k axial 0..2nx) of which the element uses the points with at most one
+    odd index. CalculiX expands each S8R into a 20-node brick of the shell's thickness (one
+    through the thickness, reduced integration) and reports the mid-surface displacements at
+    the shell's own nodes, so the labelling below is the same as for the brick model."""
+
+    # Node order (circumferential, axial) offsets: corners counter-clockwise about the outward
+    # normal (e_theta x e_x = e_r), then the mid-side nodes 1-2, 2-3, 3-4, 4-1.
+    S8 = [(-1, -1), (1, -1), (1, 1), (-1, 1), (0, -1), (1, 0), (0, 1), (-1, 0)]
+
+    def __init__(self, a, h, L, nc, nx):
+        self.a, self.h, self.L, self.nc, self.nr, self.nx = a, h, L, nc, 0, nx
+        self.id = {}
+        self.xyz = []
+        for k in range(2 * nx + 1):
+            for j in range(2 * nc):
+                if j % 2 + k % 2 <= 1:
+                    self.id[(0, j, k)] = len(self.xyz) + 1
+                    self.xyz.append(self.point(0, j, k))
+        self.elements = []
+        for ex in range(nx):
+            for et in range(nc):
+                cj, ck = 2 * et + 1, 2 * ex + 1
+                self.elements.append([self.id[(0, (cj + dj) % (2 * nc), ck + dk)] for dj, dk in self.S8])
+
+    def angle(self, j):
+        return 2 * math.pi * j / (2 * self.nc)
+
+    def axial(self, k):
+        return -self.L / 2 + self.L * k / (2 * self.nx)
+
+    def point(self, i, j, k):
+        t = self.angle(j)
+        return (self.axial(k), self.a * math.cos(t), self.a * math.sin(t))
+
+    def mid_surface(self):
+        """Mid-surface nodes (j, k, id, area weight [m^2])."""
+        return Mesh.mid_surface(self)
+
+
+def make_mesh(c, mesh_name):
+    nc, nr, nx = c["meshes"][mesh_name]
+    if c["element"] == "S8R":
+        return ShellMesh(c["a"], c["h"], c["L"], nc, nx)
+    return Mesh(c["a"], c["h"], c["L"], nc, nr, nx)
+
+
 # ----------------------------------------------------------------------------------------------
 # Deck
 
@@ -167,22 +220,26 @@ def fmt(v):
 def write_deck(case, mesh_name, speed, path):
     c = CASES[case]
     nc, nr, nx = c["meshes"][mesh_name]
-    m = Mesh(c["a"], c["h"], c["L"], nc, nr, nx)
+    m = make_mesh(c, mesh_name)
+    elem = c["element"]
     rot = speed != 0.0
     kstab = c["rho"] * c["h"] * (2 * math.pi * F_STAB) ** 2 if rot else 0.0
     out = []
     w = out.append
-    w(f"** tirevib FE comparison: case {case}, mesh {mesh_name} ({nc} x {nr} x {nx} C3D20R), "
+    w(f"** tirevib FE comparison: case {case}, mesh {mesh_name} ({nc} x {nr} x {nx} {elem}), "
       f"speed {speed} rad/s")
     w("** " + ", ".join(f"{k} = {c[k]}" for k in ("a", "h", "L", "E", "nu", "rho", "kz", "kphi")))
     w("*NODE, NSET=Nall")
     for n, (x, y, z) in enumerate(m.xyz, 1):
         w(f"{n}, {fmt(x)}, {fmt(y)}, {fmt(z)}")
-    w("*ELEMENT, TYPE=C3D20R, ELSET=Eall")
+    w(f"*ELEMENT, TYPE={elem}, ELSET=Eall")
     for e, nodes in enumerate(m.elements, 1):
-        # 20 nodes: at most 16 entries per line, continuation lines allowed.
-        w(f"{e}, " + ", ".join(map(str, nodes[:15])) + ",")
-        w(", ".join(map(str, nodes[15:])))
+        if elem == "S8R":
+            w(f"{e}, " + ", ".join(map(str, nodes)))
+        else:
+            # 20 nodes: at most 16 entries per line, continuation lines allowed.
+            w(f"{e}, " + ", ".join(map(str, nodes[:15])) + ",")
+            w(", ".join(map(str, nodes[15:])))
     # Foundation and stabilisation springs: one ground node per spring.
     springs = {}  # stiffness -> list of (node, ground)
     ground = []
@@ -225,7 +282,11 @@ def write_deck(case, mesh_name, speed, path):
     w(f"{fmt(c['E'])}, {c['nu']}")
     w("*DENSITY")
     w(fmt(c["rho"]))
-    w("*SOLID SECTION, ELSET=Eall, MATERIAL=M")
+    if elem == "S8R":
+        w("*SHELL SECTION, ELSET=Eall, MATERIAL=M")
+        w(fmt(c["h"]))
+    else:
+        w("*SOLID SECTION, ELSET=Eall, MATERIAL=M")
     nm = c["nmodes"]
     if rot:
         w("*STEP, NLGEOM")
@@ -327,7 +388,7 @@ MAX_N = 24
 def label(case, mesh_name, speed, freqs, shapes):
     c = CASES[case]
     nc, nr, nx = c["meshes"][mesh_name]
-    m = Mesh(c["a"], c["h"], c["L"], nc, nr, nx)
+    m = make_mesh(c, mesh_name)
     sens = [(j, k, node, area) for j, k, node, area in m.mid_surface() if j % 2 == 0]
     rows = sorted({k for _, k, _, _ in sens})
     rows_x = [m.axial(k) for k in rows]

@@ -248,6 +248,7 @@ impl Shell {
     /// speeds. Returns a `Table` ("branches") with columns `branch, n, m, branch_m, parity,
     /// direction, kind, speed_rad_s, f_hz, f_fixed_hz, omega_rad_s, root_type, mac`.
     #[pyo3(signature = (speeds_rad_s = None, n = None, fmax_hz = 1500.0, speed_range = None, edge_conditions = None, theory = None))]
+    #[allow(clippy::too_many_arguments)]
     fn campbell<'py>(
         &self,
         py: Python<'py>,
