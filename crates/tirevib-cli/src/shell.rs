@@ -4,7 +4,7 @@ use super::common::{check_work, choice, parse_f64_list, parse_int_list, parse_ra
 use crate::common::{emit, emit_rows};
 use clap::{Args, Subcommand};
 use tirevib::output::{render_rows, Format};
-use tirevib::shell::{self, Direction, ShapeSettings, ShellParams, ShellSettings};
+use tirevib::shell::{self, Direction, ShapeSettings, ShellParams, ShellSettings, Theory};
 use tirevib::tyre::InputError;
 
 /// Default preset of the shell commands.
@@ -39,6 +39,11 @@ pub struct ModesArgs {
     /// above 1e-5.
     #[arg(long)]
     pub verify: bool,
+    /// Shell theory: `paper` (the paper's Love-type twist) or `sanders` (Sanders–Koiter twist,
+    /// beyond the paper; rigid-body motions carry no strain energy). Overrides the tyre file's
+    /// `[shell] theory` (default paper).
+    #[arg(long, value_parser = choice::<Theory>())]
+    pub theory: Option<Theory>,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -77,6 +82,11 @@ pub struct ShapeArgs {
     /// Time t [s] for --field.
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub time: f64,
+    /// Shell theory: `paper` (the paper's Love-type twist) or `sanders` (Sanders–Koiter twist,
+    /// beyond the paper; rigid-body motions carry no strain energy). Overrides the tyre file's
+    /// `[shell] theory` (default paper).
+    #[arg(long, value_parser = choice::<Theory>())]
+    pub theory: Option<Theory>,
     /// Output format (default CSV).
     #[arg(long, value_parser = choice::<Format>(), default_value_t = Format::Csv)]
     pub format: Format,
@@ -98,8 +108,28 @@ pub struct CampbellArgs {
     /// Highest rotating-frame frequency [Hz].
     #[arg(long, default_value_t = 1500.0)]
     pub fmax: f64,
+    /// Shell theory: `paper` (the paper's Love-type twist) or `sanders` (Sanders–Koiter twist,
+    /// beyond the paper; rigid-body motions carry no strain energy). Overrides the tyre file's
+    /// `[shell] theory` (default paper).
+    #[arg(long, value_parser = choice::<Theory>())]
+    pub theory: Option<Theory>,
     #[command(flatten)]
     pub output: OutputArgs,
+}
+
+/// The shell section of the tyre, with `--theory` overriding the file's `[shell] theory`.
+fn shell_params(tyre: &tirevib::tyre::Tyre, theory: Option<Theory>) -> Result<ShellParams, InputError> {
+    let p = *tyre.shell()?;
+    Ok(theory.map_or(p, |t| p.with_theory(t)))
+}
+
+/// JSON extras with `theory: "sanders"` added when that theory is used (the paper's form keeps
+/// its output unchanged).
+fn with_theory_flag(p: &ShellParams, mut extra: serde_json::Value) -> serde_json::Value {
+    if p.theory == Theory::Sanders {
+        extra["theory"] = serde_json::Value::String("sanders".into());
+    }
+    extra
 }
 
 /// The scan of every wave number at every speed within `--max-work`.
@@ -153,7 +183,7 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
     match cmd {
         ShellCommand::Modes(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
-            let params = tyre.shell()?;
+            let params = &shell_params(&tyre, a.theory)?;
             // The command line's order of checks: --n, --speeds, --fmax.
             let ns = ShellSettings::default()
                 .n(parse_int_list("--n", &a.n)?)
@@ -201,6 +231,7 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
                 "edge_conditions": params.edge_conditions,
                 "fmax_hz": a.fmax,
             }?;
+            extra = with_theory_flag(params, extra);
             if a.verify {
                 extra["verify"] = serde_json::Value::Array(checks);
             }
@@ -220,7 +251,7 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
         }
         ShellCommand::Shape(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
-            let params = tyre.shell()?;
+            let params = &shell_params(&tyre, a.theory)?;
             let settings = shape_settings(a)?;
             let rows = if a.field { a.points * a.phi_points } else { a.points };
             check_work(
@@ -229,7 +260,7 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
                 "--points, --phi-points or --fmax",
             )?;
             let (mode, shape) = shell::mode_shape(params, &settings)?;
-            let extra = tirevib::json_object! { "tyre": tyre.name, "mode": mode }?;
+            let extra = with_theory_flag(params, tirevib::json_object! { "tyre": tyre.name, "mode": mode }?);
             let text = if a.field {
                 render_rows(
                     &shape.field(a.points, a.phi_points, a.time, a.speed),
@@ -244,7 +275,7 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
         }
         ShellCommand::Campbell(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
-            let params = tyre.shell()?;
+            let params = &shell_params(&tyre, a.theory)?;
             let ns = ShellSettings::default()
                 .n(parse_int_list("--n", &a.n)?)
                 .map_err(|e| e.for_field("--n"))?;
@@ -256,7 +287,10 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
             check_scan_work(params, &settings)?;
             note_non_self_adjoint(params);
             let pts = shell::campbell(params, &settings)?;
-            let extra = tirevib::json_object! { "tyre": tyre.name, "edge_conditions": params.edge_conditions }?;
+            let extra = with_theory_flag(
+                params,
+                tirevib::json_object! { "tyre": tyre.name, "edge_conditions": params.edge_conditions }?,
+            );
             emit_rows(
                 &pts,
                 "branches",

@@ -9,7 +9,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use tirevib::input::InputError;
 use tirevib::shell::{
-    self, Direction, EdgeConditions, ShapeSettings, ShellError, ShellMode, ShellParams, ShellSettings,
+    self, Direction, EdgeConditions, ShapeSettings, ShellError, ShellMode, ShellParams, ShellSettings, Theory,
 };
 
 /// The spectrum at one speed and its verification (with `verify=True`).
@@ -28,13 +28,24 @@ pub(crate) fn warn(py: Python<'_>, text: &str) -> PyResult<()> {
 }
 
 impl Shell {
-    /// The shell parameters, with `edge_conditions` overriding the tyre file's.
-    fn params(&self, edge_conditions: Option<&str>) -> PyResult<ShellParams> {
+    /// The shell parameters, with `edge_conditions` and `theory` overriding the tyre file's.
+    fn params(&self, edge_conditions: Option<&str>, theory: Option<&str>) -> PyResult<ShellParams> {
         let mut p = *self.tyre.tyre.shell().map_err(py_err)?;
         if let Some(e) = edge_conditions {
             p.edge_conditions = choice::<EdgeConditions>("edge_conditions", e)?;
         }
+        if let Some(t) = theory {
+            p.theory = choice::<Theory>("theory", t)?;
+        }
         Ok(p)
+    }
+
+    /// `theory: "sanders"` in the metadata when that theory is used (as the CLI's JSON).
+    fn theory_flag(p: &ShellParams, mut meta: serde_json::Value) -> serde_json::Value {
+        if p.theory == Theory::Sanders {
+            meta["theory"] = serde_json::Value::String("sanders".into());
+        }
+        meta
     }
 
     /// The printed edge conditions with N_x,i ≠ 0 are not self-adjoint (the CLI's note).
@@ -68,11 +79,12 @@ impl Shell {
     /// parity, forward and backward, below `fmax_hz` (rotating frame).
     ///
     /// `speed_rad_s` (one speed or a list; `speeds_rad_s` is the same) in rad/s;
-    /// `edge_conditions` ("paper" or "natural") overrides the tyre file's; `verify=True`
+    /// `edge_conditions` ("paper" or "natural") and `theory` ("paper" or "sanders", the CLI's
+    /// `--theory`) override the tyre file's; `verify=True`
     /// cross-checks with the Rayleigh–Ritz solver as `--verify` (`meta["verify"]`).
     /// Returns a `Table` ("modes") with columns `n, m, parity, speed_rad_s, direction, f_hz,
     /// f_fixed_hz, omega_rad_s, root_type, kind, bending_share, w_share`.
-    #[pyo3(signature = (speed_rad_s = None, n = None, fmax_hz = 1500.0, edge_conditions = None, verify = false, speeds_rad_s = None))]
+    #[pyo3(signature = (speed_rad_s = None, n = None, fmax_hz = 1500.0, edge_conditions = None, verify = false, speeds_rad_s = None, theory = None))]
     #[allow(clippy::too_many_arguments)]
     fn modes<'py>(
         &self,
@@ -83,8 +95,9 @@ impl Shell {
         edge_conditions: Option<&str>,
         verify: bool,
         speeds_rad_s: Option<&Bound<'py, PyAny>>,
+        theory: Option<&str>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let p = self.params(edge_conditions)?;
+        let p = self.params(edge_conditions, theory)?;
         let settings = shell_ns(n)?;
         let speeds = match (speed_rad_s, speeds_rad_s) {
             (Some(_), Some(_)) => {
@@ -154,6 +167,7 @@ impl Shell {
             "fmax_hz": fmax_hz,
         }
         .map_err(py_err)?;
+        meta = Shell::theory_flag(&p, meta);
         if verify {
             meta["verify"] = serde_json::Value::Array(checks);
         }
@@ -164,7 +178,7 @@ impl Shell {
     /// in the spectrum at `speed_rad_s` below `fmax_hz`, sampled as U, V, W(x) of Eqs (12)–(14)
     /// on `points` axial points (columns `x_m, u, v, w`), or with `field=True` the field
     /// u, v, w(x, φ, t) on `points` × `phi_points` at time `time_s`. `meta["mode"]` is the mode.
-    #[pyo3(signature = (n = 9, m = 0, speed_rad_s = 0.0, direction = None, in_plane = false, fmax_hz = 3000.0, points = 101, field = false, phi_points = 73, time_s = 0.0, edge_conditions = None))]
+    #[pyo3(signature = (n = 9, m = 0, speed_rad_s = 0.0, direction = None, in_plane = false, fmax_hz = 3000.0, points = 101, field = false, phi_points = 73, time_s = 0.0, edge_conditions = None, theory = None))]
     #[allow(clippy::too_many_arguments)]
     fn shape<'py>(
         &self,
@@ -180,8 +194,9 @@ impl Shell {
         phi_points: usize,
         time_s: f64,
         edge_conditions: Option<&str>,
+        theory: Option<&str>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let p = self.params(edge_conditions)?;
+        let p = self.params(edge_conditions, theory)?;
         let settings = ShapeSettings::default().n(n).map_err(py_err)?.m(m);
         let settings = settings
             .speed_rad_s(float(speed_rad_s, "speed_rad_s")?)
@@ -205,7 +220,10 @@ impl Shell {
                 Ok((mode, rows))
             })
             .map_err(py_err)?;
-        let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name, "mode": mode }.map_err(py_err)?;
+        let meta = Shell::theory_flag(
+            &p,
+            tirevib::json_object! { "tyre": self.tyre.tyre.name, "mode": mode }.map_err(py_err)?,
+        );
         match rows {
             Samples::Axial(s) => table_nodefault(py, "shape", &s, Some(meta)),
             Samples::Field(f) => table_nodefault(py, "field", &f, Some(meta)),
@@ -217,7 +235,8 @@ impl Shell {
     /// (0, 200, 41)), each branch tracked by the MAC of its mode shapes between successive
     /// speeds. Returns a `Table` ("branches") with columns `branch, n, m, branch_m, parity,
     /// direction, kind, speed_rad_s, f_hz, f_fixed_hz, omega_rad_s, root_type, mac`.
-    #[pyo3(signature = (speeds_rad_s = None, n = None, fmax_hz = 1500.0, speed_range = None, edge_conditions = None))]
+    #[pyo3(signature = (speeds_rad_s = None, n = None, fmax_hz = 1500.0, speed_range = None, edge_conditions = None, theory = None))]
+    #[allow(clippy::too_many_arguments)]
     fn campbell<'py>(
         &self,
         py: Python<'py>,
@@ -226,8 +245,9 @@ impl Shell {
         fmax_hz: f64,
         speed_range: Option<&Bound<'py, PyTuple>>,
         edge_conditions: Option<&str>,
+        theory: Option<&str>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let p = self.params(edge_conditions)?;
+        let p = self.params(edge_conditions, theory)?;
         let settings = shell_ns(n)?;
         let speeds = speeds_or_range(speeds_rad_s, speed_range, "0:200:41")?;
         let field = if speeds_rad_s.is_some() {
@@ -242,8 +262,11 @@ impl Shell {
             .map_err(py_err)?;
         Shell::note_non_self_adjoint(py, &p)?;
         let pts = background(py, move || shell::campbell(&p, &settings))?.map_err(py_err)?;
-        let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name, "edge_conditions": p.edge_conditions }
-            .map_err(py_err)?;
+        let meta = Shell::theory_flag(
+            &p,
+            tirevib::json_object! { "tyre": self.tyre.tyre.name, "edge_conditions": p.edge_conditions }
+                .map_err(py_err)?,
+        );
         table(py, "branches", &pts, Some(meta))
     }
 
