@@ -353,6 +353,8 @@ fn usage_errors_are_one_line_with_status_2_and_negative_values_parse() {
     fails(&["belt", "map", "--df", "-1"], 1, &["--df", "-1"]);
     fails(&["belt", "map", "--fmax", "-5"], 1, &["--fmax"]);
     fails(&["ring", "shape", "--n", "-3"], 2, &["-3", "--n"]);
+    // s = 0 parses but is an input error (status 1), not a numerical failure (3).
+    fails(&["ring", "shape", "--n", "0"], 1, &["s = 0", "allowed s >= 1"]);
     fails(&["ring", "modes", "--n", "-3"], 1, &["--n", "-3"]);
 }
 

@@ -114,8 +114,14 @@ pub fn check_each(field: &str, values: &[f64], lo: f64, hi: f64, unit: &str) -> 
     Ok(())
 }
 
-/// A count in `[lo, hi]`.
-pub fn count(field: &str, v: usize, lo: usize, hi: usize) -> PyResult<usize> {
+/// A count in `[lo, hi]` (a Python int; negative values are a `ValueError` naming the field,
+/// not an `OverflowError`).
+pub fn count(field: &str, v: i64, lo: usize, hi: usize) -> PyResult<usize> {
+    int_in(field, v, lo as i64, hi as i64)
+}
+
+/// An integer keyword in `[lo, hi]` as the library's integer type.
+pub fn int_in<T: TryFrom<i64>>(field: &str, v: i64, lo: i64, hi: i64) -> PyResult<T> {
     if !(lo..=hi).contains(&v) {
         return Err(py_err(InputError::bad_option(
             field,
@@ -123,7 +129,13 @@ pub fn count(field: &str, v: usize, lo: usize, hi: usize) -> PyResult<usize> {
             format!("allowed range [{lo}, {hi}]"),
         )));
     }
-    Ok(v)
+    T::try_from(v).map_err(|_| {
+        py_err(InputError::bad_option(
+            field,
+            v.to_string(),
+            format!("allowed range [{lo}, {hi}]"),
+        ))
+    })
 }
 
 /// A library enum by its name (`"radial"`, `"both"`).

@@ -1,7 +1,7 @@
 //! `t.belt`: the orthotropic rotating belt with membrane sidewalls (`belt-sidewall-shell.txt`),
 //! as `tirevib belt …`.
 
-use crate::args::{check_each, choice, float, floats, ints};
+use crate::args::{check_each, choice, float, floats, int_in, ints};
 use crate::tyre::Tyre;
 use crate::work::chunked;
 use crate::{py_err, py_object, result, table, table_nodefault};
@@ -45,7 +45,6 @@ struct Setup {
 
 /// The response options shared by map, mobility, peaks and impulse.
 struct Options<'a> {
-    nmax: u32,
     fmax_hz: f64,
     df_hz: f64,
     speed_rad_s: f64,
@@ -58,13 +57,6 @@ struct Options<'a> {
 impl Belt {
     fn setup(&self, o: &Options) -> PyResult<Setup> {
         let (b, s) = self.tyre.tyre.belt().map_err(py_err)?;
-        if o.nmax > 2000 {
-            return Err(py_err(InputError::bad_option(
-                "nmax",
-                o.nmax.to_string(),
-                "allowed range [0, 2000]",
-            )));
-        }
         check_each("fmax_hz", &[float(o.fmax_hz, "fmax_hz")?], 1e-6, 1e6, "Hz")?;
         check_each(
             "df_hz",
@@ -239,10 +231,14 @@ fn uff_direction(d: Component) -> i32 {
     }
 }
 
+/// `nmax` in [0, 2000] (the CLI's range).
+fn nmax_arg(nmax: i64) -> PyResult<u32> {
+    int_in("nmax", nmax, 0, 2000)
+}
+
 macro_rules! options {
-    ($nmax:ident, $fmax_hz:ident, $df_hz:ident, $speed_rad_s:ident, $force:ident, $response:ident, $force_at_m:ident, $response_at_m:ident) => {
+    ($fmax_hz:ident, $df_hz:ident, $speed_rad_s:ident, $force:ident, $response:ident, $force_at_m:ident, $response_at_m:ident) => {
         Options {
-            nmax: $nmax,
             fmax_hz: $fmax_hz,
             df_hz: $df_hz,
             speed_rad_s: $speed_rad_s,
@@ -269,7 +265,7 @@ impl Belt {
     fn map<'py>(
         &self,
         py: Python<'py>,
-        nmax: u32,
+        nmax: i64,
         fmax_hz: f64,
         df_hz: f64,
         speed_rad_s: f64,
@@ -278,8 +274,8 @@ impl Belt {
         force_at_m: f64,
         response_at_m: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let nmax = nmax_arg(nmax)?;
         let s = self.setup(&options!(
-            nmax,
             fmax_hz,
             df_hz,
             speed_rad_s,
@@ -314,7 +310,7 @@ impl Belt {
         &self,
         py: Python<'py>,
         theta_deg: Option<&Bound<'py, PyAny>>,
-        nmax: u32,
+        nmax: i64,
         fmax_hz: f64,
         df_hz: f64,
         speed_rad_s: f64,
@@ -323,8 +319,8 @@ impl Belt {
         force_at_m: f64,
         response_at_m: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let nmax = nmax_arg(nmax)?;
         let s = self.setup(&options!(
-            nmax,
             fmax_hz,
             df_hz,
             speed_rad_s,
@@ -383,7 +379,7 @@ impl Belt {
         py: Python<'_>,
         path: PathBuf,
         theta_deg: Option<&Bound<'_, PyAny>>,
-        nmax: u32,
+        nmax: i64,
         fmax_hz: f64,
         df_hz: f64,
         speed_rad_s: f64,
@@ -392,8 +388,8 @@ impl Belt {
         force_at_m: f64,
         response_at_m: f64,
     ) -> PyResult<()> {
+        let nmax = nmax_arg(nmax)?;
         let s = self.setup(&options!(
-            nmax,
             fmax_hz,
             df_hz,
             speed_rad_s,
@@ -443,7 +439,7 @@ impl Belt {
         &self,
         py: Python<'py>,
         n: Option<&Bound<'py, PyAny>>,
-        nmax: u32,
+        nmax: i64,
         fmax_hz: f64,
         df_hz: f64,
         speed_rad_s: f64,
@@ -452,8 +448,9 @@ impl Belt {
         force_at_m: f64,
         response_at_m: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
+        // Checked as the CLI does; peaks are per order n, so nmax is not used.
+        nmax_arg(nmax)?;
         let s = self.setup(&options!(
-            nmax,
             fmax_hz,
             df_hz,
             speed_rad_s,
@@ -515,7 +512,7 @@ impl Belt {
         &self,
         py: Python<'py>,
         theta_deg: Option<&Bound<'py, PyAny>>,
-        nmax: u32,
+        nmax: i64,
         fmax_hz: f64,
         df_hz: f64,
         speed_rad_s: f64,
@@ -524,8 +521,8 @@ impl Belt {
         force_at_m: f64,
         response_at_m: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let nmax = nmax_arg(nmax)?;
         let s = self.setup(&options!(
-            nmax,
             fmax_hz,
             df_hz,
             speed_rad_s,

@@ -1,7 +1,7 @@
 //! `t.ring`: the rotating ring on an elastic foundation (Tielking 1965,
 //! `ring-inextensible-rotating.txt`), as `tirevib ring …`.
 
-use crate::args::{check_each, count, float, floats, wave_numbers};
+use crate::args::{check_each, count, float, floats, int_in, wave_numbers};
 use crate::tyre::Tyre;
 use crate::{py_err, table, table_nodefault};
 use pyo3::prelude::*;
@@ -91,14 +91,16 @@ impl Ring {
     fn shape<'py>(
         &self,
         py: Python<'py>,
-        n: u32,
+        n: i64,
         speed_rad_s: f64,
         time_s: f64,
-        points: usize,
+        points: i64,
         spin_tension: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
         let p = self.params(spin_tension)?;
-        count("points", points, 2, 1_000_000)?;
+        // s >= 1 (Eq 39); the upper bound is that of `modes`.
+        let n: u32 = int_in("n", n, 1, 10_000)?;
+        let points = count("points", points, 2, 1_000_000)?;
         check_each("speed_rad_s", &[float(speed_rad_s, "speed_rad_s")?], -1e5, 1e5, "rad/s")?;
         check_each("time_s", &[float(time_s, "time_s")?], -1e6, 1e6, "s")?;
         let pts = py

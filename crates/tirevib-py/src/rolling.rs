@@ -260,9 +260,9 @@ impl Rolling {
     /// shape`), Eqs (3.7)/(3.11), on `points` angles from −180° to 180°; `meta["bc_residual"]`
     /// says how close `f_hz` is to a natural frequency (≈ 1e-16…1e-10 at one).
     #[pyo3(signature = (speed_rad_s, f_hz, points = 361))]
-    fn shape<'py>(&self, py: Python<'py>, speed_rad_s: f64, f_hz: f64, points: usize) -> PyResult<Bound<'py, PyAny>> {
+    fn shape<'py>(&self, py: Python<'py>, speed_rad_s: f64, f_hz: f64, points: i64) -> PyResult<Bound<'py, PyAny>> {
         let p = *self.params()?;
-        count("points", points, 2, 1_000_000)?;
+        let points = count("points", points, 2, 1_000_000)?;
         check_speeds("speed_rad_s", &[float(speed_rad_s, "speed_rad_s")?])?;
         check_fmax("f_hz", f_hz)?;
         let s = py

@@ -1,7 +1,7 @@
 //! `t.shell`: the rotating cylindrical shell with free edges
 //! (`shell-free-edges-rotating.txt`), as `tirevib shell …`.
 
-use crate::args::{check_each, choice, count, float, floats, speeds_or_range, wave_numbers};
+use crate::args::{check_each, choice, count, float, floats, int_in, speeds_or_range, wave_numbers};
 use crate::tyre::Tyre;
 use crate::work::{background, chunked};
 use crate::{py_err, table, table_nodefault};
@@ -177,31 +177,27 @@ impl Shell {
     fn shape<'py>(
         &self,
         py: Python<'py>,
-        n: u32,
-        m: i32,
+        n: i64,
+        m: i64,
         speed_rad_s: f64,
         direction: Option<&str>,
         in_plane: bool,
         fmax_hz: f64,
-        points: usize,
+        points: i64,
         field: bool,
-        phi_points: usize,
+        phi_points: i64,
         time_s: f64,
         edge_conditions: Option<&str>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let p = self.params(edge_conditions)?;
-        if n > shell::MAX_N {
-            return Err(py_err(InputError::bad_option(
-                "n",
-                n.to_string(),
-                format!("allowed range [0, {}]", shell::MAX_N),
-            )));
-        }
+        let n: u32 = int_in("n", n, 0, i64::from(shell::MAX_N))?;
+        // m = -1, 1, 3, ... symmetric; 0, 2, 4, ... antisymmetric.
+        let m: i32 = int_in("m", m, -1, i64::from(i32::MAX))?;
         check_each("speed_rad_s", &[float(speed_rad_s, "speed_rad_s")?], -1e4, 1e4, "rad/s")?;
         check_each("time_s", &[float(time_s, "time_s")?], -1e6, 1e6, "s")?;
         check_fmax(fmax_hz)?;
-        count("points", points, 2, 100_000)?;
-        count("phi_points", phi_points, 2, 10_000)?;
+        let points = count("points", points, 2, 100_000)?;
+        let phi_points = count("phi_points", phi_points, 2, 10_000)?;
         let direction = direction.map(|d| choice::<Direction>("direction", d)).transpose()?;
         let (mode, rows) = py
             .detach(|| -> Result<_, ShellError> {

@@ -83,6 +83,7 @@ impl Error {
             Error::Input(_) => ErrorKind::Input,
             Error::Io { .. } => ErrorKind::Io,
             Error::Uff(_) | Error::Output(_) => ErrorKind::Input,
+            Error::Ring(crate::ring::RingError::WaveNumber { .. }) => ErrorKind::Input,
             Error::Numerics(_) | Error::NonFinite { .. } | Error::Ring(_) => ErrorKind::Numerical,
             Error::Rolling(e) => match e {
                 RollingError::TooFewFrequencies { .. } | RollingError::BadFrequency { .. } => ErrorKind::Input,
