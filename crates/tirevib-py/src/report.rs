@@ -26,7 +26,7 @@ fn dir_name(t: &tirevib::tyre::Tyre) -> String {
 /// is built hidden and renamed into place. Returns a dict: `index` (the path of index.html),
 /// `tyres`, `sections`, `files`, `elapsed_s`.
 #[pyfunction]
-#[pyo3(signature = (tyres = None, out = PathBuf::from("report")))]
+#[pyo3(signature = (tyres = None, out = PathBuf::from("report")), text_signature = "(tyres=None, out='report')")]
 fn report<'py>(py: Python<'py>, tyres: Option<Vec<Bound<'py, PyAny>>>, out: PathBuf) -> PyResult<Bound<'py, PyDict>> {
     let mut list = Vec::new();
     match tyres {

@@ -1,6 +1,7 @@
 """tirevib.study: tables of variants and running functions over them serially, on local
 processes and on a Dask cluster — the same values every way."""
 
+import importlib.util
 import os
 import subprocess
 import sys
@@ -32,8 +33,9 @@ def test_monte_carlo_table():
                                               "ring.density": ("normal", 1100.0, 10.0)}, samples=200, seed=1)
     assert all(np.array_equal(table.values[k], again.values[k]) for k in table.keys)
     assert table[7].get("ring.youngs_modulus") == e[7]
-    df = table.to_pandas(np.arange(200.0))
-    assert list(df.columns) == table.keys + ["value"]
+    if importlib.util.find_spec("pandas") is not None:
+        df = table.to_pandas(np.arange(200.0))
+        assert list(df.columns) == table.keys + ["value"]
     with pytest.raises(ValueError, match="unknown distribution 'lognormal'"):
         st.monte_carlo("ring-wrangler", {"ring.density": ("lognormal", 1.0, 2.0)}, samples=3)
     with pytest.raises(ValueError, match=r"has no \[nothing.x\]"):

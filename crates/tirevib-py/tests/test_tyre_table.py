@@ -1,6 +1,7 @@
 """Tyre construction, tables and results."""
 
 import pickle
+import sys
 
 import numpy as np
 import pytest
@@ -37,12 +38,27 @@ def test_shell_modes_table_columns():
     assert m.meta == {"tyre": t.name, "edge_conditions": "paper", "fmax_hz": 1500.0}
     fwd = m.where(direction="forward", n=9)
     assert len(fwd) > 0 and set(fwd.n) == {9}
-    df = m.to_pandas()
-    assert list(df.columns) == list(m.columns) and len(df) == len(m)
     assert pickle.loads(pickle.dumps(m)).to_json() == m.to_json()
     # Love n = 9 at rest: 455.16 Hz (Table 2 / Fig. 3 of the shell paper).
     rest = t.shell.modes(n=[9], fmax_hz=500.0).where(m=0)
     assert abs(rest.f_hz[0] - 455.16) < 0.01
+
+
+def test_to_pandas():
+    pytest.importorskip("pandas")
+    m = tirevib.Tyre.preset("shell-example").shell.modes(speed_rad_s=100.0, n=range(0, 17))
+    df = m.to_pandas()
+    assert list(df.columns) == list(m.columns) and len(df) == len(m)
+    assert df["f_hz"].tolist() == m.f_hz.tolist() and df.attrs["tyre"] == m.meta["tyre"]
+
+
+def test_pandas_is_optional(monkeypatch):
+    """Without pandas everything but to_pandas() works, and that says what to install."""
+    monkeypatch.setitem(sys.modules, "pandas", None)
+    m = tirevib.Tyre.preset("ring-wrangler").ring.modes(n=[2])
+    assert len(m.to_dicts()) == len(m) > 0
+    with pytest.raises(ImportError, match="pip install pandas"):
+        m.to_pandas()
 
 
 def test_ring_same_table_type_and_empty_tables():

@@ -266,7 +266,8 @@ def run(
     if client is None and processes is None:
         return _stack(_evaluate(fn, base_toml, origin, keys, table.block(0, n), on_error))
     if client is not None:
-        workers = max(1, len(client.scheduler_info().get("workers", {})) or 1)
+        # Task slots: every thread of every worker runs a task at a time.
+        workers = max(1, sum(client.nthreads().values()))
     else:
         if not isinstance(processes, (int, np.integer)) or processes < 1:
             raise ValueError(f"processes = {processes!r} is invalid: allowed range [1, ...)")
