@@ -200,7 +200,7 @@ impl Rolling {
         py_value(py, &v)
     }
 
-    /// Zeros of the discriminant D(ω) of the quartic (3.6) at one speed (`tirevib rolling
+    /// Zeros of the discriminant D(ω) of the quartic, Eq (3.6), at one speed (`tirevib rolling
     /// discriminant`): a dict with `tyre, speed_rad_s, fmax_hz, zeros_hz,
     /// coefficients_d0_to_d10`.
     #[pyo3(signature = (speed_rad_s = 152.55, fmax_hz = 200.0))]
@@ -222,7 +222,8 @@ impl Rolling {
         py_value(py, &v)
     }
 
-    /// Campbell diagram (`tirevib rolling campbell`): loaded and unloaded branches tracked over
+    /// Campbell diagram (`tirevib rolling campbell`): loaded (zeros of the frequency function,
+    /// Eqs 3.8–3.9) and unloaded branches tracked over
     /// `speeds_rad_s` (or `speed_range = (start, stop, count)`; default (0, 200, 401)), with the
     /// veering points in `meta["veering"]`. Returns a `Table` ("campbell") with columns
     /// `branch, loaded, speed_rad_s, speed_kmh, f_hz, n, direction`.

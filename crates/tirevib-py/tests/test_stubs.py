@@ -75,3 +75,21 @@ def test_module_functions_match_stub():
     for name in ["presets", "preset_toml", "report", "version"]:
         assert name in functions, name
         assert stub_params(functions[name]) == runtime_params(getattr(_native, name)), name
+
+
+# Methods that are no model computation of their own (a tyre-file view; a file writer of `mobility`).
+NO_EQUATION = {"Belt.params", "Belt.mobility_uff58"}
+
+
+@pytest.mark.parametrize("cls", ["Ring", "Shell", "Belt", "Rolling"])
+def test_docstrings_name_the_command_and_paper_equations(cls):
+    import re
+
+    runtime = getattr(_native, cls)
+    for name in [k for k in vars(runtime) if not k.startswith("_")]:
+        doc = " ".join((getattr(runtime, name).__doc__ or "").split())
+        if f"{cls}.{name}" in NO_EQUATION:
+            assert doc.strip(), f"{cls}.{name} has no docstring"
+            continue
+        assert f"`tirevib {cls.lower()} " in doc, f"{cls}.{name}: the docstring does not name its command"
+        assert re.search(r"Eqs? ?\(?\d|Section \d|Remark \d", doc), f"{cls}.{name}: no paper equation named"
