@@ -84,6 +84,17 @@ pub fn ints(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<Vec<i64>> {
     Ok(values)
 }
 
+/// An integer keyword in `[lo, hi]` as the library's integer type. Keywords are taken as Python
+/// ints (`i64`), so a negative count is a `ValueError` naming the field instead of pyo3's
+/// `OverflowError`; the library's settings check the same range again.
+pub fn int_in<T: TryFrom<i64>>(field: &str, v: i64, lo: i64, hi: i64) -> PyResult<T> {
+    let bad = || py_err(InputError::bad_option(field, v.to_string(), format!("allowed range [{lo}, {hi}]")));
+    if !(lo..=hi).contains(&v) {
+        return Err(bad());
+    }
+    T::try_from(v).map_err(|_| bad())
+}
+
 /// A library enum by its name (`"radial"`, `"both"`).
 pub fn choice<T: Named>(field: &str, name: &str) -> PyResult<T> {
     T::from_name(name).ok_or_else(|| {

@@ -1,7 +1,7 @@
 //! `t.belt`: the orthotropic rotating belt with membrane sidewalls (`belt-sidewall-shell.txt`),
 //! as `tirevib belt …`.
 
-use crate::args::{choice, float, floats, ints};
+use crate::args::{choice, float, floats, int_in, ints};
 use crate::tyre::Tyre;
 use crate::work::chunked;
 use crate::{py_err, py_object, result, table, table_nodefault};
@@ -204,7 +204,7 @@ impl Belt {
     fn map<'py>(
         &self,
         py: Python<'py>,
-        nmax: u32,
+        nmax: i64,
         fmax_hz: f64,
         df_hz: f64,
         speed_rad_s: f64,
@@ -213,6 +213,7 @@ impl Belt {
         force_at_m: f64,
         response_at_m: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let nmax: u32 = int_in("nmax", nmax, 0, i64::from(belt::MAX_NMAX))?;
         let s = self.setup(&options!(
             nmax,
             fmax_hz,
@@ -249,7 +250,7 @@ impl Belt {
         &self,
         py: Python<'py>,
         theta_deg: Option<&Bound<'py, PyAny>>,
-        nmax: u32,
+        nmax: i64,
         fmax_hz: f64,
         df_hz: f64,
         speed_rad_s: f64,
@@ -258,6 +259,7 @@ impl Belt {
         force_at_m: f64,
         response_at_m: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let nmax: u32 = int_in("nmax", nmax, 0, i64::from(belt::MAX_NMAX))?;
         let s = self.setup(&options!(
             nmax,
             fmax_hz,
@@ -318,7 +320,7 @@ impl Belt {
         py: Python<'_>,
         path: PathBuf,
         theta_deg: Option<&Bound<'_, PyAny>>,
-        nmax: u32,
+        nmax: i64,
         fmax_hz: f64,
         df_hz: f64,
         speed_rad_s: f64,
@@ -327,6 +329,7 @@ impl Belt {
         force_at_m: f64,
         response_at_m: f64,
     ) -> PyResult<()> {
+        let nmax: u32 = int_in("nmax", nmax, 0, i64::from(belt::MAX_NMAX))?;
         let s = self.setup(&options!(
             nmax,
             fmax_hz,
@@ -378,7 +381,7 @@ impl Belt {
         &self,
         py: Python<'py>,
         n: Option<&Bound<'py, PyAny>>,
-        nmax: u32,
+        nmax: i64,
         fmax_hz: f64,
         df_hz: f64,
         speed_rad_s: f64,
@@ -387,6 +390,7 @@ impl Belt {
         force_at_m: f64,
         response_at_m: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let nmax: u32 = int_in("nmax", nmax, 0, i64::from(belt::MAX_NMAX))?;
         let s = self.setup(&options!(
             nmax,
             fmax_hz,
@@ -430,7 +434,7 @@ impl Belt {
         &self,
         py: Python<'py>,
         theta_deg: Option<&Bound<'py, PyAny>>,
-        nmax: u32,
+        nmax: i64,
         fmax_hz: f64,
         df_hz: f64,
         speed_rad_s: f64,
@@ -439,6 +443,7 @@ impl Belt {
         force_at_m: f64,
         response_at_m: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let nmax: u32 = int_in("nmax", nmax, 0, i64::from(belt::MAX_NMAX))?;
         let s = self.setup(&options!(
             nmax,
             fmax_hz,

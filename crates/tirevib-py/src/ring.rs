@@ -1,7 +1,7 @@
 //! `t.ring`: the rotating ring on an elastic foundation (Tielking 1965,
 //! `ring-inextensible-rotating.txt`), as `tirevib ring …`.
 
-use crate::args::{float, floats, ints};
+use crate::args::{float, floats, int_in, ints};
 use crate::tyre::Tyre;
 use crate::{py_err, table, table_nodefault};
 use pyo3::prelude::*;
@@ -89,13 +89,16 @@ impl Ring {
     fn shape<'py>(
         &self,
         py: Python<'py>,
-        n: u32,
+        n: i64,
         speed_rad_s: f64,
         time_s: f64,
-        points: usize,
+        points: i64,
         spin_tension: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
         let p = self.params(spin_tension)?;
+        // s >= 1 (Eq 39).
+        let n: u32 = int_in("n", n, 1, i64::from(ring::MAX_N))?;
+        let points: usize = int_in("points", points, 2, ring::MAX_POINTS as i64)?;
         let (speed_rad_s, time_s) = (float(speed_rad_s, "speed_rad_s")?, float(time_s, "time_s")?);
         let settings = ShapeSettings::default()
             .n(n)

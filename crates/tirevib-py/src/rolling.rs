@@ -1,7 +1,7 @@
 //! `t.rolling`: the loaded rolling tyre with a contact patch (`rolling-contact-patch.txt`), as
 //! `tirevib rolling …`.
 
-use crate::args::{float, floats, ints, speeds_or_range};
+use crate::args::{float, floats, int_in, ints, speeds_or_range};
 use crate::tyre::Tyre;
 use crate::work::{background, chunked};
 use crate::{py_err, py_value, table, table_nodefault};
@@ -186,10 +186,10 @@ impl Rolling {
     /// shape`), Eqs (3.7)/(3.11), on `points` angles from −180° to 180°; `meta["bc_residual"]`
     /// says how close `f_hz` is to a natural frequency (≈ 1e-16…1e-10 at one).
     #[pyo3(signature = (speed_rad_s, f_hz, points = 361))]
-    fn shape<'py>(&self, py: Python<'py>, speed_rad_s: f64, f_hz: f64, points: usize) -> PyResult<Bound<'py, PyAny>> {
+    fn shape<'py>(&self, py: Python<'py>, speed_rad_s: f64, f_hz: f64, points: i64) -> PyResult<Bound<'py, PyAny>> {
         let p = *self.params()?;
         // The order of checks: points, speed_rad_s, f_hz.
-        tirevib::input::validate::count_in_range("points", points, 2, rolling::MAX_POINTS).map_err(py_err)?;
+        let points: usize = int_in("points", points, 2, rolling::MAX_POINTS as i64)?;
         let settings = ShapeSettings::new(float(speed_rad_s, "speed_rad_s")?, f_hz)
             .and_then(|s| s.points(points))
             .map_err(py_err)?;

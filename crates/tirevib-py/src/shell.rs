@@ -1,7 +1,7 @@
 //! `t.shell`: the rotating cylindrical shell with free edges
 //! (`shell-free-edges-rotating.txt`), as `tirevib shell …`.
 
-use crate::args::{choice, float, floats, ints, speeds_or_range};
+use crate::args::{choice, float, floats, int_in, ints, speeds_or_range};
 use crate::tyre::Tyre;
 use crate::work::{background, chunked};
 use crate::{py_err, table, table_nodefault};
@@ -183,20 +183,25 @@ impl Shell {
     fn shape<'py>(
         &self,
         py: Python<'py>,
-        n: u32,
-        m: i32,
+        n: i64,
+        m: i64,
         speed_rad_s: f64,
         direction: Option<&str>,
         in_plane: bool,
         fmax_hz: f64,
-        points: usize,
+        points: i64,
         field: bool,
-        phi_points: usize,
+        phi_points: i64,
         time_s: f64,
         edge_conditions: Option<&str>,
         theory: Option<&str>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let p = self.params(edge_conditions, theory)?;
+        let n: u32 = int_in("n", n, 0, i64::from(shell::MAX_N))?;
+        // m = -1, 1, 3, ... symmetric; 0, 2, 4, ... antisymmetric.
+        let m: i32 = int_in("m", m, -1, i64::from(i32::MAX))?;
+        let points: usize = int_in("points", points, 2, shell::MAX_POINTS as i64)?;
+        let phi_points: usize = int_in("phi_points", phi_points, 2, shell::MAX_PHI_POINTS as i64)?;
         let settings = ShapeSettings::default().n(n).map_err(py_err)?.m(m);
         let settings = settings
             .speed_rad_s(float(speed_rad_s, "speed_rad_s")?)
