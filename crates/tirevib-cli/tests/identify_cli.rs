@@ -392,7 +392,7 @@ fn belt_fit_from_a_measured_csv_writes_a_usable_tyre() {
     assert!(e.contains("line 2") && e.contains("force = \"up\""), "{e}");
     let mut csv = String::from("f_hz,theta_deg,l_m,force,response,re,im\n");
     for f in [10, 20] {
-        for t in [0.0, 1.5707963, 3.1415927] {
+        for t in [0.0, std::f64::consts::FRAC_PI_2, std::f64::consts::PI] {
             csv += &format!("{f},{t},0,radial,radial,1,0.5\n");
         }
     }

@@ -28,9 +28,9 @@ use serde::Serialize;
 use std::fmt::Display;
 use tirevib::belt::{self, sweep::Probe, BeltModel, Component, SidewallForm};
 use tirevib::input::{fields, Named};
-use tirevib::ring::{self, RingModel};
+use tirevib::ring::{self, RingModel, RingSettings};
 use tirevib::rolling::{self, frequency, special, unloaded};
-use tirevib::shell::{self, EdgeConditions, ModeShape};
+use tirevib::shell::{self, EdgeConditions, ModeShape, ShellSettings};
 use tirevib::tyre::{self, Tyre};
 
 /// Scan points of one shell input (wave numbers × speeds × grid points, the units of
@@ -198,7 +198,7 @@ fn model_tyre(presets: &[&str], b: &mut Bytes) -> Option<Tyre> {
     }
 }
 
-/// The ring: `ring::modes` (both models), `critical_speeds` and `standing_shape`, as
+/// The ring: `ring::modes` (both models), `critical_speeds` and `shape`, as
 /// `tirevib ring modes / critical-speeds / shape`.
 pub fn ring(data: &[u8]) {
     let mut b = Bytes::new(data);
@@ -210,19 +210,41 @@ pub fn ring(data: &[u8]) {
     let speeds: Vec<f64> = (0..1 + b.below(3)).map(|_| b.symmetric(1e5)).collect();
     let model = b.pick(&[RingModel::Both, RingModel::Inextensible, RingModel::Extensible]);
     trace!("ring::modes ns = {ns:?} speeds = {speeds:?} model = {model:?}");
-    outcome("ring::modes", ring::modes(&p, &ns, &speeds, model));
-    finite("ring::critical_speeds", &ring::critical_speeds(&p, &ns));
+    let settings = RingSettings::default()
+        .n(ns.iter().copied())
+        .and_then(|s| s.speeds_rad_s(&speeds));
+    if let Some(settings) = checked("RingSettings", settings) {
+        let settings = settings.model(model);
+        outcome("ring::modes", ring::modes(&p, &settings));
+        finite("ring::critical_speeds", &ring::critical_speeds(&p, &settings));
+    }
     let time = b.symmetric(1e6);
     let points = b.below(200);
     trace!(
-        "ring::standing_shape s = {} speed = {} t = {time} points = {points}",
+        "ring::shape s = {} speed = {} t = {time} points = {points}",
         ns[0],
         speeds[0]
     );
-    outcome(
-        "ring::standing_shape",
-        ring::standing_shape(&p, ns[0], speeds[0], time, points),
-    );
+    let shape = ring::ShapeSettings::default()
+        .n(ns[0])
+        .speed_rad_s(speeds[0])
+        .and_then(|s| s.time_s(time))
+        .and_then(|s| s.points(points));
+    if let Some(shape) = checked("ring::ShapeSettings", shape) {
+        outcome("ring::shape", ring::shape(&p, &shape));
+    }
+}
+
+/// Settings refused by their builder: a one-line input error.
+fn checked<T>(what: &str, r: Result<T, tirevib::input::InputError>) -> Option<T> {
+    match r {
+        Ok(v) => Some(v),
+        Err(e) => {
+            trace!("{what}: error: {e}");
+            one_line(what, &e);
+            None
+        }
+    }
 }
 
 /// The free-edge shell: `shell::spectrum` at one speed or `shell::campbell` over two, and the
@@ -243,7 +265,13 @@ pub fn shell(data: &[u8]) {
         return;
     }
     let modes = if speeds.len() == 2 {
-        outcome("shell::campbell", shell::campbell(&p, &ns, &speeds, fmax));
+        let settings = ShellSettings::default()
+            .n(ns.iter().copied())
+            .and_then(|s| s.speeds_rad_s(&speeds))
+            .and_then(|s| s.fmax_hz(fmax));
+        if let Some(settings) = checked("ShellSettings", settings) {
+            outcome("shell::campbell", shell::campbell(&p, &settings));
+        }
         outcome("shell::spectrum", shell::spectrum(&p, &ns, speeds[1], fmax))
     } else {
         outcome("shell::spectrum", shell::spectrum(&p, &ns, speeds[0], fmax))

@@ -88,7 +88,13 @@ pub fn ints(obj: &Bound<'_, PyAny>, field: &str) -> PyResult<Vec<i64>> {
 /// ints (`i64`), so a negative count is a `ValueError` naming the field instead of pyo3's
 /// `OverflowError`; the library's settings check the same range again.
 pub fn int_in<T: TryFrom<i64>>(field: &str, v: i64, lo: i64, hi: i64) -> PyResult<T> {
-    let bad = || py_err(InputError::bad_option(field, v.to_string(), format!("allowed range [{lo}, {hi}]")));
+    let bad = || {
+        py_err(InputError::bad_option(
+            field,
+            v.to_string(),
+            format!("allowed range [{lo}, {hi}]"),
+        ))
+    };
     if !(lo..=hi).contains(&v) {
         return Err(bad());
     }

@@ -17,7 +17,7 @@ use std::f64::consts::TAU;
 use tirevib::belt::{solve, BeltModel, Component, FrequencyContext, SidewallForm};
 use tirevib::labels::Direction;
 use tirevib::output::finite;
-use tirevib::ring::{self, RingModel};
+use tirevib::ring::{self, RingModel, RingSettings};
 use tirevib::rolling::{frequency, shape};
 use tirevib::shell::{spectrum, Kind, ModeShape};
 use tirevib::tyre::{preset, Tyre};
@@ -30,7 +30,9 @@ fn scaled(name: &str, u: &[f64]) -> Option<Tyre> {
     let mut sections: Vec<String> = table.keys().cloned().collect();
     sections.sort();
     for sec in sections {
-        let Some(toml::Value::Table(s)) = table.get_mut(&sec) else { continue };
+        let Some(toml::Value::Table(s)) = table.get_mut(&sec) else {
+            continue;
+        };
         let mut keys: Vec<String> = s.keys().cloned().collect();
         keys.sort();
         for key in keys {
@@ -104,10 +106,11 @@ proptest! {
         prop_assume!(t.is_some());
         let p = t.unwrap().ring.unwrap().with_spin_tension(spin);
         let ns: Vec<u32> = (1..=10).collect();
-        let plus = ring::modes(&p, &ns, &[speed], RingModel::Both).unwrap();
-        let minus = ring::modes(&p, &ns, &[-speed], RingModel::Both).unwrap();
+        let settings = |v: f64| RingSettings::default().n(ns.iter().copied()).unwrap().speeds_rad_s(&[v]).unwrap().model(RingModel::Both);
+        let plus = ring::modes(&p, &settings(speed)).unwrap();
+        let minus = ring::modes(&p, &settings(-speed)).unwrap();
         assert_finite("ring modes", &plus)?;
-        assert_finite("ring critical speeds", &ring::critical_speeds(&p, &ns))?;
+        assert_finite("ring critical speeds", &ring::critical_speeds(&p, &settings(speed)))?;
         prop_assert_eq!(plus.modes.len(), minus.modes.len());
         prop_assert_eq!(plus.unstable.len(), minus.unstable.len());
         // The same waves, p → −p, the labels relative to the spin kept.

@@ -253,8 +253,11 @@ fn rms(r: &[f64]) -> f64 {
     (r.iter().map(|v| v * v).sum::<f64>() / (r.len() / 2).max(1) as f64).sqrt()
 }
 
+/// The Fourier components of one measured set: components[n][k] (order n, frequency k).
+type Components = Vec<Vec<C64>>;
+
 /// Measured Fourier components of the radial/radial sets: (set index, components[n][k]).
-fn measured_radial_components(data: &BeltData) -> Result<Vec<(usize, Vec<Vec<C64>>)>, InputError> {
+fn measured_radial_components(data: &BeltData) -> Result<Vec<(usize, Components)>, InputError> {
     let mut out = Vec::new();
     for (i, s) in data.sets.iter().enumerate() {
         if s.force == Component::Radial && s.response == Component::Radial {
