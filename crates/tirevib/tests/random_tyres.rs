@@ -77,7 +77,10 @@ proptest! {
         s.form = SidewallForm::Consistent;
         let (l1, l2) = (0.49 * b.width * x1, 0.49 * b.width * x2);
         let (dj, dk) = (comp(j), comp(k));
-        let m0 = BeltModel::new(&b, &s, 0.0).unwrap();
+        // The consistent form has its own rule (sidewall radius at least half the chord).
+        let m0 = BeltModel::new(&b, &s, 0.0);
+        prop_assume!(m0.is_ok());
+        let m0 = m0.unwrap();
         let c0 = FrequencyContext::new(&m0, TAU * f).unwrap();
         let g = |n: i64, force: Component, at: f64, resp: Component, to: f64| -> C64 {
             solve(&m0, &c0, n, force, at).unwrap().displacement(resp, to)
@@ -114,19 +117,29 @@ proptest! {
         prop_assert_eq!(plus.modes.len(), minus.modes.len());
         prop_assert_eq!(plus.unstable.len(), minus.unstable.len());
         // The same waves, p → −p, the labels relative to the spin kept.
-        let key = |m: &ring::RingMode, sign: f64| (m.model, m.branch, m.n, m.direction, m.direction_fixed, sign * m.p_rad_s);
+        let key = |m: &ring::RingMode, sign: f64| (m.model, m.branch, m.n, m.direction, m.direction_fixed, sign * m.p_rad_s, m.f_fixed_hz);
         let mut a: Vec<_> = plus.modes.iter().map(|m| key(m, 1.0)).collect();
         let mut b: Vec<_> = minus.modes.iter().map(|m| key(m, -1.0)).collect();
-        let by = |x: &(&str, &str, u32, Direction, Direction, f64), y: &(&str, &str, u32, Direction, Direction, f64)| {
+        type Key<'a> = (&'a str, &'a str, u32, Direction, Direction, f64, f64);
+        let by = |x: &Key, y: &Key| {
             (x.0, x.1, x.2).cmp(&(y.0, y.1, y.2)).then(x.5.total_cmp(&y.5))
         };
         a.sort_by(by);
         b.sort_by(by);
-        for (x, y) in a.iter().zip(&b) {
+        for (i, (x, y)) in a.iter().zip(&b).enumerate() {
             prop_assert!((x.0, x.1, x.2) == (y.0, y.1, y.2), "{x:?} vs {y:?}");
-            prop_assert!((x.5 - y.5).abs() <= 1e-9 * x.5.abs().max(1.0), "{x:?} vs {y:?}");
+            // A double root (s = 1 without foundation: the rigid translation at p = Ω) is
+            // computed to sqrt(ε) of the polynomial's root size, a simple one to 1e-9.
+            let same: Vec<f64> = a.iter().filter(|z| (z.0, z.2) == (x.0, x.2)).map(|z| z.5).collect();
+            let size = same.iter().fold(1.0f64, |m, z| m.max(z.abs()));
+            let double = a.iter().enumerate().any(|(j, z)| j != i && (z.0, z.2) == (x.0, x.2) && (z.5 - x.5).abs() <= 1e-6 * size);
+            let tol = if double { 1e-7 * size } else { 1e-9 * x.5.abs().max(1.0) };
+            prop_assert!((x.5 - y.5).abs() <= tol, "{x:?} vs {y:?}");
+            // A wave standing still in the fixed frame (p = nΩ to round-off) has no fixed-frame
+            // direction to keep.
+            let still = x.6.abs() * TAU <= 1e-9 * size;
             if speed > 0.0 {
-                prop_assert!((x.3, x.4) == (y.3, y.4), "labels {x:?} vs {y:?}");
+                prop_assert!(x.3 == y.3 && (still || x.4 == y.4), "labels {x:?} vs {y:?}");
             }
         }
     }

@@ -183,7 +183,7 @@ pub fn set(tyre: &Tyre, names: &[&str], values: &[f64]) -> Result<Tyre, InputErr
             });
         }
         let (s, k) = split(name);
-        v[s][k] = serde_json::json!(x);
+        v[s][k] = serde_json::Value::from(x);
     }
     let mut out: Tyre = serde_json::from_value(v).map_err(|e| InputError::Parse {
         origin: tyre.origin.clone(),

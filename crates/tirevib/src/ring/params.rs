@@ -63,13 +63,6 @@ impl RingParams {
         validate::positive("ring.youngs_modulus", self.youngs_modulus, "Pa")?;
         validate::non_negative("ring.pressure", self.pressure, "Pa")?;
         validate::non_negative("ring.foundation_stiffness", self.foundation_stiffness, "N/m^3")?;
-        if self.thickness >= self.radius {
-            return Err(InputError::out_of_range(
-                "ring.thickness",
-                self.thickness,
-                format!("< ring.radius = {} m (thin ring)", self.radius),
-            ));
-        }
         for (k, v) in [
             ("ring.radius", self.radius),
             ("ring.density", self.density),
@@ -78,6 +71,13 @@ impl RingParams {
             ("ring.foundation_stiffness", self.foundation_stiffness),
         ] {
             crate::input::fields::physical(k, v)?;
+        }
+        if self.thickness >= self.radius {
+            return Err(InputError::out_of_range(
+                "ring.thickness",
+                self.thickness,
+                format!("< ring.radius = {} m (thin ring)", self.radius),
+            ));
         }
         crate::input::fields::ratio("ring.thickness", self.thickness, "ring.radius", self.radius, 1e-6, 1.0)?;
         Ok(())
