@@ -239,7 +239,8 @@ impl Belt {
     }
 
     /// Transfer mobility at angles θ [deg] between force and response (`tirevib belt
-    /// mobility`): (1/2π) Σ_{n=−N..N} iω ĝ(n) e^{inθ}, N = nmax [m/s/N].
+    /// mobility`): (1/2π) Σ_{n=−N..N} iω ĝ(n) e^{inθ}, N = nmax [m/s/N], the inverse of the
+    /// transform of Eq (25) with ĝ(n) from Eqs (29)–(33) as in `map`.
     ///
     /// Returns a `Result` with `theta_deg`, `f_hz`, `mobility` (complex128, shape
     /// (len(theta_deg), len(f_hz))), `nmax`, `truncation` (the change when the sum stops at
@@ -425,7 +426,8 @@ impl Belt {
     }
 
     /// Velocity impulse response at angles θ [deg] (`tirevib belt impulse`): the inverse FFT
-    /// of the transfer mobility over f = df..fmax. Returns a `Result` with `t_s`, `theta_deg`,
+    /// of the transfer mobility (the θ synthesis of `mobility` from the solution of Eqs 29–33)
+    /// over f = df..fmax. Returns a `Result` with `t_s`, `theta_deg`,
     /// `velocity` (shape (len(theta_deg), len(t_s)), m/s per N s), `nmax`, `units` and the
     /// CLI's JSON fields.
     #[pyo3(signature = (theta_deg = None, nmax = 36, fmax_hz = 1000.0, df_hz = 1.0, speed_rad_s = 0.0, force = "radial", response = None, force_at_m = 0.0, response_at_m = 0.0))]

@@ -126,7 +126,7 @@ impl Rolling {
         py_value(py, &v)
     }
 
-    /// Zeros of the discriminant D(ω) of the quartic (3.6) at one speed (`tirevib rolling
+    /// Zeros of the discriminant D(ω) of the quartic, Eq (3.6), at one speed (`tirevib rolling
     /// discriminant`): a dict with `tyre, speed_rad_s, fmax_hz, zeros_hz,
     /// coefficients_d0_to_d10`.
     #[pyo3(signature = (speed_rad_s = 152.55, fmax_hz = 200.0))]
@@ -135,7 +135,7 @@ impl Rolling {
         let settings = RollingSettings::default().fmax_hz(fmax_hz).map_err(py_err)?;
         let settings = settings
             .speeds_rad_s(&[float(speed_rad_s, "speed_rad_s")?])
-            .map_err(py_err)?;
+            .map_err(|e| py_err(e.for_field("speed_rad_s")))?;
         let zeros = py.detach(|| rolling::discriminant(&p, &settings)).map_err(py_err)?;
         let v = tirevib::json_object! {
             "tyre": self.tyre.tyre.name,
@@ -148,7 +148,8 @@ impl Rolling {
         py_value(py, &v)
     }
 
-    /// Campbell diagram (`tirevib rolling campbell`): loaded and unloaded branches tracked over
+    /// Campbell diagram (`tirevib rolling campbell`): loaded (zeros of the frequency function,
+    /// Eqs 3.8–3.9) and unloaded branches tracked over
     /// `speeds_rad_s` (or `speed_range = (start, stop, count)`; default (0, 200, 401)), with the
     /// veering points in `meta["veering"]`. Returns a `Table` ("campbell") with columns
     /// `branch, loaded, speed_rad_s, speed_kmh, f_hz, n, direction`.

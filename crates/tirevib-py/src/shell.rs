@@ -235,7 +235,8 @@ impl Shell {
         }
     }
 
-    /// Campbell diagram (`tirevib shell campbell`): natural frequencies over `speeds_rad_s`
+    /// Campbell diagram (`tirevib shell campbell`): the exact natural frequencies (zeros of
+    /// F(ω), Eqs 26–35, as `modes`) over `speeds_rad_s`
     /// (or `speed_range = (start, stop, count)`, the CLI's `--speed-range`; default
     /// (0, 200, 41)), each branch tracked by the MAC of its mode shapes between successive
     /// speeds. Returns a `Table` ("branches") with columns `branch, n, m, branch_m, parity,
