@@ -149,18 +149,19 @@ impl MatrixPoly {
         let n2 = nn * nn;
         let (mu, b) = (c.mu, c.beta);
         let np = c.n_phi - c.o * c.o; // a p0 / K: the hoop tension from pressure only
+        // Complex ± real is written as such (scalar operations; README "Speed": valgrind 3.19).
         let re = |x: f64| C64::new(x, 0.0);
         let mut m = MatrixPoly {
-            k11: [f.lambda - re(((1.0 - mu) / 2.0 + c.n_phi) * n2), re(1.0 + c.n_x)],
+            k11: [f.lambda - ((1.0 - mu) / 2.0 + c.n_phi) * n2, re(1.0 + c.n_x)],
             c12: (1.0 + mu) / 2.0 * nn,
             c13: mu,
             k22: [
-                re((1.0 + c.n_phi + b) * n2 + c.kphi + np) - f.lambda,
+                -f.lambda + ((1.0 + c.n_phi + b) * n2 + c.kphi + np),
                 re(-((1.0 - mu) * (1.0 + b) / 2.0 + c.n_x)),
             ],
-            k23: [re(b * nn * n2 + (1.0 + 2.0 * c.n_phi) * nn) - f.g * 2.0, re(-b * nn)],
+            k23: [f.g * -2.0 + (b * nn * n2 + (1.0 + 2.0 * c.n_phi) * nn), re(-b * nn)],
             k33: [
-                re(b * n2 * n2 + c.n_phi * n2 + 1.0 + c.kz + np) - f.lambda,
+                -f.lambda + (b * n2 * n2 + c.n_phi * n2 + 1.0 + c.kz + np),
                 re(-(2.0 * b * n2 + c.n_x)),
                 re(b),
             ],
@@ -168,11 +169,11 @@ impl MatrixPoly {
         if c.sanders {
             // The Sanders–Koiter twist (module documentation), c = β(1−μ)/2.
             let ct = 0.5 * b * (1.0 - mu);
-            m.k11[0] -= re(0.25 * ct * n2);
+            m.k11[0] -= 0.25 * ct * n2;
             m.c12 -= 0.75 * ct * nn;
             m.c13 -= ct * n2;
-            m.k22[1] -= re(1.25 * ct);
-            m.k23[1] -= re(ct * nn);
+            m.k22[1] -= 1.25 * ct;
+            m.k23[1] -= ct * nn;
         }
         m
     }
