@@ -149,7 +149,7 @@ impl MatrixPoly {
         let n2 = nn * nn;
         let (mu, b) = (c.mu, c.beta);
         let np = c.n_phi - c.o * c.o; // a p0 / K: the hoop tension from pressure only
-        // Complex ± real is written as such (scalar operations; README "Speed": valgrind 3.19).
+                                      // Complex ± real is written as such (scalar operations; README "Speed": valgrind 3.19).
         let re = |x: f64| C64::new(x, 0.0);
         let mut m = MatrixPoly {
             k11: [f.lambda - ((1.0 - mu) / 2.0 + c.n_phi) * n2, re(1.0 + c.n_x)],
