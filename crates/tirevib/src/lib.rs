@@ -94,6 +94,7 @@
 //! * **Errors**: invalid input is rejected with the field name, its value and the allowed range
 //!   ([`tyre::InputError`]); no result containing NaN or infinity is ever written
 //!   ([`output::ensure_finite`]).
+#![warn(missing_docs)]
 
 pub mod belt;
 pub mod error;

@@ -64,18 +64,27 @@ pub enum BeltError {
     /// A position outside the belt.
     #[error("{what} l = {value} m is off the belt: allowed [-{half_width}, {half_width}] m")]
     Position {
+        /// Which position: `force position` or `response position`.
         what: &'static str,
+        /// The position given \[m\].
         value: f64,
+        /// Half the belt width b/2 \[m\].
         half_width: f64,
     },
     /// Non-finite speed.
     #[error("rotation speed = {speed} rad/s is not a finite number")]
-    Speed { speed: f64 },
+    Speed {
+        /// The speed given \[rad/s\].
+        speed: f64,
+    },
     /// A numerical kernel failed at one (n, f).
     #[error("belt model at n = {n}, f = {f_hz} Hz: {source}")]
     Solve {
+        /// Circumferential wave number n.
         n: i64,
+        /// Frequency \[Hz\].
         f_hz: f64,
+        /// The kernel's error.
         #[source]
         source: NumericsError,
     },

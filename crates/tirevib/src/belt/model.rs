@@ -9,19 +9,31 @@ use crate::numerics::C64;
 /// Belt constants with their loss factors applied (Eq 74).
 #[derive(Debug, Clone, Copy)]
 pub struct BeltConstants {
+    /// Belt width b \[m\].
     pub width: f64,
+    /// Belt radius R \[m\].
     pub radius: f64,
+    /// Mass per unit area M \[kg/m²\].
     pub mass: f64,
+    /// Inflation pressure p_i \[Pa\].
     pub pressure: f64,
     /// Rotation speed Ω \[rad/s\].
     pub speed: f64,
+    /// a11 (1 + i η_a): the axial membrane stiffness \[N/m\] with its loss factor (Eq 74).
     pub a11: C64,
+    /// a22 (1 + i η_a): the circumferential membrane stiffness \[N/m\] with its loss factor (Eq 74).
     pub a22: C64,
+    /// a12 (1 + i η_a): the membrane coupling stiffness \[N/m\] with its loss factor (Eq 74).
     pub a12: C64,
+    /// g12 (1 + i η_a): the membrane shear stiffness \[N/m\] with its loss factor (Eq 74).
     pub g12: C64,
+    /// b11 (1 + i η_b): the axial bending stiffness \[N m\] with its loss factor (Eq 74).
     pub b11: C64,
+    /// b22 (1 + i η_b): the circumferential bending stiffness \[N m\] with its loss factor (Eq 74).
     pub b22: C64,
+    /// b12 (1 + i η_b): the bending coupling stiffness \[N m\] with its loss factor (Eq 74).
     pub b12: C64,
+    /// h12 (1 + i η_b): the twisting stiffness \[N m\] with its loss factor (Eq 74).
     pub h12: C64,
     /// Circumferential tension t_i (damped by η_b).
     pub ti: C64,
@@ -32,10 +44,13 @@ pub struct BeltConstants {
 /// Sidewall constants with their loss factors applied.
 #[derive(Debug, Clone, Copy)]
 pub struct SidewallConstants {
+    /// Sidewall radius of curvature R_s \[m\].
     pub radius: f64,
+    /// The sidewall arc's angles φ_r, φ_b (Eq 72).
     pub angles: SidewallAngles,
     /// Mass per unit area M_s = mass_scale · (M_s l_s) / l_s.
     pub mass: f64,
+    /// Inflation pressure p_i \[Pa\].
     pub pressure: f64,
     /// a_s (1 + i η_as).
     pub a_s: C64,
@@ -43,26 +58,37 @@ pub struct SidewallConstants {
     pub t_s: C64,
     /// k_θ (1 + i η_θ).
     pub k_theta: C64,
+    /// Which sidewall equations: the paper's or the reciprocal re-derivation.
     pub form: SidewallForm,
 }
 
 /// Belt + sidewalls at one rotation speed.
 #[derive(Debug, Clone, Copy)]
 pub struct BeltModel {
+    /// The belt's damped constants.
     pub belt: BeltConstants,
+    /// The sidewalls' damped constants.
     pub sidewall: SidewallConstants,
 }
 
 /// The non-trivial entries of A and B (Eqs 29–33, ERRATA) for one (n, ω).
 #[derive(Debug, Clone, Copy)]
 pub struct Coefficients {
+    /// The constant part of A11, M ω² − n²/R² (g12 + h12/(16R²) + t_i) (Eqs 29–33, ERRATA).
     pub a11c: C64,
+    /// A14 of the first-order system (Eqs 29–33, ERRATA).
     pub a14: C64,
+    /// A16 of the first-order system (Eqs 29–33, ERRATA).
     pub a16: C64,
+    /// A33 of the first-order system (Eqs 29–33, ERRATA).
     pub a33: C64,
+    /// A35 of the first-order system (Eqs 29–33, ERRATA).
     pub a35: C64,
+    /// A37 of the first-order system (Eqs 29–33, ERRATA).
     pub a37: C64,
+    /// A55 of the first-order system (Eqs 29–33, ERRATA).
     pub a55: C64,
+    /// A57 of the first-order system (Eqs 29–33, ERRATA).
     pub a57: C64,
     /// B12 = a11.
     pub b12: C64,

@@ -28,7 +28,9 @@ use crate::numerics::{quartic, NumericsError, C64};
 /// Exponents and eigenvectors: column j of Φ is `phi[j]`, with ĝ ∝ `phi[j]` e^{s\[j\] l}.
 #[derive(Debug, Clone, Copy)]
 pub struct Modes {
+    /// The eight exponents s_j \[1/m\] (±s_k pairs, roots of the quartic in λ² = s²).
     pub s: [C64; 8],
+    /// The eigenvectors: `phi[j]` is the state vector (û, û′, v̂, v̂′, ŵ, ŵ′, ŵ″, ŵ‴) of mode j, the paper's ordering of Eq (27).
     pub phi: [[C64; 8]; 8],
 }
 

@@ -18,13 +18,19 @@ pub struct BeltParams {
     pub pressure: f64,
     /// Membrane stiffnesses \[N/m\].
     pub a11: f64,
+    /// Circumferential membrane stiffness a22 \[N/m\] (Eq 13; a11 is the axial one).
     pub a22: f64,
+    /// Membrane coupling stiffness a12 \[N/m\] (ν a11 for an isotropic belt, Eq 14).
     pub a12: f64,
+    /// Membrane shear stiffness g12 \[N/m\] ((1 − ν)/2 a11 for an isotropic belt, Eq 14).
     pub g12: f64,
     /// Bending stiffnesses \[N m\].
     pub b11: f64,
+    /// Circumferential bending stiffness b22 \[N m\] (Eq 13; b11 is the axial one).
     pub b22: f64,
+    /// Bending coupling stiffness b12 \[N m\] (ν b11 for an isotropic belt, Eq 15).
     pub b12: f64,
+    /// Twisting stiffness h12 \[N m\] (2(1 − ν) b11 for an isotropic belt, Eq 15).
     pub h12: f64,
     /// Loss factor of a11, a22, a12, g12.
     #[serde(default)]

@@ -18,9 +18,13 @@ use std::f64::consts::{PI, TAU};
 /// A force (direction, axial position) and a response (direction, axial position).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Probe {
+    /// Direction of the point force.
     pub force: Component,
+    /// Axial position l of the force \[m\] (|l| ≤ b/2).
     pub force_at: f64,
+    /// Direction of the response.
     pub response: Component,
+    /// Axial position l of the response \[m\] (|l| ≤ b/2).
     pub response_at: f64,
 }
 

@@ -74,17 +74,31 @@ pub enum RingError {
     /// p̄² < 0: above the critical speed the inextensible model has no real frequency.
     #[error("ring s = {s} at {speed_rad_s} rad/s is beyond the critical speed {critical_speed_rad_s:.6} rad/s: p̄² < 0, the frequency is imaginary (growth rate {growth_rate:.6} 1/s)")]
     Unstable {
+        /// Circumferential wave number s.
         s: u32,
+        /// Rotation speed Ω \[rad/s\].
         speed_rad_s: f64,
+        /// The critical speed of this s, where p̄ = 0 \[rad/s\].
         critical_speed_rad_s: f64,
+        /// √(−p̄²): the growth rate of the unstable wave \[1/s\].
         growth_rate: f64,
     },
     /// The extensible ring's quartic has complex roots (divergence or flutter).
     #[error("extensible ring s = {s} at {speed_rad_s} rad/s has a complex frequency (growth rate {growth_rate:.6} 1/s): the ring is unstable at this speed")]
-    ComplexFrequency { s: u32, speed_rad_s: f64, growth_rate: f64 },
+    ComplexFrequency {
+        /// Circumferential wave number s.
+        s: u32,
+        /// Rotation speed Ω \[rad/s\].
+        speed_rad_s: f64,
+        /// |Im p| of the complex root: the growth rate \[1/s\].
+        growth_rate: f64,
+    },
     /// Wave number out of range.
     #[error("ring wave number s = {s} is out of range: allowed s >= 1")]
-    WaveNumber { s: u32 },
+    WaveNumber {
+        /// The wave number given.
+        s: u32,
+    },
     /// A numerical kernel failed.
     #[error("ring: {0}")]
     Numerics(#[from] NumericsError),
@@ -137,8 +151,11 @@ pub struct RingMode {
 /// A wave number and speed at which a model has no real frequency.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct Unstable {
+    /// Which model: `inextensible` or `extensible`.
     pub model: &'static str,
+    /// Circumferential wave number n.
     pub n: u32,
+    /// Rotation speed Ω \[rad/s\].
     pub speed_rad_s: f64,
     /// The full message, as printed on stderr.
     pub message: String,
@@ -147,7 +164,9 @@ pub struct Unstable {
 /// Modes for a list of wave numbers and speeds, and the combinations with no real frequency.
 #[derive(Debug, Clone, Serialize, PartialEq, Default)]
 pub struct RingModes {
+    /// The modes found, one row per wave and speed.
     pub modes: Vec<RingMode>,
+    /// The (model, n, speed) combinations with no real frequency.
     pub unstable: Vec<Unstable>,
 }
 
@@ -279,6 +298,7 @@ pub fn modes(params: &RingParams, settings: &RingSettings) -> Result<RingModes, 
 /// form, where both speeds exist for every s ≥ 2.
 #[derive(Debug, Clone, Serialize, PartialEq, Default)]
 pub struct CriticalSpeed {
+    /// Circumferential wave number n.
     pub n: u32,
     /// Speed at which p̄ = 0 (loss of stability of the inextensible model) \[rad/s\].
     pub instability_rad_s: Option<f64>,

@@ -21,10 +21,15 @@ use std::f64::consts::PI;
 /// One point of a branch: a row of `tirevib rolling campbell`.
 #[derive(Debug, Clone, Serialize, PartialEq, Default)]
 pub struct CampbellPoint {
+    /// Branch name: `L1`, `L2`, … (loaded, in order of frequency) or `nN-DIRECTION` (unloaded).
     pub branch: String,
+    /// Whether the branch is of the loaded tyre (with the contact patch).
     pub loaded: bool,
+    /// Rolling speed Ω \[rad/s\].
     pub speed_rad_s: f64,
+    /// Road speed Ω r \[km/h\].
     pub speed_kmh: f64,
+    /// Natural frequency \[Hz\].
     pub f_hz: f64,
     /// Wave number (unloaded branches only).
     pub n: Option<u32>,
@@ -35,17 +40,24 @@ pub struct CampbellPoint {
 /// A local minimum of the gap between two neighbouring loaded branches.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct Veering {
+    /// The lower branch.
     pub lower: String,
+    /// The upper branch.
     pub upper: String,
+    /// Speed of the smallest gap \[rad/s\].
     pub speed_rad_s: f64,
+    /// The smallest gap between the two branches \[Hz\].
     pub gap_hz: f64,
+    /// Mean frequency of the two branches there \[Hz\].
     pub f_mean_hz: f64,
 }
 
 /// The diagram.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Campbell {
+    /// Every point of every branch.
     pub points: Vec<CampbellPoint>,
+    /// The veering points between neighbouring loaded branches.
     pub veering: Vec<Veering>,
 }
 

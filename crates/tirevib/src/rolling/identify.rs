@@ -27,8 +27,11 @@ pub struct Measured {
 /// Fit quality for one measurement: a row of `tirevib rolling identify`.
 #[derive(Debug, Clone, Copy, Serialize, PartialEq)]
 pub struct Residual {
+    /// Wave number n of the measurement.
     pub n: u32,
+    /// Measured natural frequency \[Hz\].
     pub f_measured_hz: f64,
+    /// Natural frequency of the fitted unloaded tyre \[Hz\].
     pub f_fitted_hz: f64,
     /// f_measured − f_fitted \[Hz\].
     pub residual_hz: f64,
@@ -43,6 +46,7 @@ pub struct Identified {
     pub a_over_rho_r3: [f64; 3],
     /// ρr³ used \[kg m²\].
     pub rho_r3: f64,
+    /// One row per measurement.
     pub residuals: Vec<Residual>,
     /// RMS of the frequency residuals \[Hz\].
     pub rms_hz: f64,

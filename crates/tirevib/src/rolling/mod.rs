@@ -57,16 +57,34 @@ use thiserror::Error;
 pub enum RollingError {
     /// The frequency function is not finite (overflow for extreme inputs).
     #[error("rolling: frequency function is not finite at omega = {omega} rad/s, speed = {speed} rad/s")]
-    NonFinite { omega: f64, speed: f64 },
+    NonFinite {
+        /// Angular frequency ω \[rad/s\].
+        omega: f64,
+        /// Rolling speed Ω \[rad/s\].
+        speed: f64,
+    },
     /// The coefficients admit no real special point.
     #[error("rolling: no real special point of two double roots: omega*^2 = {omega_sq:e}, Omega*^2 = {speed_sq:e} (both must be > 0)")]
-    NoSpecialPoint { omega_sq: f64, speed_sq: f64 },
+    NoSpecialPoint {
+        /// ω*² from the coefficients (Eq 3.10) \[rad²/s²\].
+        omega_sq: f64,
+        /// Ω*² from the coefficients (Eq 3.10) \[rad²/s²\].
+        speed_sq: f64,
+    },
     /// Identification needs at least three distinct wave numbers.
     #[error("rolling identify: need frequencies for at least 3 distinct wave numbers n, got {distinct_n}")]
-    TooFewFrequencies { distinct_n: usize },
+    TooFewFrequencies {
+        /// How many distinct wave numbers were given.
+        distinct_n: usize,
+    },
     /// A measured frequency is not positive.
     #[error("rolling identify: frequency for n = {n} is {f_hz} Hz: allowed > 0")]
-    BadFrequency { n: u32, f_hz: f64 },
+    BadFrequency {
+        /// Wave number n of the measurement.
+        n: u32,
+        /// The frequency given \[Hz\].
+        f_hz: f64,
+    },
     /// A numerical kernel failed.
     #[error("rolling: {0}")]
     Numerics(#[from] NumericsError),

@@ -36,9 +36,11 @@ pub struct ShapePoint {
     /// Tangential X = V_vib (real and imaginary part), normalised so that max|X| = 1 and X is
     /// real there.
     pub v_re: f64,
+    /// Imaginary part of X.
     pub v_im: f64,
     /// Radial U_vib = −X′.
     pub u_re: f64,
+    /// Imaginary part of U_vib.
     pub u_im: f64,
 }
 

@@ -41,18 +41,27 @@ pub struct SpecialPoint {
 /// and the report's data file).
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct SpecialPointRow {
+    /// ω* of the special point (Eq 3.10) \[rad/s\].
     pub omega_rad_s: f64,
+    /// ω*/2π \[Hz\].
     pub f_hz: f64,
+    /// Ω* of the special point (Eq 3.10) \[rad/s\].
     pub speed_rad_s: f64,
+    /// Road speed Ω* r \[km/h\].
     pub speed_kmh: f64,
+    /// Re p1 of the double root p1 = p2.
     pub p1_re: f64,
+    /// Im p1.
     pub p1_im: f64,
+    /// Re p3 of the double root p3 = p4.
     pub p3_re: f64,
+    /// Im p3.
     pub p3_im: f64,
     /// Re f1(x) of Eq (3.14).
     pub eq_3_14_f1: f64,
     /// |f1(x)|.
     pub f1_abs: f64,
+    /// Whether Eq (3.14) holds there, so that the special point is a natural frequency.
     pub mode_exists: bool,
 }
 

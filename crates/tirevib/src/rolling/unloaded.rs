@@ -21,6 +21,7 @@ pub use crate::labels::Direction;
 pub struct UnloadedMode {
     /// Circumferential wave number n ≥ 0.
     pub n: u32,
+    /// Forward or backward relative to the rolling direction.
     pub direction: Direction,
     /// Angular frequency \[rad/s\], > 0.
     pub omega: f64,

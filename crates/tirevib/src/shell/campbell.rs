@@ -18,18 +18,27 @@ const MIN_MAC: f64 = 0.5;
 pub struct CampbellPoint {
     /// Branch number (0, 1, …): the same value is the same physical mode at every speed.
     pub branch: usize,
+    /// Circumferential wave number n.
     pub n: u32,
     /// m of the mode at this speed (from the ordering at this speed).
     pub m: i32,
     /// m of the branch at its first speed.
     pub branch_m: i32,
+    /// Symmetric or antisymmetric about the mid-plane.
     pub parity: Parity,
+    /// Forward or backward relative to the spin.
     pub direction: Direction,
+    /// Bending, or in-plane (axial or circumferential) dominated.
     pub kind: Kind,
+    /// Rotation speed Ω \[rad/s\].
     pub speed_rad_s: f64,
+    /// Rotating-frame frequency |ω|/2π \[Hz\].
     pub f_hz: f64,
+    /// Space-fixed frequency |ω − nΩ|/2π \[Hz\].
     pub f_fixed_hz: f64,
+    /// Signed co-rotating angular frequency ω \[rad/s\] of Eqs (12)–(14).
     pub omega_rad_s: f64,
+    /// Root type 1–8 of Table 1 (0: a combination not in the table).
     pub root_type: u8,
     /// MAC with the branch's previous point (1 at its first point).
     pub mac: f64,

@@ -52,7 +52,9 @@ pub struct Coeffs {
     /// Extra edge-condition coefficients (0 for the paper's form): e1 on U′ in N_x (added to
     /// 1), e3 on W′ in V_xz, e4 on V′ in T_xφ.
     pub e1: f64,
+    /// e3 on W′ in V_xz (see `e1`).
     pub e3: f64,
+    /// e4 on V′ in T_xφ (see `e1`).
     pub e4: f64,
     /// Sanders–Koiter twist instead of the paper's (module documentation).
     pub sanders: bool,
@@ -96,7 +98,9 @@ impl Coeffs {
 /// the characteristic function depends on λ only and stays real.
 #[derive(Debug, Clone, Copy)]
 pub struct Freq {
+    /// λ = w̄² (w̄ = ω/ω_c).
     pub lambda: C64,
+    /// g = ō·w̄ (the gyroscopic factor, ō = Ω/ω_c).
     pub g: C64,
 }
 
@@ -136,7 +140,9 @@ pub struct MatrixPoly {
     pub c12: f64,
     /// k13 = c13 α.
     pub c13: f64,
+    /// k22 = k22\[0\] + k22\[1\] s.
     pub k22: [C64; 2],
+    /// k23 = k23\[0\] + k23\[1\] s.
     pub k23: [C64; 2],
     /// k33 = k33\[0\] + k33\[1\] s + k33\[2\] s².
     pub k33: [C64; 3],

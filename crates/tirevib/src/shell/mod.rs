@@ -82,29 +82,50 @@ pub enum ShellError {
     Input(#[from] InputError),
     /// fmax out of range.
     #[error("shell: fmax = {fmax_hz} Hz is out of range: allowed (0, 1e6] Hz")]
-    Fmax { fmax_hz: f64 },
+    Fmax {
+        /// The limit given \[Hz\].
+        fmax_hz: f64,
+    },
     /// Non-finite speed.
     #[error("shell: speed = {speed_rad_s} rad/s is not a finite number")]
-    Speed { speed_rad_s: f64 },
+    Speed {
+        /// The speed given \[rad/s\].
+        speed_rad_s: f64,
+    },
     /// Wave number too large.
     #[error("shell: wave number n = {n} is out of range: allowed 0..={MAX_N}")]
-    WaveNumber { n: u32 },
+    WaveNumber {
+        /// The wave number given.
+        n: u32,
+    },
     /// No mode matches a request.
     #[error("shell: no {parity} mode n = {n}, m = {m} ({direction}) below {fmax_hz} Hz at {speed_rad_s} rad/s")]
     NoSuchMode {
+        /// Circumferential wave number n asked for.
         n: u32,
+        /// Axial index m asked for.
         m: i32,
+        /// Parity asked for.
         parity: String,
+        /// Direction asked for.
         direction: String,
+        /// Rotation speed Ω \[rad/s\].
         speed_rad_s: f64,
+        /// The search limit \[Hz\].
         fmax_hz: f64,
     },
     /// The independent solver failed during `--verify`.
     #[error("shell verify: {message}")]
-    Verify { message: String },
+    Verify {
+        /// The independent solver's error.
+        message: String,
+    },
     /// `--verify` found a difference between the exact and the independent solver.
     #[error("shell verify: exact and Ritz spectra differ: {details}")]
-    VerifyFailed { details: String },
+    VerifyFailed {
+        /// Which modes differ, and by how much.
+        details: String,
+    },
     /// A numerical kernel failed.
     #[error("shell: {0}")]
     Numerics(#[from] NumericsError),
@@ -153,9 +174,11 @@ pub struct ShellMode {
     pub n: u32,
     /// Axial index m (−1 lowest symmetric/Rayleigh, 0 lowest antisymmetric/Love, …).
     pub m: i32,
+    /// Symmetric or antisymmetric about the mid-plane.
     pub parity: Parity,
     /// Ω \[rad/s\].
     pub speed_rad_s: f64,
+    /// Forward or backward relative to the spin (standing at Ω = 0).
     pub direction: Direction,
     /// Rotating-frame frequency |ω|/2π \[Hz\].
     pub f_hz: f64,
@@ -165,6 +188,7 @@ pub struct ShellMode {
     pub omega_rad_s: f64,
     /// Root type 1–8 of Table 1 at this frequency (0: a combination not in the table).
     pub root_type: u8,
+    /// Bending, or in-plane (axial or circumferential) dominated.
     pub kind: Kind,
     /// Bending share of the strain energy.
     pub bending_share: f64,

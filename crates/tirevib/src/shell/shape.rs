@@ -44,14 +44,19 @@ pub struct ShapePoint {
 /// One point of the full field u, v, w(x, φ, t).
 #[derive(Debug, Clone, Copy, Serialize, PartialEq)]
 pub struct FieldPoint {
+    /// Axial position x \[m\], edges at ±L/2.
     pub x_m: f64,
     /// Angle φ \[rad\] in the co-rotating frame (fixed to the shell).
     pub phi_rad: f64,
     /// Angle in the space-fixed frame, φ + Ωt \[rad\].
     pub phi_fixed_rad: f64,
+    /// Time t \[s\].
     pub t_s: f64,
+    /// Axial displacement u = U(x) cos(nφ + ωt), the shape's normalisation.
     pub u: f64,
+    /// Tangential displacement v = V(x) sin(nφ + ωt).
     pub v: f64,
+    /// Radial displacement w = W(x) cos(nφ + ωt).
     pub w: f64,
 }
 

@@ -29,7 +29,9 @@ const RECOVERY_CELLS: f64 = 2.0;
 /// A mode the scan missed and the Ritz bracket recovered.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct Recovered {
+    /// Circumferential wave number n.
     pub n: u32,
+    /// Symmetric or antisymmetric about the mid-plane.
     pub parity: Parity,
     /// Signed co-rotating ω of the exact zero \[rad/s\].
     pub omega_rad_s: f64,
@@ -46,7 +48,9 @@ pub struct Recovered {
 /// divergence, a static instability, when ω_r = 0 — seen at rest).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ComplexMode {
+    /// Circumferential wave number n.
     pub n: u32,
+    /// Symmetric or antisymmetric about the mid-plane.
     pub parity: Parity,
     /// Real part ω_r of the exact zero \[rad/s\] (signed like a real ω).
     pub omega_rad_s: f64,
@@ -56,6 +60,7 @@ pub struct ComplexMode {
     pub f_hz: f64,
     /// The Ritz eigenvalue that seeded it (real part, |imaginary part|) \[rad/s\].
     pub ritz_omega_rad_s: f64,
+    /// |Imaginary part| of the seed \[rad/s\].
     pub ritz_omega_im_rad_s: f64,
 }
 

@@ -30,7 +30,9 @@ pub struct BreathingBelt {
     pub pressure: f64,
     /// a11, a12, a22 \[N/m\].
     pub a11: f64,
+    /// Membrane coupling stiffness a12 \[N/m\].
     pub a12: f64,
+    /// Circumferential membrane stiffness a22 \[N/m\].
     pub a22: f64,
 }
 

@@ -89,8 +89,11 @@ fn strain_vectors(shapes: &[Shape], order: usize, t: f64, half_length: f64) -> V
 
 /// Stiffness K, mass M and gyroscopic G of one parity class: K q − ω̄² M q − ω̄ G q = 0.
 pub struct System {
+    /// Stiffness K.
     pub k: Mat<f64>,
+    /// Mass M.
     pub m: Mat<f64>,
+    /// Gyroscopic G (from the spin).
     pub g: Mat<f64>,
     /// The strain-energy part of K (no pre-stress, foundation or centrifugal terms).
     pub strain: Mat<f64>,

@@ -124,17 +124,32 @@ pub enum RitzError {
     Input(#[from] InputError),
     /// The eigen solver failed.
     #[error("shell ritz: eigen solver failed for n = {n} at degree {order}")]
-    Eigen { n: u32, order: usize },
+    Eigen {
+        /// Circumferential wave number n.
+        n: u32,
+        /// Polynomial degree of the basis.
+        order: usize,
+    },
     /// The mass matrix is not positive definite (cannot happen for valid input).
     #[error("shell ritz: mass matrix not positive definite for n = {n} at degree {order}")]
-    Mass { n: u32, order: usize },
+    Mass {
+        /// Circumferential wave number n.
+        n: u32,
+        /// Polynomial degree of the basis.
+        order: usize,
+    },
     /// No two degrees up to `max_order` agree on every mode below 1.1·fmax.
     #[error("shell ritz: n = {n} not converged up to degree {max_order}: mode near {f_hz:.6} Hz changes by {rel_change:e} (tolerance {tol:e})")]
     NotConverged {
+        /// Circumferential wave number n.
         n: u32,
+        /// The highest polynomial degree tried.
         max_order: usize,
+        /// The mode that still moved \[Hz\].
         f_hz: f64,
+        /// Its relative change between the last two degrees.
         rel_change: f64,
+        /// The relative tolerance.
         tol: f64,
     },
 }
