@@ -34,8 +34,11 @@ pub enum Error {
     /// Reading or writing a file.
     #[error("{action} {path}: {source}", path = path.display())]
     Io {
+        /// What failed, as the message starts (`cannot write`, `cannot read tyre file`).
         action: &'static str,
+        /// The file or directory.
         path: PathBuf,
+        /// The operating system's error.
         #[source]
         source: std::io::Error,
     },
@@ -45,7 +48,10 @@ pub enum Error {
     /// A result holds NaN or infinity (a numerical failure): nothing is written. `path` names
     /// the quantity (`modes[3].f_fixed_hz`).
     #[error("the result {path} is not a finite number (NaN or infinity): the model cannot compute it for these inputs; nothing was written")]
-    NonFinite { path: String },
+    NonFinite {
+        /// The quantity's path in the result (`modes[3].f_fixed_hz`).
+        path: String,
+    },
 }
 
 impl From<crate::output::OutputError> for Error {

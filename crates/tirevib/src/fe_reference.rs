@@ -28,16 +28,38 @@ const CASES: &[(&str, &str, &str)] = &[(
 pub enum FeError {
     /// No such case.
     #[error("unknown FE case '{name}'; available: {available}")]
-    UnknownCase { name: String, available: String },
+    UnknownCase {
+        /// The name asked for.
+        name: String,
+        /// The embedded case names, comma-separated.
+        available: String,
+    },
     /// A case file or result table does not parse.
     #[error("FE case '{case}': {message}")]
-    Parse { case: String, message: String },
+    Parse {
+        /// The case name.
+        case: String,
+        /// The parser's or validator's message.
+        message: String,
+    },
     /// The case has no section for the requested model.
     #[error("FE case '{case}' has no [{section}] section")]
-    MissingSection { case: String, section: &'static str },
+    MissingSection {
+        /// The case name.
+        case: String,
+        /// The missing section (`ring` or `shell`).
+        section: &'static str,
+    },
     /// The FE table (or a model) has no mode where the comparison expects exactly one.
     #[error("FE case '{case}': {count} modes for {what} (expected one)")]
-    Unmatched { case: String, what: String, count: usize },
+    Unmatched {
+        /// The case name.
+        case: String,
+        /// The mode looked for (n, direction, speed and mesh or model).
+        what: String,
+        /// How many modes matched.
+        count: usize,
+    },
     /// The ring model failed.
     #[error(transparent)]
     Ring(#[from] RingError),
@@ -65,22 +87,29 @@ pub struct FeSetup {
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct FeCase {
+    /// Display name (`fe ring`); the case is looked up by its file stem.
     pub name: String,
+    /// What the case tests, free text.
     #[serde(default)]
     pub description: Option<String>,
+    /// The ring model's parameters (`[ring]`), for a ring case.
     #[serde(default)]
     pub ring: Option<RingParams>,
+    /// The shell model's parameters (`[shell]`), for a shell case.
     #[serde(default)]
     pub shell: Option<ShellParams>,
+    /// The FE set-up (`[fe]`).
     pub fe: FeSetup,
 }
 
 /// One mode of a result table, labelled from its FE shape by `fe/tirevib_fe.py`.
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 pub struct FeMode {
+    /// The case name.
     pub case: String,
     /// Mesh name (see [`FeSetup::meshes`]).
     pub mesh: String,
+    /// Speed Ω \[rad/s\].
     pub speed_rad_s: f64,
     /// Mode number in the CalculiX output.
     pub mode: u32,
@@ -96,9 +125,11 @@ pub struct FeMode {
     pub direction: String,
     /// `bending`, `in-plane` or `rigid` (as the shell model's `kind`).
     pub kind: String,
-    /// Kinetic-energy shares of u, v, w in the dominant harmonic.
+    /// Kinetic-energy share of u (axial) in the dominant harmonic (dimensionless).
     pub u_share: f64,
+    /// Kinetic-energy share of v (circumferential) in the dominant harmonic (dimensionless).
     pub v_share: f64,
+    /// Kinetic-energy share of w (radial) in the dominant harmonic (dimensionless).
     pub w_share: f64,
     /// Share of the kinetic energy in the dominant harmonic n.
     pub purity: f64,
@@ -162,7 +193,9 @@ pub fn meshes(c: &FeCase) -> Vec<String> {
 /// tension. Frequencies in the rotating frame \[Hz\].
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RingComparison {
+    /// Circumferential wave number.
     pub n: u32,
+    /// Speed Ω \[rad/s\].
     pub speed_rad_s: f64,
     /// `forward`, `backward` or `standing`.
     pub direction: String,

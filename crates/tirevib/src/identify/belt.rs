@@ -46,7 +46,9 @@ use std::f64::consts::TAU;
 /// Measured mobilities, grouped into complete θ × f grids.
 #[derive(Debug, Clone)]
 pub struct BeltData {
+    /// The complete θ × f grids, one per (force, force position, response, response position).
     pub sets: Vec<MeasuredSet>,
+    /// The data file's name, for messages.
     pub origin: String,
 }
 
@@ -293,8 +295,11 @@ fn peaks_of(f: &[f64], y: &[C64]) -> Vec<Peak> {
 /// A tyre-file value changed by a stage.
 #[derive(Debug, Clone, Serialize, PartialEq, Default)]
 pub struct StageChange {
+    /// Tyre-file field (`belt.a22`).
     pub name: String,
+    /// Value before the stage (tyre-file unit).
     pub before: f64,
+    /// Value after the stage (tyre-file unit).
     pub after: f64,
 }
 
@@ -306,7 +311,9 @@ pub struct StageReport {
     pub stage: String,
     /// The feature matched (`n = 0 breathing peak at 376.0 Hz`) or why the stage was skipped.
     pub feature: String,
+    /// Whether the stage was skipped (no data, or its fit failed; `feature` says why).
     pub skipped: bool,
+    /// The tyre-file values the stage changed.
     pub changes: Vec<StageChange>,
     /// RMS of ln(Y_model/Y_measured) over all measured cells after this stage.
     pub residual_rms: f64,
@@ -328,11 +335,15 @@ crate::input::named!(Stages { "paper" => Paper, "global" => Global, "both" => Bo
 /// The result of `identify belt`.
 #[derive(Debug, Clone)]
 pub struct BeltFit {
+    /// The identified tyre.
     pub tyre: Tyre,
+    /// One report per stage run, in order (the global fit last).
     pub stages: Vec<StageReport>,
     /// The global fit (for `--stages paper`: the standard errors at the staged values, no step).
     pub global: Fitted,
+    /// RMS of ln(Y_model/Y_measured) over all measured cells for the start tyre.
     pub start_residual_rms: f64,
+    /// The same for the identified tyre.
     pub final_residual_rms: f64,
 }
 

@@ -99,13 +99,17 @@ impl<'a> Table<'a> {
 pub struct MobilityPoint {
     /// Line of the file (for messages).
     pub line: usize,
+    /// Frequency \[Hz\].
     pub f_hz: f64,
+    /// Response angle θ on the tyre, the force acting at θ = 0 \[deg\].
     pub theta_deg: f64,
     /// Axial response position \[m\].
     pub l_m: f64,
+    /// Direction of the force.
     pub force: Component,
     /// Axial force position \[m\].
     pub force_l_m: f64,
+    /// Direction of the response.
     pub response: Component,
     /// Mobility iω × receptance \[m/s/N\].
     pub y: C64,
@@ -167,9 +171,11 @@ pub fn read_mobility_csv(text: &str, origin: &str) -> Result<Vec<MobilityPoint>,
 /// One measured natural frequency.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FrequencyPoint {
+    /// Line of the file (for messages).
     pub line: usize,
     /// Circumferential wave number.
     pub n: u32,
+    /// Measured natural frequency \[Hz\].
     pub f_hz: f64,
     /// Ω \[rad/s\] (0 when the column is absent).
     pub speed_rad_s: f64,

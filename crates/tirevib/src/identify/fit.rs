@@ -13,8 +13,11 @@ use serde::Serialize;
 pub struct FittedParam {
     /// Tyre-file field (`belt.a22`).
     pub name: String,
+    /// SI unit of the field (`-` for none).
     pub unit: String,
+    /// Start value (in `unit`).
     pub start: f64,
+    /// Fitted value (in `unit`).
     pub fitted: f64,
     /// One standard error (from the Jacobian at the solution and the residual variance).
     pub std_error: f64,
@@ -27,16 +30,21 @@ pub struct FittedParam {
 pub struct Fitted {
     /// The start tyre with the fitted values.
     pub tyre: Tyre,
+    /// The fitted parameters, in the order asked for.
     pub params: Vec<FittedParam>,
     /// Correlation matrix of the fitted parameters (order of `params`).
     pub correlation: Vec<Vec<f64>>,
     /// Covariance in the tyre-file units.
     pub covariance: Vec<Vec<f64>>,
-    /// RMS of the residuals at the start and at the solution.
+    /// RMS of the residuals at the start.
     pub start_rms: f64,
+    /// RMS of the residuals at the solution.
     pub rms: f64,
+    /// The residuals at the solution.
     pub residuals: Vec<f64>,
+    /// Solver steps tried (accepted or rejected).
     pub iterations: usize,
+    /// Residual evaluations (including the Jacobian's).
     pub evaluations: usize,
     /// Why the solver stopped (`cost`, `step`, `damping`, `iterations`).
     pub termination: &'static str,

@@ -21,9 +21,13 @@ const POSITION_TOL: f64 = 1e-9;
 /// One measured set: a complete θ × f grid for one force and one response.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MeasuredSet {
+    /// Direction of the force.
     pub force: Component,
+    /// Axial force position \[m\].
     pub force_l_m: f64,
+    /// Direction of the response.
     pub response: Component,
+    /// Axial response position \[m\].
     pub l_m: f64,
     /// Angles \[deg\], ascending.
     pub theta_deg: Vec<f64>,

@@ -21,15 +21,21 @@ use std::f64::consts::TAU;
 /// One measured frequency against the start and the fitted model: a row of `residuals`.
 #[derive(Debug, Clone, Serialize, PartialEq, Default)]
 pub struct FrequencyResidual {
+    /// Circumferential wave number.
     pub n: u32,
     /// Shell only: the axial index and parity of the mode (absent for ring and rolling).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub m: Option<i32>,
+    /// Shell only: the parity of the mode, from `m`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub parity: Option<Parity>,
+    /// Speed Ω \[rad/s\].
     pub speed_rad_s: f64,
+    /// The measured frequency \[Hz\] (in the fit's frame).
     pub f_measured_hz: f64,
+    /// The start tyre's model frequency nearest to it \[Hz\].
     pub f_start_hz: f64,
+    /// The fitted tyre's model frequency nearest to it \[Hz\].
     pub f_fitted_hz: f64,
     /// f_measured − f_fitted \[Hz\].
     pub residual_hz: f64,
@@ -39,24 +45,33 @@ pub struct FrequencyResidual {
 /// error by linear propagation of the covariance.
 #[derive(Debug, Clone, Serialize, PartialEq, Default)]
 pub struct Derived {
+    /// The quantity (`K`, `H`, `E_h3`, `p0_over_a_plus_k`).
     pub name: String,
+    /// Its SI unit (`1/s^2`, `N m`, `N/m^3`).
     pub unit: String,
+    /// Its value at the fitted tyre (in `unit`).
     pub value: f64,
+    /// One standard error (in `unit`).
     pub std_error: f64,
 }
 
 /// The result of a frequency fit.
 #[derive(Debug, Clone)]
 pub struct FrequencyFit {
+    /// The fit: fitted tyre, parameters, covariance.
     pub fitted: Fitted,
+    /// One row per measured frequency.
     pub residuals: Vec<FrequencyResidual>,
+    /// Quantities derived from the fitted fields (ring only; empty otherwise).
     pub derived: Vec<Derived>,
-    /// RMS of the relative frequency residuals at the start and at the solution.
+    /// RMS of the relative frequency residuals at the start (dimensionless).
     pub start_rms_rel: f64,
+    /// RMS of the relative frequency residuals at the solution (dimensionless).
     pub rms_rel: f64,
 }
 
 impl FrequencyFit {
+    /// The fitted parameters (of [`Fitted::params`]).
     pub fn params(&self) -> &[FittedParam] {
         &self.fitted.params
     }
@@ -66,9 +81,17 @@ impl FrequencyFit {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum FrequencyModel {
     /// Tielking's ring, inextensible or extensible; frequencies in the given frame.
-    Ring { model: RingModel, frame: Frame },
+    Ring {
+        /// Which ring model (`Both` uses the inextensible one).
+        model: RingModel,
+        /// The frame of the measured frequencies.
+        frame: Frame,
+    },
     /// The free-edge shell; frequencies in the given frame.
-    Shell { frame: Frame },
+    Shell {
+        /// The frame of the measured frequencies.
+        frame: Frame,
+    },
     /// The unloaded rolling tyre (space-fixed frequencies).
     Rolling,
 }

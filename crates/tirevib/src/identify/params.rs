@@ -22,6 +22,7 @@ pub const LOG_RANGE: f64 = 10.0;
 pub struct FitParam {
     /// `section.key`.
     pub name: &'static str,
+    /// SI unit of the field, as in [`crate::input::fields::FIELDS`] (`-` for none).
     pub unit: &'static str,
     /// Start value (from the start tyre or a stage).
     pub start: f64,
@@ -29,8 +30,9 @@ pub struct FitParam {
     pub log: bool,
     /// Unit of the linear coordinate.
     pub scale: f64,
-    /// Bounds of the value.
+    /// Lower bound of the value (in `unit`).
     pub lo: f64,
+    /// Upper bound of the value (in `unit`).
     pub hi: f64,
 }
 

@@ -14,34 +14,69 @@ use thiserror::Error;
 pub enum InputError {
     /// A value outside its allowed range.
     #[error("{field} = {v} is out of range: allowed {allowed}", v = Num(*value))]
-    OutOfRange { field: String, value: f64, allowed: String },
+    OutOfRange {
+        /// The field's name as in the tyre file (`section.key`), or the option or quantity.
+        field: String,
+        /// The value given.
+        value: f64,
+        /// The allowed range, with its unit (`<= 1e9 Pa`).
+        allowed: String,
+    },
     /// NaN or infinity.
     #[error("{field} = {v} is not a finite number", v = Num(*value))]
-    NotFinite { field: String, value: f64 },
+    NotFinite {
+        /// The field's name as in the tyre file (`section.key`), or the option or quantity.
+        field: String,
+        /// The value given (NaN or ±infinity).
+        value: f64,
+    },
     /// The TOML could not be parsed or does not match the schema (unknown or missing keys,
     /// wrong types). `origin` is the file name or `preset NAME`.
     #[error("{origin}: {message}")]
-    Parse { origin: String, message: String },
+    Parse {
+        /// The file name or `preset NAME`.
+        origin: String,
+        /// What is wrong (the parser's message).
+        message: String,
+    },
     /// No preset of that name.
     #[error("unknown preset '{name}'; available: {available}")]
-    UnknownPreset { name: String, available: String },
+    UnknownPreset {
+        /// The name asked for.
+        name: String,
+        /// The preset names, comma-separated.
+        available: String,
+    },
     /// The tyre has no section for the requested model.
     #[error("{origin} has no [{section}] section (needed by this command)")]
-    MissingSection { origin: String, section: String },
+    MissingSection {
+        /// The file name or `preset NAME`.
+        origin: String,
+        /// The missing section (`ring`, `shell`, `belt`, `sidewall` or `rolling`).
+        section: String,
+    },
     /// A request needs more work (or memory) than allowed; checked before anything starts.
     #[error("this request needs {n} {unit}; the limit is {l} ({how}); {narrow}", n = Approx(*needed), l = Approx(*limit))]
     TooMuchWork {
+        /// The work (or memory) the request needs, in `unit`.
         needed: f64,
+        /// The limit, in `unit`.
         limit: f64,
+        /// What is counted (`work units (...)`, `scan points per wave number ...`).
         unit: String,
+        /// Where the limit comes from (`raise it with --max-work`).
         how: String,
+        /// How to make the request smaller.
         narrow: String,
     },
     /// A command-line value is invalid.
     #[error("{option} = {value:?} is invalid: {reason}")]
     BadOption {
+        /// The option's name (`--df`), or the library's field name.
         option: String,
+        /// The value given, as text.
         value: String,
+        /// Why it is invalid.
         reason: String,
     },
 }

@@ -170,7 +170,10 @@ pub enum Crossing {
     /// A genuine zero.
     Zero(Zero),
     /// A sign change through a pole (|f| grows without bound as the bracket shrinks).
-    Pole { x: f64 },
+    Pole {
+        /// Where the sign changes (Brent's point in the bracket).
+        x: f64,
+    },
 }
 
 /// Options for [`scan`].

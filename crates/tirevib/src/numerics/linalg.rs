@@ -50,7 +50,9 @@ pub fn null_vector(a: &Mat<C64>) -> Result<(Vec<C64>, f64), NumericsError> {
 /// A finite generalized eigenpair λ, x with A x = λ B x.
 #[derive(Debug, Clone)]
 pub struct EigenPair {
+    /// The eigenvalue λ.
     pub value: C64,
+    /// The right eigenvector x.
     pub vector: Vec<C64>,
 }
 

@@ -87,6 +87,7 @@ pub struct LsqResult {
     pub iterations: usize,
     /// Residual evaluations (including the Jacobian's).
     pub evaluations: usize,
+    /// Why the iteration stopped.
     pub termination: Termination,
     /// Covariance of x (internal units), p × p row-major.
     pub covariance: Vec<Vec<f64>>,
@@ -130,7 +131,12 @@ pub enum LsqError {
     BadStart,
     /// Fewer residuals than parameters.
     #[error("{m} residuals cannot determine {p} parameters")]
-    TooFewResiduals { m: usize, p: usize },
+    TooFewResiduals {
+        /// Number of residuals.
+        m: usize,
+        /// Number of parameters.
+        p: usize,
+    },
     /// Parameters (indices) the data do not determine: their Jacobian columns vanish or are
     /// linear combinations of the others.
     #[error("the data do not determine parameters {0:?}")]

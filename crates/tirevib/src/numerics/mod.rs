@@ -41,30 +41,73 @@ pub enum NumericsError {
     /// The polynomial has a zero (or non-finite) leading coefficient, so its degree is lower
     /// than the caller expects.
     #[error("polynomial of nominal degree {degree} has a vanishing leading coefficient ({leading:e} relative to the largest)")]
-    DegenerateLeading { degree: usize, leading: f64 },
+    DegenerateLeading {
+        /// The nominal degree.
+        degree: usize,
+        /// |leading coefficient| relative to the largest |coefficient|.
+        leading: f64,
+    },
     /// A coefficient is NaN or infinite.
     #[error("polynomial coefficient {index} is not finite")]
-    NonFiniteCoefficient { index: usize },
+    NonFiniteCoefficient {
+        /// Index of the coefficient (ascending powers: 0 is the constant term).
+        index: usize,
+    },
     /// The root finder did not converge.
     #[error("polynomial root finder did not converge for degree {degree} after {iterations} iterations")]
-    RootsNotConverged { degree: usize, iterations: u32 },
+    RootsNotConverged {
+        /// Degree of the polynomial.
+        degree: usize,
+        /// Aberth iterations taken.
+        iterations: u32,
+    },
     /// The roots are too large or too small for floating point (the bound e^{ln_bound} on
     /// their size overflows or underflows): the coefficients span more than f64 can hold.
     #[error("polynomial of degree {degree}: its roots are beyond the range of floating point (size about e^{ln_bound:.0}); the inputs are far outside any physical range")]
-    RootsOutOfRange { degree: usize, ln_bound: f64 },
+    RootsOutOfRange {
+        /// Degree of the polynomial.
+        degree: usize,
+        /// Natural logarithm of the bound on the roots' size.
+        ln_bound: f64,
+    },
     /// `f(a)` and `f(b)` have the same sign.
     #[error("interval [{a}, {b}] does not bracket a zero (f(a) = {fa:e}, f(b) = {fb:e})")]
-    NoBracket { a: f64, b: f64, fa: f64, fb: f64 },
+    NoBracket {
+        /// Left end of the interval.
+        a: f64,
+        /// Right end of the interval.
+        b: f64,
+        /// f(a).
+        fa: f64,
+        /// f(b).
+        fb: f64,
+    },
     /// The function returned NaN or infinity inside the bracket.
     #[error("function is not finite at x = {x}")]
-    NonFiniteValue { x: f64 },
+    NonFiniteValue {
+        /// Where f is not finite.
+        x: f64,
+    },
     /// Brent's method hit its iteration limit.
     #[error("Brent's method did not converge in [{a}, {b}] after {iterations} iterations")]
-    BrentNotConverged { a: f64, b: f64, iterations: usize },
+    BrentNotConverged {
+        /// Left end of the initial bracket.
+        a: f64,
+        /// Right end of the initial bracket.
+        b: f64,
+        /// Function evaluations made.
+        iterations: usize,
+    },
     /// A linear system is singular to working precision.
     #[error("matrix of size {n} is singular to working precision")]
-    Singular { n: usize },
+    Singular {
+        /// Size of the (n × n) matrix.
+        n: usize,
+    },
     /// An eigenvalue problem did not converge.
     #[error("eigenvalue solver failed for a matrix of size {n}")]
-    EigenFailed { n: usize },
+    EigenFailed {
+        /// Size of the (n × n) matrix.
+        n: usize,
+    },
 }

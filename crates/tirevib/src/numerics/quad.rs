@@ -12,10 +12,20 @@
 pub enum QuadError {
     /// `x` and `y` differ in length or have fewer than two points.
     #[error("need at least two points and as many ordinates as abscissae (got {nx} and {ny})")]
-    BadLength { nx: usize, ny: usize },
+    BadLength {
+        /// Number of abscissae.
+        nx: usize,
+        /// Number of ordinates.
+        ny: usize,
+    },
     /// The abscissae are not strictly increasing.
     #[error("abscissae must be strictly increasing (x[{index}] = {value} does not exceed the previous one)")]
-    NotIncreasing { index: usize, value: f64 },
+    NotIncreasing {
+        /// Index of the offending abscissa.
+        index: usize,
+        /// Its value.
+        value: f64,
+    },
 }
 
 /// ∫ y dx over `[x_0, x_last]` by composite Simpson's rule on the (irregular) grid `x`.

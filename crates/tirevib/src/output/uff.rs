@@ -31,19 +31,42 @@ use thiserror::Error;
 pub enum UffError {
     /// Fewer than two frequencies.
     #[error("UFF58 needs at least 2 frequencies, got {count}")]
-    TooFewPoints { count: usize },
+    TooFewPoints {
+        /// Number of frequencies given.
+        count: usize,
+    },
     /// Frequencies and values differ in number.
     #[error("UFF58: {frequencies} frequencies but {values} values")]
-    LengthMismatch { frequencies: usize, values: usize },
+    LengthMismatch {
+        /// Number of frequencies.
+        frequencies: usize,
+        /// Number of values.
+        values: usize,
+    },
     /// The abscissa is not evenly spaced.
     #[error("UFF58 abscissa must be evenly spaced: frequency {index} is {found} Hz, expected {expected} Hz")]
-    Uneven { index: usize, found: f64, expected: f64 },
+    Uneven {
+        /// Index of the first frequency off the even grid.
+        index: usize,
+        /// Its value \[Hz\].
+        found: f64,
+        /// The even grid's value there \[Hz\].
+        expected: f64,
+    },
     /// Start or step does not fit the E13.5 field exactly.
     #[error("UFF58 stores the abscissa {what} in an E13.5 field (6 significant digits): {value} Hz cannot be written exactly; choose a frequency grid whose start and step have at most 6 significant digits")]
-    NotRepresentable { what: &'static str, value: f64 },
+    NotRepresentable {
+        /// `start` or `step`.
+        what: &'static str,
+        /// Its value \[Hz\].
+        value: f64,
+    },
     /// NaN or infinity in the data.
     #[error("UFF58: non-finite value at index {index}")]
-    NonFinite { index: usize },
+    NonFinite {
+        /// Index of the first non-finite value.
+        index: usize,
+    },
 }
 
 /// What the ordinate is (the denominator is always force).
@@ -66,14 +89,19 @@ pub struct Frf58<'a> {
     pub date: String,
     /// Function identification number.
     pub function_id: i32,
+    /// Response node number.
     pub response_node: i32,
     /// 1..3 = +X, +Y, +Z; negative for the opposite sense.
     pub response_direction: i32,
+    /// Reference (force) node number.
     pub reference_node: i32,
+    /// Reference (force) direction, coded as `response_direction`.
     pub reference_direction: i32,
+    /// What the ordinate is: mobility or receptance.
     pub ordinate: Ordinate,
     /// Frequencies \[Hz\], evenly spaced.
     pub frequencies_hz: &'a [f64],
+    /// The FRF at each frequency \[m/s/N\] (mobility) or \[m/N\] (receptance).
     pub values: &'a [C64],
 }
 

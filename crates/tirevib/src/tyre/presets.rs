@@ -7,8 +7,11 @@ include!(concat!(env!("OUT_DIR"), "/presets.rs"));
 /// A built-in preset: its name, TOML text and parsed tyre.
 #[derive(Debug, Clone)]
 pub struct Preset {
+    /// The preset's name (the file stem of `presets/<name>.toml`).
     pub name: &'static str,
+    /// The TOML text of the preset file.
     pub toml: &'static str,
+    /// The parsed and validated tyre (origin `preset NAME`).
     pub tyre: Tyre,
 }
 
