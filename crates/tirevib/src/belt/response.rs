@@ -36,7 +36,9 @@ use crate::numerics::C64;
 /// What depends on the frequency only: ω and the sidewall junction stiffness.
 #[derive(Debug, Clone, Copy)]
 pub struct FrequencyContext {
+    /// Angular frequency ω \[rad/s\].
     pub omega: f64,
+    /// The sidewall junction stiffness K = T K_s T in belt axes at ω (Eqs 60–64).
     pub k: M2,
 }
 
