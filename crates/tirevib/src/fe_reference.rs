@@ -17,11 +17,18 @@ use std::collections::BTreeMap;
 use thiserror::Error;
 
 /// The embedded cases: (name, case file, result table).
-const CASES: &[(&str, &str, &str)] = &[(
-    "ring",
-    include_str!("../../../fe/cases/ring.toml"),
-    include_str!("../../../fe/results/ring.csv"),
-)];
+const CASES: &[(&str, &str, &str)] = &[
+    (
+        "ring",
+        include_str!("../../../fe/cases/ring.toml"),
+        include_str!("../../../fe/results/ring.csv"),
+    ),
+    (
+        "shell",
+        include_str!("../../../fe/cases/shell.toml"),
+        include_str!("../../../fe/results/shell.csv"),
+    ),
+];
 
 /// Failures of the reference data.
 #[derive(Debug, Error, Clone, PartialEq)]
@@ -75,6 +82,10 @@ pub struct FeSetup {
     /// Poisson's ratio of a solid ring (rings only).
     #[serde(default)]
     pub poisson_ratio: Option<f64>,
+    /// Element type: `C3D20R` (20-node bricks, the default) or `S8R` (8-node shells, one
+    /// element through the thickness).
+    #[serde(default)]
+    pub element: Option<String>,
     /// Speeds Ω \[rad/s\] of the result table.
     pub speeds: Vec<f64>,
     /// Number of modes requested from CalculiX per run.
