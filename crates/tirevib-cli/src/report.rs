@@ -46,10 +46,38 @@ fn tyres(a: &ReportArgs) -> crate::Result<Vec<(Tyre, String)>> {
     Ok(out)
 }
 
+/// Open `index` with xdg-open, its own output silenced: when it fails within 3 s (no browser,
+/// no desktop) one note line says so; a browser that keeps running is left alone.
 fn open(index: &Path) {
-    match std::process::Command::new("xdg-open").arg(index).spawn() {
-        Ok(_) => {}
-        Err(e) => eprintln!("note: could not run xdg-open ({e}); open {} yourself", index.display()),
+    use std::process::{Command, Stdio};
+    use std::time::{Duration, Instant};
+    let spawned = Command::new("xdg-open")
+        .arg(index)
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn();
+    let mut child = match spawned {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("note: could not run xdg-open ({e}); open {} yourself", index.display());
+            return;
+        }
+    };
+    let start = Instant::now();
+    while start.elapsed() < Duration::from_secs(3) {
+        match child.try_wait() {
+            Ok(Some(status)) if status.success() => return,
+            Ok(Some(status)) => {
+                eprintln!(
+                    "note: xdg-open found no way to open a browser ({status}); open {} yourself",
+                    index.display()
+                );
+                return;
+            }
+            Ok(None) => std::thread::sleep(Duration::from_millis(50)),
+            Err(_) => return,
+        }
     }
 }
 

@@ -234,3 +234,33 @@ fn shell_section_has_table_campbell_and_shapes() {
         }
     }
 }
+
+/// `report --open` without a browser: xdg-open's own complaints are silenced and one note line
+/// says what to do (a fake xdg-open that fails as Debian's does without a browser).
+#[cfg(unix)]
+#[test]
+fn report_open_without_a_browser_prints_one_note() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = tempfile::tempdir().unwrap();
+    let bin = dir.path().join("bin");
+    std::fs::create_dir(&bin).unwrap();
+    let fake = bin.join("xdg-open");
+    std::fs::write(&fake, "#!/bin/sh\necho \"/usr/bin/xdg-open: 882: w3m: not found\" >&2\necho \"xdg-open: no method available for opening '$1'\" >&2\nexit 3\n").unwrap();
+    std::fs::set_permissions(&fake, std::fs::Permissions::from_mode(0o755)).unwrap();
+    let path = format!("{}:{}", bin.display(), std::env::var("PATH").unwrap_or_default());
+    let out = tirevib()
+        .env("PATH", path)
+        .args(["report", "--preset", "ring-wrangler", "--open", "--out"])
+        .arg(dir.path().join("rep"))
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    let lines: Vec<&str> = err.lines().filter(|l| !l.starts_with("report: ")).collect();
+    assert_eq!(lines.len(), 1, "{err}");
+    assert!(
+        lines[0].starts_with("note: xdg-open found no way to open a browser") && lines[0].ends_with("yourself"),
+        "{err}"
+    );
+    assert!(!err.contains("w3m"), "{err}");
+}

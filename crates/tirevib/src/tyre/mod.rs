@@ -49,10 +49,7 @@ pub struct Tyre {
 impl Tyre {
     /// Parse and validate a tyre from TOML text. `source` names it in error messages.
     pub fn from_toml(text: &str, source: &str) -> Result<Self, InputError> {
-        let mut tyre: Tyre = toml::from_str(text).map_err(|e| InputError::Parse {
-            origin: source.to_string(),
-            message: one_line(&e.to_string()),
-        })?;
+        let mut tyre: Tyre = toml::from_str(text).map_err(|e| toml_error(&e, text, source))?;
         tyre.origin = source.to_string();
         tyre.validate()?;
         Ok(tyre)
@@ -158,12 +155,40 @@ impl crate::belt::BeltTyre {
 
 /// toml's messages span several lines (with a caret under the offending text); fold them so
 /// the command line can print one line.
-fn one_line(msg: &str) -> String {
-    msg.lines()
+/// A TOML error as one clean line: `SOURCE:LINE:COLUMN: message (key `k`)`, without the
+/// parser's source snippet; the key is named when the message does not already name it.
+fn toml_error(e: &toml::de::Error, text: &str, source: &str) -> InputError {
+    let message = e
+        .message()
+        .lines()
         .map(str::trim)
-        .filter(|l| !l.is_empty() && !l.chars().all(|c| c == '|' || c == '^' || c == ' '))
+        .filter(|l| !l.is_empty())
         .collect::<Vec<_>>()
-        .join(" ")
+        .join(" ");
+    let Some(span) = e.span() else {
+        return InputError::Parse {
+            origin: source.to_string(),
+            message,
+        };
+    };
+    let start = span.start.min(text.len());
+    let before = &text[..start];
+    let line = before.matches('\n').count() + 1;
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    let column = text[line_start..start].chars().count() + 1;
+    let line_text = text[line_start..].lines().next().unwrap_or("");
+    let key = line_text
+        .split_once('=')
+        .map(|(k, _)| k.trim().trim_matches('"'))
+        .filter(|k| !k.is_empty() && !k.starts_with('[') && !k.starts_with('#'));
+    let message = match key {
+        Some(k) if !message.contains(&format!("`{k}`")) => format!("{message} (key `{k}`)"),
+        _ => message,
+    };
+    InputError::Parse {
+        origin: format!("{source}:{line}:{column}"),
+        message,
+    }
 }
 
 #[cfg(test)]
@@ -194,6 +219,26 @@ foundation_stiffness = 2.0e6
             .to_string();
         assert!(e.contains("f.toml") && e.contains("presure"), "{e}");
         assert!(!e.contains('\n'));
+    }
+
+    #[test]
+    fn toml_errors_give_file_line_column_and_key_without_the_snippet() {
+        let text = GOOD.replace("pressure", "presure");
+        let line = text.lines().position(|l| l.starts_with("presure")).unwrap() + 1;
+        let e = Tyre::from_toml(&text, "f.toml").unwrap_err().to_string();
+        assert!(
+            e.starts_with(&format!("f.toml:{line}:1: unknown field `presure`, expected one of")),
+            "{e}"
+        );
+        assert!(!e.contains(" | ") && !e.contains("TOML parse error"), "{e}");
+        // A wrong type: the message names the key the parser's message leaves out.
+        let text = GOOD.replace("density = 1100.0", "density = \"heavy\"");
+        let line = text.lines().position(|l| l.starts_with("density")).unwrap() + 1;
+        let e = Tyre::from_toml(&text, "f.toml").unwrap_err().to_string();
+        assert!(
+            e.starts_with(&format!("f.toml:{line}:11: ")) && e.ends_with("(key `density`)"),
+            "{e}"
+        );
     }
 
     #[test]
