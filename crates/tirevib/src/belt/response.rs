@@ -22,16 +22,28 @@
 //! `S(ξ) = (sinh(sξ)/s) E + cosh(sξ) O` of its even and odd parts (φ(±s) = E ± sO), which
 //! tend to E and ξE + O as s → 0; its homogeneous part is referenced to the belt centre and
 //! its particular part is one-sided (l > l_d). So every f > 0 is solved.
+//!
+//! **Even and odd parts.** The modes k and k + 4 (exponents ±s_k) share one null vector
+//! ([`super::modes`]): their even components (û′, v̂, ŵ, ŵ″, [`EVEN`]) are equal and their odd
+//! ones (û, v̂′, ŵ′, ŵ‴, [`ODD`]) opposite, φ(±s) = E ± sO. Every state is therefore written
+//! pair by pair as e_k E_k + o_k D_k, with D_k = sO for an exponential pair and O for a
+//! regular one: an exponential pair's amplitudes a, b (modes k, k + 4) give e = a + b,
+//! o = a − b, a regular pair's C and S amplitudes give e = cosh·a + (sinh/s)·b,
+//! o = s sinh·a + cosh·b. The jump Φ q = Δĝ splits into two 4×4 systems (even rows for the e,
+//! odd rows for the o), of which a point load needs one (its jump is odd for a radial or
+//! circumferential force, even for an axial one); each edge row acts on E_k and D_k through
+//! its even and its odd entries (most of them zero). Exponentials are remembered by argument
+//! ([`ExpMemo`]): mirrored exponents at mirrored edges give bit-identical arguments.
 
 #![allow(clippy::needless_range_loop)] // index-heavy small dense numerics
 
 use super::junction::{edge_rows, load_jump, Component};
 use super::model::BeltModel;
-use super::modes::{modes, Modes};
+use super::modes::modes;
 use super::sidewall::{junction_stiffness, sidewall_stiffness, M2};
 use super::BeltError;
 use crate::numerics::small::{self, Mat};
-use crate::numerics::C64;
+use crate::numerics::{NumericsError, C64};
 
 /// What depends on the frequency only: ω and the sidewall junction stiffness.
 #[derive(Debug, Clone, Copy)]
@@ -60,16 +72,88 @@ impl FrequencyContext {
 /// ≈ 1e-11 relative) and far above where it fails (≈ 1e-6).
 pub const REGULAR_PAIR: f64 = 1e-4;
 
-/// The solved response to a unit point force: evaluates ĝ(n, l, ω) anywhere on the belt.
+/// The components of ĝ = (û, û′, v̂, v̂′, ŵ, ŵ′, ŵ″, ŵ‴) that are equal for the modes ±s of a
+/// pair (rows 1, 2, 4, 6 of Eq 27) …
+pub const EVEN: [usize; 4] = [1, 2, 4, 6];
+/// … and those that are opposite.
+pub const ODD: [usize; 4] = [0, 3, 5, 7];
+
+const ZERO: C64 = C64::new(0.0, 0.0);
+
+/// Complex exponentials of one solve, remembered by their argument. The ± pairs of exponents
+/// (s_{k+4} = −s_k) at mirrored positions give bit-identical arguments — e^{s_k(−b)} of the
+/// homogeneous part at the edge l = −b/2 is e^{s_{k+4} b} at l = +b/2, and with the load or
+/// the response at l = 0 the particular and homogeneous parts share theirs — so a solve needs
+/// about a third of the exponentials it evaluates, and every value is exactly the one `exp`
+/// returns.
 #[derive(Debug, Clone, Copy)]
-pub struct Solution {
-    modes: Modes,
-    /// Pairs k (modes k and k + 4) in the regular form.
-    regular: [bool; 4],
-    q: [C64; 8],
-    h: [C64; 8],
-    l_d: f64,
-    half: f64,
+struct ExpMemo {
+    len: usize,
+    arg: [C64; EXP_MEMO],
+    val: [C64; EXP_MEMO],
+}
+
+/// Distinct arguments of one solve: at most 8 (particular) + 16 (homogeneous) at the edges.
+const EXP_MEMO: usize = 24;
+
+impl ExpMemo {
+    fn new() -> Self {
+        Self {
+            len: 0,
+            arg: [ZERO; EXP_MEMO],
+            val: [ZERO; EXP_MEMO],
+        }
+    }
+
+    fn find(&self, z: C64) -> Option<C64> {
+        let (re, im) = (z.re.to_bits(), z.im.to_bits());
+        (0..self.len)
+            .find(|&i| self.arg[i].re.to_bits() == re && self.arg[i].im.to_bits() == im)
+            .map(|i| self.val[i])
+    }
+
+    /// e^z, remembered.
+    fn exp(&mut self, z: C64) -> C64 {
+        if let Some(v) = self.find(z) {
+            return v;
+        }
+        let v = z.exp();
+        if self.len < EXP_MEMO {
+            self.arg[self.len] = z;
+            self.val[self.len] = v;
+            self.len += 1;
+        }
+        v
+    }
+
+    /// e^z from the memo if it is there (a solved [`Solution`] no longer records).
+    fn get(&self, z: C64) -> C64 {
+        self.find(z).unwrap_or_else(|| z.exp())
+    }
+}
+
+/// How the amplitudes (a, b) of the two members of pair k (modes k and k + 4, or the C and S
+/// combinations of a regular pair) enter the state at one position: as e E_k + o D_k with
+/// e = even·(a, b) and o = odd·(a, b) (module docs).
+#[derive(Debug, Clone, Copy, Default)]
+struct Pair {
+    even: [C64; 2],
+    odd: [C64; 2],
+}
+
+impl Pair {
+    /// Two exponential modes with factors `p` (exponent +s) and `m` (−s): φ(±s) = E ± D.
+    fn exponential(p: C64, m: C64) -> Self {
+        Self {
+            even: [p, m],
+            odd: [p, -m],
+        }
+    }
+
+    /// (e, o) for the amplitudes (a, b).
+    fn weights(&self, a: C64, b: C64) -> (C64, C64) {
+        (self.even[0] * a + self.even[1] * b, self.odd[0] * a + self.odd[1] * b)
+    }
 }
 
 /// sinh(z)/z, by its series near 0.
@@ -82,108 +166,143 @@ fn sinhc(z: C64) -> C64 {
     }
 }
 
+/// The solved response to a unit point force: evaluates ĝ(n, l, ω) anywhere on the belt.
+#[derive(Debug, Clone, Copy)]
+pub struct Solution {
+    /// Exponents s_j (s_{k+4} = −s_k).
+    s: [C64; 8],
+    /// Pairs k (modes k and k + 4) in the regular form.
+    regular: [bool; 4],
+    /// E_k at the [`EVEN`] components.
+    even: [[C64; 4]; 4],
+    /// D_k at the [`ODD`] components: sO of an exponential pair, O of a regular one.
+    odd: [[C64; 4]; 4],
+    q: [C64; 8],
+    h: [C64; 8],
+    l_d: f64,
+    half: f64,
+    memo: ExpMemo,
+}
+
 impl Solution {
-    /// The regular pair k at ξ: (C(ξ), S(ξ)) of the module docs.
-    fn regular_basis(&self, k: usize, xi: f64) -> ([C64; 8], [C64; 8]) {
-        let s = self.modes.s[k];
-        let (p, m) = (&self.modes.phi[k], &self.modes.phi[k + 4]);
+    /// The regular pair k at ξ: the C and S combinations of the module docs.
+    fn regular_pair(&self, k: usize, xi: f64) -> Pair {
+        let s = self.s[k];
         let z = s * xi;
         let (ch, sh) = (z.cosh(), sinhc(z) * xi);
-        let x = s * s;
-        let mut c = [C64::new(0.0, 0.0); 8];
-        let mut d = [C64::new(0.0, 0.0); 8];
-        for i in 0..8 {
-            // φ(±s) = E ± s O: E and s O are the even and odd parts, each exact.
-            let e = 0.5 * (p[i] + m[i]);
-            let so = 0.5 * (p[i] - m[i]);
-            let o = if s.norm() > 0.0 { so / s } else { C64::new(0.0, 0.0) };
-            c[i] = ch * e + x * sh * o;
-            d[i] = sh * e + ch * o;
-        }
-        (c, d)
-    }
-
-    /// Column j of the jump matrix (the state each unknown q_j adds at l = l_d).
-    fn jump_column(&self, j: usize) -> [C64; 8] {
-        if self.regular[j % 4] {
-            let (c, d) = self.regular_basis(j % 4, 0.0);
-            if j < 4 {
-                c
-            } else {
-                d
-            }
-        } else {
-            self.modes.phi[j]
+        Pair {
+            even: [ch, sh],
+            odd: [s * s * sh, ch],
         }
     }
 
-    fn particular(&self, l: f64) -> [C64; 8] {
-        self.particular_on(l, l >= self.l_d)
-    }
-
-    /// The particular part at l on the side `above` (l > l_d) or below the load; at the left
-    /// edge it is always taken below, so that a load at l_d = −b/2 acts on the belt (as at the
-    /// right edge, where it is taken above).
-    fn particular_on(&self, l: f64, above: bool) -> [C64; 8] {
-        let mut g = [C64::new(0.0, 0.0); 8];
-        for j in 0..8 {
-            if self.regular[j % 4] {
-                continue;
-            }
-            let growing = self.modes.s[j].re >= 0.0;
-            if above == growing {
-                continue;
-            }
-            let sign = if above { 1.0 } else { -1.0 };
-            let c = self.q[j] * (self.modes.s[j] * (l - self.l_d)).exp() * sign;
-            for (gi, pi) in g.iter_mut().zip(self.modes.phi[j].iter()) {
-                *gi += c * pi;
-            }
-        }
-        if above {
-            for k in (0..4).filter(|&k| self.regular[k]) {
-                let (c, d) = self.regular_basis(k, l - self.l_d);
-                for i in 0..8 {
-                    g[i] += self.q[k] * c[i] + self.q[k + 4] * d[i];
+    /// The particular part at l on the side `above` (l > l_d) or below the load, pair by
+    /// pair (the amplitudes are q); at the left edge it is always taken below, so that a load
+    /// at l_d = −b/2 acts on the belt (as at the right edge, where it is taken above).
+    fn particular_pairs(&self, l: f64, above: bool, exp: &mut impl FnMut(C64) -> C64) -> [Pair; 4] {
+        std::array::from_fn(|k| {
+            if self.regular[k] {
+                if above {
+                    self.regular_pair(k, l - self.l_d)
+                } else {
+                    Pair::default()
                 }
+            } else {
+                let p = self.particular_factor(k, l, above, exp);
+                Pair::exponential(p, self.particular_factor(k + 4, l, above, exp))
             }
+        })
+    }
+
+    /// The factor ±e^{s_j (l − l_d)} of an exponential mode in the particular part at l on the
+    /// side `above` (zero for a mode that does not appear on that side).
+    fn particular_factor(&self, j: usize, l: f64, above: bool, exp: &mut impl FnMut(C64) -> C64) -> C64 {
+        let growing = self.s[j].re >= 0.0;
+        if above == growing {
+            ZERO
+        } else if above {
+            exp(self.s[j] * (l - self.l_d))
+        } else {
+            -exp(self.s[j] * (l - self.l_d))
         }
-        g
     }
 
     /// The factor e^{s_j (l − l_j)} of an exponential homogeneous mode (|·| ≤ 1 on the belt).
-    fn homogeneous_factor(&self, j: usize, l: f64) -> C64 {
-        let s = self.modes.s[j];
+    fn homogeneous_factor(&self, j: usize, l: f64, exp: &mut impl FnMut(C64) -> C64) -> C64 {
+        let s = self.s[j];
         let l_ref = if s.re >= 0.0 { self.half } else { -self.half };
-        (s * (l - l_ref)).exp()
+        exp(s * (l - l_ref))
+    }
+
+    /// The homogeneous part at l, pair by pair (the amplitudes are h).
+    fn homogeneous_pairs(&self, l: f64, exp: &mut impl FnMut(C64) -> C64) -> [Pair; 4] {
+        std::array::from_fn(|k| {
+            if self.regular[k] {
+                self.regular_pair(k, l)
+            } else {
+                let p = self.homogeneous_factor(k, l, exp);
+                Pair::exponential(p, self.homogeneous_factor(k + 4, l, exp))
+            }
+        })
+    }
+
+    /// The state at l as (e_k, o_k) of every pair (module docs).
+    fn weights(&self, l: f64) -> [(C64, C64); 4] {
+        let mut exp = |z: C64| self.memo.get(z);
+        let p = self.particular_pairs(l, l >= self.l_d, &mut exp);
+        let hp = self.homogeneous_pairs(l, &mut exp);
+        std::array::from_fn(|k| {
+            let (pe, po) = p[k].weights(self.q[k], self.q[k + 4]);
+            let (he, ho) = hp[k].weights(self.h[k], self.h[k + 4]);
+            (pe + he, po + ho)
+        })
+    }
+
+    /// Component i of the state with pair weights `w`.
+    fn component(&self, w: &[(C64, C64); 4], i: usize) -> C64 {
+        match (EVEN.iter().position(|&e| e == i), ODD.iter().position(|&o| o == i)) {
+            (Some(m), _) => (0..4).map(|k| w[k].0 * self.even[k][m]).sum(),
+            (None, Some(m)) => (0..4).map(|k| w[k].1 * self.odd[k][m]).sum(),
+            (None, None) => unreachable!("state component {i}"),
+        }
     }
 
     /// The state ĝ = (û, û′, v̂, v̂′, ŵ, ŵ′, ŵ″, ŵ‴) at position l (m from the belt centre).
     /// At l = l_d the displacements are continuous; derivatives are taken from l > l_d.
     pub fn state(&self, l: f64) -> [C64; 8] {
-        let mut g = self.particular(l);
-        for j in 0..8 {
-            if self.regular[j % 4] {
-                continue;
-            }
-            let c = self.h[j] * self.homogeneous_factor(j, l);
-            for (gi, pi) in g.iter_mut().zip(self.modes.phi[j].iter()) {
-                *gi += c * pi;
-            }
-        }
-        for k in (0..4).filter(|&k| self.regular[k]) {
-            let (c, d) = self.regular_basis(k, l);
-            for i in 0..8 {
-                g[i] += self.h[k] * c[i] + self.h[k + 4] * d[i];
-            }
-        }
-        g
+        let w = self.weights(l);
+        std::array::from_fn(|i| self.component(&w, i))
     }
 
     /// One displacement component at l: the receptance ĝ (m/N, transform of Eq 25).
     pub fn displacement(&self, dir: Component, l: f64) -> C64 {
-        self.state(l)[dir.index()]
+        self.component(&self.weights(l), dir.index())
     }
+}
+
+/// The amplitudes q of the particular solution from its jump Δĝ at the load: the even rows
+/// give the e_k and the odd rows the o_k of the jump (module docs), two 4×4 systems of which a
+/// point load needs one. An exponential pair's jump is q_k φ_k + q_{k+4} φ_{k+4} (e = q_k +
+/// q_{k+4}, o = q_k − q_{k+4}), a regular pair's q_k C(0) + q_{k+4} S(0) = q_k E + q_{k+4} O.
+fn particular_amplitudes(sol: &Solution, d: &[C64; 8]) -> Result<[C64; 8], NumericsError> {
+    let half = |rows: [usize; 4], basis: &[[C64; 4]; 4]| -> Result<[C64; 4], NumericsError> {
+        let rhs: [C64; 4] = rows.map(|i| d[i]);
+        if rhs.iter().all(|z| *z == ZERO) {
+            return Ok([ZERO; 4]);
+        }
+        let a: Mat<4> = std::array::from_fn(|r| std::array::from_fn(|k| basis[k][r]));
+        small::solve(a, rhs)
+    };
+    let (e, o) = (half(EVEN, &sol.even)?, half(ODD, &sol.odd)?);
+    let mut q = [ZERO; 8];
+    for k in 0..4 {
+        if sol.regular[k] {
+            (q[k], q[k + 4]) = (e[k], o[k]);
+        } else {
+            (q[k], q[k + 4]) = (0.5 * (e[k] + o[k]), 0.5 * (e[k] - o[k]));
+        }
+    }
+    Ok(q)
 }
 
 /// Check that a position lies on the belt.
@@ -218,52 +337,68 @@ pub fn solve(
     let c = model.coefficients(nf, ctx.omega);
     let md = modes(&c).map_err(err)?;
     let half = 0.5 * model.belt.width;
-    let regular = std::array::from_fn(|k| md.s[k].norm() * model.belt.width < REGULAR_PAIR);
+    let regular: [bool; 4] = std::array::from_fn(|k| md.s[k].norm() * model.belt.width < REGULAR_PAIR);
     let mut sol = Solution {
-        modes: md,
+        s: md.s,
         regular,
-        q: [C64::new(0.0, 0.0); 8],
-        h: [C64::new(0.0, 0.0); 8],
+        // φ_k = E + D at the even and the odd components (φ_{k+4} = E − D).
+        even: std::array::from_fn(|k| EVEN.map(|i| md.phi[k][i])),
+        odd: std::array::from_fn(|k| {
+            let s = md.s[k];
+            ODD.map(|i| {
+                let so = md.phi[k][i];
+                match (regular[k], s == ZERO) {
+                    (false, _) => so,
+                    (true, false) => so / s,
+                    (true, true) => ZERO,
+                }
+            })
+        }),
+        q: [ZERO; 8],
+        h: [ZERO; 8],
         l_d,
         half,
+        memo: ExpMemo::new(),
     };
-    let mut phi_t: Mat<8> = [[C64::new(0.0, 0.0); 8]; 8];
-    for j in 0..8 {
-        let col = sol.jump_column(j);
-        for i in 0..8 {
-            phi_t[i][j] = col[i];
-        }
-    }
-    sol.q = small::solve(phi_t, load_jump(&c, &model.belt, force)).map_err(err)?;
-    let mut a: Mat<8> = [[C64::new(0.0, 0.0); 8]; 8];
-    let mut rhs = [C64::new(0.0, 0.0); 8];
+    sol.q = particular_amplitudes(&sol, &load_jump(&c, &model.belt, force)).map_err(err)?;
+    let mut memo = ExpMemo::new();
+    let mut a: Mat<8> = [[ZERO; 8]; 8];
+    let mut rhs = [ZERO; 8];
     for (e, eps) in [-1.0f64, 1.0].into_iter().enumerate() {
         let l = eps * half;
         let rows = edge_rows(&model.belt, &c, nf, &ctx.k, model.sidewall.k_theta, eps);
-        let gp = sol.particular_on(l, eps > 0.0);
-        let f: [C64; 8] = std::array::from_fn(|j| sol.homogeneous_factor(j, l));
-        let reg: [([C64; 8], [C64; 8]); 4] = std::array::from_fn(|k| {
-            if sol.regular[k] {
-                sol.regular_basis(k, l)
-            } else {
-                Default::default()
-            }
-        });
+        let pp = sol.particular_pairs(l, eps > 0.0, &mut |z| memo.exp(z));
+        let pw: [(C64, C64); 4] = std::array::from_fn(|k| pp[k].weights(sol.q[k], sol.q[k + 4]));
+        let hp = sol.homogeneous_pairs(l, &mut |z| memo.exp(z));
         for (r, row) in rows.iter().enumerate() {
             let i = 4 * e + r;
-            for j in 0..8 {
-                a[i][j] = if sol.regular[j % 4] {
-                    let col = if j < 4 { &reg[j].0 } else { &reg[j - 4].1 };
-                    (0..8).map(|k| row[k] * col[k]).sum()
-                } else {
-                    let cphi: C64 = (0..8).map(|k| row[k] * md.phi[j][k]).sum();
-                    cphi * f[j]
-                };
+            // The edge rows are sparse: a zero entry adds an exact zero to the sums, skip it.
+            let nonzero = |idx: [usize; 4]| {
+                let mut nz = [(0usize, ZERO); 4];
+                let mut m = 0;
+                for (p, &c) in idx.iter().enumerate() {
+                    if row[c] != ZERO {
+                        nz[m] = (p, row[c]);
+                        m += 1;
+                    }
+                }
+                (nz, m)
+            };
+            let ((ne, me), (no, mo)) = (nonzero(EVEN), nonzero(ODD));
+            let mut t = ZERO;
+            for k in 0..4 {
+                // The row applied to E_k and to D_k.
+                let re: C64 = ne[..me].iter().map(|&(p, v)| v * sol.even[k][p]).sum();
+                let ro: C64 = no[..mo].iter().map(|&(p, v)| v * sol.odd[k][p]).sum();
+                a[i][k] = hp[k].even[0] * re + hp[k].odd[0] * ro;
+                a[i][k + 4] = hp[k].even[1] * re + hp[k].odd[1] * ro;
+                t += pw[k].0 * re + pw[k].1 * ro;
             }
-            rhs[i] = -(0..8).map(|k| row[k] * gp[k]).sum::<C64>();
+            rhs[i] = -t;
         }
     }
     sol.h = small::solve(a, rhs).map_err(err)?;
+    sol.memo = memo;
     Ok(sol)
 }
 
