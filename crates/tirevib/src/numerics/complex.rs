@@ -36,8 +36,9 @@ pub fn sqrt(z: C64) -> C64 {
 #[inline]
 pub fn modulus_cmp(a: C64, b: C64) -> std::cmp::Ordering {
     let (ra, rb) = (a.norm_sqr(), b.norm_sqr());
-    let safe = |r: f64| r == 0.0 || (SQ_MIN..=SQ_MAX).contains(&r);
-    if safe(ra) && safe(rb) {
+    // A zero square is exact only for z = 0 (not when squaring underflowed).
+    let safe = |z: C64, r: f64| (z.re == 0.0 && z.im == 0.0) || (SQ_MIN..=SQ_MAX).contains(&r);
+    if safe(a, ra) && safe(b, rb) {
         ra.total_cmp(&rb)
     } else {
         a.norm().total_cmp(&b.norm())
@@ -48,6 +49,18 @@ pub fn modulus_cmp(a: C64, b: C64) -> std::cmp::Ordering {
 #[inline]
 pub fn modulus_lt(a: C64, b: C64) -> bool {
     modulus_cmp(a, b) == std::cmp::Ordering::Less
+}
+
+/// |z| from the squared modulus when that is representable (no `hypot`), otherwise `norm`;
+/// equal to `z.norm()` to round-off.
+#[inline]
+pub fn modulus(z: C64) -> f64 {
+    let r = z.norm_sqr();
+    if (SQ_MIN..=SQ_MAX).contains(&r) {
+        r.sqrt()
+    } else {
+        z.norm()
+    }
 }
 
 /// |Re z| + |Im z|: within a factor √2 of |z|, for tolerances and scales.
@@ -86,6 +99,22 @@ mod tests {
             assert!((a - b).norm() <= 4.0 * f64::EPSILON * b.norm(), "{z}: {a} vs {b}");
             assert_eq!(a.im.is_sign_negative(), b.im.is_sign_negative(), "{z}");
         }
+    }
+
+    #[test]
+    fn modulus_matches_norm_also_where_squaring_under_or_overflows() {
+        for z in [
+            C64::new(3.0, -4.0),
+            C64::new(0.0, 0.0),
+            C64::new(-0.0, 1e-200),
+            C64::new(1e-170, 2e-170),
+            C64::new(1e200, -3e199),
+            C64::new(-2.5e-9, 7.0e3),
+        ] {
+            let (a, b) = (modulus(z), z.norm());
+            assert!((a - b).abs() <= 2.0 * f64::EPSILON * b, "{z}: {a} vs {b}");
+        }
+        assert!(modulus_lt(C64::new(1e-170, 0.0), C64::new(2e-170, 0.0)));
     }
 
     proptest! {

@@ -14,11 +14,17 @@
 //! c0 + c1 x + c2 x² for the small one) and polished, and if that does not verify either, the
 //! iterative solver [`super::poly::quartic_roots`] runs. The best result within 1e-6 is
 //! returned; beyond that the roots are an error.
+//!
+//! Square roots are algebraic and moduli come from their squares ([`super::complex`]): no
+//! `hypot`, and no `atan2` or `sin_cos` of a polar form except in the one cube root.
 
+use super::complex::{modulus, modulus_cmp, modulus_lt, sqrt};
 use super::{poly, NumericsError, C64};
 
+const ZERO: C64 = C64::new(0.0, 0.0);
+
 fn cbrt(z: C64) -> C64 {
-    if z.norm() == 0.0 {
+    if z == ZERO {
         z
     } else {
         C64::from_polar(z.norm().cbrt(), z.arg() / 3.0)
@@ -30,20 +36,16 @@ pub fn cubic_roots(a: C64, b: C64, c: C64) -> [C64; 3] {
     let third = 1.0 / 3.0;
     let p = b - a * a * third;
     let q = 2.0 * a * a * a / 27.0 - a * b * third + c;
-    let disc = (q * q * 0.25 + p * p * p / 27.0).sqrt();
+    let disc = sqrt(q * q * 0.25 + p * p * p / 27.0);
     let s1 = -0.5 * q + disc;
     let s2 = -0.5 * q - disc;
-    let s = cbrt(if s1.norm() >= s2.norm() { s1 } else { s2 });
+    let s = cbrt(if !modulus_lt(s1, s2) { s1 } else { s2 });
     let w = C64::new(-0.5, 0.75f64.sqrt());
     let shift = -a * third;
     let mut out = [C64::new(0.0, 0.0); 3];
     let mut sk = s;
     for o in out.iter_mut() {
-        *o = if sk.norm() == 0.0 {
-            shift
-        } else {
-            sk - p / (3.0 * sk) + shift
-        };
+        *o = if sk == ZERO { shift } else { sk - p / (3.0 * sk) + shift };
         sk *= w;
     }
     out
@@ -51,13 +53,9 @@ pub fn cubic_roots(a: C64, b: C64, c: C64) -> [C64; 3] {
 
 fn quadratic(b: C64, c: C64) -> [C64; 2] {
     // y² + b y + c = 0, stable form.
-    let d = (b * b - 4.0 * c).sqrt();
-    let big = if (-b + d).norm() >= (-b - d).norm() {
-        -b + d
-    } else {
-        -b - d
-    } * 0.5;
-    if big.norm() == 0.0 {
+    let d = sqrt(b * b - 4.0 * c);
+    let big = if !modulus_lt(-b + d, -b - d) { -b + d } else { -b - d } * 0.5;
+    if big == ZERO {
         [big, big]
     } else {
         [big, c / big]
@@ -73,7 +71,7 @@ pub fn backward_error(c: &[C64; 5], r: &[C64; 4]) -> f64 {
     let mut e = [C64::new(1.0, 0.0), z, z, z, z];
     let mut m = [1.0f64, 0.0, 0.0, 0.0, 0.0];
     for (d, &rk) in r.iter().enumerate() {
-        let a = rk.norm();
+        let a = modulus(rk);
         for j in (1..=d + 1).rev() {
             e[j] = e[j - 1] - rk * e[j];
             m[j] = m[j - 1] + a * m[j];
@@ -82,10 +80,10 @@ pub fn backward_error(c: &[C64; 5], r: &[C64; 4]) -> f64 {
         m[0] *= a;
     }
     // e: ascending coefficients of Π (x − r_k); m: the same with every r_k replaced by |r_k|.
-    let lead = c[4].norm();
+    let lead = modulus(c[4]);
     let mut worst = 0.0f64;
     for k in 0..5 {
-        let diff = (c[4] * e[k] - c[k]).norm();
+        let diff = modulus(c[4] * e[k] - c[k]);
         let size = lead * m[k];
         let rel = if diff == 0.0 { 0.0 } else { diff / size };
         worst = worst.max(if rel.is_nan() { f64::INFINITY } else { rel });
@@ -102,9 +100,9 @@ pub fn quartic_roots(c: &[C64; 5]) -> Result<[C64; 4], NumericsError> {
             return Err(NumericsError::NonFiniteCoefficient { index });
         }
     }
-    let scale = c.iter().map(|z| z.norm()).fold(0.0f64, f64::max);
-    let leading = c[4].norm() / scale.max(f64::MIN_POSITIVE);
-    if c[4].norm() == 0.0 {
+    let scale = c.iter().map(|&z| modulus(z)).fold(0.0f64, f64::max);
+    let leading = modulus(c[4]) / scale.max(f64::MIN_POSITIVE);
+    if c[4] == ZERO {
         return Err(NumericsError::DegenerateLeading { degree: 4, leading });
     }
     const ACCEPT: f64 = 1e-10;
@@ -148,11 +146,11 @@ pub fn quartic_roots(c: &[C64; 5]) -> Result<[C64; 4], NumericsError> {
 fn polish(c: &[C64; 5], z: &mut C64, steps: usize) {
     for _ in 0..steps {
         let (f, df) = poly::eval_with_derivative(c, *z);
-        if df.norm() == 0.0 || f.norm() == 0.0 {
+        if df == ZERO || f == ZERO {
             break;
         }
         let t = *z - f / df;
-        if poly::eval(c, t).norm() < f.norm() {
+        if modulus_lt(poly::eval(c, t), f) {
             *z = t;
         } else {
             break;
@@ -164,7 +162,7 @@ fn polish(c: &[C64; 5], z: &mut C64, steps: usize) {
 /// c0 + c1 x + c2 x² (each exact up to the ratio of the pairs' sizes), then Newton on the
 /// quartic. `None` when c2 vanishes or a root is not finite.
 fn split(c: &[C64; 5]) -> Option<[C64; 4]> {
-    if c[2].norm() == 0.0 {
+    if c[2] == ZERO {
         return None;
     }
     let [b1, b2] = quadratic(c[3] / c[4], c[2] / c[4]);
@@ -185,25 +183,18 @@ fn closed_form(c: &[C64; 5]) -> Option<[C64; 4]> {
     let q = cc - 0.5 * a * b + 0.125 * a2 * a;
     let r = d - 0.25 * a * cc + a2 * b / 16.0 - 3.0 * a2 * a2 / 256.0;
     let shift = -0.25 * a;
-    let pscale = p.norm().max(r.norm().sqrt()).max(q.norm().powf(2.0 / 3.0));
-    let mut roots = if q.norm() <= 1e-14 * pscale.powf(1.5) {
+    let qa = modulus(q);
+    let pscale = modulus(p).max(modulus(r).sqrt()).max(qa.powf(2.0 / 3.0));
+    let mut roots = if qa <= 1e-14 * pscale.powf(1.5) {
         // Biquadratic: y² = z, z² + p z + r = 0.
         let [z1, z2] = quadratic(p, r);
-        [
-            z1.sqrt() + shift,
-            -z1.sqrt() + shift,
-            z2.sqrt() + shift,
-            -z2.sqrt() + shift,
-        ]
+        let (r1, r2) = (sqrt(z1), sqrt(z2));
+        [r1 + shift, -r1 + shift, r2 + shift, -r2 + shift]
     } else {
         // Resolvent 8m³ + 8p m² + (2p² − 8r) m − q² = 0; take the root of largest modulus.
         let ms = cubic_roots(p, 0.25 * p * p - r, -0.125 * q * q);
-        let m = ms
-            .iter()
-            .copied()
-            .max_by(|x, y| x.norm().total_cmp(&y.norm()))
-            .unwrap_or(ms[0]);
-        let alpha = (2.0 * m).sqrt();
+        let m = ms.iter().copied().max_by(|x, y| modulus_cmp(*x, *y)).unwrap_or(ms[0]);
+        let alpha = sqrt(2.0 * m);
         let h = q / (2.0 * alpha);
         let [y1, y2] = quadratic(-alpha, 0.5 * p + m + h);
         let [y3, y4] = quadratic(alpha, 0.5 * p + m - h);
