@@ -67,16 +67,21 @@ fn quadratic(b: C64, c: C64) -> [C64; 2] {
 /// terms (|c4| times the elementary symmetric function of the root moduli). About 1e-16 for
 /// roots that are exact for a nearby polynomial; of order one when a root is lost.
 pub fn backward_error(c: &[C64; 5], r: &[C64; 4]) -> f64 {
-    let z = C64::new(0.0, 0.0);
-    let mut e = [C64::new(1.0, 0.0), z, z, z, z];
-    let mut m = [1.0f64, 0.0, 0.0, 0.0, 0.0];
+    // (The two recurrences in separate loops: fused, LLVM emitted a `vmovq` register form
+    // that valgrind 3.19 cannot decode, README "Speed".)
+    let mut e = [ZERO; 5];
+    e[0] = C64::new(1.0, 0.0);
     for (d, &rk) in r.iter().enumerate() {
-        let a = modulus(rk);
         for j in (1..=d + 1).rev() {
             e[j] = e[j - 1] - rk * e[j];
-            m[j] = m[j - 1] + a * m[j];
         }
         e[0] = -rk * e[0];
+    }
+    let mut m = [1.0f64, 0.0, 0.0, 0.0, 0.0];
+    for (d, a) in r.map(modulus).into_iter().enumerate() {
+        for j in (1..=d + 1).rev() {
+            m[j] = m[j - 1] + a * m[j];
+        }
         m[0] *= a;
     }
     // e: ascending coefficients of Π (x − r_k); m: the same with every r_k replaced by |r_k|.
