@@ -33,7 +33,7 @@
 //! odd rows for the o), of which a point load needs one (its jump is odd for a radial or
 //! circumferential force, even for an axial one); each edge row acts on E_k and D_k through
 //! its even and its odd entries (most of them zero). Exponentials are remembered by argument
-//! ([`ExpMemo`]): mirrored exponents at mirrored edges give bit-identical arguments.
+//! (`ExpMemo`): mirrored exponents at mirrored edges give bit-identical arguments.
 
 #![allow(clippy::needless_range_loop)] // index-heavy small dense numerics
 
