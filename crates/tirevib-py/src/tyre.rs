@@ -42,7 +42,15 @@ fn from_table(table: &toml::Table, origin: &str) -> PyResult<LibTyre> {
             message: e.to_string(),
         })
     })?;
-    LibTyre::from_toml(&text, origin).map_err(py_err)
+    LibTyre::from_toml(&text, origin).map_err(|e| match e {
+        // A line and column would point into the TOML written from the dict, not at anything
+        // the caller wrote.
+        InputError::Parse { message, .. } => py_err(InputError::Parse {
+            origin: origin.to_string(),
+            message,
+        }),
+        e => py_err(e),
+    })
 }
 
 #[pymethods]
