@@ -102,3 +102,37 @@ fn every_readme_command_runs_as_printed() {
     );
     assert!(ran >= 25, "only {ran} commands ran");
 }
+
+/// Every TOML block of the README is a valid tyre file (a block without `name` is a section
+/// shown alone and gets one), so the documented keys, units and ranges cannot drift.
+#[test]
+fn every_readme_tyre_file_is_valid() {
+    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md")).unwrap();
+    let blocks: Vec<&str> = text
+        .split("```toml\n")
+        .skip(1)
+        .map(|b| b.split("```").next().unwrap())
+        .collect();
+    assert!(blocks.len() >= 3, "only {} TOML blocks", blocks.len());
+    let mut sections = 0;
+    for b in &blocks {
+        let file = if b.contains("name = ") {
+            b.to_string()
+        } else {
+            format!("name = \"readme\"\n{b}")
+        };
+        let t = tirevib::tyre::Tyre::from_toml(&file, "README block").unwrap_or_else(|e| panic!("{e}\n{b}"));
+        sections += [
+            t.ring.is_some(),
+            t.shell.is_some(),
+            t.belt.is_some(),
+            t.sidewall.is_some(),
+            t.rolling.is_some(),
+        ]
+        .iter()
+        .filter(|&&x| x)
+        .count();
+    }
+    // ring, shell, belt, sidewall and rolling each shown at least once.
+    assert!(sections >= 5, "{sections} sections");
+}
