@@ -214,8 +214,9 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
                             cm.n, cm.parity, cm.omega_rad_s, cm.omega_im_rad_s, cm.f_hz, cm.omega_im_rad_s
                         );
                     }
+                    let listed = res.modes.iter().filter(|m| m.speed_rad_s == s).count();
                     eprintln!(
-                        "verified at {s} rad/s: {} modes agree with Rayleigh-Ritz (max relative difference {:.1e}, {} recovered)",
+                        "verified at {s} rad/s: {listed} modes listed; {} signed frequencies (a standing mode is +ω and −ω) agree with Rayleigh-Ritz (max relative difference {:.1e}, {} recovered)",
                         v.compared,
                         v.max_rel_diff,
                         v.recovered.len()

@@ -91,7 +91,19 @@ fn verify_agrees_with_ritz() {
         assert!(c["verification"]["compared"].as_u64().unwrap() > 10);
         assert!(c["verification"]["recovered"].as_array().unwrap().is_empty());
     }
-    assert!(String::from_utf8_lossy(&out.get_output().stderr).contains("agree with Rayleigh-Ritz"));
+    // stderr counts the listed rows of each speed and, separately, the signed frequencies.
+    let err = String::from_utf8_lossy(&out.get_output().stderr);
+    let modes = v["modes"].as_array().unwrap();
+    for c in checks {
+        let s = c["speed_rad_s"].as_f64().unwrap();
+        let listed = modes.iter().filter(|m| m["speed_rad_s"].as_f64() == Some(s)).count();
+        let line = format!(
+            "verified at {s} rad/s: {listed} modes listed; {} signed frequencies",
+            c["verification"]["compared"]
+        );
+        assert!(err.contains(&line), "{line}\n{err}");
+    }
+    assert!(err.contains("agree with Rayleigh-Ritz"));
 }
 
 #[test]
