@@ -43,7 +43,7 @@ use super::modes::modes;
 use super::sidewall::{junction_stiffness, sidewall_stiffness, M2};
 use super::BeltError;
 use crate::numerics::small::{self, Mat};
-use crate::numerics::{NumericsError, C64};
+use crate::numerics::{NumericsError, C64, ZERO};
 
 /// What depends on the frequency only: ω and the sidewall junction stiffness.
 #[derive(Debug, Clone, Copy)]
@@ -79,8 +79,6 @@ pub const REGULAR_PAIR: f64 = 1e-4;
 pub const EVEN: [usize; 4] = [1, 2, 4, 6];
 /// … and those that are opposite.
 pub const ODD: [usize; 4] = [0, 3, 5, 7];
-
-const ZERO: C64 = C64::new(0.0, 0.0);
 
 /// Complex exponentials of one solve, remembered by their argument. The ± pairs of exponents
 /// (s_{k+4} = −s_k) at mirrored positions give bit-identical arguments — e^{s_k(−b)} of the

@@ -33,6 +33,9 @@ pub mod small;
 
 pub use num_complex::Complex64 as C64;
 
+/// The complex zero, for array initialisers and exact-zero tests.
+pub const ZERO: C64 = C64::new(0.0, 0.0);
+
 use thiserror::Error;
 
 /// Failures of the shared numerical kernels.

@@ -19,9 +19,7 @@
 //! `hypot`, and no `atan2` or `sin_cos` of a polar form except in the one cube root.
 
 use super::complex::{modulus, modulus_cmp, modulus_lt, sqrt};
-use super::{poly, NumericsError, C64};
-
-const ZERO: C64 = C64::new(0.0, 0.0);
+use super::{poly, NumericsError, C64, ZERO};
 
 fn cbrt(z: C64) -> C64 {
     if z == ZERO {

@@ -24,9 +24,7 @@
 
 use super::coeffs::{null_vector, Coeffs, Freq, MatrixPoly};
 use super::{Parity, ShellError};
-use crate::numerics::{complex, poly, C64};
-
-const ZERO: C64 = C64 { re: 0.0, im: 0.0 };
+use crate::numerics::{complex, poly, C64, ZERO};
 
 /// Roots and null vectors at one trial frequency.
 #[derive(Debug, Clone, Copy)]
