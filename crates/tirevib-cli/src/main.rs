@@ -23,6 +23,7 @@ pub use error::{Error, Result};
 use crate::common::emit;
 use clap::{Parser, Subcommand};
 use serde::Serialize;
+use tirevib::input::one_line;
 use tirevib::output::render_rows;
 
 #[derive(Debug, Parser)]
@@ -140,12 +141,6 @@ pub fn exit_code(e: &Error) -> i32 {
         tirevib::ErrorKind::Numerical => exit::NUMERICAL,
         tirevib::ErrorKind::Io => exit::IO,
     }
-}
-
-/// One line of text: line breaks folded, control characters escaped.
-pub fn one_line(text: &str) -> String {
-    let folded: Vec<&str> = text.lines().map(str::trim).filter(|l| !l.is_empty()).collect();
-    tirevib::input::escape_control(&folded.join(" "))
 }
 
 /// clap's message (error, tip, usage, "for more information" over several lines) as one line.

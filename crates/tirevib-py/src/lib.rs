@@ -25,6 +25,7 @@ use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::PyDict;
 use serde::Serialize;
+use tirevib::input::one_line;
 
 pyo3::create_exception!(
     _native,
@@ -53,12 +54,6 @@ pub(crate) fn report_err(e: tirevib_report::Error) -> PyErr {
         tirevib_report::Error::Plot { .. } => PyOSError::new_err(one_line(&e.to_string())),
         other => PyValueError::new_err(one_line(&other.to_string())),
     }
-}
-
-/// One line of text, as the command line prints its errors.
-fn one_line(text: &str) -> String {
-    let folded: Vec<&str> = text.lines().map(str::trim).filter(|l| !l.is_empty()).collect();
-    tirevib::input::escape_control(&folded.join(" "))
 }
 
 /// A JSON value as Python objects (dict, list, str, float, int, bool, None).

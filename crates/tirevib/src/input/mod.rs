@@ -198,6 +198,13 @@ impl std::fmt::Display for Approx {
     }
 }
 
+/// One line of text, as every error is printed: line breaks folded into spaces (blank lines
+/// dropped, each line trimmed) and control characters escaped ([`escape_control`]).
+pub fn one_line(text: &str) -> String {
+    let folded: Vec<&str> = text.lines().map(str::trim).filter(|l| !l.is_empty()).collect();
+    escape_control(&folded.join(" "))
+}
+
 /// `text` with control characters (other than none) escaped as `\u{1b}`, `\n`, `\t`, so
 /// that echoed input cannot break a one-line message or drive a terminal.
 pub fn escape_control(text: &str) -> String {

@@ -158,13 +158,7 @@ impl crate::belt::BeltTyre {
 /// A TOML error as one clean line: `SOURCE:LINE:COLUMN: message (key `k`)`, without the
 /// parser's source snippet; the key is named when the message does not already name it.
 fn toml_error(e: &toml::de::Error, text: &str, source: &str) -> InputError {
-    let message = e
-        .message()
-        .lines()
-        .map(str::trim)
-        .filter(|l| !l.is_empty())
-        .collect::<Vec<_>>()
-        .join(" ");
+    let message = crate::input::one_line(e.message());
     let Some(span) = e.span() else {
         return InputError::Parse {
             origin: source.to_string(),
