@@ -35,24 +35,6 @@ impl Tyre {
     }
 }
 
-fn from_table(table: &toml::Table, origin: &str) -> PyResult<LibTyre> {
-    let text = toml::to_string(table).map_err(|e| {
-        py_err(InputError::Parse {
-            origin: origin.to_string(),
-            message: e.to_string(),
-        })
-    })?;
-    LibTyre::from_toml(&text, origin).map_err(|e| match e {
-        // A line and column would point into the TOML written from the dict, not at anything
-        // the caller wrote.
-        InputError::Parse { message, .. } => py_err(InputError::Parse {
-            origin: origin.to_string(),
-            message,
-        }),
-        e => py_err(e),
-    })
-}
-
 #[pymethods]
 impl Tyre {
     /// A built-in preset by name (see `tirevib.presets()`; `tirevib presets`).
@@ -85,7 +67,7 @@ impl Tyre {
                 message: e.to_string(),
             })
         })?;
-        Ok(Tyre::new(from_table(&table, source)?))
+        Ok(Tyre::new(LibTyre::from_table(table, source).map_err(py_err)?))
     }
 
     /// A copy with some values replaced: keys are `"section.key"` as in the tyre file
@@ -104,7 +86,9 @@ impl Tyre {
             })?;
             set_key(&mut table, &key, value, &self.tyre.origin)?;
         }
-        Ok(Tyre::new(from_table(&table, &self.tyre.origin)?))
+        Ok(Tyre::new(
+            LibTyre::from_table(table, &self.tyre.origin).map_err(py_err)?,
+        ))
     }
 
     /// The value of `"section.key"` (or `"name"`).

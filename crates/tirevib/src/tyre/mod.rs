@@ -55,6 +55,21 @@ impl Tyre {
         Ok(tyre)
     }
 
+    /// Validate a tyre given as an already-parsed TOML table (a tyre file's structure built in
+    /// code, e.g. from a Python dict): as [`Tyre::from_toml`], but there is no text, so an error
+    /// names `source` without a line and column.
+    pub fn from_table(table: toml::Table, source: &str) -> Result<Self, InputError> {
+        let mut tyre: Tyre = toml::Value::Table(table)
+            .try_into()
+            .map_err(|e: toml::de::Error| InputError::Parse {
+                origin: source.to_string(),
+                message: crate::input::one_line(e.message()),
+            })?;
+        tyre.origin = source.to_string();
+        tyre.validate()?;
+        Ok(tyre)
+    }
+
     /// Read, parse and validate a tyre file.
     pub fn from_file(path: &Path) -> crate::Result<Self> {
         let text = std::fs::read_to_string(path).map_err(|source| crate::Error::Io {
@@ -213,6 +228,19 @@ foundation_stiffness = 2.0e6
             .to_string();
         assert!(e.contains("f.toml") && e.contains("presure"), "{e}");
         assert!(!e.contains('\n'));
+    }
+
+    #[test]
+    fn a_table_validates_as_its_text_does_and_its_errors_have_no_line() {
+        let table: toml::Table = toml::from_str(GOOD).unwrap();
+        assert_eq!(
+            Tyre::from_table(table.clone(), "t").unwrap().ring,
+            Tyre::from_toml(GOOD, "t").unwrap().ring
+        );
+        let mut bad = table;
+        bad["ring"].as_table_mut().unwrap().remove("radius");
+        let e = Tyre::from_table(bad, "<dict>").unwrap_err().to_string();
+        assert!(e.starts_with("<dict>: ") && e.contains("missing field `radius`"), "{e}");
     }
 
     #[test]
