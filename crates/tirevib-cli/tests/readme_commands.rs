@@ -8,9 +8,14 @@
 use std::path::Path;
 use std::process::Command;
 
+/// The repository's README.
+fn readme() -> String {
+    std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md")).unwrap()
+}
+
 /// The README's `tirevib` command lines (continuation lines joined, comments dropped).
 fn readme_commands() -> Vec<String> {
-    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md")).unwrap();
+    let text = readme();
     let mut out = Vec::new();
     let mut in_block = false;
     let mut pending = String::new();
@@ -107,7 +112,7 @@ fn every_readme_command_runs_as_printed() {
 /// shown alone and gets one), so the documented keys, units and ranges cannot drift.
 #[test]
 fn every_readme_tyre_file_is_valid() {
-    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md")).unwrap();
+    let text = readme();
     let blocks: Vec<&str> = text
         .split("```toml\n")
         .skip(1)

@@ -130,9 +130,9 @@ proptest! {
             prop_assert!((x.0, x.1, x.2) == (y.0, y.1, y.2), "{x:?} vs {y:?}");
             // A double root (s = 1 without foundation: the rigid translation at p = Ω) is
             // computed to sqrt(ε) of the polynomial's root size, a simple one to 1e-9.
-            let same: Vec<f64> = a.iter().filter(|z| (z.0, z.2) == (x.0, x.2)).map(|z| z.5).collect();
-            let size = same.iter().fold(1.0f64, |m, z| m.max(z.abs()));
-            let double = a.iter().enumerate().any(|(j, z)| j != i && (z.0, z.2) == (x.0, x.2) && (z.5 - x.5).abs() <= 1e-6 * size);
+            let same = || a.iter().enumerate().filter(|(_, z)| (z.0, z.2) == (x.0, x.2));
+            let size = same().fold(1.0f64, |m, (_, z)| m.max(z.5.abs()));
+            let double = same().any(|(j, z)| j != i && (z.5 - x.5).abs() <= 1e-6 * size);
             let tol = if double { 1e-7 * size } else { 1e-9 * x.5.abs().max(1.0) };
             prop_assert!((x.5 - y.5).abs() <= tol, "{x:?} vs {y:?}");
             // A wave standing still in the fixed frame (p = nΩ to round-off) has no fixed-frame
