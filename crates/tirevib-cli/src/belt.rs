@@ -8,10 +8,10 @@ use serde::Serialize;
 use tirevib::belt::sweep::Probe;
 use tirevib::belt::{self, BeltModel, BeltSettings, BeltTyre, Component};
 use tirevib::grid::Grid;
-use tirevib::numerics::C64;
 use tirevib::output::{render_rows, Format};
 use tirevib::progress::Progress;
 use tirevib::tyre::InputError;
+use tirevib::C64;
 
 /// Default preset of the belt commands.
 pub const DEFAULT_PRESET: &str = "wrangler-fig13";

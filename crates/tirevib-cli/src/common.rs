@@ -186,7 +186,7 @@ pub fn parse_range(option: &str, text: &str) -> Result<Vec<f64>, InputError> {
     if !(2..=1_000_000).contains(&n) {
         return Err(bad("count must be in [2, 1000000]"));
     }
-    Ok(tirevib::numerics::bracket::linspace(a, b, n))
+    Ok(tirevib::linspace(a, b, n))
 }
 
 #[cfg(test)]

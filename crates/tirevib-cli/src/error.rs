@@ -38,7 +38,7 @@ macro_rules! via_model_error {
 }
 via_model_error!(
     tirevib::tyre::InputError,
-    tirevib::numerics::NumericsError,
+    tirevib::NumericsError,
     tirevib::ring::RingError,
     tirevib::shell::ShellError,
     tirevib::belt::BeltError,

@@ -5,8 +5,8 @@
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use tirevib::numerics::C64;
 use tirevib::output::uff::Ordinate;
+use tirevib::C64;
 use tirevib_report::{Ctx, FrfCurve};
 
 /// The venv's python with pyuff importable, or `None` when there is no python3 at all.

@@ -139,12 +139,12 @@ pub fn speeds_or_range(
             if !(2..=1_000_000).contains(&n) {
                 return Err(bad("count must be in [2, 1000000]"));
             }
-            Ok(tirevib::numerics::bracket::linspace(a, b, n))
+            Ok(tirevib::linspace(a, b, n))
         }
         (None, None) => {
             let (a, rest) = default.split_once(':').expect("default range");
             let (b, n) = rest.split_once(':').expect("default range");
-            Ok(tirevib::numerics::bracket::linspace(
+            Ok(tirevib::linspace(
                 a.parse().expect("default range"),
                 b.parse().expect("default range"),
                 n.parse().expect("default range"),

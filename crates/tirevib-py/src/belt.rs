@@ -13,7 +13,7 @@ use tirevib::belt::closed_form::{report, ReportOptions, ThicknessTable};
 use tirevib::belt::sweep::{self, deg, impulse_response, truncation_change, Probe};
 use tirevib::belt::{self, BeltError, BeltModel, BeltSettings, BeltTyre, Component};
 use tirevib::input::InputError;
-use tirevib::numerics::C64;
+use tirevib::C64;
 
 /// Statement of the transform convention (the CLI's JSON field `convention`).
 const CONVENTION: &str = "mobility = i*omega*g(n, l, omega), g the transform of Eq (25) without 1/(2 pi): the response at angle theta is (1/2 pi) sum_n mobility(n) exp(i n theta); e^{+i omega t}; m/s/N";

@@ -1,8 +1,8 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
-use tirevib::numerics::C64;
 use tirevib::output::uff::{dataset58, Frf58, Ordinate};
 use tirevib::tyre::preset;
+use tirevib::C64;
 
 fn bench(c: &mut Criterion) {
     let dir = tempfile::tempdir().unwrap();

@@ -54,7 +54,7 @@ macro_rules! via_model_error {
 }
 via_model_error!(
     tirevib::tyre::InputError,
-    tirevib::numerics::NumericsError,
+    tirevib::NumericsError,
     tirevib::ring::RingError,
     tirevib::shell::ShellError,
     tirevib::belt::BeltError,
@@ -263,7 +263,7 @@ pub struct FrfCurve {
     pub ordinate: uff::Ordinate,
     /// Evenly spaced, with start and step of at most 6 significant digits (UFF58's E13.5).
     pub frequencies_hz: Vec<f64>,
-    pub values: Vec<tirevib::numerics::C64>,
+    pub values: Vec<tirevib::C64>,
 }
 
 /// One row of an FRF's CSV/JSON.

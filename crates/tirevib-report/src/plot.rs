@@ -123,7 +123,7 @@ pub struct Bode {
     /// Magnitude axis label, e.g. "|Y| [dB re 1 m/(N s)]".
     pub magnitude_label: String,
     /// (label, frequencies \[Hz\], complex values).
-    pub curves: Vec<(String, Vec<f64>, Vec<tirevib::numerics::C64>)>,
+    pub curves: Vec<(String, Vec<f64>, Vec<tirevib::C64>)>,
 }
 
 /// A colour map of `values` (row-major, `ny` rows of `nx` cells) over the rectangle
@@ -737,7 +737,7 @@ pub fn bode_svg(b: &Bode, size: (u32, u32)) -> Result<String, Error> {
 
 /// Phase in degrees within ±180°, with a break (NaN point) where it wraps, so no vertical
 /// stroke joins +180° to −180°.
-fn wrapped_phase(f: &[f64], y: &[tirevib::numerics::C64]) -> Vec<(f64, f64)> {
+fn wrapped_phase(f: &[f64], y: &[tirevib::C64]) -> Vec<(f64, f64)> {
     let mut out = Vec::with_capacity(f.len() + 8);
     let mut last: Option<f64> = None;
     for (&f, y) in f.iter().zip(y) {
@@ -1139,7 +1139,7 @@ mod tests {
 
     #[test]
     fn bode_and_polar_render() {
-        use tirevib::numerics::C64;
+        use tirevib::C64;
         let f: Vec<f64> = (1..100).map(f64::from).collect();
         let y: Vec<C64> = f
             .iter()

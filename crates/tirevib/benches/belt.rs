@@ -41,9 +41,6 @@ fn bench(c: &mut Criterion) {
     g.bench_function("characteristic_quartic", |b| {
         b.iter(|| tirevib::belt::modes::characteristic_quartic(black_box(&cf)))
     });
-    g.bench_function("closed_form_quartic_roots", |b| {
-        b.iter(|| tirevib::numerics::quartic::quartic_roots(black_box(&q)).unwrap())
-    });
     g.bench_function("null_vector", |b| {
         b.iter(|| tirevib::belt::modes::null_vector(black_box(&cf), black_box(q[0])))
     });

@@ -4,7 +4,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use std::time::Duration;
-use tirevib::shell::{campbell, spectrum};
+use tirevib::shell::{spectrum, ShellSettings};
 
 fn benches(c: &mut Criterion) {
     let p = tirevib::tyre::preset("shell-example").unwrap().tyre.shell.unwrap();
@@ -19,8 +19,13 @@ fn benches(c: &mut Criterion) {
     });
     let speeds: Vec<f64> = (0..41).map(|k| 5.0 * k as f64).collect();
     g.sample_size(10).measurement_time(Duration::from_secs(20));
+    let settings = ShellSettings::default()
+        .speeds_rad_s(&speeds)
+        .and_then(|s| s.n(ns.iter().copied()))
+        .and_then(|s| s.fmax_hz(1500.0))
+        .unwrap();
     g.bench_function("campbell_41_speeds_n0-16_1500Hz", |b| {
-        b.iter(|| campbell::campbell(black_box(&p), &ns, &speeds, 1500.0).unwrap())
+        b.iter(|| tirevib::shell::campbell(black_box(&p), &settings).unwrap())
     });
     g.finish();
 }

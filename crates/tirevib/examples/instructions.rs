@@ -13,7 +13,6 @@
 //! number of work units (solves, spectra, diagrams) and a checksum of the result. Everything
 //! runs on one rayon thread: the count of a parallel run depends on the scheduling.
 
-use std::f64::consts::TAU;
 use tirevib::belt::sweep::{map, Probe};
 use tirevib::belt::{BeltModel, Component};
 
@@ -81,10 +80,14 @@ fn rolling(setup_only: bool) -> (usize, f64) {
         .tyre
         .rolling
         .expect("rolling");
-    let speeds = tirevib::numerics::bracket::linspace(0.0, 200.0, 41);
+    let speeds = tirevib::linspace(0.0, 200.0, 41);
+    let settings = tirevib::rolling::RollingSettings::default()
+        .speeds_rad_s(&speeds)
+        .and_then(|s| s.fmax_hz(200.0))
+        .expect("rolling settings");
     if setup_only {
         return (0, 0.0);
     }
-    let c = tirevib::rolling::campbell::campbell(&p, &speeds, TAU * 200.0).expect("rolling campbell");
+    let c = tirevib::rolling::campbell(&p, &settings).expect("rolling campbell");
     (1, c.points.iter().map(|q| q.f_hz).sum())
 }

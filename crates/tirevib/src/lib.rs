@@ -68,9 +68,24 @@
 //! # Ok::<(), tirevib::Error>(())
 //! ```
 //!
-//! Shared pieces: [`numerics`] (polynomial roots, Brent and grid scans, scaled exponentials,
-//! small complex linear algebra), [`tyre`] (TOML tyre files and built-in presets),
-//! [`output`] (tables, CSV, JSON, atomic writes).
+//! Shared pieces: [`tyre`] (TOML tyre files and built-in presets), [`output`] (tables, CSV,
+//! JSON, UFF, atomic writes), [`input`] (validation and [`input::InputError`]), [`labels`],
+//! [`grid`], [`progress`], [`identify`] (fitting to measurements) and [`fe_reference`]
+//! (CalculiX cross-checks). The crate-private `numerics` (polynomial roots, Brent and grid
+//! scans, small complex linear algebra, least squares) serves every model; of it only
+//! [`C64`], [`NumericsError`] and [`linspace`] are public.
+//!
+//! ## What is public
+//!
+//! Each model module re-exports its parameters, settings, entry functions and result types;
+//! the files behind them (the shell's `charfn`, `coeffs`, `campbell`, `shape`, `verify`; the
+//! belt's `model`, `sidewall`, `junction`, `response`) are private. Submodules that stay
+//! public hold a paper's equations a user may want on their own: [`ring::inextensible`] and
+//! [`ring::extensible`] (closed forms), [`belt::modes`] (the wave solutions), [`belt::sweep`]
+//! (maps and mobilities of one [`belt::BeltModel`]), [`belt::peaks`](mod@belt::peaks), [`belt::closed_form`]
+//! (the paper's estimates), [`shell::ritz`] (the independent Rayleigh–Ritz method) and the
+//! rolling tyre's [`rolling::frequency`], [`rolling::quartic`], [`rolling::special`],
+//! [`rolling::shape`](mod@rolling::shape), [`rolling::unloaded`] and [`rolling::identify`].
 //!
 //! ## Conventions (stated once, used everywhere)
 //!
@@ -97,13 +112,13 @@
 #![warn(missing_docs)]
 
 pub mod belt;
-pub mod error;
+mod error;
 pub mod fe_reference;
 pub mod grid;
 pub mod identify;
 pub mod input;
 pub mod labels;
-pub mod numerics;
+pub(crate) mod numerics;
 pub mod output;
 pub mod progress;
 pub mod ring;
@@ -112,3 +127,5 @@ pub mod shell;
 pub mod tyre;
 
 pub use error::{Error, ErrorKind, Result};
+pub use numerics::bracket::linspace;
+pub use numerics::{NumericsError, C64};

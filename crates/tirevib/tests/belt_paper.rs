@@ -267,8 +267,8 @@ fn settings_check_their_ranges_and_entry_functions_follow_them() {
     assert_eq!(y, m.mobility[(2, 3)]);
     let r = belt::mobility(&tyre, &s, None).unwrap();
     let k = 5;
-    let synth = (m.mobility[(0, k)] + 2.0 * (1..=4).map(|i| m.mobility[(i, k)]).sum::<tirevib::numerics::C64>())
-        / std::f64::consts::TAU;
+    let synth =
+        (m.mobility[(0, k)] + 2.0 * (1..=4).map(|i| m.mobility[(i, k)]).sum::<tirevib::C64>()) / std::f64::consts::TAU;
     assert!((r.mobility[(0, k)] - synth).norm() <= 1e-12 * synth.norm());
     let imp = belt::impulse(&tyre, &s, None).unwrap();
     assert_eq!(imp.velocity.shape(), (1, 20));

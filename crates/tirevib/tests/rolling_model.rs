@@ -1,9 +1,8 @@
 //! Model-level checks of the rolling tyre: the second method (shooting), the spurious zeros
 //! of the paper's f, limits and symmetries.
 
-use tirevib::numerics::bracket::{brent, BrentOptions};
-use tirevib::numerics::C64;
 use tirevib::rolling::{frequency, quartic, unloaded, RollingParams};
+use tirevib::C64;
 
 use std::f64::consts::PI;
 
@@ -12,6 +11,31 @@ fn input_i() -> RollingParams {
 }
 
 const OM200: f64 = 2.0 * PI * 200.0;
+
+/// A zero of `f` in [a, b] by bisection to 1e-12 relative (independent of the library's
+/// bracketing code), or `None` without a sign change.
+fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> Option<f64> {
+    let mut fa = f(a);
+    if fa == 0.0 {
+        return Some(a);
+    }
+    if fa.signum() == f(b).signum() {
+        return None;
+    }
+    while b - a > 1e-12 * a.abs().max(b.abs()) {
+        let m = 0.5 * (a + b);
+        let fm = f(m);
+        if fm == 0.0 {
+            return Some(m);
+        }
+        if fm.signum() == fa.signum() {
+            (a, fa) = (m, fm);
+        } else {
+            b = m;
+        }
+    }
+    Some(0.5 * (a + b))
+}
 
 /// Second method: classical RK4 shooting on (3.4) as a first-order system, from the clamped
 /// state at α2 with the two initial vectors (0,0,1,0) and (0,0,0,1) over the free arc; the
@@ -52,23 +76,14 @@ fn natural_frequencies_agree_with_rk4_shooting() {
         assert!(w.len() >= 8, "{speed}: {w:?}");
         for &om in &w {
             let (a, b) = (om * (1.0 - 1e-5), om * (1.0 + 1e-5));
-            let z = brent(
-                |x| shooting(&p, x, speed),
-                a,
-                b,
-                BrentOptions {
-                    rel_tol: 1e-12,
-                    ..Default::default()
-                },
-            )
-            .unwrap_or_else(|e| panic!("{speed} {om}: {e}"));
-            assert!((z.x - om).abs() <= 1e-6 * om, "{speed}: {} vs {om}", z.x);
+            let z = bisect(|x| shooting(&p, x, speed), a, b).unwrap_or_else(|| panic!("{speed} {om}: no sign change"));
+            assert!((z - om).abs() <= 1e-6 * om, "{speed}: {z} vs {om}");
         }
     }
     // The shooting function has no other sign change below 200 Hz at 151 rad/s.
     let speed = 151.0;
     let w = frequency::natural_frequencies(&p, speed, OM200).unwrap();
-    let grid = tirevib::numerics::bracket::linspace(1.0, OM200, 401);
+    let grid = tirevib::linspace(1.0, OM200, 401);
     let vals: Vec<f64> = grid.iter().map(|&x| shooting(&p, x, speed)).collect();
     let changes = vals.windows(2).filter(|v| v[0] * v[1] < 0.0).count();
     assert_eq!(changes, w.len());
@@ -80,7 +95,7 @@ fn scan_finds_every_zero_seen_on_a_fine_grid() {
     // Multiples of 20 rad/s plus the closest veering of Input I (L1/L2, 0.03 Hz at 104 rad/s).
     for speed in (0..=10).map(|k| 20.0 * k as f64).chain([104.0, 104.5]) {
         let w = frequency::natural_frequencies(&p, speed, OM200).unwrap();
-        let grid = tirevib::numerics::bracket::linspace(0.0, OM200, 10_001);
+        let grid = tirevib::linspace(0.0, OM200, 10_001);
         let vals: Vec<f64> = grid
             .iter()
             .map(|&x| frequency::char_value(&p, x, speed).unwrap().value)

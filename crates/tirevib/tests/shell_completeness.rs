@@ -201,9 +201,7 @@ fn verify_recovers_a_removed_mode_from_its_ritz_bracket() {
 /// the same shell has no complex eigenvalue.
 #[test]
 fn verify_refines_complex_eigenvalues_of_the_paper_form() {
-    use tirevib::shell::charfn::characteristic;
-    use tirevib::shell::coeffs::{Coeffs, Freq};
-    use tirevib::shell::{verify, Parity};
+    use tirevib::shell::{characteristic, verify, Coeffs, Freq, Parity};
     let p = ShellParams {
         radius: 0.3546,
         thickness: 0.0011,
@@ -235,7 +233,7 @@ fn verify_refines_complex_eigenvalues_of_the_paper_form() {
     assert!(d <= 1e-5 * cm.omega_rad_s.abs(), "{cm:?}");
     let c = Coeffs::new(&p, speed);
     let f = |re: f64, im: f64| {
-        let w = tirevib::numerics::C64::new(re, im) / c.omega_c;
+        let w = tirevib::C64::new(re, im) / c.omega_c;
         characteristic(&c, 4, Parity::Antisymmetric, Freq::complex(&c, w))
             .unwrap()
             .0

@@ -2,9 +2,9 @@
 
 use proptest::prelude::*;
 use std::f64::consts::PI;
-use tirevib::shell::charfn::characteristic;
-use tirevib::shell::coeffs::{Coeffs, Freq};
+use tirevib::shell::characteristic;
 use tirevib::shell::{spectrum, Direction, EdgeConditions, Kind, ModeShape, Parity, ShellMode, ShellParams};
+use tirevib::shell::{Coeffs, Freq};
 
 fn example() -> ShellParams {
     tirevib::tyre::preset("shell-example").unwrap().tyre.shell.unwrap()

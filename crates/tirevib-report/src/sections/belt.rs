@@ -13,9 +13,9 @@ use tirevib::belt::closed_form::{self, bending_branch_frequency, AzimuthalRespon
 use tirevib::belt::sweep::{self, Probe};
 use tirevib::belt::{BeltModel, Component};
 use tirevib::belt::{BeltParams, SidewallParams};
-use tirevib::numerics::C64;
 use tirevib::output::uff::Ordinate;
 use tirevib::tyre::Tyre;
+use tirevib::C64;
 
 const LINE: (u32, u32) = (780, 500);
 

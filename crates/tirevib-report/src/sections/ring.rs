@@ -103,7 +103,7 @@ pub fn build(tyre: &Tyre, ctx: &mut Ctx) -> crate::Result<Option<Built>> {
     blocks.push(critical_table(p, ctx)?);
     // Within the settings' range (only a tiny, stiff ring would reach it).
     let omega_max = campbell_speed_limit(p).min(ring::MAX_SPEED_RAD_S);
-    let speeds = tirevib::numerics::bracket::linspace(0.0, omega_max, SPEEDS);
+    let speeds = tirevib::linspace(0.0, omega_max, SPEEDS);
     let (table_speed, rows) = speed_table(p, omega_max, ctx)?;
     blocks.push(table(
         &format!(

@@ -7,7 +7,7 @@ use crate::plot::{self, Corner, Dash, Hue, LinePlot, Series};
 use crate::{fmt_num, Built, Ctx, InputRow};
 use serde::Serialize;
 use std::f64::consts::TAU;
-use tirevib::rolling::{campbell, frequency, quartic, special, RollingParams};
+use tirevib::rolling::{frequency, quartic, special, RollingParams, RollingSettings};
 use tirevib::tyre::Tyre;
 
 const LINE: (u32, u32) = (780, 500);
@@ -292,7 +292,8 @@ fn zeros_figure(p: &RollingParams, sp: Option<special::SpecialPoint>, ctx: &mut 
 
 fn campbell_figure(p: &RollingParams, ctx: &mut Ctx) -> crate::Result<Block> {
     let speeds: Vec<f64> = (0..=80).map(|k| SPEED_MAX * k as f64 / 80.0).collect();
-    let c = campbell::campbell(p, &speeds, TAU * F_MAX_HZ)?;
+    let settings = RollingSettings::default().speeds_rad_s(&speeds)?.fmax_hz(F_MAX_HZ)?;
+    let c = tirevib::rolling::campbell(p, &settings)?;
     let mut names: Vec<(String, bool)> = Vec::new();
     for q in &c.points {
         if !names.iter().any(|(n, _)| n == &q.branch) {

@@ -1,12 +1,13 @@
 //! Belt + sidewall shell model (`belt-sidewall-shell.txt`, Section 2 and Appendix A).
 //!
-//! * [`model`] — the damped constants (Eq 74) and the coefficients of A and B (Eqs 29–33);
+//! * `model` — the damped constants (Eq 74) and the coefficients of A and B (Eqs 29–33);
 //! * [`modes`] — the eight eigen-solutions of A ĝ + B ĝ′ = 0 from a quartic in λ²;
-//! * [`sidewall`] — the membrane sidewalls (Eqs 39–53, rim condition 71) condensed to a 2×2
+//! * `sidewall` — the membrane sidewalls (Eqs 39–53, rim condition 71) condensed to a 2×2
 //!   junction stiffness, in the paper-literal and the self-consistent form;
-//! * [`junction`] — the belt edge conditions (Eqs 60–70) and the load jump (Eqs 56–57);
-//! * [`response`] — the coupled forced response per (n, ω);
-//! * [`transfer`] — an independent transfer-matrix formulation (cross-checks);
+//! * `junction` — the belt edge conditions (Eqs 60–70) and the load jump (Eqs 56–57);
+//! * `response` — the coupled forced response per (n, ω);
+//! * `transfer` — an independent transfer-matrix formulation (compiled for the tests only: it
+//!   cross-checks `response` and [`modes`]);
 //! * [`sweep`] — frequency–wavenumber maps, mobilities in θ, impulse responses;
 //! * [`peaks`](mod@peaks) — resonance peaks and half-power loss factors.
 //!
@@ -29,23 +30,24 @@
 
 mod api;
 pub mod closed_form;
-pub mod junction;
-pub mod model;
+pub(crate) mod junction;
+pub(crate) mod model;
 pub mod modes;
 mod params;
 pub mod peaks;
-pub mod response;
+pub(crate) mod response;
 mod settings;
-pub mod sidewall;
+pub(crate) mod sidewall;
 pub mod sweep;
-pub mod transfer;
+#[cfg(test)]
+mod transfer;
 
 pub use api::{
     impulse, impulse_of, map, mobility, orders, peaks, peaks_of_map, point_mobility, BeltTyre, ImpulseResponse,
     MobilityMap, PeakRow, ThetaMobility,
 };
 pub use junction::Component;
-pub use model::BeltModel;
+pub use model::{BeltModel, Coefficients};
 pub use params::{BeltParams, SidewallForm, SidewallParams};
 pub use response::{solve, FrequencyContext, Solution};
 pub use settings::{

@@ -1,5 +1,5 @@
 //! The fit driver shared by every identification: tyre-file fields in, the bounded
-//! Levenberg–Marquardt solver of [`crate::numerics::lsq`] on a residual function of the tyre,
+//! Levenberg–Marquardt solver of `numerics::lsq` on a residual function of the tyre,
 //! fitted values with standard errors and correlations out.
 
 use super::params::{set, FitParam};

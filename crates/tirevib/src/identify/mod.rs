@@ -5,7 +5,7 @@
 //! * [`fourier`] — θ × f grids and their Fourier components (mirror + DFT, Section 3.3);
 //! * [`params`] — the fittable tyre-file fields and their scaling;
 //! * [`fit`](mod@fit) — the driver around the bounded Levenberg–Marquardt solver
-//!   ([`crate::numerics::lsq`]) with standard errors and correlations;
+//!   (`numerics::lsq`) with standard errors and correlations;
 //! * [`belt`] — the belt + sidewall fit to measured mobilities: the paper's Section 4.2
 //!   stages and a global fit on log-magnitude and phase;
 //! * [`frequencies`] — ring (K, H of Tielking's Eq 26), shell and rolling fits to natural

@@ -2,11 +2,10 @@
 //!
 //! Matrices are `faer::Mat<C64>`. These wrappers turn faer's results into the crate's error
 //! type and add the few derived quantities the models need (null vectors with a conditioning
-//! measure, generalized eigenpairs with infinite eigenvalues removed). Hot loops may call faer
+//! measure). Hot loops may call faer
 //! directly with preallocated buffers.
 
 use super::{NumericsError, C64};
-use faer::linalg::solvers::Solve;
 use faer::Mat;
 
 /// Build an `n × m` matrix from a row-major closure.
@@ -14,9 +13,11 @@ pub fn mat_from_fn(n: usize, m: usize, f: impl Fn(usize, usize) -> C64) -> Mat<C
     Mat::from_fn(n, m, f)
 }
 
+#[cfg(test)]
 /// Solve `A x = b` (LU with partial pivoting). Returns an error if the result is not finite
 /// (A singular to working precision).
 pub fn solve(a: &Mat<C64>, b: &[C64]) -> Result<Vec<C64>, NumericsError> {
+    use faer::linalg::solvers::Solve;
     let n = a.nrows();
     let rhs = Mat::from_fn(n, 1, |i, _| b[i]);
     let x = a.partial_piv_lu().solve(&rhs);
@@ -45,34 +46,6 @@ pub fn null_vector(a: &Mat<C64>) -> Result<(Vec<C64>, f64), NumericsError> {
     let v = svd.V();
     let out = (0..n).map(|i| v[(i, n - 1)]).collect();
     Ok((out, if smax > 0.0 { smin / smax } else { 0.0 }))
-}
-
-/// A finite generalized eigenpair λ, x with A x = λ B x.
-#[derive(Debug, Clone)]
-pub struct EigenPair {
-    /// The eigenvalue λ.
-    pub value: C64,
-    /// The right eigenvector x.
-    pub vector: Vec<C64>,
-}
-
-/// Finite eigenpairs of `A x = λ B x` (QZ). Eigenvalues with |β| ≤ 1e3 ε |α| are infinite and
-/// are dropped.
-pub fn generalized_eigen(a: &Mat<C64>, b: &Mat<C64>) -> Result<Vec<EigenPair>, NumericsError> {
-    let n = a.nrows();
-    let ge = a.generalized_eigen(b).map_err(|_| NumericsError::EigenFailed { n })?;
-    let (sa, sb, u) = (ge.S_a().column_vector(), ge.S_b().column_vector(), ge.U());
-    let mut out = Vec::with_capacity(n);
-    for k in 0..n {
-        if sb[k].norm() <= 1e3 * f64::EPSILON * sa[k].norm() {
-            continue;
-        }
-        out.push(EigenPair {
-            value: sa[k] / sb[k],
-            vector: (0..n).map(|i| u[(i, k)]).collect(),
-        });
-    }
-    Ok(out)
 }
 
 #[cfg(test)]
@@ -121,16 +94,5 @@ mod tests {
         }
         let nrm: f64 = v.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
         assert!((nrm - 1.0).abs() < 1e-14);
-    }
-
-    #[test]
-    fn generalized_eigen_drops_infinite_values() {
-        // A = diag(1, 2, 3), B = diag(1, 1, 0): eigenvalues 1, 2 and one infinite.
-        let a = mat_from_fn(3, 3, |i, j| if i == j { c((i + 1) as f64, 0.0) } else { c(0.0, 0.0) });
-        let b = mat_from_fn(3, 3, |i, j| if i == j && i < 2 { c(1.0, 0.0) } else { c(0.0, 0.0) });
-        let mut ev: Vec<f64> = generalized_eigen(&a, &b).unwrap().iter().map(|p| p.value.re).collect();
-        ev.sort_by(f64::total_cmp);
-        assert_eq!(ev.len(), 2);
-        assert!((ev[0] - 1.0).abs() < 1e-13 && (ev[1] - 2.0).abs() < 1e-13);
     }
 }

@@ -1,18 +1,16 @@
 //! Shared numerics used by every model.
 //!
 //! * [`poly`] — complex polynomial roots (Aberth–Ehrlich via the `aberth` crate, Newton-polished),
-//!   with fixed-size front ends for the quartics and octics the models produce.
+//!   with a fixed-size front end for the quartics the models produce.
 //! * [`bracket`] — Brent's method on a real bracket, and sign-change detection on a grid with
 //!   adaptive refinement (zeros of real characteristic functions).
 //! * [`complex`] — algebraic complex square root, |·|₁ and paired exponentials for inner
 //!   loops (no polar form, no `hypot`).
-//! * [`sexp`] — scaled complex exponentials `e^{z}` stored as mantissa × e^{shift}, so that
-//!   `e^{αx}` with large `|Re α|` never overflows.
 //! * [`expm`] — exponential of small complex matrices (scaling and squaring) and the second
 //!   additive compound (2×2 minors of transfer matrices without cancellation).
 //! * [`quad`] — Simpson quadrature of tabulated data on irregular grids.
-//! * [`linalg`] — small dense complex linear algebra (LU solve, determinant, null vectors,
-//!   generalized eigenproblem) through `faer`.
+//! * [`linalg`] — small dense complex linear algebra (null vectors with a conditioning
+//!   measure) through `faer`.
 //! * [`lsq`] — bounded Levenberg–Marquardt least squares with standard errors (identification).
 //!
 //! Tolerances are relative to the size of the problem (largest coefficient, bracket width,
@@ -28,7 +26,6 @@ pub mod mac;
 pub mod poly;
 pub mod quad;
 pub mod quartic;
-pub mod sexp;
 pub mod small;
 
 pub use num_complex::Complex64 as C64;

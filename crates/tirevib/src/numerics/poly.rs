@@ -173,12 +173,7 @@ pub fn quartic_roots(c: &[C64; 5]) -> Result<[C64; 4], NumericsError> {
     Ok([r[0], r[1], r[2], r[3]])
 }
 
-/// The eight roots of a degree-8 polynomial with ascending coefficients `c[0..=8]`.
-pub fn octic_roots(c: &[C64; 9]) -> Result<[C64; 8], NumericsError> {
-    let r = roots(c)?;
-    Ok(std::array::from_fn(|k| r[k]))
-}
-
+#[cfg(test)]
 /// Ascending coefficients of Π (x − r_k) for the given roots (used to build test polynomials
 /// and to form Vandermonde-type products).
 pub fn from_roots(r: &[C64]) -> Vec<C64> {
@@ -194,6 +189,7 @@ pub fn from_roots(r: &[C64]) -> Vec<C64> {
     c
 }
 
+#[cfg(test)]
 /// Pair each expected root with its nearest computed root (greedy) and return the largest
 /// distance. Useful for tests and for tracking roots between nearby parameters.
 pub fn max_matching_distance(expected: &[C64], got: &[C64]) -> f64 {
@@ -229,27 +225,6 @@ mod tests {
         let p = from_roots(&r);
         let got = quartic_roots(&[p[0], p[1], p[2], p[3], p[4]]).unwrap();
         assert!(max_matching_distance(&r, &got) < 1e-12);
-    }
-
-    #[test]
-    fn octic_known_roots_wide_magnitudes() {
-        let r = [
-            c(1e-3, 0.0),
-            c(-2.0, 1.0),
-            c(-2.0, -1.0),
-            c(50.0, 3.0),
-            c(0.0, 9.0),
-            c(0.5, 0.5),
-            c(-100.0, 0.0),
-            c(3.0, -7.0),
-        ];
-        let p = from_roots(&r);
-        let a: [C64; 9] = std::array::from_fn(|k| p[k]);
-        let got = octic_roots(&a).unwrap();
-        for e in &r {
-            let nearest = got.iter().map(|g| (g - e).norm()).fold(f64::INFINITY, f64::min);
-            assert!(nearest <= 1e-9 * e.norm().max(1.0), "root {e} off by {nearest}");
-        }
     }
 
     #[test]

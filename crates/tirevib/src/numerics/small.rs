@@ -10,7 +10,9 @@
 
 #![allow(clippy::needless_range_loop)] // index-heavy small dense numerics
 
-pub use super::expm::{expm, identity, matmul, Mat};
+pub use super::expm::{expm, Mat};
+#[cfg(test)]
+pub use super::expm::{identity, matmul};
 use super::{NumericsError, C64};
 
 /// Solve `a x = b` for `K` right-hand sides (`b[k]` is column k); `a` and `b` are overwritten
@@ -92,6 +94,7 @@ pub fn solve<const N: usize>(mut a: Mat<N>, b: [C64; N]) -> Result<[C64; N], Num
     Ok(bb[0])
 }
 
+#[cfg(test)]
 /// `a · x`.
 pub fn matvec<const N: usize>(a: &Mat<N>, x: &[C64; N]) -> [C64; N] {
     std::array::from_fn(|i| (0..N).map(|j| a[i][j] * x[j]).sum())

@@ -19,7 +19,7 @@
 //!   roots; radial displacement U_vib = −X′ from linearised inextensibility.
 //! * [`special`] — the special point of two double roots (3.10)–(3.14), Remarks 3 and 4.
 //! * [`unloaded`] — the free ring X = e^{inα}: forward/backward frequencies per n.
-//! * [`campbell`](mod@campbell) — loaded and unloaded branches versus speed, tracking and veering.
+//! * `campbell` — loaded and unloaded branches versus speed, tracking and veering.
 //! * [`identify`] — a0, a1, a2 from unloaded non-rotating frequencies (Remark 1).
 //!
 //! Patch placement: α1 = −π − Δα/2, α2 = −π + Δα/2 (centred at α = −π ≡ π); α1 changes only
@@ -31,7 +31,7 @@
 //! r = 0.3169 m of the issue give 92.019944 Hz and 174.03712 km/h, so the preset keeps the
 //! digits deduced from the special point.
 
-pub mod campbell;
+pub(crate) mod campbell;
 pub mod frequency;
 pub mod identify;
 mod params;
@@ -42,6 +42,7 @@ pub mod special;
 pub mod unloaded;
 
 pub use crate::labels::Direction;
+pub use campbell::{Campbell, CampbellPoint, Veering};
 pub use params::RollingParams;
 pub use settings::{RollingSettings, ShapeSettings, Which, MAX_FMAX_HZ, MAX_POINTS, MAX_SPEED_RAD_S};
 pub use special::special_point;
@@ -163,7 +164,7 @@ pub fn modes(params: &RollingParams, settings: &RollingSettings) -> Result<Vec<R
 
 /// The Campbell diagram over the settings' speeds up to its f_max (`tirevib rolling campbell`):
 /// tracked loaded branches `L1`, `L2`, … with their veering points, and the unloaded branches
-/// (see [`campbell`](mod@campbell)). The settings' `which` is not used.
+/// (see `campbell`). The settings' `which` is not used.
 pub fn campbell(params: &RollingParams, settings: &RollingSettings) -> Result<campbell::Campbell, RollingError> {
     campbell::campbell(params, settings.get_speeds_rad_s(), settings.get_omega_max_rad_s())
 }

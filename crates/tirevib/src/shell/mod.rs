@@ -4,18 +4,18 @@
 //! axial pre-tension N_x,i, hoop tension N_φ,i = ρha²Ω² + a p0, Coriolis and centrifugal terms,
 //! and free edges at x = ±L/2, solved exactly:
 //!
-//! * [`coeffs`]: the nondimensional 3×3 matrix of Eq (15) (x-row negated, symmetric), its
+//! * `coeffs`: the nondimensional 3×3 matrix of Eq (15) (x-row negated, symmetric), its
 //!   determinant as a quartic in s = α² (Eq 16), null vectors from the adjugate.
-//! * [`charfn`]: the spurious-free real characteristic function F(ω) = det B / det Y₀ per
+//! * `charfn`: the spurious-free real characteristic function F(ω) = det B / det Y₀ per
 //!   parity (symmetric / antisymmetric halves of the 8×8 problem), one general complex
 //!   formulation for all eight root types of Table 1, scaled hyperbolic functions.
 //! * [`spectrum`](fn@spectrum): coarse sign-change scan + Brent, rigid modes at ω = 0 by a sign
 //!   test in λ = ω², labels n, m, parity, direction, root type, kind.
-//! * [`shape`]: mode shapes U, V, W(x), the field u, v, w(x, φ, t), energy shares, edge
+//! * `shape`: mode shapes U, V, W(x), the field u, v, w(x, φ, t), energy shares, edge
 //!   residuals.
-//! * [`campbell`](mod@campbell): frequencies against speed, branches tracked by MAC.
+//! * `campbell`: frequencies against speed, branches tracked by MAC.
 //! * [`ritz`]: an independent Legendre Rayleigh–Ritz solver of the same model.
-//! * [`verify`](mod@verify): the exact spectrum against Ritz at run time — missed modes
+//! * `verify`: the exact spectrum against Ritz at run time — missed modes
 //!   recovered from Ritz brackets, complex eigenvalues of the paper form refined exactly.
 //!
 //! ## Conventions
@@ -37,27 +37,29 @@
 //! `theory = "paper"` (default): the paper's Love-type operators (2)–(10) and conditions
 //! (26)–(29). `"sanders"` (beyond the paper): the Sanders–Koiter twist, which vanishes for
 //! rigid-body motions (the paper's gives the n = 1 tilt a restoring force); everything else is
-//! the same. The changed matrix entries and edge resultants are derived in [`coeffs`]; see
+//! the same. The changed matrix entries and edge resultants are derived in `coeffs`; see
 //! [`Theory`].
 //!
 //! ## Errata used
 //! Eq (6)'s trailing "v" is the factor (k_φa² + N_φ,i)/a²; Eq (15) is symmetric only after
 //! negating the x-row; the α = 0 spurious point at f = n c_T/(2πa) and the degenerate null
-//! vectors are removed by construction (see [`charfn`]); the n = 1 rigid translation at Ω = 0
+//! vectors are removed by construction (see `charfn`); the n = 1 rigid translation at Ω = 0
 //! is a double zero in ω, found as a simple zero in λ.
 
-pub mod campbell;
-pub mod charfn;
-pub mod coeffs;
+pub(crate) mod campbell;
+pub(crate) mod charfn;
+pub(crate) mod coeffs;
 mod params;
 pub mod ritz;
 mod settings;
-pub mod shape;
+pub(crate) mod shape;
 mod spectrum;
-pub mod verify;
+pub(crate) mod verify;
 
 pub use crate::labels::{Direction, Parity};
 pub use campbell::CampbellPoint;
+pub use charfn::{characteristic, RootSet};
+pub use coeffs::{Coeffs, Freq};
 pub use params::{EdgeConditions, ShellParams, Theory};
 pub use settings::{
     ShapeSettings, ShellSettings, MAX_FMAX_HZ, MAX_PHI_POINTS, MAX_POINTS, MAX_SPEED_RAD_S, MAX_TIME_S, MIN_FMAX_HZ,
@@ -266,7 +268,7 @@ pub fn verified_modes(params: &ShellParams, settings: &ShellSettings) -> Result<
 
 /// The Campbell diagram over the settings' speeds (`tirevib shell campbell`): the spectrum of
 /// every wave number at each speed, branches tracked by the MAC of their mode shapes between
-/// successive speeds (see [`campbell`](mod@campbell)).
+/// successive speeds (see `campbell`).
 pub fn campbell(params: &ShellParams, settings: &ShellSettings) -> Result<Vec<CampbellPoint>, ShellError> {
     campbell::campbell(
         params,
