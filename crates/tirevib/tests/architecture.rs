@@ -210,3 +210,30 @@ fn the_checker_sees_imports_and_skips_test_code() {
     let r = references(&code);
     assert_eq!(r.into_iter().collect::<Vec<_>>(), ["input", "labels", "numerics"]);
 }
+
+/// The integration tests of the library and of the command line are one binary per crate
+/// (`tests/main.rs`, `autotests = false`): a test file that main.rs does not declare would
+/// never be compiled or run, so every `tests/*.rs` must be a `mod` of it.
+#[test]
+fn every_integration_test_file_is_a_module_of_main() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    for krate in ["tirevib", "tirevib-cli"] {
+        let dir = root.join(krate).join("tests");
+        let main = std::fs::read_to_string(dir.join("main.rs")).unwrap();
+        let declared: BTreeSet<String> = main
+            .lines()
+            .filter_map(|l| l.trim().strip_prefix("mod ")?.strip_suffix(';').map(str::to_string))
+            .collect();
+        let files: BTreeSet<String> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|x| x == "rs"))
+            .map(|p| p.file_stem().unwrap().to_string_lossy().into_owned())
+            .filter(|s| s != "main")
+            .collect();
+        assert_eq!(
+            files, declared,
+            "{krate}/tests: the .rs files and the `mod` lines of main.rs differ"
+        );
+    }
+}
