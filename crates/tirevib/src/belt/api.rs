@@ -7,6 +7,7 @@ use super::sweep::{self, deg, impulse_response, truncation_change, Probe};
 use super::{solve, BeltError, BeltModel, BeltParams, BeltSettings, FrequencyContext, SidewallParams};
 use crate::grid::Grid;
 use crate::input::InputError;
+use crate::numerics::diagnostics::Warning;
 use crate::numerics::C64;
 use crate::progress::Progress;
 use serde::Serialize;
@@ -71,6 +72,11 @@ pub struct MobilityMap {
     pub f_hz: Vec<f64>,
     /// The mobility, n × f.
     pub mobility: Grid<C64>,
+    /// The warnings of the solves' numerical health ([`sweep::map_checked`]): empty when
+    /// every coupled system was well conditioned. Not part of the map's own JSON; the CLI
+    /// writes it as the top-level `warnings`.
+    #[serde(skip)]
+    pub warnings: Vec<Warning>,
 }
 
 /// The frequency–wavenumber map of the mobility iω ĝ(n, l, ω) (`tirevib belt map`), the
@@ -83,11 +89,12 @@ pub fn map(
     let model = tyre.setup(settings)?;
     let n = orders(&model, settings.get_nmax());
     let f_hz = settings.frequencies_hz();
-    let m = sweep::map(&model, &settings.probe(), &n, &f_hz, progress)?;
+    let (m, warnings) = sweep::map_checked(&model, &settings.probe(), &n, &f_hz, progress)?;
     Ok(MobilityMap {
         n,
         f_hz,
         mobility: Grid::from_rows(m),
+        warnings,
     })
 }
 
@@ -104,6 +111,11 @@ pub struct ThetaMobility {
     pub mobility_half: Grid<C64>,
     /// Per angle, max over f of |Y_N − Y_{N/2}| / max over f of |Y_N|.
     pub truncation_change: Vec<f64>,
+    /// The warnings of the solves' numerical health ([`sweep::theta_mobility_checked`]): empty
+    /// when every coupled system was well conditioned (serialised by the CLI as the top-level
+    /// `warnings`, not here).
+    #[serde(skip)]
+    pub warnings: Vec<Warning>,
 }
 
 /// The transfer mobility at the settings' angles θ (`tirevib belt mobility`): the inverse DFT
@@ -117,7 +129,8 @@ pub fn mobility(
     let f_hz = settings.frequencies_hz();
     let theta_deg = settings.get_theta_deg().to_vec();
     let rad: Vec<f64> = theta_deg.iter().map(|&t| deg(t)).collect();
-    let r = sweep::theta_mobility(&model, &settings.probe(), settings.get_nmax(), &rad, &f_hz, progress)?;
+    let (r, warnings) =
+        sweep::theta_mobility_checked(&model, &settings.probe(), settings.get_nmax(), &rad, &f_hz, progress)?;
     let truncation_change = r
         .mobility
         .iter()
@@ -130,6 +143,7 @@ pub fn mobility(
         mobility: Grid::from_rows(r.mobility),
         mobility_half: Grid::from_rows(r.mobility_half),
         truncation_change,
+        warnings,
     })
 }
 

@@ -182,9 +182,19 @@ pub struct Solution {
     l_d: f64,
     half: f64,
     memo: ExpMemo,
+    /// Pivot ratio of the 8×8 edge system (see [`Solution::pivot_ratio`]).
+    pivots: f64,
 }
 
 impl Solution {
+    /// Pivot ratio min|u_kk| / max|u_kk| of the row-equilibrated LU of the coupled 8×8 edge
+    /// system of this solve ([`small::solve_multi_pivots`]): an estimate of its inverse
+    /// condition number, compared with
+    /// [`pivot_ratio_limit`](crate::numerics::diagnostics::pivot_ratio_limit)`(8)`.
+    pub fn pivot_ratio(&self) -> f64 {
+        self.pivots
+    }
+
     /// The regular pair k at ξ: the C and S combinations of the module docs.
     fn regular_pair(&self, k: usize, xi: f64) -> Pair {
         let s = self.s[k];
@@ -359,6 +369,7 @@ pub fn solve(
         l_d,
         half,
         memo: ExpMemo::new(),
+        pivots: 1.0,
     };
     sol.q = particular_amplitudes(&sol, &load_jump(&c, &model.belt, force)).map_err(err)?;
     let mut memo = ExpMemo::new();
@@ -397,7 +408,7 @@ pub fn solve(
             rhs[i] = -t;
         }
     }
-    sol.h = small::solve(a, rhs).map_err(err)?;
+    (sol.h, sol.pivots) = small::solve_pivots(a, rhs).map_err(err)?;
     sol.memo = memo;
     Ok(sol)
 }

@@ -9,6 +9,7 @@
 use super::junction::Component;
 use super::response::{check_position, solve, FrequencyContext};
 use super::{BeltError, BeltModel};
+use crate::numerics::diagnostics::{pivot_ratio_limit, Warning, WarningKind};
 use crate::numerics::C64;
 use crate::progress::Progress;
 use rayon::prelude::*;
@@ -42,15 +43,19 @@ pub fn frequency_grid(fmax: f64, df: f64) -> Vec<f64> {
     (1..=k).map(|i| i as f64 * df).collect()
 }
 
-/// Mobilities iω ĝ(n, l_r, ω) for every n of `ns` at one frequency.
-fn column(model: &BeltModel, probe: &Probe, ns: &[i64], f_hz: f64) -> Result<Vec<C64>, BeltError> {
+/// Mobilities iω ĝ(n, l_r, ω) for every n of `ns` at one frequency, with the pivot ratio of
+/// each solve.
+fn column(model: &BeltModel, probe: &Probe, ns: &[i64], f_hz: f64) -> Result<Vec<(C64, f64)>, BeltError> {
     let w = TAU * f_hz;
     let ctx = FrequencyContext::new(model, w)?;
     let iw = C64::new(0.0, w);
     ns.iter()
         .map(|&n| {
             let sol = solve(model, &ctx, n, probe.force, probe.force_at)?;
-            Ok(iw * sol.displacement(probe.response, probe.response_at))
+            Ok((
+                iw * sol.displacement(probe.response, probe.response_at),
+                sol.pivot_ratio(),
+            ))
         })
         .collect()
 }
@@ -63,6 +68,20 @@ pub fn map(
     f_hz: &[f64],
     progress: Option<&dyn Progress>,
 ) -> Result<Vec<Vec<C64>>, BeltError> {
+    Ok(map_checked(model, probe, ns, f_hz, progress)?.0)
+}
+
+/// [`map`] and the warnings of its numerical health: one per order n whose coupled 8×8 edge
+/// system is ill-conditioned at some frequency — pivot ratio below
+/// [`pivot_ratio_limit`]`(8)` (see [`diagnostics`](crate::numerics::diagnostics)) — with the
+/// number of such frequencies and the worst one. Empty when every solve is well conditioned.
+pub fn map_checked(
+    model: &BeltModel,
+    probe: &Probe,
+    ns: &[i64],
+    f_hz: &[f64],
+    progress: Option<&dyn Progress>,
+) -> Result<(Vec<Vec<C64>>, Vec<Warning>), BeltError> {
     probe.check(model)?;
     if let Some(p) = progress {
         p.start(f_hz.len());
@@ -76,8 +95,39 @@ pub fn map(
             }
             c
         })
-        .collect::<Result<Vec<Vec<C64>>, BeltError>>()?;
-    Ok((0..ns.len()).map(|i| cols.iter().map(|c| c[i]).collect()).collect())
+        .collect::<Result<Vec<Vec<(C64, f64)>>, BeltError>>()?;
+    let values = (0..ns.len()).map(|i| cols.iter().map(|c| c[i].0).collect()).collect();
+    let limit = pivot_ratio_limit(8);
+    let mut warnings = Vec::new();
+    for (i, &n) in ns.iter().enumerate() {
+        let mut bad = 0usize;
+        let mut worst = (f64::INFINITY, 0.0);
+        for (c, &f) in cols.iter().zip(f_hz) {
+            let r = c[i].1;
+            if r < limit {
+                bad += 1;
+                if r < worst.0 {
+                    worst = (r, f);
+                }
+            }
+        }
+        if bad > 0 {
+            let (r, f) = worst;
+            warnings.push(
+                Warning::new(
+                    WarningKind::IllConditioned,
+                    format!(
+                        "belt n = {n}: the coupled 8x8 edge system is ill-conditioned at {bad} of {} frequencies (pivot ratio {r:.1e} at {f} Hz, limit {limit:.1e}): the mobility there may have fewer than 6 significant digits",
+                        f_hz.len()
+                    ),
+                    r,
+                    limit,
+                )
+                .at(Some(n), Some(model.belt.speed), Some(f)),
+            );
+        }
+    }
+    Ok((values, warnings))
 }
 
 /// Wave numbers of a θ synthesis: −N..N. At rest ĝ(−n) = ±ĝ(n) (sign = product of the
@@ -109,8 +159,20 @@ pub fn theta_mobility(
     f_hz: &[f64],
     progress: Option<&dyn Progress>,
 ) -> Result<ThetaMobility, BeltError> {
+    Ok(theta_mobility_checked(model, probe, nmax, theta_rad, f_hz, progress)?.0)
+}
+
+/// [`theta_mobility`] and the warnings of the solves behind it (as [`map_checked`]).
+pub fn theta_mobility_checked(
+    model: &BeltModel,
+    probe: &Probe,
+    nmax: u32,
+    theta_rad: &[f64],
+    f_hz: &[f64],
+    progress: Option<&dyn Progress>,
+) -> Result<(ThetaMobility, Vec<Warning>), BeltError> {
     let ns = synthesis_orders(model, nmax);
-    let m = map(model, probe, &ns, f_hz, progress)?;
+    let (m, warnings) = map_checked(model, probe, &ns, f_hz, progress)?;
     let parity = probe.force.parity() * probe.response.parity();
     let at_rest = model.belt.speed == 0.0;
     let half = (nmax / 2) as i64;
@@ -136,10 +198,13 @@ pub fn theta_mobility(
         .iter()
         .map(|&t| (0..f_hz.len()).map(|k| synth(half, t, k)).collect())
         .collect();
-    Ok(ThetaMobility {
-        mobility: full,
-        mobility_half: halfm,
-    })
+    Ok((
+        ThetaMobility {
+            mobility: full,
+            mobility_half: halfm,
+        },
+        warnings,
+    ))
 }
 
 /// Largest change |Y_N − Y_{N/2}| over the frequencies, relative to max |Y_N|.

@@ -7,6 +7,7 @@
 //! and the available crate implementation evaluates `f` twice per iteration and uses only an
 //! absolute tolerance.
 
+use super::diagnostics::Refinement;
 use super::NumericsError;
 
 /// Convergence control for [`brent`].
@@ -40,12 +41,41 @@ pub struct Zero {
     pub fx: f64,
     /// Number of function evaluations used (including the two end points).
     pub evaluations: usize,
+    /// How the refinement ended ([`brent_with`] only returns converged zeros; a [`scan`]
+    /// keeps a zero whose refinement ran out of iterations, marked
+    /// [`Refinement::IterationLimit`]).
+    pub refinement: Refinement,
+    /// |f(x)| / max(|f(a)|, |f(b)|) over the bracket \[a, b\] that was refined: ≈ 1e-16·(cells)
+    /// at a converged simple zero, 0 at an exact zero (see
+    /// [`diagnostics`](super::diagnostics)).
+    pub residual: f64,
 }
 
 /// Find a zero of `f` in `[a, b]`, which must bracket a sign change.
 ///
 /// `fa`, `fb` may be passed when already known (saves two evaluations).
 pub fn brent_with<F: FnMut(f64) -> f64>(
+    f: F,
+    a: f64,
+    b: f64,
+    fa: f64,
+    fb: f64,
+    opts: BrentOptions,
+) -> Result<Zero, NumericsError> {
+    let z = brent_status(f, a, b, fa, fb, opts)?;
+    if z.refinement == Refinement::IterationLimit {
+        return Err(NumericsError::BrentNotConverged {
+            a,
+            b,
+            iterations: z.evaluations,
+        });
+    }
+    Ok(z)
+}
+
+/// [`brent_with`], but a refinement that runs out of iterations returns its best point
+/// marked [`Refinement::IterationLimit`] instead of an error.
+pub fn brent_status<F: FnMut(f64) -> f64>(
     mut f: F,
     a: f64,
     b: f64,
@@ -53,6 +83,8 @@ pub fn brent_with<F: FnMut(f64) -> f64>(
     fb: f64,
     opts: BrentOptions,
 ) -> Result<Zero, NumericsError> {
+    let scale = fa.abs().max(fb.abs());
+    let residual = |fx: f64| if fx == 0.0 { 0.0 } else { fx.abs() / scale };
     let (mut a, mut b, mut fa, mut fb) = (a, b, fa, fb);
     if !fa.is_finite() {
         return Err(NumericsError::NonFiniteValue { x: a });
@@ -65,6 +97,8 @@ pub fn brent_with<F: FnMut(f64) -> f64>(
             x: a,
             fx: fa,
             evaluations: 0,
+            refinement: Refinement::Converged,
+            residual: 0.0,
         });
     }
     if fb == 0.0 {
@@ -72,12 +106,13 @@ pub fn brent_with<F: FnMut(f64) -> f64>(
             x: b,
             fx: fb,
             evaluations: 0,
+            refinement: Refinement::Converged,
+            residual: 0.0,
         });
     }
     if fa.signum() == fb.signum() {
         return Err(NumericsError::NoBracket { a, b, fa, fb });
     }
-    let (a0, b0) = (a, b);
     let mut c = a;
     let mut fc = fa;
     let mut d = b - a;
@@ -100,18 +135,18 @@ pub fn brent_with<F: FnMut(f64) -> f64>(
         }
         let tol = 2.0 * opts.rel_tol * b.abs() + 0.5 * opts.abs_tol;
         let m = 0.5 * (c - b);
-        if m.abs() <= tol || fb == 0.0 {
+        if m.abs() <= tol || fb == 0.0 || evaluations >= opts.max_iter {
+            let converged = m.abs() <= tol || fb == 0.0;
             return Ok(Zero {
                 x: b,
                 fx: fb,
                 evaluations,
-            });
-        }
-        if evaluations >= opts.max_iter {
-            return Err(NumericsError::BrentNotConverged {
-                a: a0,
-                b: b0,
-                iterations: evaluations,
+                refinement: if converged {
+                    Refinement::Converged
+                } else {
+                    Refinement::IterationLimit
+                },
+                residual: residual(fb),
             });
         }
         if e.abs() >= tol && fa.abs() > fb.abs() {
@@ -167,12 +202,15 @@ pub fn brent<F: FnMut(f64) -> f64>(mut f: F, a: f64, b: f64, opts: BrentOptions)
 /// What a scan found in a sign-change cell.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Crossing {
-    /// A genuine zero.
+    /// A genuine zero (its [`Zero::refinement`] may be [`Refinement::IterationLimit`]).
     Zero(Zero),
-    /// A sign change through a pole (|f| grows without bound as the bracket shrinks).
+    /// A sign change through a pole (|f| grows without bound as the bracket shrinks), or a
+    /// jump of f: the bracket was lost ([`Refinement::BracketLost`]).
     Pole {
         /// Where the sign changes (Brent's point in the bracket).
         x: f64,
+        /// |f(x)| / max(|f(a)|, |f(b)|) over the refined bracket (≥ the pole ratio / 1).
+        residual: f64,
     },
 }
 
@@ -205,7 +243,9 @@ impl Default for ScanOptions {
 /// (`refine_depth` times) and any sign changes found are refined as well.
 ///
 /// Returns the crossings in increasing x. Poles (sign changes with growing |f|) are reported as
-/// [`Crossing::Pole`] so the caller can decide; use [`zeros`] to keep only zeros.
+/// [`Crossing::Pole`] so the caller can decide; use [`zeros`] to keep only zeros. A refinement
+/// that runs out of iterations is kept as a zero marked [`Refinement::IterationLimit`] (the
+/// caller flags it), not an error.
 pub fn scan<F: Fn(f64) -> f64>(f: F, grid: &[f64], opts: ScanOptions) -> Result<Vec<Crossing>, NumericsError> {
     let vals: Vec<f64> = grid.iter().map(|&x| f(x)).collect();
     scan_values(f, grid, &vals, opts)
@@ -237,6 +277,8 @@ pub fn scan_values<F: Fn(f64) -> f64>(
                 x: grid[k],
                 fx: 0.0,
                 evaluations: 0,
+                refinement: Refinement::Converged,
+                residual: 0.0,
             }));
         }
     }
@@ -254,9 +296,12 @@ pub fn scan_values<F: Fn(f64) -> f64>(
     cells.retain(|c| c.2 * c.3 < 0.0);
     cells.extend(extra);
     for (a, b, fa, fb) in cells {
-        let z = brent_with(&f, a, b, fa, fb, opts.brent)?;
+        let z = brent_status(&f, a, b, fa, fb, opts.brent)?;
         if z.fx.abs() > opts.pole_ratio * fa.abs().min(fb.abs()) {
-            out.push(Crossing::Pole { x: z.x });
+            out.push(Crossing::Pole {
+                x: z.x,
+                residual: z.residual,
+            });
         } else {
             out.push(Crossing::Zero(z));
         }
@@ -269,7 +314,7 @@ pub fn scan_values<F: Fn(f64) -> f64>(
 fn x_of(c: &Crossing) -> f64 {
     match c {
         Crossing::Zero(z) => z.x,
-        Crossing::Pole { x } => *x,
+        Crossing::Pole { x, .. } => *x,
     }
 }
 
@@ -399,13 +444,50 @@ mod tests {
     }
 
     #[test]
+    fn a_scan_keeps_an_unconverged_zero_marked_and_brent_refuses_it() {
+        let starved = ScanOptions {
+            brent: BrentOptions {
+                max_iter: 1,
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        let grid = linspace(0.5, 7.0, 5);
+        let c = scan(f64::sin, &grid, starved).unwrap();
+        let z: Vec<&Zero> = c
+            .iter()
+            .filter_map(|c| if let Crossing::Zero(z) = c { Some(z) } else { None })
+            .collect();
+        assert_eq!(z.len(), 2, "{c:?}");
+        assert!(z
+            .iter()
+            .all(|z| z.refinement == Refinement::IterationLimit && z.residual > 1e-6));
+        let good = scan(f64::sin, &grid, ScanOptions::default()).unwrap();
+        for c in &good {
+            let Crossing::Zero(z) = c else { panic!("{c:?}") };
+            assert_eq!(z.refinement, Refinement::Converged);
+            assert!(z.residual < 1e-14, "{z:?}");
+        }
+        assert!(matches!(
+            brent(f64::sin, 2.0, 4.0, starved.brent),
+            Err(NumericsError::BrentNotConverged { .. })
+        ));
+    }
+
+    #[test]
     fn scan_marks_poles() {
         // tan has poles at pi/2 and zeros at pi.
         let grid = linspace(0.3, 4.0, 50);
         let c = scan(f64::tan, &grid, ScanOptions::default()).unwrap();
         let poles: Vec<f64> = c
             .iter()
-            .filter_map(|c| if let Crossing::Pole { x } = c { Some(*x) } else { None })
+            .filter_map(|c| {
+                if let Crossing::Pole { x, .. } = c {
+                    Some(*x)
+                } else {
+                    None
+                }
+            })
             .collect();
         assert_eq!(poles.len(), 1);
         assert!((poles[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-10);

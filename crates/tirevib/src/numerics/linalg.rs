@@ -37,14 +37,23 @@ pub fn det(a: &Mat<C64>) -> C64 {
 /// vector of the smallest singular value. Also returns σ_min / σ_max, which is ~ε for an exact
 /// null space and measures how singular the matrix really is.
 pub fn null_vector(a: &Mat<C64>) -> Result<(Vec<C64>, f64), NumericsError> {
+    null_vector_with_gap(a).map(|(v, cond, _)| (v, cond))
+}
+
+/// [`null_vector`] and σ_{n−1}/σ_max, the second-smallest singular value relative to the
+/// largest: small when the null space is (nearly) two-dimensional, so that the null vector is
+/// not determined (1 for a 1×1 matrix, 0 for a zero matrix).
+pub fn null_vector_with_gap(a: &Mat<C64>) -> Result<(Vec<C64>, f64, f64), NumericsError> {
     let n = a.ncols();
     let svd = a.svd().map_err(|_| NumericsError::EigenFailed { n })?;
     let s = svd.S().column_vector();
     let smax = s[0].re;
     let smin = s[n - 1].re;
+    let snext = if n >= 2 { s[n - 2].re } else { smax };
     let v = svd.V();
     let out = (0..n).map(|i| v[(i, n - 1)]).collect();
-    Ok((out, if smax > 0.0 { smin / smax } else { 0.0 }))
+    let rel = |x: f64| if smax > 0.0 { x / smax } else { 0.0 };
+    Ok((out, rel(smin), rel(snext)))
 }
 
 /// A finite generalized eigenpair λ, x with A x = λ B x.

@@ -4,6 +4,8 @@
 //!   with fixed-size front ends for the quartics and octics the models produce.
 //! * [`bracket`] — Brent's method on a real bracket, and sign-change detection on a grid with
 //!   adaptive refinement (zeros of real characteristic functions).
+//! * [`diagnostics`] — numerical health of results: root refinement status, residuals,
+//!   condition estimates, the thresholds that make a result untrustworthy and its [`Warning`](diagnostics::Warning)s.
 //! * [`complex`] — algebraic complex square root, |·|₁ and paired exponentials for inner
 //!   loops (no polar form, no `hypot`).
 //! * [`sexp`] — scaled complex exponentials `e^{z}` stored as mantissa × e^{shift}, so that
@@ -20,6 +22,7 @@
 
 pub mod bracket;
 pub mod complex;
+pub mod diagnostics;
 pub mod expm;
 pub mod legendre;
 pub mod linalg;

@@ -16,6 +16,17 @@ use super::{NumericsError, C64};
 /// Solve `a x = b` for `K` right-hand sides (`b[k]` is column k); `a` and `b` are overwritten
 /// (`b` holds the solutions). Fails when a pivot vanishes to working precision.
 pub fn solve_multi<const N: usize, const K: usize>(a: &mut Mat<N>, b: &mut [[C64; N]; K]) -> Result<(), NumericsError> {
+    solve_multi_pivots(a, b).map(|_| ())
+}
+
+/// [`solve_multi`], returning the pivot ratio min|u_kk| / max|u_kk| of the row-equilibrated
+/// elimination: a cheap estimate of the inverse condition number (compare it with
+/// [`pivot_ratio_limit`](super::diagnostics::pivot_ratio_limit)).
+pub fn solve_multi_pivots<const N: usize, const K: usize>(
+    a: &mut Mat<N>,
+    b: &mut [[C64; N]; K],
+) -> Result<f64, NumericsError> {
+    let (mut pmin, mut pmax) = (f64::INFINITY, 0.0f64);
     // Row equilibration.
     for i in 0..N {
         let s = a[i].iter().fold(0.0f64, |m, z| m.max(z.re.abs().max(z.im.abs())));
@@ -42,6 +53,8 @@ pub fn solve_multi<const N: usize, const K: usize>(a: &mut Mat<N>, b: &mut [[C64
         if best.sqrt() < 1e-300 || !best.is_finite() {
             return Err(NumericsError::Singular { n: N });
         }
+        pmin = pmin.min(best);
+        pmax = pmax.max(best);
         if p != k {
             a.swap(p, k);
             for col in b.iter_mut() {
@@ -82,14 +95,20 @@ pub fn solve_multi<const N: usize, const K: usize>(a: &mut Mat<N>, b: &mut [[C64
             return Err(NumericsError::Singular { n: N });
         }
     }
-    Ok(())
+    // The pivots were compared by |u_kk|²; N = 0 has no pivot (ratio 1).
+    Ok(if pmax > 0.0 { (pmin / pmax).sqrt() } else { 1.0 })
 }
 
 /// Solve `a x = b` (one right-hand side); `a` is overwritten, the solution is returned.
-pub fn solve<const N: usize>(mut a: Mat<N>, b: [C64; N]) -> Result<[C64; N], NumericsError> {
+pub fn solve<const N: usize>(a: Mat<N>, b: [C64; N]) -> Result<[C64; N], NumericsError> {
+    solve_pivots(a, b).map(|(x, _)| x)
+}
+
+/// [`solve`] and the pivot ratio of [`solve_multi_pivots`].
+pub fn solve_pivots<const N: usize>(mut a: Mat<N>, b: [C64; N]) -> Result<([C64; N], f64), NumericsError> {
     let mut bb = [b];
-    solve_multi(&mut a, &mut bb)?;
-    Ok(bb[0])
+    let ratio = solve_multi_pivots(&mut a, &mut bb)?;
+    Ok((bb[0], ratio))
 }
 
 /// `a · x`.

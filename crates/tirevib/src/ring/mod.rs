@@ -63,6 +63,7 @@ pub use settings::{RingSettings, ShapeSettings, MAX_N, MAX_POINTS, MAX_SPEED_RAD
 
 use crate::input::InputError;
 
+use crate::numerics::diagnostics::{self, Warning, WarningKind};
 use crate::numerics::NumericsError;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -168,6 +169,73 @@ pub struct RingModes {
     pub modes: Vec<RingMode>,
     /// The (model, n, speed) combinations with no real frequency.
     pub unstable: Vec<Unstable>,
+    /// The modes whose frequencies lose digits by cancellation ([`cancellation_error`]
+    /// above [`TARGET_ACCURACY`](crate::numerics::diagnostics::TARGET_ACCURACY)): empty away
+    /// from the critical speeds. The ring is closed form, so nothing else can go wrong (no
+    /// iteration, no linear system; the extensible quartic's roots are polished).
+    pub warnings: Vec<Warning>,
+}
+
+/// The estimated relative error of a ring mode's frequencies from cancellation, the largest
+/// of three:
+///
+/// * p̄ (inextensible only): p̄² = A − BΩ² (Eq 40) cancels near the critical speed, with an
+///   absolute error of about ε(|A| + |BΩ²|), so p̄ is off by δp̄ = ε(|A| + |BΩ²|)/(2p̄);
+/// * the rotating-frame root p = 2Ωs/(s²+1) ± p̄: δp = ε(|2Ωs/(s²+1)| + |p|) + δp̄, relative to
+///   |p|;
+/// * the fixed-frame frequency p − sΩ (the backward wave near its standing-wave speed):
+///   δp + ε(|p| + |sΩ|), relative to |p − sΩ|.
+///
+/// Infinite where a frequency is exactly zero (at the critical speed itself). Zero for s = 1,
+/// the rigid translation: it has no critical speed (p̄ does not depend on Ω) and its
+/// fixed-frame frequency is ±p̄ by structure (exactly 0 without a foundation).
+pub fn cancellation_error(params: &RingParams, m: &RingMode) -> f64 {
+    let eps = f64::EPSILON;
+    let (s, omega, p) = (m.n, m.speed_rad_s, m.p_rad_s);
+    if s <= 1 {
+        return 0.0;
+    }
+    let shift = inextensible::rotating_shift(s, omega).abs();
+    let (rel_pbar, dp_bar) = if m.model == "inextensible" {
+        let a = inextensible::pbar_squared(params, s, 0.0).abs();
+        let b = (omega * omega * inextensible::rotation_coefficient(params, s)).abs();
+        let pbar = inextensible::pbar_squared(params, s, omega).max(0.0).sqrt();
+        let d = if a + b == 0.0 {
+            0.0
+        } else {
+            eps * (a + b) / (2.0 * pbar)
+        };
+        (if d == 0.0 { 0.0 } else { d / pbar }, d)
+    } else {
+        (0.0, 0.0)
+    };
+    let dp = eps * (shift + p.abs()) + dp_bar;
+    let s_omega = (s as f64 * omega).abs();
+    let d_fixed = dp + eps * (p.abs() + s_omega);
+    let rel = |d: f64, x: f64| if d == 0.0 { 0.0 } else { d / x.abs() };
+    rel_pbar.max(rel(dp, p)).max(rel(d_fixed, p - s as f64 * omega))
+}
+
+/// The warning of a ring mode whose [`cancellation_error`] exceeds the target accuracy.
+fn cancellation_warning(params: &RingParams, m: &RingMode) -> Option<Warning> {
+    let err = cancellation_error(params, m);
+    let limit = diagnostics::TARGET_ACCURACY;
+    // NaN (0/0 cannot occur, but never let a NaN pass unflagged) counts as too large.
+    if err <= limit {
+        return None;
+    }
+    Some(
+        Warning::new(
+            WarningKind::NearCritical,
+            format!(
+                "ring {} n = {} {} at {} rad/s: near a critical speed the frequencies ({:.6} Hz rotating, {:.6} Hz fixed) lose digits by cancellation (estimated relative error {err:.1e}, limit {limit:.0e})",
+                m.model, m.n, m.direction, m.speed_rad_s, m.f_rotating_hz, m.f_fixed_hz
+            ),
+            err,
+            limit,
+        )
+        .at(Some(m.n as i64), Some(m.speed_rad_s), Some(m.f_rotating_hz)),
+    )
 }
 
 fn mode(model: &'static str, branch: &'static str, s: u32, omega: f64, p: f64, pair: [f64; 2], ratio: f64) -> RingMode {
@@ -290,6 +358,11 @@ pub fn modes(params: &RingParams, settings: &RingSettings) -> Result<RingModes, 
             }
         }
     }
+    out.warnings = out
+        .modes
+        .iter()
+        .filter_map(|m| cancellation_warning(params, m))
+        .collect();
     Ok(out)
 }
 

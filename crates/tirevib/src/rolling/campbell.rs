@@ -14,6 +14,7 @@
 
 use super::unloaded::{self, Direction};
 use super::{frequency, RollingError, RollingParams};
+use crate::numerics::diagnostics::Warning;
 use rayon::prelude::*;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -59,6 +60,10 @@ pub struct Campbell {
     pub points: Vec<CampbellPoint>,
     /// The veering points between neighbouring loaded branches.
     pub veering: Vec<Veering>,
+    /// The warnings of the loaded natural frequencies' numerical health at every speed (see
+    /// [`natural_frequencies_checked`](super::frequency::natural_frequencies_checked)): empty
+    /// when all are trustworthy.
+    pub warnings: Vec<Warning>,
 }
 
 struct Branch {
@@ -137,10 +142,12 @@ fn track(speeds: &[f64], lists: &[Vec<f64>]) -> (Vec<Branch>, Vec<Vec<usize>>) {
 
 /// Campbell diagram over `speeds` (rad/s, ascending) up to ω_max (rad/s).
 pub fn campbell(p: &RollingParams, speeds: &[f64], omega_max: f64) -> Result<Campbell, RollingError> {
-    let lists: Vec<Vec<f64>> = speeds
+    let checked: Vec<(Vec<f64>, Vec<Warning>)> = speeds
         .par_iter()
-        .map(|&s| frequency::natural_frequencies(p, s, omega_max))
+        .map(|&s| frequency::natural_frequencies_checked(p, s, omega_max))
         .collect::<Result<_, _>>()?;
+    let (lists, warnings): (Vec<Vec<f64>>, Vec<Vec<Warning>>) = checked.into_iter().unzip();
+    let warnings = warnings.concat();
     let (branches, labels) = track(speeds, &lists);
     let hz = |w: f64| w / (2.0 * PI);
     let mut points = Vec::new();
@@ -207,7 +214,11 @@ pub fn campbell(p: &RollingParams, speeds: &[f64], omega_max: f64) -> Result<Cam
             .unwrap_or(std::cmp::Ordering::Equal)
     });
     points.extend(unl);
-    Ok(Campbell { points, veering })
+    Ok(Campbell {
+        points,
+        veering,
+        warnings,
+    })
 }
 
 #[cfg(test)]

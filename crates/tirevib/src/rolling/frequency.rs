@@ -25,7 +25,8 @@
 //! roots, including the special point of two double roots, are handled.
 
 use super::{quartic, RollingError, RollingParams};
-use crate::numerics::bracket::{self, ScanOptions};
+use crate::numerics::bracket::{self, Crossing, ScanOptions};
+use crate::numerics::diagnostics::{self, Warning, WarningKind};
 use crate::numerics::expm::{compound2, expm, pair_index, Mat};
 use crate::numerics::C64;
 
@@ -157,6 +158,29 @@ pub const SCAN_STEP: f64 = 2.0 * std::f64::consts::PI * 0.5;
 /// All natural frequencies ω ∈ (0, ω_max] (rad/s, ascending) of the loaded tyre at speed Ω:
 /// the zeros of F found by a grid scan plus Brent's method.
 pub fn natural_frequencies(p: &RollingParams, speed: f64, omega_max: f64) -> Result<Vec<f64>, RollingError> {
+    Ok(natural_frequencies_checked(p, speed, omega_max)?.0)
+}
+
+/// [`natural_frequencies`] and the warnings of their numerical health (see
+/// [`diagnostics`](crate::numerics::diagnostics)): per zero its refinement and the residual
+/// ratio |F(ω*)| / max(|F|) over its bracketing cell against
+/// [`root_residual_limit`](diagnostics::root_residual_limit) of the scan's cells, and every
+/// sign change of F that did not refine to a zero (F is entire: a lost bracket).
+pub fn natural_frequencies_checked(
+    p: &RollingParams,
+    speed: f64,
+    omega_max: f64,
+) -> Result<(Vec<f64>, Vec<Warning>), RollingError> {
+    natural_frequencies_with(p, speed, omega_max, ScanOptions::default())
+}
+
+/// [`natural_frequencies_checked`] with the scan's options (tests shrink the iteration budget).
+pub(crate) fn natural_frequencies_with(
+    p: &RollingParams,
+    speed: f64,
+    omega_max: f64,
+    opts: ScanOptions,
+) -> Result<(Vec<f64>, Vec<Warning>), RollingError> {
     let n = ((omega_max / SCAN_STEP).ceil() as usize).max(8) + 1;
     // Two cells past ω_max, so that a close pair just below ω_max still shows as a minimum of
     // |F| at an interior grid point (the scan's hidden-pair test); zeros above are dropped.
@@ -183,14 +207,40 @@ pub fn natural_frequencies(p: &RollingParams, speed: f64, omega_max: f64) -> Res
             }
         }
     };
-    let crossings = bracket::scan(f, &grid, ScanOptions::default());
+    let crossings = bracket::scan(f, &grid, opts);
     if let Some(e) = err.take() {
         return Err(e);
     }
-    Ok(bracket::zeros(&crossings?)
-        .into_iter()
-        .filter(|&om| om > 0.0 && om <= omega_max)
-        .collect())
+    let cells = grid.len() - 1;
+    let hz = |om: f64| om / std::f64::consts::TAU;
+    let (mut roots, mut warnings) = (Vec::new(), Vec::new());
+    for c in crossings? {
+        match c {
+            Crossing::Zero(z) if z.x > 0.0 && z.x <= omega_max => {
+                let what = format!("rolling: natural frequency {:.6} Hz at {speed} rad/s", hz(z.x));
+                warnings.extend(
+                    diagnostics::root_warnings(&what, z.refinement, z.residual, cells)
+                        .into_iter()
+                        .map(|w| w.at(None, Some(speed), Some(hz(z.x)))),
+                );
+                roots.push(z.x);
+            }
+            Crossing::Pole { x, residual } if x > 0.0 && x <= omega_max => warnings.push(
+                Warning::new(
+                    WarningKind::BracketLost,
+                    format!(
+                        "rolling: a sign change of F near {:.6} Hz at {speed} rad/s did not refine to a zero (|F| {residual:.1e} of its size over the bracket; F has no poles), a natural frequency may be missing there",
+                        hz(x)
+                    ),
+                    residual,
+                    1.0,
+                )
+                .at(None, Some(speed), Some(hz(x))),
+            ),
+            _ => {}
+        }
+    }
+    Ok((roots, warnings))
 }
 
 #[cfg(test)]
@@ -198,6 +248,23 @@ mod tests {
     use super::*;
     use crate::rolling::input_i;
     use std::f64::consts::PI;
+
+    /// Input I's natural frequencies are healthy with the normal scan; a starved refinement
+    /// (one Brent step per bracket) keeps them, each flagged as not converged.
+    #[test]
+    fn a_starved_refinement_is_flagged() {
+        let p = input_i();
+        let om_max = 2.0 * PI * 200.0;
+        let (good, w) = natural_frequencies_checked(&p, 100.0, om_max).unwrap();
+        assert!(good.len() > 5 && w.is_empty(), "{w:?}");
+        let mut opts = ScanOptions::default();
+        opts.brent.max_iter = 1;
+        let (bad, w) = natural_frequencies_with(&p, 100.0, om_max, opts).unwrap();
+        assert_eq!(bad.len(), good.len());
+        let not_converged = w.iter().filter(|w| w.kind == WarningKind::NotConverged).count();
+        assert_eq!(not_converged, good.len(), "{w:?}");
+        assert!(w.iter().all(|w| w.speed_rad_s == Some(100.0) && w.f_hz.is_some()));
+    }
 
     #[test]
     fn root_formula_equals_transfer_minor() {

@@ -47,6 +47,7 @@ pub use settings::{RollingSettings, ShapeSettings, Which, MAX_FMAX_HZ, MAX_POINT
 pub use special::special_point;
 
 use crate::input::InputError;
+use crate::numerics::diagnostics::Warning;
 use crate::numerics::NumericsError;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -127,12 +128,34 @@ pub struct RollingMode {
 /// # Ok::<(), tirevib::Error>(())
 /// ```
 pub fn modes(params: &RollingParams, settings: &RollingSettings) -> Result<Vec<RollingMode>, RollingError> {
+    Ok(modes_checked(params, settings)?.0)
+}
+
+/// [`modes`] and the warnings of the loaded natural frequencies' numerical health
+/// ([`frequency::natural_frequencies_checked`] at every speed; the unloaded ring's are closed
+/// forms): empty when every frequency is trustworthy. The `warnings` of `tirevib rolling modes`.
+///
+/// ```
+/// use tirevib::rolling::{self, RollingSettings};
+/// let params = *tirevib::tyre::preset("input-i")?.tyre.rolling()?;
+/// let settings = RollingSettings::default().speeds_rad_s(&[0.0, 100.0])?.fmax_hz(200.0)?;
+/// let (modes, warnings) = rolling::modes_checked(&params, &settings)?;
+/// assert!(!modes.is_empty() && warnings.is_empty());
+/// # Ok::<(), tirevib::Error>(())
+/// ```
+pub fn modes_checked(
+    params: &RollingParams,
+    settings: &RollingSettings,
+) -> Result<(Vec<RollingMode>, Vec<Warning>), RollingError> {
     let om_max = settings.get_omega_max_rad_s();
     let which = settings.get_which();
     let mut rows = Vec::new();
+    let mut warnings = Vec::new();
     for &s in settings.get_speeds_rad_s() {
         if which != Which::Unloaded {
-            for w in frequency::natural_frequencies(params, s, om_max)? {
+            let (roots, w) = frequency::natural_frequencies_checked(params, s, om_max)?;
+            warnings.extend(w);
+            for w in roots {
                 rows.push(RollingMode {
                     speed_rad_s: s,
                     speed_kmh: params.speed_kmh(s),
@@ -158,7 +181,7 @@ pub fn modes(params: &RollingParams, settings: &RollingSettings) -> Result<Vec<R
             }
         }
     }
-    Ok(rows)
+    Ok((rows, warnings))
 }
 
 /// The Campbell diagram over the settings' speeds up to its f_max (`tirevib rolling campbell`):

@@ -2,8 +2,9 @@
 //! correlation (MAC between successive speeds), not by sorting, so branches keep their identity
 //! through crossings and veering.
 
-use super::spectrum::spectrum_with_shapes;
+use super::spectrum::spectrum_checked_with_shapes;
 use super::{Direction, Kind, Parity, ShellError, ShellMode, ShellParams};
+use crate::numerics::diagnostics::Warning;
 use crate::numerics::mac::{greedy_pairs, mac};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -74,15 +75,26 @@ struct Entry {
 /// Track every branch over `speeds` (rad/s, ascending). At Ω = 0 each standing mode with n ≥ 1
 /// starts both a forward and a backward branch.
 pub fn campbell(p: &ShellParams, ns: &[u32], speeds: &[f64], fmax_hz: f64) -> Result<Vec<CampbellPoint>, ShellError> {
+    Ok(campbell_checked(p, ns, speeds, fmax_hz)?.0)
+}
+
+/// [`campbell()`] and the warnings of the spectra at every speed (see
+/// [`spectrum_checked`](super::spectrum_checked)).
+pub fn campbell_checked(
+    p: &ShellParams,
+    ns: &[u32],
+    speeds: &[f64],
+    fmax_hz: f64,
+) -> Result<(Vec<CampbellPoint>, Vec<Warning>), ShellError> {
     let sense = speeds
         .iter()
         .copied()
         .fold(0.0f64, |a, b| if b.abs() > a.abs() { b } else { a });
     let sense = if sense < 0.0 { -1.0 } else { 1.0 };
-    let per_speed: Vec<Result<Vec<Entry>, ShellError>> = speeds
+    let per_speed: Vec<Result<(Vec<Entry>, Vec<Warning>), ShellError>> = speeds
         .par_iter()
         .map(|&speed| {
-            let modes = spectrum_with_shapes(p, ns, speed, fmax_hz)?;
+            let (modes, warnings) = spectrum_checked_with_shapes(p, ns, speed, fmax_hz)?;
             let mut out = Vec::new();
             for (mode, shape) in modes {
                 let sig: Vec<f64> = shape.sample(MAC_POINTS).iter().flat_map(|s| [s.u, s.v, s.w]).collect();
@@ -101,15 +113,17 @@ pub fn campbell(p: &ShellParams, ns: &[u32], speeds: &[f64], fmax_hz: f64) -> Re
                     out.push(Entry { mode, sig });
                 }
             }
-            Ok(out)
+            Ok((out, warnings))
         })
         .collect();
     let mut points: Vec<CampbellPoint> = Vec::new();
     // Alive branches: (branch id, index into `points` of its last point, signature).
     let mut alive: Vec<(usize, usize, Vec<f64>)> = Vec::new();
     let mut next_id = 0;
+    let mut warnings = Vec::new();
     for step in per_speed {
-        let entries = step?;
+        let (entries, w) = step?;
+        warnings.extend(w);
         let group = |m: &ShellMode| (m.n, m.parity, m.direction);
         let scores: Vec<Vec<f64>> = alive
             .iter()
@@ -158,5 +172,5 @@ pub fn campbell(p: &ShellParams, ns: &[u32], speeds: &[f64], fmax_hz: f64) -> Re
         alive = new_alive;
     }
     points.sort_by(|a, b| a.branch.cmp(&b.branch).then(a.speed_rad_s.total_cmp(&b.speed_rad_s)));
-    Ok(points)
+    Ok((points, warnings))
 }

@@ -63,10 +63,11 @@ pub use settings::{
     ShapeSettings, ShellSettings, MAX_FMAX_HZ, MAX_PHI_POINTS, MAX_POINTS, MAX_SPEED_RAD_S, MAX_TIME_S, MIN_FMAX_HZ,
 };
 pub use shape::{EnergyShares, FieldPoint, ModeShape, ShapePoint};
-pub use spectrum::{scan_points, spectrum, MAX_SCAN_POINTS};
+pub use spectrum::{scan_points, spectrum, spectrum_checked, MAX_SCAN_POINTS};
 pub use verify::{verify, ComplexMode, Recovered, Verification};
 
 use crate::input::InputError;
+use crate::numerics::diagnostics::Warning;
 use crate::numerics::NumericsError;
 use serde::Serialize;
 use thiserror::Error;
@@ -210,11 +211,32 @@ pub struct ShellMode {
 /// # Ok::<(), tirevib::Error>(())
 /// ```
 pub fn modes(params: &ShellParams, settings: &ShellSettings) -> Result<Vec<ShellMode>, ShellError> {
-    let mut out = Vec::new();
+    Ok(modes_checked(params, settings)?.0)
+}
+
+/// [`modes`] and the warnings of their numerical health ([`spectrum_checked`] at every
+/// speed; see [`diagnostics`](crate::numerics::diagnostics)): empty when every mode is
+/// trustworthy. The `warnings` of `tirevib shell modes`.
+///
+/// ```
+/// use tirevib::shell::{self, ShellSettings};
+/// let params = *tirevib::tyre::preset("shell-example")?.tyre.shell()?;
+/// let settings = ShellSettings::default().n([9])?.fmax_hz(500.0)?;
+/// let (modes, warnings) = shell::modes_checked(&params, &settings)?;
+/// assert!(!modes.is_empty() && warnings.is_empty());
+/// # Ok::<(), tirevib::Error>(())
+/// ```
+pub fn modes_checked(
+    params: &ShellParams,
+    settings: &ShellSettings,
+) -> Result<(Vec<ShellMode>, Vec<Warning>), ShellError> {
+    let (mut out, mut warnings) = (Vec::new(), Vec::new());
     for &s in settings.get_speeds_rad_s() {
-        out.extend(spectrum(params, settings.get_n(), s, settings.get_fmax_hz())?);
+        let (m, w) = spectrum_checked(params, settings.get_n(), s, settings.get_fmax_hz())?;
+        out.extend(m);
+        warnings.extend(w);
     }
-    Ok(out)
+    Ok((out, warnings))
 }
 
 /// The verification of the spectrum at one speed (an entry of `verify` in the JSON of
@@ -234,6 +256,8 @@ pub struct VerifiedModes {
     pub modes: Vec<ShellMode>,
     /// One verification per speed, in the settings' order.
     pub checks: Vec<SpeedVerification>,
+    /// The warnings of the scanned spectra's numerical health (as [`modes_checked`]).
+    pub warnings: Vec<Warning>,
 }
 
 /// [`modes`] checked against the Rayleigh–Ritz solver at every speed (`tirevib shell modes
@@ -246,9 +270,11 @@ pub fn verified_modes(params: &ShellParams, settings: &ShellSettings) -> Result<
     let mut out = VerifiedModes {
         modes: Vec::new(),
         checks: Vec::new(),
+        warnings: Vec::new(),
     };
     for &s in settings.get_speeds_rad_s() {
-        let mut m = spectrum(params, ns, s, fmax)?;
+        let (mut m, w) = spectrum_checked(params, ns, s, fmax)?;
+        out.warnings.extend(w);
         let v = verify(params, &mut m, ns, s, fmax)?;
         if !v.mismatches.is_empty() {
             return Err(ShellError::VerifyFailed {
@@ -268,7 +294,16 @@ pub fn verified_modes(params: &ShellParams, settings: &ShellSettings) -> Result<
 /// every wave number at each speed, branches tracked by the MAC of their mode shapes between
 /// successive speeds (see [`campbell`](mod@campbell)).
 pub fn campbell(params: &ShellParams, settings: &ShellSettings) -> Result<Vec<CampbellPoint>, ShellError> {
-    campbell::campbell(
+    Ok(campbell_checked(params, settings)?.0)
+}
+
+/// [`campbell`](fn@campbell) and the warnings of the spectra behind it (as
+/// [`modes_checked`]; the `warnings` of `tirevib shell campbell`).
+pub fn campbell_checked(
+    params: &ShellParams,
+    settings: &ShellSettings,
+) -> Result<(Vec<CampbellPoint>, Vec<Warning>), ShellError> {
+    campbell::campbell_checked(
         params,
         settings.get_n(),
         settings.get_speeds_rad_s(),

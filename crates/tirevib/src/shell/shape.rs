@@ -26,6 +26,11 @@ pub struct ModeShape {
     pub omega_rad_s: f64,
     /// σ_min/σ_max of the boundary matrix (~1e-16 at an exact natural frequency).
     pub boundary_conditioning: f64,
+    /// σ₃/σ₁ of the row-equilibrated boundary matrix: the second-smallest singular value. Of
+    /// order one at a simple natural frequency; at the round-off level when two modes of one
+    /// parity share the frequency (the shape is then not determined, see
+    /// [`diagnostics::MIN_NULL_GAP`](crate::numerics::diagnostics::MIN_NULL_GAP)).
+    pub null_space_gap: f64,
 }
 
 /// One sample of a mode shape (amplitudes of cos, sin, cos(nφ + ωt) in Eqs 12–14).
@@ -100,7 +105,7 @@ impl ModeShape {
         let floor = 1e-6 * row_abs.iter().copied().fold(0.0, f64::max);
         let row_max = row_abs.map(|m| if m.max(floor) > 0.0 { 1.0 / m.max(floor) } else { 1.0 });
         let m = linalg::mat_from_fn(4, 4, |i, j| b[i][j] * row_max[i]);
-        let (v, cond) = linalg::null_vector(&m)?;
+        let (v, cond, gap) = linalg::null_vector_with_gap(&m)?;
         let mut shape = ModeShape {
             c,
             n,
@@ -110,6 +115,7 @@ impl ModeShape {
             radius: p.radius,
             omega_rad_s,
             boundary_conditioning: cond,
+            null_space_gap: gap,
         };
         shape.normalise();
         Ok(shape)

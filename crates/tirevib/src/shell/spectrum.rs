@@ -6,6 +6,7 @@ use super::coeffs::{Coeffs, Freq};
 use super::shape::ModeShape;
 use super::{Direction, Kind, Parity, ShellError, ShellMode, ShellParams};
 use crate::numerics::bracket::{self, BrentOptions, Crossing, ScanOptions};
+use crate::numerics::diagnostics::{self, Refinement, Warning, WarningKind};
 use crate::numerics::C64;
 use rayon::prelude::*;
 use std::cell::Cell;
@@ -71,13 +72,35 @@ const RIGID_WBAR: f64 = 1e-5;
 const RIGID_STRAIN: f64 = 1e-9;
 
 /// A natural frequency before labelling: signed w̄, parity, whether it is a rigid double zero
-/// (at ω = 0, or at ω = nΩ when rotating).
+/// (at ω = 0, or at ω = nΩ when rotating), and how its refinement went (the residual ratio
+/// of F over its bracket, and the number of cells of the scan that found it).
 #[derive(Debug, Clone, Copy)]
 struct Root {
     wbar: f64,
     parity: Parity,
     at_zero: bool,
+    refinement: Refinement,
+    residual: f64,
+    cells: usize,
 }
+
+impl Root {
+    /// A root found without refinement (a rigid double zero, or one located by `zeros_near`).
+    fn exact(wbar: f64, parity: Parity, at_zero: bool) -> Self {
+        Root {
+            wbar,
+            parity,
+            at_zero,
+            refinement: Refinement::Converged,
+            residual: 0.0,
+            cells: 1,
+        }
+    }
+}
+
+/// Sign changes of F (which has no poles) that did not refine to a zero: (signed w̄, parity,
+/// residual ratio).
+type Lost = Vec<(f64, Parity, f64)>;
 
 /// Is the problem even in ω (Ω = 0, or n = 0 where the Coriolis coupling only flips V)?
 /// Then F depends on λ = w̄² only and each mode is a standing wave listed once.
@@ -110,12 +133,17 @@ fn scan_freq(c: &Coeffs, n: u32, t: f64) -> Freq {
     }
 }
 
-/// Signed w̄ of every zero of wave number n, both parities, in |w̄| ≤ wmax.
+/// Signed w̄ of every zero of wave number n, both parities, in |w̄| ≤ wmax, and the sign
+/// changes that were not zeros (F has no poles, so each is a lost bracket).
 ///
 /// Both parities are scanned on one grid: the roots and null vectors at a grid point are
 /// computed once and serve both characteristic functions.
-fn roots_of(c: &Coeffs, n: u32, wmax: f64) -> Result<Vec<Root>, ShellError> {
-    let opts = scan_options();
+fn roots_of(c: &Coeffs, n: u32, wmax: f64) -> Result<(Vec<Root>, Lost), ShellError> {
+    roots_with(c, n, wmax, scan_options())
+}
+
+/// [`roots_of`] with the scan's options (tests shrink the iteration budget).
+fn roots_with(c: &Coeffs, n: u32, wmax: f64, opts: ScanOptions) -> Result<(Vec<Root>, Lost), ShellError> {
     let npts = checked_points(c, wmax)?;
     let even = is_even(c, n);
     let freq = |t: f64| scan_freq(c, n, t);
@@ -144,30 +172,30 @@ fn roots_of(c: &Coeffs, n: u32, wmax: f64) -> Result<Vec<Root>, ShellError> {
         }
     }
     let mut out = Vec::new();
+    let mut lost = Vec::new();
+    let cells = grid.len().saturating_sub(1);
     for (vals, parity) in vals.iter().zip(PARITIES) {
         let last = Cell::new(None);
         let f = |t: f64| continued(c, n, parity, freq(t), &last);
         if even {
             let (fm, fp) = (f(-RIGID_WBAR), f(RIGID_WBAR));
             if fm.is_finite() && fp.is_finite() && fm * fp < 0.0 {
-                out.push(Root {
-                    wbar: 0.0,
-                    parity,
-                    at_zero: true,
-                });
+                out.push(Root::exact(0.0, parity, true));
             }
         }
         let first = out.len();
         for cr in bracket::scan_values(f, &grid, vals, opts)? {
-            if let Crossing::Zero(z) = cr {
-                if z.x.abs() > wmax {
-                    continue;
-                }
-                out.push(Root {
+            match cr {
+                Crossing::Zero(z) if z.x.abs() <= wmax => out.push(Root {
                     wbar: z.x,
                     parity,
                     at_zero: false,
-                });
+                    refinement: z.refinement,
+                    residual: z.residual,
+                    cells,
+                }),
+                Crossing::Pole { x, residual } if x.abs() <= wmax => lost.push((x, parity, residual)),
+                _ => {}
             }
         }
         // A motion fixed in space (ω = nΩ, e.g. the n = 1 rigid translation) is a double zero
@@ -176,15 +204,11 @@ fn roots_of(c: &Coeffs, n: u32, wmax: f64) -> Result<Vec<Root>, ShellError> {
         if !even && t0.abs() <= wmax && out[first..].iter().all(|r| (r.wbar - t0).abs() > 1e-6 * t0.abs()) {
             let (f1, f2, f3) = (f(t0 * (1.0 + 1e-4)), f(t0 * (1.0 + 1e-3)), f(t0 * (1.0 - 1e-4)));
             if f1 != 0.0 && (80.0..120.0).contains(&(f2 / f1)) && (0.8..1.2).contains(&(f3 / f1)) {
-                out.push(Root {
-                    wbar: t0,
-                    parity,
-                    at_zero: true,
-                });
+                out.push(Root::exact(t0, parity, true));
             }
         }
     }
-    Ok(out)
+    Ok((out, lost))
 }
 
 /// F at `f`, with the roots of the previous evaluation as Newton guesses (NaN on failure,
@@ -259,12 +283,7 @@ pub(crate) fn mode_at(
     wbar: f64,
     speed: f64,
 ) -> Result<ShellMode, ShellError> {
-    let root = Root {
-        wbar,
-        parity,
-        at_zero: false,
-    };
-    Ok(describe(p, c, n, root, speed)?.0)
+    Ok(describe(p, c, n, Root::exact(wbar, parity, false), speed)?.0)
 }
 
 /// Label m and sort a spectrum of one speed (see [`spectrum`]).
@@ -304,6 +323,22 @@ pub fn spectrum(p: &ShellParams, ns: &[u32], speed_rad_s: f64, fmax_hz: f64) -> 
         .collect())
 }
 
+/// [`spectrum`] with the warnings of its numerical health (see
+/// [`diagnostics`](crate::numerics::diagnostics)): per found root its refinement and the
+/// residual ratio of F, the relative residual of the free-edge conditions of its mode shape
+/// ([`ModeShape::edge_residual`]) and the second-smallest singular value of the boundary
+/// matrix ([`ModeShape::null_space_gap`]); and every sign change of F that was not a zero (F has
+/// no poles). Empty for a healthy spectrum.
+pub fn spectrum_checked(
+    p: &ShellParams,
+    ns: &[u32],
+    speed_rad_s: f64,
+    fmax_hz: f64,
+) -> Result<(Vec<ShellMode>, Vec<Warning>), ShellError> {
+    let (modes, warnings) = spectrum_checked_with_shapes(p, ns, speed_rad_s, fmax_hz)?;
+    Ok((modes.into_iter().map(|(m, _)| m).collect(), warnings))
+}
+
 /// [`spectrum`] with the mode shape of every mode.
 pub(crate) fn spectrum_with_shapes(
     p: &ShellParams,
@@ -311,25 +346,101 @@ pub(crate) fn spectrum_with_shapes(
     speed_rad_s: f64,
     fmax_hz: f64,
 ) -> Result<Vec<(ShellMode, ModeShape)>, ShellError> {
+    Ok(spectrum_checked_with_shapes(p, ns, speed_rad_s, fmax_hz)?.0)
+}
+
+/// [`spectrum_checked`] with the mode shape of every mode.
+pub(crate) fn spectrum_checked_with_shapes(
+    p: &ShellParams,
+    ns: &[u32],
+    speed_rad_s: f64,
+    fmax_hz: f64,
+) -> Result<(Vec<(ShellMode, ModeShape)>, Vec<Warning>), ShellError> {
     check_inputs(p, ns, speed_rad_s, fmax_hz)?;
     let c = Coeffs::new(p, speed_rad_s);
     let wmax = 2.0 * PI * fmax_hz / c.omega_c;
-    let per_job: Vec<Result<Vec<(ShellMode, ModeShape)>, ShellError>> = ns
+    type Job = (Vec<(ShellMode, ModeShape)>, Vec<Warning>);
+    let per_job: Vec<Result<Job, ShellError>> = ns
         .par_iter()
         .map(|&n| {
-            let roots = roots_of(&c, n, wmax)?;
-            roots.iter().map(|r| describe(p, &c, n, *r, speed_rad_s)).collect()
+            let (roots, lost) = roots_of(&c, n, wmax)?;
+            let mut modes = Vec::with_capacity(roots.len());
+            let mut warnings = Vec::new();
+            for r in &roots {
+                let (m, s) = describe(p, &c, n, *r, speed_rad_s)?;
+                warnings.extend(root_warnings(&m, &s, r));
+                modes.push((m, s));
+            }
+            for (wbar, parity, residual) in lost {
+                let f_hz = (wbar * c.omega_c).abs() / (2.0 * PI);
+                warnings.push(
+                    Warning::new(
+                        WarningKind::BracketLost,
+                        format!(
+                            "shell n = {n} {parity} at {speed_rad_s} rad/s: a sign change of F near {f_hz:.6} Hz did not refine to a zero (|F| {residual:.1e} of its size over the bracket; F has no poles), a mode may be missing there"
+                        ),
+                        residual,
+                        1.0,
+                    )
+                    .at(Some(n as i64), Some(speed_rad_s), Some(f_hz)),
+                );
+            }
+            Ok((modes, warnings))
         })
         .collect();
     let mut all = Vec::new();
+    let mut warnings = Vec::new();
     for r in per_job {
-        all.extend(r?);
+        let (m, w) = r?;
+        all.extend(m);
+        warnings.extend(w);
     }
     let (mut modes, shapes): (Vec<ShellMode>, Vec<ModeShape>) = all.into_iter().unzip();
     label_m(&mut modes);
     let mut out: Vec<(ShellMode, ModeShape)> = modes.into_iter().zip(shapes).collect();
     out.sort_by(|(a, _), (b, _)| spectrum_order(a, b));
-    Ok(out)
+    Ok((out, warnings))
+}
+
+/// The warnings of one found mode (before its label m is known): the refinement and residual
+/// ratio of F at the root, the edge residual of its shape and the null-space gap of its
+/// boundary matrix. Rigid double zeros are located exactly and their shape is taken just
+/// beside them, so only the refinement applies to them.
+fn root_warnings(m: &ShellMode, s: &ModeShape, r: &Root) -> Vec<Warning> {
+    let what = format!(
+        "shell n = {} {} {} {:.6} Hz at {} rad/s",
+        m.n, m.parity, m.direction, m.f_hz, m.speed_rad_s
+    );
+    let mut out = diagnostics::root_warnings(&what, r.refinement, r.residual, r.cells);
+    if !r.at_zero {
+        let e = s.edge_residual();
+        if !(e <= diagnostics::MAX_EDGE_RESIDUAL) {
+            out.push(Warning::new(
+                WarningKind::Residual,
+                format!(
+                    "{what}: the free-edge conditions hold only to {e:.1e} relative (limit {:.0e})",
+                    diagnostics::MAX_EDGE_RESIDUAL
+                ),
+                e,
+                diagnostics::MAX_EDGE_RESIDUAL,
+            ));
+        }
+        let gap = s.null_space_gap;
+        if gap < diagnostics::MIN_NULL_GAP {
+            out.push(Warning::new(
+                WarningKind::IllConditioned,
+                format!(
+                    "{what}: the boundary matrix has a two-dimensional null space (sigma3/sigma1 = {gap:.1e}, limit {:.1e}): two modes share this frequency, the shape and the labels m and kind are not determined",
+                    diagnostics::MIN_NULL_GAP
+                ),
+                gap,
+                diagnostics::MIN_NULL_GAP,
+            ));
+        }
+    }
+    out.into_iter()
+        .map(|w| w.at(Some(m.n as i64), Some(m.speed_rad_s), Some(m.f_hz)))
+        .collect()
 }
 
 /// Build the labelled mode (except m) from a root.
@@ -424,5 +535,68 @@ fn label_m(modes: &mut [ShellMode]) {
         };
         modes[i].m = base + 2 * k;
         k += 1;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn example() -> ShellParams {
+        *crate::tyre::preset("shell-example").unwrap().tyre.shell().unwrap()
+    }
+
+    /// A refinement stopped by a tiny iteration budget keeps its roots, marked, and every one
+    /// of them is flagged; with the normal budget none is.
+    #[test]
+    fn a_starved_refinement_is_flagged() {
+        let p = example();
+        let c = Coeffs::new(&p, 100.0);
+        let wmax = 2.0 * PI * 800.0 / c.omega_c;
+        let mut starved = scan_options();
+        starved.brent.max_iter = 1;
+        for n in [2, 6] {
+            let (good, lost) = roots_of(&c, n, wmax).unwrap();
+            assert!(lost.is_empty());
+            assert!(good.iter().all(|r| r.refinement == Refinement::Converged));
+            let (bad, _) = roots_with(&c, n, wmax, starved).unwrap();
+            assert_eq!(bad.len(), good.len(), "n = {n}");
+            let mut flagged = 0;
+            for r in bad.iter().filter(|r| !r.at_zero) {
+                assert_eq!(r.refinement, Refinement::IterationLimit, "n = {n}: {r:?}");
+                let (m, s) = describe(&p, &c, n, *r, 100.0).unwrap();
+                let w = root_warnings(&m, &s, r);
+                assert!(w.iter().any(|w| w.kind == WarningKind::NotConverged), "{w:?}");
+                // Stopped a cell's width away from the root, the shape misses its edge
+                // conditions too.
+                assert!(w.iter().any(|w| w.kind == WarningKind::Residual), "{w:?}");
+                flagged += 1;
+            }
+            assert!(flagged > 0);
+        }
+    }
+
+    /// A frequency 1e-7 off a natural frequency (converged as far as the scan knows) fails the
+    /// edge conditions and is flagged; the exact one is not.
+    #[test]
+    fn an_inexact_root_fails_the_edge_residual() {
+        let p = example();
+        let c = Coeffs::new(&p, 0.0);
+        let (roots, _) = roots_of(&c, 4, 2.0 * PI * 600.0 / c.omega_c).unwrap();
+        let r = *roots.iter().find(|r| !r.at_zero).unwrap();
+        let (m, s) = describe(&p, &c, 4, r, 0.0).unwrap();
+        assert!(root_warnings(&m, &s, &r).is_empty());
+        let off = Root {
+            wbar: r.wbar * (1.0 + 1e-7),
+            ..r
+        };
+        let (m, s) = describe(&p, &c, 4, off, 0.0).unwrap();
+        let w = root_warnings(&m, &s, &off);
+        assert_eq!(
+            w.iter().map(|w| w.kind).collect::<Vec<_>>(),
+            [WarningKind::Residual],
+            "{w:?}"
+        );
+        assert_eq!(w[0].n, Some(4));
     }
 }
