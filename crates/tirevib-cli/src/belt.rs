@@ -1,7 +1,7 @@
 //! `tirevib belt …`
 
 use super::common::{check_work, choice, parse_f64_list, parse_int_list, OutputArgs, TyreArgs, ROW_COST};
-use crate::common::{emit, emit_rows};
+use crate::common::{emit, emit_rows, print_warnings, with_warnings};
 use crate::progress::Bar;
 use clap::{Args, Subcommand};
 use serde::Serialize;
@@ -220,10 +220,13 @@ fn run_map(a: &MapArgs) -> crate::Result<()> {
     let m = belt::map(&s.tyre, &s.settings, pb.as_ref().map(|b| b as &dyn Progress))?;
     drop(pb);
     let text = match c.output.format {
-        Format::Json => json_text(&merge(
-            meta(&s, c)?,
-            tirevib::json_object! { "f_hz": m.f_hz, "n": m.n, "mobility": m.mobility }?,
-        ))?,
+        Format::Json => json_text(&with_warnings(
+            merge(
+                meta(&s, c)?,
+                tirevib::json_object! { "f_hz": m.f_hz, "n": m.n, "mobility": m.mobility }?,
+            ),
+            &m.warnings,
+        )?)?,
         f => {
             let rows = flatten(&m.n, &m.f_hz, &m.mobility, |n, f_hz, y| MapRow {
                 n,
@@ -235,7 +238,9 @@ fn run_map(a: &MapArgs) -> crate::Result<()> {
             render_rows(&rows, "map", None, f)?
         }
     };
-    emit(&text, c.output.out.as_deref())
+    emit(&text, c.output.out.as_deref())?;
+    print_warnings(&m.warnings);
+    Ok(())
 }
 
 /// Rows of a (key × frequency) table of complex values, key-major, for CSV and table output.
@@ -279,23 +284,28 @@ fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
         }
     }
     if c.output.format == Format::Uff58 {
-        return emit(&mobility_uff58(&s, &th, &r.mobility)?, c.output.out.as_deref());
+        emit(&mobility_uff58(&s, &th, &r.mobility)?, c.output.out.as_deref())?;
+        print_warnings(&r.warnings);
+        return Ok(());
     }
     let text = match c.output.format {
-        Format::Json => json_text(&merge(
-            meta(&s, c)?,
-            tirevib::json_object! {
-                "f_hz": s.f_hz,
-                "theta_deg": th,
-                "mobility": r.mobility,
-                "nmax": c.nmax,
-                "truncation": tirevib::json_object! {
-                    "compared_nmax": c.nmax / 2,
-                    "max_relative_change": change,
-                    "meaning": "max over f of |Y_N - Y_{N/2}| / max over f of |Y_N|, per theta",
+        Format::Json => json_text(&with_warnings(
+            merge(
+                meta(&s, c)?,
+                tirevib::json_object! {
+                    "f_hz": s.f_hz,
+                    "theta_deg": th,
+                    "mobility": r.mobility,
+                    "nmax": c.nmax,
+                    "truncation": tirevib::json_object! {
+                        "compared_nmax": c.nmax / 2,
+                        "max_relative_change": change,
+                        "meaning": "max over f of |Y_N - Y_{N/2}| / max over f of |Y_N|, per theta",
+                    }?,
                 }?,
-            }?,
-        ))?,
+            ),
+            &r.warnings,
+        )?)?,
         f => {
             let rows = flatten(&th, &s.f_hz, &r.mobility, |theta_deg, f_hz, y| ThetaRow {
                 theta_deg,
@@ -307,7 +317,9 @@ fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
             render_rows(&rows, "mobility", None, f)?
         }
     };
-    emit(&text, c.output.out.as_deref())
+    emit(&text, c.output.out.as_deref())?;
+    print_warnings(&r.warnings);
+    Ok(())
 }
 
 /// UFF58 direction code of a force or response direction: axial +X, circumferential +Y,
@@ -378,16 +390,19 @@ fn run_impulse(a: &ImpulseArgs) -> crate::Result<()> {
     let imp = belt::impulse_of(&r, c.df);
     let (t_s, vel) = (imp.t_s, imp.velocity);
     let text = match c.output.format {
-        Format::Json => json_text(&merge(
-            meta(&s, c)?,
-            tirevib::json_object! {
-                "t_s": t_s,
-                "theta_deg": th,
-                "velocity": vel,
-                "nmax": c.nmax,
-                "units": "m/s per N s (velocity response to a unit impulse)",
-            }?,
-        ))?,
+        Format::Json => json_text(&with_warnings(
+            merge(
+                meta(&s, c)?,
+                tirevib::json_object! {
+                    "t_s": t_s,
+                    "theta_deg": th,
+                    "velocity": vel,
+                    "nmax": c.nmax,
+                    "units": "m/s per N s (velocity response to a unit impulse)",
+                }?,
+            ),
+            &r.warnings,
+        )?)?,
         f => {
             let rows: Vec<ImpulseRow> = th
                 .iter()
@@ -403,7 +418,9 @@ fn run_impulse(a: &ImpulseArgs) -> crate::Result<()> {
             render_rows(&rows, "impulse", None, f)?
         }
     };
-    emit(&text, c.output.out.as_deref())
+    emit(&text, c.output.out.as_deref())?;
+    print_warnings(&r.warnings);
+    Ok(())
 }
 
 pub fn run(cmd: &BeltCommand) -> crate::Result<()> {

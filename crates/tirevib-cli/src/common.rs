@@ -4,6 +4,7 @@ use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::Args;
 use std::path::PathBuf;
 use tirevib::input::Named;
+use tirevib::numerics::diagnostics::Warning;
 use tirevib::output::Format;
 use tirevib::tyre::{preset, InputError, Tyre};
 
@@ -89,6 +90,21 @@ pub fn read_file(path: &std::path::Path, action: &'static str) -> crate::Result<
         }
         .into()
     })
+}
+
+/// The JSON extras `extra` (an object) with the result's `warnings` added as the top-level
+/// array (empty when the result is trustworthy; always present, README "Numerical health").
+pub fn with_warnings(mut extra: serde_json::Value, warnings: &[Warning]) -> crate::Result<serde_json::Value> {
+    extra["warnings"] = tirevib::output::value("warnings", warnings)?;
+    Ok(extra)
+}
+
+/// Each warning as one line `warning: …` on stderr (in every format; after the output is
+/// written, so that a failed command prints only its error).
+pub fn print_warnings(warnings: &[Warning]) {
+    for w in warnings {
+        eprintln!("warning: {}", tirevib::input::one_line(&w.message));
+    }
 }
 
 /// Render rows (an empty list keeps its CSV/table header), write them to stdout or `out`, and

@@ -1,7 +1,7 @@
 //! `tirevib ring …`
 
 use super::common::{check_work, choice, parse_f64_list, parse_int_list, OutputArgs, TyreArgs, ROW_COST};
-use crate::common::{emit, emit_rows};
+use crate::common::{emit, emit_rows, print_warnings, with_warnings};
 use clap::{Args, Subcommand};
 use tirevib::output::{render_rows, Format};
 use tirevib::ring::{self, RingModel, RingSettings, ShapeSettings};
@@ -125,12 +125,17 @@ pub fn run(cmd: &RingCommand) -> crate::Result<()> {
             }
             let extra = with_spin_flag(
                 &params,
-                tirevib::json_object! { "tyre": tyre.name, "unstable": res.unstable }?,
+                with_warnings(
+                    tirevib::json_object! { "tyre": tyre.name, "unstable": res.unstable }?,
+                    &res.warnings,
+                )?,
             );
             emit(
                 &render_rows(&res.modes, "modes", Some(extra), a.output.format)?,
                 a.output.out.as_deref(),
-            )
+            )?;
+            print_warnings(&res.warnings);
+            Ok(())
         }
         RingCommand::CriticalSpeeds(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;

@@ -1,7 +1,7 @@
 //! `tirevib rolling …`
 
 use super::common::{check_work, choice, parse_f64_list, parse_range, read_file, OutputArgs, TyreArgs, ROW_COST};
-use crate::common::{emit, emit_rows};
+use crate::common::{emit, emit_rows, print_warnings, with_warnings};
 use clap::{Args, Subcommand};
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -155,9 +155,11 @@ fn modes(a: &ModesArgs) -> crate::Result<()> {
         "frequency-function evaluations: speeds x scan points (one per 0.5 Hz)",
         "--speeds or --fmax",
     )?;
-    let rows = rolling::modes(p, &settings)?;
-    let extra =
-        tirevib::json_object! { "tyre": tyre.name, "fmax_hz": a.fmax, "frame": "space-fixed (Eulerian alpha)" }?;
+    let (rows, warnings) = rolling::modes_checked(p, &settings)?;
+    let extra = with_warnings(
+        tirevib::json_object! { "tyre": tyre.name, "fmax_hz": a.fmax, "frame": "space-fixed (Eulerian alpha)" }?,
+        &warnings,
+    )?;
     emit_rows(
         &rows,
         "modes",
@@ -165,7 +167,9 @@ fn modes(a: &ModesArgs) -> crate::Result<()> {
         a.output.format,
         a.output.out.as_deref(),
         || format!("no natural frequency below --fmax {} Hz at these speeds", a.fmax),
-    )
+    )?;
+    print_warnings(&warnings);
+    Ok(())
 }
 
 fn special_point(a: &SpecialArgs) -> crate::Result<()> {
@@ -270,7 +274,10 @@ fn campbell_cmd(a: &CampbellArgs) -> crate::Result<()> {
         "--speed-range or --fmax",
     )?;
     let c = rolling::campbell(p, &settings)?;
-    let extra = tirevib::json_object! { "tyre": tyre.name, "fmax_hz": a.fmax, "veering": c.veering }?;
+    let extra = with_warnings(
+        tirevib::json_object! { "tyre": tyre.name, "fmax_hz": a.fmax, "veering": c.veering }?,
+        &c.warnings,
+    )?;
     emit_rows(
         &c.points,
         "campbell",
@@ -278,7 +285,9 @@ fn campbell_cmd(a: &CampbellArgs) -> crate::Result<()> {
         a.output.format,
         a.output.out.as_deref(),
         || format!("no natural frequency below --fmax {} Hz over --speed-range", a.fmax),
-    )
+    )?;
+    print_warnings(&c.warnings);
+    Ok(())
 }
 
 fn shape_cmd(a: &ShapeArgs) -> crate::Result<()> {

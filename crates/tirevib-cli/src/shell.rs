@@ -1,7 +1,7 @@
 //! `tirevib shell …`
 
 use super::common::{check_work, choice, parse_f64_list, parse_int_list, parse_range, OutputArgs, TyreArgs, ROW_COST};
-use crate::common::{emit, emit_rows};
+use crate::common::{emit, emit_rows, print_warnings, with_warnings};
 use clap::{Args, Subcommand};
 use tirevib::output::{render_rows, Format};
 use tirevib::shell::{self, Direction, ShapeSettings, ShellParams, ShellSettings, Theory};
@@ -198,7 +198,7 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
                 note_non_self_adjoint(params);
             }
             let mut checks = Vec::new();
-            let modes = if a.verify {
+            let (modes, warnings) = if a.verify {
                 let res = shell::verified_modes(params, &settings)?;
                 for c in &res.checks {
                     let (s, v) = (c.speed_rad_s, &c.verification);
@@ -223,15 +223,18 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
                     );
                     checks.push(tirevib::json_object! { "speed_rad_s": s, "verification": v }?);
                 }
-                res.modes
+                (res.modes, res.warnings)
             } else {
-                shell::modes(params, &settings)?
+                shell::modes_checked(params, &settings)?
             };
-            let mut extra = tirevib::json_object! {
-                "tyre": tyre.name,
-                "edge_conditions": params.edge_conditions,
-                "fmax_hz": a.fmax,
-            }?;
+            let mut extra = with_warnings(
+                tirevib::json_object! {
+                    "tyre": tyre.name,
+                    "edge_conditions": params.edge_conditions,
+                    "fmax_hz": a.fmax,
+                }?,
+                &warnings,
+            )?;
             extra = with_theory_flag(params, extra);
             if a.verify {
                 extra["verify"] = serde_json::Value::Array(checks);
@@ -248,7 +251,9 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
                         a.fmax
                     )
                 },
-            )
+            )?;
+            print_warnings(&warnings);
+            Ok(())
         }
         ShellCommand::Shape(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
@@ -287,10 +292,13 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
                 .map_err(|e| e.for_field("--fmax"))?;
             check_scan_work(params, &settings)?;
             note_non_self_adjoint(params);
-            let pts = shell::campbell(params, &settings)?;
+            let (pts, warnings) = shell::campbell_checked(params, &settings)?;
             let extra = with_theory_flag(
                 params,
-                tirevib::json_object! { "tyre": tyre.name, "edge_conditions": params.edge_conditions }?,
+                with_warnings(
+                    tirevib::json_object! { "tyre": tyre.name, "edge_conditions": params.edge_conditions }?,
+                    &warnings,
+                )?,
             );
             emit_rows(
                 &pts,
@@ -304,7 +312,9 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
                         a.fmax
                     )
                 },
-            )
+            )?;
+            print_warnings(&warnings);
+            Ok(())
         }
     }
 }
