@@ -215,7 +215,7 @@ mod tests {
     fn limits_scale_with_the_problem() {
         assert!(root_residual_limit(1000) > root_residual_limit(10));
         assert!((pivot_ratio_limit(8) - 8.0 * f64::EPSILON / TARGET_ACCURACY).abs() < 1e-24);
-        assert!(MIN_NULL_GAP > 1e-10 && MIN_NULL_GAP < 1e-8);
+        const { assert!(MIN_NULL_GAP > 1e-10 && MIN_NULL_GAP < 1e-8) };
     }
 
     #[test]

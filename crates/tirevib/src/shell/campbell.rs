@@ -91,7 +91,8 @@ pub fn campbell_checked(
         .copied()
         .fold(0.0f64, |a, b| if b.abs() > a.abs() { b } else { a });
     let sense = if sense < 0.0 { -1.0 } else { 1.0 };
-    let per_speed: Vec<Result<(Vec<Entry>, Vec<Warning>), ShellError>> = speeds
+    type Speed = (Vec<Entry>, Vec<Warning>);
+    let per_speed: Vec<Result<Speed, ShellError>> = speeds
         .par_iter()
         .map(|&speed| {
             let (modes, warnings) = spectrum_checked_with_shapes(p, ns, speed, fmax_hz)?;

@@ -349,18 +349,20 @@ pub(crate) fn spectrum_with_shapes(
     Ok(spectrum_checked_with_shapes(p, ns, speed_rad_s, fmax_hz)?.0)
 }
 
+/// Modes with their shapes, and the warnings of their numerical health.
+pub(crate) type CheckedShapes = (Vec<(ShellMode, ModeShape)>, Vec<Warning>);
+
 /// [`spectrum_checked`] with the mode shape of every mode.
 pub(crate) fn spectrum_checked_with_shapes(
     p: &ShellParams,
     ns: &[u32],
     speed_rad_s: f64,
     fmax_hz: f64,
-) -> Result<(Vec<(ShellMode, ModeShape)>, Vec<Warning>), ShellError> {
+) -> Result<CheckedShapes, ShellError> {
     check_inputs(p, ns, speed_rad_s, fmax_hz)?;
     let c = Coeffs::new(p, speed_rad_s);
     let wmax = 2.0 * PI * fmax_hz / c.omega_c;
-    type Job = (Vec<(ShellMode, ModeShape)>, Vec<Warning>);
-    let per_job: Vec<Result<Job, ShellError>> = ns
+    let per_job: Vec<Result<CheckedShapes, ShellError>> = ns
         .par_iter()
         .map(|&n| {
             let (roots, lost) = roots_of(&c, n, wmax)?;
@@ -414,7 +416,8 @@ fn root_warnings(m: &ShellMode, s: &ModeShape, r: &Root) -> Vec<Warning> {
     let mut out = diagnostics::root_warnings(&what, r.refinement, r.residual, r.cells);
     if !r.at_zero {
         let e = s.edge_residual();
-        if !(e <= diagnostics::MAX_EDGE_RESIDUAL) {
+        // A NaN residual counts as too large.
+        if e.is_nan() || e > diagnostics::MAX_EDGE_RESIDUAL {
             out.push(Warning::new(
                 WarningKind::Residual,
                 format!(
