@@ -162,7 +162,7 @@ pub fn natural_frequencies(p: &RollingParams, speed: f64, omega_max: f64) -> Res
 }
 
 /// [`natural_frequencies`] and the warnings of their numerical health (see
-/// [`diagnostics`](crate::numerics::diagnostics)): per zero its refinement and the residual
+/// [`diagnostics`]): per zero its refinement and the residual
 /// ratio |F(ω*)| / max(|F|) over its bracketing cell against
 /// [`root_residual_limit`](diagnostics::root_residual_limit) of the scan's cells, and every
 /// sign change of F that did not refine to a zero (F is entire: a lost bracket).

@@ -324,7 +324,7 @@ pub fn spectrum(p: &ShellParams, ns: &[u32], speed_rad_s: f64, fmax_hz: f64) -> 
 }
 
 /// [`spectrum`] with the warnings of its numerical health (see
-/// [`diagnostics`](crate::numerics::diagnostics)): per found root its refinement and the
+/// [`diagnostics`]): per found root its refinement and the
 /// residual ratio of F, the relative residual of the free-edge conditions of its mode shape
 /// ([`ModeShape::edge_residual`]) and the second-smallest singular value of the boundary
 /// matrix ([`ModeShape::null_space_gap`]); and every sign change of F that was not a zero (F has
