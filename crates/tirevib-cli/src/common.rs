@@ -3,8 +3,8 @@
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::Args;
 use std::path::PathBuf;
+use tirevib::diagnostics::Warning;
 use tirevib::input::Named;
-use tirevib::numerics::diagnostics::Warning;
 use tirevib::output::Format;
 use tirevib::tyre::{preset, InputError, Tyre};
 

@@ -15,3 +15,4 @@ mod ring_cli;
 mod ring_spin_tension_cli;
 mod rolling_cli;
 mod shell_cli;
+mod warnings_cli;

@@ -128,4 +128,5 @@ pub mod tyre;
 
 pub use error::{Error, ErrorKind, Result};
 pub use numerics::bracket::linspace;
+pub use numerics::diagnostics;
 pub use numerics::{NumericsError, C64};

@@ -1,11 +1,10 @@
 //! Numerical health (issue 13): every model's result carries its warnings; the presets give
 //! none, and genuinely untrustworthy cases are flagged.
 
-use tirevib::numerics::bracket;
-use tirevib::numerics::diagnostics::{pivot_ratio_limit, WarningKind, TARGET_ACCURACY};
+use tirevib::diagnostics::{pivot_ratio_limit, WarningKind, TARGET_ACCURACY};
 use tirevib::{belt, ring, rolling, shell, tyre};
 
-fn kinds(w: &[tirevib::numerics::diagnostics::Warning]) -> Vec<WarningKind> {
+fn kinds(w: &[tirevib::diagnostics::Warning]) -> Vec<WarningKind> {
     w.iter().map(|w| w.kind).collect()
 }
 
@@ -113,6 +112,23 @@ fn belt_presets_give_no_warnings() {
 
 /// Without damping the coupled edge system of order n is singular at each natural frequency of
 /// that order: on one (located as a zero of 1/Y), the belt's map flags the solve.
+/// A sign change of `f` in [a, b] refined by bisection until the interval stops shrinking.
+fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
+    let fa = f(a);
+    assert!(fa.signum() != f(b).signum(), "no sign change in [{a}, {b}]");
+    loop {
+        let m = 0.5 * (a + b);
+        if m <= a || m >= b {
+            return m;
+        }
+        if f(m).signum() == fa.signum() {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+}
+
 #[test]
 fn undamped_belt_on_a_resonance_is_ill_conditioned() {
     let t = belt::BeltTyre::from_tyre(&tyre::preset("wrangler-fig13").unwrap().tyre).unwrap();
@@ -127,26 +143,26 @@ fn undamped_belt_on_a_resonance_is_ill_conditioned() {
     };
     let inv_y = |f: f64| (1.0 / solve(f).displacement(belt::Component::Radial, 0.0)).re;
     // The n = 2 resonance of the undamped wrangler-fig13 belt lies in (109.8, 109.9) Hz.
-    let z = bracket::brent(inv_y, 109.8, 109.9, Default::default()).unwrap();
+    let z = bisect(inv_y, 109.8, 109.9);
     assert!(
-        solve(z.x).pivot_ratio() < pivot_ratio_limit(8),
+        solve(z).pivot_ratio() < pivot_ratio_limit(8),
         "{}",
-        solve(z.x).pivot_ratio()
+        solve(z).pivot_ratio()
     );
     // Beside it the same solve is well conditioned.
     assert!(solve(100.0).pivot_ratio() > 1e-4);
     let settings = belt::BeltSettings::default()
         .nmax(3)
         .unwrap()
-        .fmax_hz(z.x)
+        .fmax_hz(z)
         .unwrap()
-        .df_hz(z.x)
+        .df_hz(z)
         .unwrap();
     let m = belt::map(&tyre, &settings, None).unwrap();
-    assert_eq!(m.f_hz, [z.x]);
+    assert_eq!(m.f_hz, [z]);
     assert_eq!(kinds(&m.warnings), [WarningKind::IllConditioned], "{:?}", m.warnings);
     let w = &m.warnings[0];
-    assert_eq!((w.n, w.f_hz), (Some(n), Some(z.x)));
+    assert_eq!((w.n, w.f_hz), (Some(n), Some(z)));
     assert!(w.value < w.limit && w.limit == pivot_ratio_limit(8), "{w:?}");
     // The mobility at θ sums the same solves: the same warning.
     let y = belt::mobility(&tyre, &settings.theta_deg(&[0.0]).unwrap(), None).unwrap();

@@ -4,6 +4,7 @@
 mod architecture;
 mod belt_invariants;
 mod belt_paper;
+mod diagnostics;
 mod fe_ring;
 mod fe_shell;
 mod identify_belt;

@@ -188,7 +188,7 @@ pub struct Solution {
 
 impl Solution {
     /// Pivot ratio min|u_kk| / max|u_kk| of the row-equilibrated LU of the coupled 8×8 edge
-    /// system of this solve ([`small::solve_multi_pivots`]): an estimate of its inverse
+    /// system of this solve (`numerics::small::solve_multi_pivots`): an estimate of its inverse
     /// condition number, compared with
     /// [`pivot_ratio_limit`](crate::numerics::diagnostics::pivot_ratio_limit)`(8)`.
     pub fn pivot_ratio(&self) -> f64 {

@@ -12,7 +12,7 @@
 //! | diagnostic | measure | flagged when |
 //! |---|---|---|
 //! | root refinement | [`Refinement`] of Brent's method on the cell that bracketed the root | not [`Refinement::Converged`] |
-//! | residual of a characteristic function | \|F(x*)\| / max(\|F(a)\|, \|F(b)\|) over the bracketing cell \[a, b\] ([`Zero::residual`](super::bracket::Zero::residual)) | above [`root_residual_limit`]`(cells)` |
+//! | residual of a characteristic function | \|F(x*)\| / max(\|F(a)\|, \|F(b)\|) over the bracketing cell \[a, b\] (`bracket::Zero::residual`) | above [`root_residual_limit`]`(cells)` |
 //! | residual of the boundary conditions (shell) | the largest relative residual of the four free-edge conditions of the mode shape (`ModeShape::edge_residual`) | above [`MAX_EDGE_RESIDUAL`] |
 //! | second singular value of the boundary matrix at a root (shell) | σ₃/σ₁ of the row-equilibrated 4×4 boundary matrix (σ₄ ≈ 0 at a root) | below [`MIN_NULL_GAP`] (a two-dimensional null space: two modes at one frequency) |
 //! | pivots of a linear system (belt) | min \|u_kk\| / max \|u_kk\| of the row-equilibrated LU (pivot ratio, ≈ 1/condition) | below [`pivot_ratio_limit`]`(N)` |

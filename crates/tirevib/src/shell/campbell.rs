@@ -72,14 +72,9 @@ struct Entry {
     sig: Vec<f64>,
 }
 
-/// Track every branch over `speeds` (rad/s, ascending). At Ω = 0 each standing mode with n ≥ 1
-/// starts both a forward and a backward branch.
-pub fn campbell(p: &ShellParams, ns: &[u32], speeds: &[f64], fmax_hz: f64) -> Result<Vec<CampbellPoint>, ShellError> {
-    Ok(campbell_checked(p, ns, speeds, fmax_hz)?.0)
-}
-
-/// [`campbell()`] and the warnings of the spectra at every speed (see
-/// [`spectrum_checked`](super::spectrum_checked)).
+/// Track every branch over `speeds` (rad/s, ascending); with the warnings of the spectra at
+/// every speed (see [`spectrum_checked`](super::spectrum_checked)). At Ω = 0 each standing
+/// mode with n ≥ 1 starts both a forward and a backward branch.
 pub fn campbell_checked(
     p: &ShellParams,
     ns: &[u32],
