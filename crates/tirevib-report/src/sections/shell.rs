@@ -189,9 +189,22 @@ fn campbell_figure(p: &ShellParams, ctx: &mut Ctx) -> crate::Result<Block> {
                 markers: false,
             });
         }
-        for (k, &n) in ns.iter().enumerate() {
+        // Engine-order lines only where they reach the family's frequencies (they start at 0 Hz):
+        // a legend entry without a visible line would mislead.
+        let f_min = pts
+            .iter()
+            .filter(|q| q.branch_m == fam)
+            .map(|q| q.f_hz)
+            .fold(f64::INFINITY, f64::min);
+        let orders: Vec<u32> = ns.iter().copied().filter(|&n| n as f64 * om / TAU >= f_min).collect();
+        let label = match orders.as_slice() {
+            [a] => format!("ω = nΩ, n = {a}"),
+            [a, .., b] => format!("ω = nΩ, n = {a}…{b}"),
+            [] => String::new(),
+        };
+        for (k, &n) in orders.iter().enumerate() {
             series.push(Series {
-                label: (k == 0).then(|| "ω = nΩ, n = 1…5".to_string()),
+                label: (k == 0).then(|| label.clone()),
                 points: vec![(0.0, 0.0), (om, n as f64 * om / TAU)],
                 hue: Hue::Grey,
                 dash: Dash::Dotted,
@@ -220,7 +233,7 @@ fn campbell_figure(p: &ShellParams, ctx: &mut Ctx) -> crate::Result<Block> {
             "Campbell diagram of the shell (rotating frame): natural frequencies versus speed for n = 1…5 below \
              {F_MAX_HZ} Hz, one panel per axial family m (the branch's m at rest), each branch tracked through \
              crossings and veering by mode-shape correlation (MAC); solid = forward, dashed = backward; dotted: \
-             the engine-order lines ω = nΩ where they cross the panel's range."
+             the engine-order lines ω = nΩ in the panels whose frequencies they reach."
         ),
         data,
     )
