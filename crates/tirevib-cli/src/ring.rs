@@ -76,7 +76,8 @@ pub struct ShapeArgs {
     /// `[ring] spin_tension = true` in the tyre file).
     #[arg(long)]
     pub spin_tension: bool,
-    /// Output format (default CSV).
+    /// Output format (default CSV); `uff55` writes the snapshot as a real mode on the circle
+    /// (UFF datasets 2411 and 55), the angle 360° being node 1 again.
     #[arg(long, value_parser = choice::<Format>(), default_value_t = Format::Csv)]
     pub format: Format,
     /// Write to this file instead of standard output.
@@ -103,6 +104,35 @@ fn with_spin_flag(p: &ring::RingParams, mut extra: serde_json::Value) -> serde_j
 /// The settings with `--n` parsed and checked (the library's range, named as the option).
 fn with_n(settings: RingSettings, text: &str) -> Result<RingSettings, InputError> {
     settings.n(parse_int_list("--n", text)?).map_err(|e| e.for_field("--n"))
+}
+
+/// `ring shape --format uff55`: the snapshot on the circle of radius a (datasets 2411 and 55,
+/// [`tirevib::output::uff55::ring_mode`]), a real mode at the standing-wave frequency p̄/2π.
+fn shape_uff55(
+    tyre: &str,
+    params: &ring::RingParams,
+    a: &ShapeArgs,
+    pts: &[ring::ShapePoint],
+) -> crate::Result<String> {
+    use tirevib::output::uff55;
+    tirevib::output::ensure_finite(pts)?;
+    let f_hz = ring::inextensible::pbar(params, a.n, a.speed)? / (2.0 * std::f64::consts::PI);
+    let node_speed = ring::inextensible::node_speed_ratio(a.n) * a.speed;
+    let header = uff55::Mode55 {
+        description: format!(
+            "ring n = {}, standing wave (Eq 39), speed {} rad/s, t = {} s",
+            a.n, a.speed, a.time
+        ),
+        source: format!(
+            "tirevib ring shape, inextensible{}, tyre {tyre}",
+            if params.spin_tension { ", spin tension" } else { "" }
+        ),
+        date: tirevib::output::uff::uff_date_now(),
+        meaning: format!("real snapshot, space-fixed; X axial; nodes turn at {node_speed} rad/s"),
+        mode_number: 1,
+        f_hz,
+    };
+    Ok(uff55::mode_file(&header, &uff55::ring_mode(params.radius, pts)?)?)
 }
 
 pub fn run(cmd: &RingCommand) -> crate::Result<()> {
@@ -160,7 +190,11 @@ pub fn run(cmd: &RingCommand) -> crate::Result<()> {
                 .time_s(a.time)
                 .map_err(|e| e.for_field("--time"))?;
             check_work(a.points as f64 * ROW_COST, "one row per point", "--points")?;
-            let pts = ring::shape(&ring_params(&tyre, a.spin_tension)?, &settings)?;
+            let params = ring_params(&tyre, a.spin_tension)?;
+            let pts = ring::shape(&params, &settings)?;
+            if a.format == Format::Uff55 {
+                return emit(&shape_uff55(&tyre.name, &params, a, &pts)?, a.out.as_deref());
+            }
             emit(&render_rows(&pts, "shape", None, a.format)?, a.out.as_deref())
         }
     }

@@ -87,7 +87,9 @@ pub struct ShapeArgs {
     /// `[shell] theory` (default paper).
     #[arg(long, value_parser = choice::<Theory>())]
     pub theory: Option<Theory>,
-    /// Output format (default CSV).
+    /// Output format (default CSV); `uff55` writes the complex mode on the grid --points ×
+    /// (--phi-points − 1) of the cylinder (UFF datasets 2411 and 55; --field and --time are not
+    /// needed: Re[ψ e^{iωt}] is the field at every time).
     #[arg(long, value_parser = choice::<Format>(), default_value_t = Format::Csv)]
     pub format: Format,
     /// Write to this file (atomically) instead of standard output.
@@ -179,6 +181,43 @@ fn note_non_self_adjoint(p: &shell::ShellParams) {
     }
 }
 
+/// `shell shape --format uff55`: the complex mode on the cylinder grid `--points` ×
+/// (`--phi-points` − 1) (datasets 2411 and 55, [`tirevib::output::uff55::shell_mode`]) at the
+/// co-rotating frequency.
+fn shape_uff55(
+    tyre: &str,
+    params: &ShellParams,
+    a: &ShapeArgs,
+    mode: &shell::ShellMode,
+    shape: &shell::ModeShape,
+) -> crate::Result<String> {
+    use tirevib::output::uff55;
+    let samples = shape.sample(a.points);
+    tirevib::output::ensure_finite(&samples)?;
+    let header = uff55::Mode55 {
+        description: format!(
+            "shell n = {}, m = {}, {}, speed {} rad/s, {} Hz fixed frame",
+            mode.n, mode.m, mode.direction, mode.speed_rad_s, mode.f_fixed_hz
+        ),
+        source: format!(
+            "tirevib shell shape, {} {}, theory {}, tyre {tyre}",
+            mode.parity,
+            match mode.kind {
+                shell::Kind::Bending => "bending",
+                shell::Kind::InPlane => "in-plane",
+                shell::Kind::Rigid => "rigid",
+            },
+            params.theory
+        ),
+        date: tirevib::output::uff::uff_date_now(),
+        meaning: "complex: Re[psi exp(i 2 pi f t)], co-rotating frame; X axial".into(),
+        mode_number: 1,
+        f_hz: mode.f_hz,
+    };
+    let nodal = uff55::shell_mode(params.radius, mode.n, mode.omega_rad_s, &samples, a.phi_points)?;
+    Ok(uff55::mode_file(&header, &nodal)?)
+}
+
 pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
     match cmd {
         ShellCommand::Modes(a) => {
@@ -254,13 +293,21 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
             let params = &shell_params(&tyre, a.theory)?;
             let settings = shape_settings(a)?;
-            let rows = if a.field { a.points * a.phi_points } else { a.points };
+            let uff55 = a.format == Format::Uff55;
+            let rows = if a.field || uff55 {
+                a.points * a.phi_points
+            } else {
+                a.points
+            };
             check_work(
                 shell::scan_points(params, a.speed, a.fmax) + rows as f64 * ROW_COST,
                 "the scan of one wave number plus 10 per output row",
                 "--points, --phi-points or --fmax",
             )?;
             let (mode, shape) = shell::mode_shape(params, &settings)?;
+            if uff55 {
+                return emit(&shape_uff55(&tyre.name, params, a, &mode, &shape)?, a.out.as_deref());
+            }
             let extra = with_theory_flag(params, tirevib::json_object! { "tyre": tyre.name, "mode": mode }?);
             let text = if a.field {
                 render_rows(

@@ -282,3 +282,76 @@ fn negative_speeds_may_follow_the_option_as_a_separate_argument() {
         .collect();
     assert!(speeds.contains(&-50.0) && speeds.contains(&50.0), "{speeds:?}");
 }
+
+/// `ring shape --format uff55 --out FILE`: dataset 2411 with `--points − 1` nodes on the
+/// circle of radius a (360° repeats node 1), then dataset 55 of a real mode at p̄/2π, the
+/// `standing_hz` of `ring modes`.
+#[test]
+fn shape_uff55_writes_the_circle_and_the_real_mode() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("sub/ring.uff");
+    tirevib()
+        .args([
+            "ring", "shape", "--n", "3", "--speed", "50", "--time", "0.002", "--points", "37",
+        ])
+        .args(["--format", "uff55", "--out"])
+        .arg(&path)
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&path).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!((lines[0], lines[1]), ("    -1", "  2411"));
+    let end = lines.iter().skip(1).position(|l| *l == "    -1").unwrap() + 1;
+    assert_eq!(end - 2, 2 * 36, "36 nodes of two records");
+    let radius = 0.346; // ring-wrangler
+    for k in 0..36 {
+        assert_eq!(lines[2 + 2 * k][..10].trim(), (k + 1).to_string());
+        let xyz: Vec<f64> = lines[3 + 2 * k]
+            .split_whitespace()
+            .map(|s| s.replace('D', "E").parse().unwrap())
+            .collect();
+        let phi = (10.0 * k as f64).to_radians();
+        assert!((xyz[1] - radius * phi.cos()).abs() < 1e-12 && (xyz[2] - radius * phi.sin()).abs() < 1e-12);
+        assert_eq!(xyz[0], 0.0);
+    }
+    let d55 = &lines[end + 1..];
+    assert_eq!((d55[0], d55[1]), ("    -1", "    55"));
+    assert!(d55[2].starts_with("ring n = 3, standing wave (Eq 39), speed 50 rad/s, t = 0.002 s"));
+    assert_eq!(
+        d55[7], "         1         2         2         8         2         3",
+        "real"
+    );
+    assert_eq!(d55[8], "         2         4         1         1");
+    let f: f64 = d55[9][..13].trim().parse().unwrap();
+    let modes = tirevib()
+        .args([
+            "ring",
+            "modes",
+            "--n",
+            "3",
+            "--speeds",
+            "50",
+            "--model",
+            "inextensible",
+            "--format",
+            "json",
+        ])
+        .output()
+        .unwrap();
+    let v: serde_json::Value = serde_json::from_slice(&modes.stdout).unwrap();
+    let standing = v["modes"][0]["standing_hz"].as_f64().unwrap();
+    assert!((f - standing).abs() <= 1e-9 * standing, "{f} vs {standing}");
+    assert_eq!(d55.len(), 10 + 2 * 36 + 1);
+    assert!(d55[10..10 + 72].chunks(2).all(|c| c[1].len() == 39));
+}
+
+#[test]
+fn uff_formats_only_where_they_apply() {
+    let e = stderr_of(&["ring", "modes", "--format", "uff55"]);
+    assert!(e.contains("--format uff55 is only available for mode shapes"), "{e}");
+    let e = stderr_of(&["ring", "shape", "--format", "uff58"]);
+    assert!(
+        e.contains("--format uff58 is only available for frequency response functions"),
+        "{e}"
+    );
+}

@@ -376,3 +376,88 @@ fn theory_sanders_from_the_option_and_the_tyre_file() {
     fails_with(&["shell", "modes", "--tire", file], "theory");
     fails_with(&["shell", "modes", "--theory", "flugge"], "--theory");
 }
+
+/// `shell shape --format uff55 --out FILE`: dataset 2411 with `--points` × (`--phi-points` − 1)
+/// nodes on the cylinder, then dataset 55 of a complex mode at the mode's `f_hz`.
+#[test]
+fn shape_uff55_writes_the_cylinder_and_the_complex_mode() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("shell.uff");
+    let args = [
+        "shell",
+        "shape",
+        "--n",
+        "4",
+        "--m",
+        "-1",
+        "--speed",
+        "100",
+        "--direction",
+        "forward",
+    ];
+    tirevib()
+        .args(args)
+        .args(["--points", "5", "--phi-points", "9", "--format", "uff55", "--out"])
+        .arg(&path)
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(&path).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!((lines[0], lines[1]), ("    -1", "  2411"));
+    let nodes = 5 * 8;
+    assert_eq!(lines[2 + 2 * nodes], "    -1");
+    let d55 = &lines[3 + 2 * nodes..];
+    assert_eq!((d55[0], d55[1]), ("    -1", "    55"));
+    assert!(
+        d55[2].starts_with("shell n = 4, m = -1, forward, speed 100 rad/s"),
+        "{}",
+        d55[2]
+    );
+    assert_eq!(
+        d55[7], "         1         2         2         8         5         3",
+        "complex"
+    );
+    let json = json(&[&args[..], &["--points", "5"]].concat());
+    let f_hz = json["mode"]["f_hz"].as_f64().unwrap();
+    let f: f64 = d55[9][..13].trim().parse().unwrap();
+    assert!((f - f_hz).abs() <= 1e-9 * f_hz, "{f} vs {f_hz}");
+    assert_eq!(d55.len(), 10 + 2 * nodes + 1);
+    for (k, pair) in d55[10..10 + 2 * nodes].chunks(2).enumerate() {
+        assert_eq!(pair[0].trim(), (k + 1).to_string());
+        assert_eq!(pair[1].len(), 78, "six 13-column fields");
+    }
+    // --field and --time do not change the file (the complex mode holds every time).
+    let again = dir.path().join("again.uff");
+    tirevib()
+        .args(args)
+        .args([
+            "--points",
+            "5",
+            "--phi-points",
+            "9",
+            "--field",
+            "--time",
+            "0.01",
+            "--format",
+            "uff55",
+            "--out",
+        ])
+        .arg(&again)
+        .assert()
+        .success();
+    let date_line = 3 + 2 * nodes + 4;
+    let strip_date = |t: &str| {
+        t.lines()
+            .enumerate()
+            .filter(|(i, _)| *i != date_line)
+            .map(|(_, l)| l.to_string())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(strip_date(&text), strip_date(&std::fs::read_to_string(&again).unwrap()));
+    let out = tirevib()
+        .args(["shell", "modes", "--format", "uff55"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--format uff55 is only available for mode shapes"));
+}

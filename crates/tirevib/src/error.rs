@@ -88,6 +88,7 @@ impl Error {
         match self {
             Error::Input(_) => ErrorKind::Input,
             Error::Io { .. } => ErrorKind::Io,
+            Error::Uff(crate::output::uff::UffError::NonFiniteField { .. }) => ErrorKind::Numerical,
             Error::Uff(_) | Error::Output(_) => ErrorKind::Input,
             Error::Ring(crate::ring::RingError::Input(_)) => ErrorKind::Input,
             Error::Ring(crate::ring::RingError::WaveNumber { .. }) => ErrorKind::Input,

@@ -5,10 +5,13 @@
 //! the table columns and the elements of the JSON array, so the three always agree. Every
 //! result is checked for NaN/infinity before anything is written ([`finite::check`]), and
 //! files are written to a temporary file in the target directory and renamed into place
-//! ([`write_atomic`]), so an interrupted run never leaves half a file.
+//! ([`write_atomic`]), so an interrupted run never leaves half a file. Frequency response
+//! functions can also be written as UFF dataset 58 ([`uff`]), mode shapes with their geometry
+//! as UFF datasets 2411 and 55 ([`uff55`]).
 
 pub mod finite;
 pub mod uff;
+pub mod uff55;
 pub mod write;
 
 pub use write::write_atomic;
@@ -46,6 +49,14 @@ pub enum OutputError {
         /// The result's JSON key (`modes`, `map`, …).
         key: String,
     },
+    /// `--format uff55` for a result that is not a mode shape.
+    #[error(
+        "--format uff55 is only available for mode shapes (tirevib ring shape, tirevib shell shape), not for {key}"
+    )]
+    Uff55Only {
+        /// The result's JSON key (`modes`, `map`, …).
+        key: String,
+    },
     /// A UFF dataset could not be built.
     #[error(transparent)]
     Uff(#[from] uff::UffError),
@@ -77,9 +88,12 @@ pub enum Format {
     Json,
     /// Universal File Format dataset 58 (FRF commands only: `tirevib belt mobility`).
     Uff58,
+    /// Universal File Format datasets 2411 (nodes) and 55 (data at nodes): a mode shape with
+    /// its geometry (`tirevib ring shape`, `tirevib shell shape`; see [`uff55`]).
+    Uff55,
 }
 
-crate::input::named!(Format { "table" => Table, "csv" => Csv, "json" => Json, "uff58" => Uff58 });
+crate::input::named!(Format { "table" => Table, "csv" => Csv, "json" => Json, "uff58" => Uff58, "uff55" => Uff55 });
 
 /// Fail if any number in `value` is NaN or infinite. Check typed values: a
 /// `serde_json::Value` has already turned NaN into `null` (use [`value`] or
@@ -150,6 +164,7 @@ pub fn render_rows<T: Serialize>(
         Format::Csv => csv_string(rows),
         Format::Table => table_string(rows),
         Format::Uff58 => Err(OutputError::Uff58Only { key: key.to_string() }),
+        Format::Uff55 => Err(OutputError::Uff55Only { key: key.to_string() }),
     }
 }
 
@@ -161,7 +176,7 @@ pub fn render_rows_or_header<T: Serialize + Default>(
     extra: Option<serde_json::Value>,
     format: Format,
 ) -> Result<String> {
-    if !rows.is_empty() || matches!(format, Format::Json | Format::Uff58) {
+    if !rows.is_empty() || matches!(format, Format::Json | Format::Uff58 | Format::Uff55) {
         return render_rows(rows, key, extra, format);
     }
     let with_header = render_rows(&[T::default()], key, None, format)?;

@@ -67,6 +67,42 @@ pub enum UffError {
         /// Index of the first non-finite value.
         index: usize,
     },
+    /// NaN or infinity in a field of a dataset 2411 or 55 (node geometry or data at nodes).
+    #[error("UFF{dataset}: {field} = {value} is not a finite number; nothing was written")]
+    NonFiniteField {
+        /// The dataset number (2411 or 55).
+        dataset: u32,
+        /// The field, with the node it belongs to (`"x of node 3"`, `"f_hz"`).
+        field: String,
+        /// The offending value.
+        value: f64,
+    },
+    /// A value of a dataset 2411 or 55 outside its allowed range.
+    #[error("UFF{dataset}: {field} = {value} is invalid: {allowed}")]
+    OutOfRange {
+        /// The dataset number (2411 or 55).
+        dataset: u32,
+        /// The field (`"radius_m"`, `"node id"`).
+        field: String,
+        /// The value as text.
+        value: String,
+        /// The allowed range, in words.
+        allowed: &'static str,
+    },
+    /// The data at nodes do not match the geometry one to one.
+    #[error("UFF55: {nodes} nodes but {values} nodal values")]
+    NodeCountMismatch {
+        /// Number of nodes.
+        nodes: usize,
+        /// Number of nodal values.
+        values: usize,
+    },
+    /// Two nodes have the same number.
+    #[error("UFF2411: node number {id} is used twice")]
+    DuplicateNode {
+        /// The repeated node number.
+        id: i32,
+    },
 }
 
 /// What the ordinate is (the denominator is always force).
@@ -116,7 +152,7 @@ pub fn e_format(value: f64, width: usize, decimals: usize) -> String {
 }
 
 /// Printable ASCII only, at most 80 characters (UFF ID lines are 80A1).
-fn id_line(s: &str) -> String {
+pub(crate) fn id_line(s: &str) -> String {
     let t: String = s
         .chars()
         .map(|c| if c.is_ascii_graphic() || c == ' ' { c } else { '?' })
