@@ -1,7 +1,11 @@
-//! UFF58 round trip through pyuff, the Python UFF reader: the FRF files written by tirevib are
-//! read back and their frequencies and complex values compared with the CSV written next to
-//! them, to 1e-9 relative. pyuff is installed from PyPI into a virtual environment cached
-//! under `target/pyuff-venv`. Skipped (with a message) only when Python itself is missing.
+//! UFF round trips through pyuff, the Python UFF reader: the FRF files (dataset 58) written by
+//! tirevib are read back and their frequencies and complex values compared with the CSV written
+//! next to them, to 1e-9 relative; the mode-shape files of `ring shape` and `shell shape
+//! --format uff55` (datasets 2411 and 55) are read back and their node coordinates, nodal
+//! displacements and frequency compared with the CSV/JSON of the same command, to 1e-9 of the
+//! radius and of the shape's peak. pyuff is installed from PyPI into a virtual environment
+//! cached under `target/tmp/pyuff-venv`. Skipped (with a message) only when Python itself is
+//! missing.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -293,4 +297,276 @@ fn belt_mobility_format_uff58_loads_in_pyuff_with_the_csv_values() {
             );
         }
     }
+}
+
+/// Reads a mode-shape file with pyuff: the geometry (2411) and the mode (55) as JSON.
+const READER55: &str = r#"
+import json, sys
+import numpy as np
+import pyuff
+sets = pyuff.UFF(sys.argv[1]).read_sets()
+out = []
+for s in sets:
+    d = {'type': s['type']}
+    if s['type'] == 2411:
+        for k in ['node_nums', 'def_cs', 'disp_cs', 'x', 'y', 'z']:
+            d[k] = np.asarray(s[k]).tolist()
+    elif s['type'] == 55:
+        for k in ['id1', 'model_type', 'analysis_type', 'data_ch', 'spec_data_type', 'data_type',
+                  'n_data_per_node', 'load_case', 'mode_n', 'freq', 'modal_m']:
+            d[k] = s[k].tolist() if hasattr(s[k], 'tolist') else s[k]
+        d['node_nums'] = np.asarray(s['node_nums']).tolist()
+        for k in ['r1', 'r2', 'r3']:
+            v = np.asarray(s[k])
+            d[k + '_re'] = v.real.tolist()
+            d[k + '_im'] = (v.imag if np.iscomplexobj(v) else np.zeros_like(v)).tolist()
+    out.append(d)
+print(json.dumps(out))
+"#;
+
+fn read55(py: &Path, uff: &Path) -> (serde_json::Value, serde_json::Value) {
+    let out = Command::new(py).arg("-c").arg(READER55).arg(uff).output().unwrap();
+    assert!(
+        out.status.success(),
+        "pyuff could not read {}: {}",
+        uff.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let sets: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(sets.len(), 2, "geometry and mode");
+    assert_eq!(sets[0]["type"], 2411);
+    assert_eq!(sets[1]["type"], 55);
+    (sets[0].clone(), sets[1].clone())
+}
+
+fn floats(v: &serde_json::Value) -> Vec<f64> {
+    serde_json::from_value(v.clone()).unwrap()
+}
+
+/// `tirevib ARGS --out FILE` (FILE in `dir`), returning the path.
+fn run_to(dir: &Path, name: &str, args: &[&str]) -> PathBuf {
+    let path = dir.join(name);
+    let st = assert_cmd::Command::cargo_bin("tirevib")
+        .unwrap()
+        .args(args)
+        .arg("--out")
+        .arg(&path)
+        .output()
+        .unwrap();
+    assert!(st.status.success(), "{args:?}: {}", String::from_utf8_lossy(&st.stderr));
+    path
+}
+
+/// The CSV columns `names` of `path`, one vector of values per row.
+fn csv_columns(path: &Path, names: &[&str]) -> Vec<Vec<f64>> {
+    let mut rdr = csv::Reader::from_path(path).unwrap();
+    let hdr = rdr.headers().unwrap().clone();
+    let cols: Vec<usize> = names
+        .iter()
+        .map(|n| {
+            hdr.iter()
+                .position(|h| h == *n)
+                .unwrap_or_else(|| panic!("no column {n}"))
+        })
+        .collect();
+    rdr.records()
+        .map(|r| {
+            let r = r.unwrap();
+            cols.iter().map(|&c| r[c].parse::<f64>().unwrap()).collect()
+        })
+        .collect()
+}
+
+/// (u, v, w) at φ into (u_X, u_Y, u_Z): X axial, radial w, tangential v towards +φ.
+fn cartesian(u: f64, v: f64, w: f64, phi: f64) -> [f64; 3] {
+    [u, w * phi.cos() - v * phi.sin(), w * phi.sin() + v * phi.cos()]
+}
+
+#[test]
+fn ring_shape_uff55_loads_in_pyuff_with_the_csv_values() {
+    let Some(py) = pyuff_python() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    let shape = [
+        "ring", "shape", "--n", "3", "--speed", "50", "--time", "0.002", "--points", "73",
+    ];
+    let uff = run_to(dir.path(), "ring.uff", &[&shape[..], &["--format", "uff55"]].concat());
+    let csvp = run_to(dir.path(), "ring.csv", &[&shape[..], &["--format", "csv"]].concat());
+    let modes = run_to(
+        dir.path(),
+        "modes.json",
+        &[
+            "ring",
+            "modes",
+            "--n",
+            "3",
+            "--speeds",
+            "50",
+            "--model",
+            "inextensible",
+            "--format",
+            "json",
+        ],
+    );
+    let (geo, mode) = read55(&py, &uff);
+    let rows = csv_columns(&csvp, &["phi_deg", "w", "v"]);
+    assert_eq!(rows.len(), 73);
+    let rows = &rows[..72]; // 360° is node 1 again
+    let radius = tirevib::tyre::preset("ring-wrangler")
+        .unwrap()
+        .tyre
+        .ring()
+        .unwrap()
+        .radius;
+    let ids = floats(&geo["node_nums"]);
+    let (x, y, z) = (floats(&geo["x"]), floats(&geo["y"]), floats(&geo["z"]));
+    assert_eq!(ids, (1..=72).map(f64::from).collect::<Vec<_>>());
+    for (k, r) in rows.iter().enumerate() {
+        let phi = r[0].to_radians();
+        assert_eq!(x[k], 0.0);
+        assert!((y[k] - radius * phi.cos()).abs() <= 1e-9 * radius, "node {k}: y");
+        assert!((z[k] - radius * phi.sin()).abs() <= 1e-9 * radius, "node {k}: z");
+    }
+    assert_eq!(
+        (
+            &mode["model_type"],
+            &mode["analysis_type"],
+            &mode["data_ch"],
+            &mode["spec_data_type"]
+        ),
+        (&1.into(), &2.into(), &2.into(), &8.into()),
+        "structural, normal mode, 3 DOF translation, displacement"
+    );
+    assert_eq!(
+        (&mode["data_type"], &mode["n_data_per_node"]),
+        (&2.into(), &3.into()),
+        "real"
+    );
+    assert_eq!((&mode["load_case"], &mode["mode_n"]), (&1.into(), &1.into()));
+    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(modes).unwrap()).unwrap();
+    let standing = json["modes"][0]["standing_hz"].as_f64().unwrap();
+    let f = mode["freq"].as_f64().unwrap();
+    assert!(
+        (f - standing).abs() <= 1e-9 * standing,
+        "{f} Hz vs standing_hz {standing}"
+    );
+    assert_eq!(floats(&mode["node_nums"]), ids);
+    let re = [floats(&mode["r1_re"]), floats(&mode["r2_re"]), floats(&mode["r3_re"])];
+    let want: Vec<[f64; 3]> = rows
+        .iter()
+        .map(|r| cartesian(0.0, r[2], r[1], r[0].to_radians()))
+        .collect();
+    let peak = want.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+    // The unit-peak standing wave times cos(p̄t) = −0.34 at t = 2 ms.
+    assert!(peak > 0.3, "the snapshot's peak, got {peak}");
+    for (k, w) in want.iter().enumerate() {
+        for d in 0..3 {
+            assert!(
+                (re[d][k] - w[d]).abs() <= 1e-9 * peak,
+                "node {} dof {d}: {} vs {}",
+                k + 1,
+                re[d][k],
+                w[d]
+            );
+        }
+    }
+}
+
+#[test]
+fn shell_shape_uff55_loads_in_pyuff_with_the_field_at_two_times() {
+    let Some(py) = pyuff_python() else { return };
+    let dir = tempfile::tempdir().unwrap();
+    // A travelling (rotating, forward) mode: the complex vector matters.
+    let shape = [
+        "shell",
+        "shape",
+        "--n",
+        "4",
+        "--m",
+        "-1",
+        "--speed",
+        "100",
+        "--direction",
+        "forward",
+        "--points",
+        "11",
+        "--phi-points",
+        "25",
+    ];
+    let uff = run_to(dir.path(), "shell.uff", &[&shape[..], &["--format", "uff55"]].concat());
+    let jsonp = run_to(dir.path(), "shell.json", &[&shape[..], &["--format", "json"]].concat());
+    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(jsonp).unwrap()).unwrap();
+    let f_hz = json["mode"]["f_hz"].as_f64().unwrap();
+    let quarter = (1.0 / (4.0 * f_hz)).to_string();
+    let field = |name: &str, t: &str| {
+        let p = run_to(
+            dir.path(),
+            name,
+            &[&shape[..], &["--field", "--time", t, "--format", "csv"]].concat(),
+        );
+        csv_columns(&p, &["x_m", "phi_rad", "u", "v", "w"])
+    };
+    let (at0, at_quarter) = (field("f0.csv", "0"), field("f1.csv", &quarter));
+    // Each axial point's 25 angles end at 2π, which repeats φ = 0: 11 × 24 nodes.
+    let keep = |rows: Vec<Vec<f64>>| -> Vec<Vec<f64>> { rows.chunks(25).flat_map(|c| c[..24].to_vec()).collect() };
+    let (at0, at_quarter) = (keep(at0), keep(at_quarter));
+    assert_eq!(at0.len(), 11 * 24);
+    let (geo, mode) = read55(&py, &uff);
+    let radius = tirevib::tyre::preset("shell-example")
+        .unwrap()
+        .tyre
+        .shell()
+        .unwrap()
+        .radius;
+    let (x, y, z) = (floats(&geo["x"]), floats(&geo["y"]), floats(&geo["z"]));
+    assert_eq!(floats(&geo["node_nums"]), (1..=264).map(f64::from).collect::<Vec<_>>());
+    for (k, r) in at0.iter().enumerate() {
+        assert!((x[k] - r[0]).abs() <= 1e-9 * radius, "node {k}: x");
+        assert!((y[k] - radius * r[1].cos()).abs() <= 1e-9 * radius, "node {k}: y");
+        assert!((z[k] - radius * r[1].sin()).abs() <= 1e-9 * radius, "node {k}: z");
+    }
+    assert_eq!((&mode["analysis_type"], &mode["data_ch"]), (&2.into(), &2.into()));
+    assert_eq!(
+        (&mode["data_type"], &mode["n_data_per_node"]),
+        (&5.into(), &3.into()),
+        "complex"
+    );
+    let f = mode["freq"].as_f64().unwrap();
+    assert!((f - f_hz).abs() <= 1e-9 * f_hz, "{f} Hz vs f_hz {f_hz}");
+    assert!(mode["id1"]
+        .as_str()
+        .unwrap()
+        .starts_with("shell n = 4, m = -1, forward, speed 100 rad/s"));
+    let part = |k: &str| floats(&mode[k]);
+    let re = [part("r1_re"), part("r2_re"), part("r3_re")];
+    let im = [part("r1_im"), part("r2_im"), part("r3_im")];
+    // The field is Re[ψ e^{i2πft}]: ψ's real part at t = 0, minus its imaginary part a quarter
+    // period later.
+    let cart = |r: &Vec<f64>| cartesian(r[2], r[3], r[4], r[1]);
+    let peak = at0.iter().flat_map(cart).fold(0.0f64, |m, v| m.max(v.abs()));
+    assert!(peak > 0.5, "a unit-peak shape, got {peak}");
+    let mut largest_im = 0.0f64;
+    for (k, (r0, r1)) in at0.iter().zip(&at_quarter).enumerate() {
+        let (w0, w1) = (cart(r0), cart(r1));
+        for d in 0..3 {
+            assert!(
+                (re[d][k] - w0[d]).abs() <= 1e-9 * peak,
+                "node {} dof {d} re: {} vs {}",
+                k + 1,
+                re[d][k],
+                w0[d]
+            );
+            assert!(
+                (-im[d][k] - w1[d]).abs() <= 1e-9 * peak,
+                "node {} dof {d} im: {} vs {}",
+                k + 1,
+                im[d][k],
+                w1[d]
+            );
+            largest_im = largest_im.max(im[d][k].abs());
+        }
+    }
+    assert!(
+        largest_im > 0.5,
+        "a travelling wave has an imaginary part of the size of the shape"
+    );
 }
