@@ -39,8 +39,10 @@ pub struct ResponseArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
     /// Highest Fourier order N (maps: n = 0..N at rest, −N..N when rotating; sums: −N..N).
-    #[arg(long, default_value_t = 36)]
-    pub nmax: u32,
+    /// Default 36; `belt mobility` without --nmax chooses N itself: 36 doubled until the
+    /// truncation change is at most 1 % of the peak at every angle (at most N = 576).
+    #[arg(long)]
+    pub nmax: Option<u32>,
     /// Highest frequency [Hz].
     #[arg(long, default_value_t = 1000.0)]
     pub fmax: f64,
@@ -125,8 +127,9 @@ fn setup(a: &ResponseArgs, theta: Option<&str>) -> crate::Result<Setup> {
     let tyre = a.tyre.load(DEFAULT_PRESET)?;
     let belt_tyre = BeltTyre::from_tyre(&tyre)?;
     let named = |e: InputError| e.for_options(OPTIONS);
-    let mut settings = BeltSettings::default()
-        .nmax(a.nmax)
+    let mut settings = a
+        .nmax
+        .map_or(Ok(BeltSettings::default()), |n| BeltSettings::default().nmax(n))
         .and_then(|s| s.fmax_hz(a.fmax))
         .and_then(|s| s.df_hz(a.df))
         .and_then(|s| s.speed_rad_s(a.speed))
@@ -210,7 +213,7 @@ struct ImpulseRow {
 fn run_map(a: &MapArgs) -> crate::Result<()> {
     let c = &a.common;
     let s = setup(c, None)?;
-    let ns = belt::orders(&s.model, c.nmax);
+    let ns = belt::orders(&s.model, s.settings.get_nmax());
     check_work(
         (ns.len() * s.f_hz.len()) as f64 * (1.0 + ROW_COST),
         "one solve and one row per order and frequency",
@@ -249,15 +252,36 @@ fn flatten<K: Copy, R>(keys: &[K], f_hz: &[f64], values: &Grid<C64>, row: impl F
 
 /// The set-up, the angles θ [deg] of `--theta` and the mobility synthesised at them (with a
 /// progress bar on a terminal): the common part of `belt mobility` and `belt impulse`.
-fn theta_sweep(c: &ResponseArgs, theta: &str) -> crate::Result<(Setup, Vec<f64>, belt::ThetaMobility)> {
-    let s = setup(c, Some(theta))?;
+///
+/// With `auto` and no `--nmax`, N is chosen by the library ([`BeltSettings::auto_nmax`]); the
+/// work check then counts the cap's N: doubling keeps the solved orders, so the cap bounds the
+/// solves.
+fn theta_sweep(c: &ResponseArgs, theta: &str, auto: bool) -> crate::Result<(Setup, Vec<f64>, belt::ThetaMobility)> {
+    let mut s = setup(c, Some(theta))?;
+    if auto && c.nmax.is_none() {
+        s.settings = s
+            .settings
+            .auto_nmax(belt::AUTO_NMAX_TOLERANCE, belt::AUTO_NMAX_CAP)
+            .map_err(|e| e.for_options(OPTIONS))?;
+        s.settings.check(&s.tyre.belt).map_err(|e| e.for_options(OPTIONS))?;
+    }
     let th = s.settings.get_theta_deg().to_vec();
+    let (nmax, unit) = match s.settings.get_auto_nmax() {
+        Some(a) => (
+            a.cap,
+            "cap + 1 solves per frequency (N chosen automatically up to the cap) plus 10 per output row",
+        ),
+        None => (
+            s.settings.get_nmax(),
+            "nmax + 1 solves per frequency plus 10 per output row",
+        ),
+    };
     check_work(
-        ((c.nmax as usize + 1) + th.len() * 10) as f64 * s.f_hz.len() as f64,
-        "nmax + 1 solves per frequency plus 10 per output row",
-        "--nmax, --theta, --fmax or raise --df",
+        ((nmax as usize + 1) + th.len() * 10) as f64 * s.f_hz.len() as f64,
+        unit,
+        "--nmax (give it to fix N), --theta, --fmax or raise --df",
     )?;
-    let solves = (c.nmax as usize + 1) * s.f_hz.len();
+    let solves = (nmax as usize + 1) * s.f_hz.len();
     let pb = progress(solves);
     let r = belt::mobility(&s.tyre, &s.settings, pb.as_ref().map(|b| b as &dyn Progress))?;
     drop(pb);
@@ -266,14 +290,39 @@ fn theta_sweep(c: &ResponseArgs, theta: &str) -> crate::Result<(Setup, Vec<f64>,
 
 fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
     let c = &a.common;
-    let (s, th, r) = theta_sweep(c, &a.theta)?;
+    let (s, th, r) = theta_sweep(c, &a.theta, true)?;
     let change = &r.truncation_change;
+    let nmax = r.nmax;
+    if let belt::NmaxSelection::Auto {
+        tolerance,
+        cap,
+        converged,
+        tried,
+    } = &r.nmax_selection
+    {
+        let worst = tried.last().map_or(0.0, |t| t.1);
+        if *converged {
+            eprintln!(
+                "note: N = {nmax} chosen automatically: truncating the sum at N = {} instead changes the mobility by at most {:.2} % of its peak at every theta (tolerance {} %; give --nmax to fix N)",
+                nmax / 2,
+                100.0 * worst,
+                100.0 * tolerance
+            );
+        } else {
+            eprintln!(
+                "note: N = {nmax} (the automatic choice's cap {cap}) does not meet the tolerance of {} %: truncating the sum at N = {} changes the mobility by up to {:.1} % of its peak; give a larger --nmax to converge",
+                100.0 * tolerance,
+                nmax / 2,
+                100.0 * worst
+            );
+        }
+    }
     for (t, ch) in th.iter().zip(change) {
         if *ch > 0.05 {
             eprintln!(
                 "note: theta = {t} deg: truncating the sum at N = {} instead of {} changes the mobility by up to {:.1} % of its peak; raise --nmax to check convergence",
-                c.nmax / 2,
-                c.nmax,
+                nmax / 2,
+                nmax,
                 100.0 * ch
             );
         }
@@ -283,14 +332,14 @@ fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
     }
     let text = match c.output.format {
         Format::Json => json_text(&merge(
-            meta(&s, c)?,
+            merge(meta(&s, c)?, nmax_selection(&r.nmax_selection)?),
             tirevib::json_object! {
                 "f_hz": s.f_hz,
                 "theta_deg": th,
                 "mobility": r.mobility,
-                "nmax": c.nmax,
+                "nmax": nmax,
                 "truncation": tirevib::json_object! {
-                    "compared_nmax": c.nmax / 2,
+                    "compared_nmax": nmax / 2,
                     "max_relative_change": change,
                     "meaning": "max over f of |Y_N - Y_{N/2}| / max over f of |Y_N|, per theta",
                 }?,
@@ -308,6 +357,27 @@ fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
         }
     };
     emit(&text, c.output.out.as_deref())
+}
+
+/// The JSON fields of how N was chosen: `nmax_selection: "given"`, or `"auto"` with
+/// `nmax_tolerance`, `nmax_cap`, `nmax_converged` and `nmax_tried` ([[N, largest truncation
+/// change over θ], …]).
+fn nmax_selection(sel: &belt::NmaxSelection) -> Result<serde_json::Value, tirevib::output::OutputError> {
+    match sel {
+        belt::NmaxSelection::Given => tirevib::json_object! { "nmax_selection": "given" },
+        belt::NmaxSelection::Auto {
+            tolerance,
+            cap,
+            converged,
+            tried,
+        } => tirevib::json_object! {
+            "nmax_selection": "auto",
+            "nmax_tolerance": tolerance,
+            "nmax_cap": cap,
+            "nmax_converged": converged,
+            "nmax_tried": tried,
+        },
+    }
 }
 
 /// UFF58 direction code of a force or response direction: axial +X, circumferential +Y,
@@ -374,7 +444,7 @@ fn run_peaks(a: &PeaksArgs) -> crate::Result<()> {
 
 fn run_impulse(a: &ImpulseArgs) -> crate::Result<()> {
     let c = &a.common;
-    let (s, th, r) = theta_sweep(c, &a.theta)?;
+    let (s, th, r) = theta_sweep(c, &a.theta, false)?;
     let imp = belt::impulse_of(&r, c.df);
     let (t_s, vel) = (imp.t_s, imp.velocity);
     let text = match c.output.format {
@@ -384,7 +454,7 @@ fn run_impulse(a: &ImpulseArgs) -> crate::Result<()> {
                 "t_s": t_s,
                 "theta_deg": th,
                 "velocity": vel,
-                "nmax": c.nmax,
+                "nmax": r.nmax,
                 "units": "m/s per N s (velocity response to a unit impulse)",
             }?,
         ))?,

@@ -144,3 +144,70 @@ fn out_file_is_written() {
     assert!(text.starts_with("n,f_hz,mobility_re,mobility_im,mobility_abs"));
     assert_eq!(text.lines().count(), 5);
 }
+
+/// `--nmax` given: the output of the binary before the automatic choice (issue 15), byte for
+/// byte, stdout and stderr, apart from the added `"nmax_selection": "given"` line.
+#[test]
+fn mobility_with_nmax_given_is_unchanged() {
+    let out = Command::cargo_bin("tirevib")
+        .unwrap()
+        .args([
+            "belt", "mobility", "--nmax", "6", "--fmax", "20", "--df", "5", "--theta", "0,90",
+        ])
+        .args(["--format", "json"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let data = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
+    let before = std::fs::read_to_string(data.join("belt_mobility_nmax6_before_issue15.json")).unwrap();
+    let now = String::from_utf8(out.stdout).unwrap();
+    let (with, without): (Vec<&str>, Vec<&str>) = now.lines().partition(|l| l.contains("\"nmax_selection\""));
+    assert_eq!(with, vec!["  \"nmax_selection\": \"given\","]);
+    assert_eq!(without, before.lines().collect::<Vec<_>>());
+    let stderr = std::fs::read_to_string(data.join("belt_mobility_nmax6_before_issue15.stderr")).unwrap();
+    assert_eq!(String::from_utf8(out.stderr).unwrap(), stderr);
+    assert!(stderr.contains("truncating the sum at N = 3 instead of 6"), "{stderr}");
+}
+
+/// Without `--nmax`, N is doubled from 36 until the truncation change is at most 1 % at every
+/// angle: the chosen N meets it, the N before it does not, and the sums equal those of the
+/// chosen N given.
+#[test]
+fn mobility_without_nmax_chooses_a_converged_n() {
+    let args = ["belt", "mobility", "--fmax", "300", "--df", "3", "--theta", "0,90"];
+    let out = Command::cargo_bin("tirevib")
+        .unwrap()
+        .args(args)
+        .args(["--format", "json"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let auto: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(auto["nmax_selection"], "auto");
+    assert_eq!(auto["nmax_tolerance"], 0.01);
+    assert_eq!(auto["nmax_cap"], 576);
+    assert_eq!(auto["nmax_converged"], true);
+    let n = auto["nmax"].as_u64().unwrap();
+    let tried: Vec<(u64, f64)> = serde_json::from_value(auto["nmax_tried"].clone()).unwrap();
+    assert_eq!(tried.first().unwrap().0, 36);
+    assert_eq!(tried.last().unwrap().0, n);
+    for w in tried.windows(2) {
+        assert_eq!(w[1].0, 2 * w[0].0, "doubling");
+        assert!(w[0].1 > 0.01, "{} already met the tolerance", w[0].0);
+    }
+    assert!(n > 36, "N = 36 does not converge for this tyre: {tried:?}");
+    let changes: Vec<f64> = serde_json::from_value(auto["truncation"]["max_relative_change"].clone()).unwrap();
+    assert_eq!(changes.len(), 2);
+    assert!(changes.iter().all(|&c| c <= 0.01), "{changes:?}");
+    assert_eq!(auto["truncation"]["compared_nmax"].as_u64().unwrap(), n / 2);
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(
+        stderr.starts_with(&format!("note: N = {n} chosen automatically")),
+        "{stderr}"
+    );
+    let given = run_json(&[&args[..], &["--nmax", &n.to_string()]].concat());
+    assert_eq!(given["nmax_selection"], "given");
+    assert_eq!(auto["mobility"], given["mobility"]);
+    assert_eq!(auto["truncation"], given["truncation"]);
+}

@@ -273,3 +273,75 @@ fn settings_check_their_ranges_and_entry_functions_follow_them() {
     let imp = belt::impulse(&tyre, &s, None).unwrap();
     assert_eq!(imp.velocity.shape(), (1, 20));
 }
+
+/// The automatic N of `belt::mobility`: doubled from the settings' N until every angle's
+/// truncation change meets the tolerance (or the cap is reached, reported as not converged);
+/// the sums equal those of that N given; bad tolerances and caps are refused by name.
+#[test]
+fn automatic_nmax_meets_its_tolerance() {
+    use tirevib::belt::{self, BeltSettings, BeltTyre, NmaxSelection};
+    let tyre = BeltTyre::from_tyre(&tirevib::tyre::preset("wrangler-fig13").unwrap().tyre).unwrap();
+    let base = BeltSettings::default()
+        .fmax_hz(200.0)
+        .unwrap()
+        .df_hz(4.0)
+        .unwrap()
+        .theta_deg(&[0.0, 180.0])
+        .unwrap()
+        .nmax(8)
+        .unwrap();
+    let auto = base.clone().auto_nmax(0.02, 512).unwrap();
+    let r = belt::mobility(&tyre, &auto, None).unwrap();
+    let NmaxSelection::Auto {
+        converged,
+        tried,
+        tolerance,
+        cap,
+    } = &r.nmax_selection
+    else {
+        panic!("{:?}", r.nmax_selection)
+    };
+    assert_eq!((*tolerance, *cap), (0.02, 512));
+    assert!(*converged);
+    assert!(
+        r.truncation_change.iter().all(|&c| c <= 0.02),
+        "{:?}",
+        r.truncation_change
+    );
+    assert_eq!(tried[0].0, 8);
+    assert!(tried.len() >= 2, "N = 8 is not converged: {tried:?}");
+    assert!(tried[..tried.len() - 1].iter().all(|t| t.1 > 0.02), "{tried:?}");
+    assert_eq!(tried.last().unwrap().0, r.nmax);
+    let given = belt::mobility(&tyre, &base.clone().nmax(r.nmax).unwrap(), None).unwrap();
+    assert_eq!(given.nmax_selection, NmaxSelection::Given);
+    assert_eq!(given.mobility, r.mobility, "bit for bit");
+    assert_eq!(given.truncation_change, r.truncation_change);
+
+    // The cap reached first: not converged, N = the cap (each doubling limited to it).
+    let capped = belt::mobility(&tyre, &base.clone().auto_nmax(1e-6, 20).unwrap(), None).unwrap();
+    let NmaxSelection::Auto { converged, tried, .. } = &capped.nmax_selection else {
+        panic!()
+    };
+    assert!(!*converged);
+    assert_eq!(tried.iter().map(|t| t.0).collect::<Vec<_>>(), vec![8, 16, 20]);
+    assert_eq!(capped.nmax, 20);
+
+    for (tol, cap, field) in [
+        (0.0, 100, "nmax_tolerance"),
+        (f64::NAN, 100, "nmax_tolerance"),
+        (2.0, 100, "nmax_tolerance"),
+        (0.01, 0, "nmax_cap"),
+        (0.01, 5000, "nmax_cap"),
+    ] {
+        let e = base.clone().auto_nmax(tol, cap).unwrap_err().to_string();
+        assert!(e.contains(field), "{e}");
+    }
+    let e = base
+        .clone()
+        .auto_nmax(0.01, 4)
+        .unwrap()
+        .check(&tyre.belt)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("nmax") && e.contains("nmax_cap = 4"), "{e}");
+}

@@ -104,6 +104,30 @@ pub struct ThetaMobility {
     pub mobility_half: Grid<C64>,
     /// Per angle, max over f of |Y_N − Y_{N/2}| / max over f of |Y_N|.
     pub truncation_change: Vec<f64>,
+    /// The N of the sums.
+    pub nmax: u32,
+    /// How N was chosen.
+    pub nmax_selection: NmaxSelection,
+}
+
+/// How the N of [`mobility`] was chosen.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "lowercase", tag = "selection")]
+pub enum NmaxSelection {
+    /// The settings' N, as given.
+    Given,
+    /// By doubling ([`BeltSettings::auto_nmax`]).
+    Auto {
+        /// The tolerance on the truncation change (a fraction of the peak).
+        tolerance: f64,
+        /// The largest N that could be tried.
+        cap: u32,
+        /// Whether the chosen N meets the tolerance at every angle (false: the cap was reached
+        /// first).
+        converged: bool,
+        /// Each N tried, with its largest truncation change over the angles.
+        tried: Vec<(u32, f64)>,
+    },
 }
 
 /// The transfer mobility at the settings' angles θ (`tirevib belt mobility`): the inverse DFT
@@ -117,20 +141,57 @@ pub fn mobility(
     let f_hz = settings.frequencies_hz();
     let theta_deg = settings.get_theta_deg().to_vec();
     let rad: Vec<f64> = theta_deg.iter().map(|&t| deg(t)).collect();
-    let r = sweep::theta_mobility(&model, &settings.probe(), settings.get_nmax(), &rad, &f_hz, progress)?;
-    let truncation_change = r
-        .mobility
-        .iter()
-        .zip(&r.mobility_half)
-        .map(|(f, h)| truncation_change(f, h))
-        .collect();
-    Ok(ThetaMobility {
-        theta_deg,
-        f_hz,
+    let probe = settings.probe();
+    let changes = |r: &sweep::ThetaMobility| -> Vec<f64> {
+        r.mobility
+            .iter()
+            .zip(&r.mobility_half)
+            .map(|(f, h)| truncation_change(f, h))
+            .collect()
+    };
+    let finish = |r: sweep::ThetaMobility, truncation_change, nmax, nmax_selection| ThetaMobility {
+        theta_deg: theta_deg.clone(),
+        f_hz: f_hz.clone(),
         mobility: Grid::from_rows(r.mobility),
         mobility_half: Grid::from_rows(r.mobility_half),
         truncation_change,
-    })
+        nmax,
+        nmax_selection,
+    };
+    let Some(auto) = settings.get_auto_nmax() else {
+        let nmax = settings.get_nmax();
+        let r = sweep::theta_mobility(&model, &probe, nmax, &rad, &f_hz, progress)?;
+        let ch = changes(&r);
+        return Ok(finish(r, ch, nmax, NmaxSelection::Given));
+    };
+    // Doubling N: the orders of the previous sums are kept, only the new ones are solved; each
+    // (n, f) solve is independent, so the sums equal those of N given (bit for bit).
+    let mut rows: std::collections::BTreeMap<i64, Vec<C64>> = std::collections::BTreeMap::new();
+    let mut nmax = settings.get_nmax();
+    let mut tried = Vec::new();
+    loop {
+        let ns = sweep::synthesis_orders(&model, nmax);
+        let new: Vec<i64> = ns.iter().copied().filter(|n| !rows.contains_key(n)).collect();
+        for (n, row) in new.iter().zip(sweep::map(&model, &probe, &new, &f_hz, progress)?) {
+            rows.insert(*n, row);
+        }
+        let m: Vec<Vec<C64>> = ns.iter().map(|n| rows[n].clone()).collect();
+        let r = sweep::synthesise(&model, &probe, &ns, &m, nmax, &rad, f_hz.len());
+        let ch = changes(&r);
+        let worst = ch.iter().copied().fold(0.0, f64::max);
+        tried.push((nmax, worst));
+        let converged = worst <= auto.tolerance;
+        if converged || nmax >= auto.cap {
+            let selection = NmaxSelection::Auto {
+                tolerance: auto.tolerance,
+                cap: auto.cap,
+                converged,
+                tried,
+            };
+            return Ok(finish(r, ch, nmax, selection));
+        }
+        nmax = nmax.saturating_mul(2).min(auto.cap);
+    }
 }
 
 /// One resonance peak of one Fourier order: a row of `tirevib belt peaks`.

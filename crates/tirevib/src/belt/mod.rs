@@ -42,14 +42,15 @@ pub mod transfer;
 
 pub use api::{
     impulse, impulse_of, map, mobility, orders, peaks, peaks_of_map, point_mobility, BeltTyre, ImpulseResponse,
-    MobilityMap, PeakRow, ThetaMobility,
+    MobilityMap, NmaxSelection, PeakRow, ThetaMobility,
 };
 pub use junction::Component;
 pub use model::BeltModel;
 pub use params::{BeltParams, SidewallForm, SidewallParams};
 pub use response::{solve, FrequencyContext, Solution};
 pub use settings::{
-    BeltSettings, MAX_FMAX_HZ, MAX_FREQUENCIES, MAX_N, MAX_NMAX, MAX_SPEED_RAD_S, MAX_THETA_DEG, MIN_HZ,
+    AutoNmax, BeltSettings, AUTO_NMAX_CAP, AUTO_NMAX_TOLERANCE, MAX_FMAX_HZ, MAX_FREQUENCIES, MAX_N, MAX_NMAX,
+    MAX_SPEED_RAD_S, MAX_THETA_DEG, MIN_HZ,
 };
 
 use crate::numerics::NumericsError;

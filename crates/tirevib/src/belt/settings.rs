@@ -26,6 +26,24 @@ pub const MAX_FREQUENCIES: f64 = 1e6;
 pub const MAX_SPEED_RAD_S: f64 = 1e4;
 /// Largest |θ| \[deg\].
 pub const MAX_THETA_DEG: f64 = 360.0;
+/// Tolerance of the automatic choice of N for [`mobility`](super::mobility) (`tirevib belt
+/// mobility` without `--nmax`): the largest change |Y_N − Y_{N/2}| at any frequency, relative to
+/// the peak of |Y_N|, allowed at every angle θ (1 %).
+pub const AUTO_NMAX_TOLERANCE: f64 = 0.01;
+/// Largest N the automatic choice tries (36 doubled four times).
+pub const AUTO_NMAX_CAP: u32 = 576;
+
+/// The automatic choice of N of a θ sum ([`BeltSettings::auto_nmax`]): starting at the
+/// settings' N, N is doubled until the truncation change max_f |Y_N − Y_{N/2}| / max_f |Y_N|
+/// is at most `tolerance` at every angle, or N reaches `cap` (each doubling is limited to
+/// `cap`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AutoNmax {
+    /// Largest allowed truncation change, a fraction of the peak in [1e-6, 1].
+    pub tolerance: f64,
+    /// Largest N tried, in [1, [`MAX_NMAX`]] and ≥ the starting N.
+    pub cap: u32,
+}
 
 /// The options of a belt response sweep. [`Default`] holds the command line's defaults: at
 /// rest, N = 36, f = 1, 2, …, 1000 Hz, a radial force and response at the belt centre, the
@@ -50,6 +68,7 @@ pub struct BeltSettings {
     response_at_m: f64,
     theta_deg: Vec<f64>,
     n: Vec<i64>,
+    auto_nmax: Option<AutoNmax>,
 }
 
 impl Default for BeltSettings {
@@ -65,6 +84,7 @@ impl Default for BeltSettings {
             response_at_m: 0.0,
             theta_deg: vec![0.0, 45.0, 90.0, 180.0],
             n: vec![0],
+            auto_nmax: None,
         }
     }
 }
@@ -91,6 +111,24 @@ impl BeltSettings {
             ));
         }
         self.nmax = nmax;
+        Ok(self)
+    }
+
+    /// Choose N of [`mobility`](super::mobility) automatically ([`AutoNmax`]): start at the
+    /// settings' N ([`nmax`](Self::nmax), default 36), double it until every angle's truncation
+    /// change is at most `tolerance` (a fraction of the peak, in [1e-6, 1]) or N reaches `cap`
+    /// (in [1, [`MAX_NMAX`]]; [`check`](Self::check) verifies cap ≥ N ≥ 1). Without this call N
+    /// is used as given. Maps, peaks and impulse responses use N as given.
+    pub fn auto_nmax(mut self, tolerance: f64, cap: u32) -> Result<Self, InputError> {
+        validate::each_in_range("nmax_tolerance", &[tolerance], 1e-6, 1.0, "(a fraction of the peak)")?;
+        if !(1..=MAX_NMAX).contains(&cap) {
+            return Err(InputError::bad_option(
+                "nmax_cap",
+                cap.to_string(),
+                format!("allowed range [1, {MAX_NMAX}]"),
+            ));
+        }
+        self.auto_nmax = Some(AutoNmax { tolerance, cap });
         Ok(self)
     }
 
@@ -170,10 +208,19 @@ impl BeltSettings {
         Ok(self)
     }
 
-    /// The checks that need the tyre: both positions on the belt, |l| ≤ b/2; and the step
-    /// against the limit.
+    /// The checks that need the tyre: both positions on the belt, |l| ≤ b/2; the step
+    /// against the limit; with [`auto_nmax`](Self::auto_nmax), a starting N ≥ 1 and ≤ the cap.
     pub fn check(&self, belt: &BeltParams) -> Result<(), InputError> {
         Self::check_step(self.fmax_hz, self.df_hz)?;
+        if let Some(a) = self.auto_nmax {
+            if self.nmax < 1 || self.nmax > a.cap {
+                return Err(InputError::bad_option(
+                    "nmax",
+                    self.nmax.to_string(),
+                    format!("the automatic choice starts at N in [1, nmax_cap = {}]", a.cap),
+                ));
+            }
+        }
         let half = 0.5 * belt.width;
         validate::each_in_range("force_at_m", &[self.force_at_m], -half, half, ON_THE_BELT)?;
         validate::each_in_range("response_at_m", &[self.response_at_m], -half, half, ON_THE_BELT)
@@ -184,9 +231,14 @@ impl BeltSettings {
         self.speed_rad_s
     }
 
-    /// The highest order N.
+    /// The highest order N (with [`auto_nmax`](Self::auto_nmax), the first N tried).
     pub fn get_nmax(&self) -> u32 {
         self.nmax
+    }
+
+    /// The automatic choice of N, if any ([`auto_nmax`](Self::auto_nmax)).
+    pub fn get_auto_nmax(&self) -> Option<AutoNmax> {
+        self.auto_nmax
     }
 
     /// The frequency limit \[Hz\].

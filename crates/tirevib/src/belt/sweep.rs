@@ -82,7 +82,7 @@ pub fn map(
 
 /// Wave numbers of a θ synthesis: −N..N. At rest ĝ(−n) = ±ĝ(n) (sign = product of the
 /// force and response parities, − for one circumferential component), so only 0..N is solved.
-fn synthesis_orders(model: &BeltModel, nmax: u32) -> Vec<i64> {
+pub(crate) fn synthesis_orders(model: &BeltModel, nmax: u32) -> Vec<i64> {
     let n = nmax as i64;
     if model.belt.speed == 0.0 {
         (0..=n).collect()
@@ -111,6 +111,20 @@ pub fn theta_mobility(
 ) -> Result<ThetaMobility, BeltError> {
     let ns = synthesis_orders(model, nmax);
     let m = map(model, probe, &ns, f_hz, progress)?;
+    Ok(synthesise(model, probe, &ns, &m, nmax, theta_rad, f_hz.len()))
+}
+
+/// The θ sums of [`theta_mobility`] from the map rows `m[i]` of the orders `ns` (those of
+/// `synthesis_orders(model, nmax)`, in that order) on `nf` frequencies.
+pub(crate) fn synthesise(
+    model: &BeltModel,
+    probe: &Probe,
+    ns: &[i64],
+    m: &[Vec<C64>],
+    nmax: u32,
+    theta_rad: &[f64],
+    nf: usize,
+) -> ThetaMobility {
     let parity = probe.force.parity() * probe.response.parity();
     let at_rest = model.belt.speed == 0.0;
     let half = (nmax / 2) as i64;
@@ -130,16 +144,16 @@ pub fn theta_mobility(
     };
     let full = theta_rad
         .iter()
-        .map(|&t| (0..f_hz.len()).map(|k| synth(nmax as i64, t, k)).collect())
+        .map(|&t| (0..nf).map(|k| synth(nmax as i64, t, k)).collect())
         .collect();
     let halfm = theta_rad
         .iter()
-        .map(|&t| (0..f_hz.len()).map(|k| synth(half, t, k)).collect())
+        .map(|&t| (0..nf).map(|k| synth(half, t, k)).collect())
         .collect();
-    Ok(ThetaMobility {
+    ThetaMobility {
         mobility: full,
         mobility_half: halfm,
-    })
+    }
 }
 
 /// Largest change |Y_N − Y_{N/2}| over the frequencies, relative to max |Y_N|.
