@@ -301,6 +301,8 @@ impl Belt {
         d.set_item("theta_deg", PyArray1::from_slice(py, &th))?;
         d.set_item("mobility", complex_grid(py, &r.mobility, s.f_hz.len())?)?;
         d.set_item("nmax", nmax)?;
+        // N as given, as `tirevib belt mobility --nmax N` (the CLI's automatic N is not offered).
+        d.set_item("nmax_selection", "given")?;
         let truncation = tirevib::json_object! {
             "compared_nmax": nmax / 2,
             "max_relative_change": change,

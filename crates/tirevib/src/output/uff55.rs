@@ -545,8 +545,8 @@ mod tests {
         let t = dataset55(&header(), &real).unwrap();
         let l: Vec<&str> = t.lines().collect();
         assert_eq!((l[0], l[1]), ("    -1", "    55"));
-        for k in 2..7 {
-            assert_eq!(l[k].len(), 80, "ID line {k}");
+        for (k, line) in l.iter().enumerate().take(7).skip(2) {
+            assert_eq!(line.len(), 80, "ID line {k}");
         }
         assert!(l[2].starts_with("shell mode n = 9, m = 0"));
         assert!(
