@@ -145,8 +145,9 @@ fn out_file_is_written() {
     assert_eq!(text.lines().count(), 5);
 }
 
-/// `--nmax` given: the output of the binary before the automatic choice (issue 15), byte for
-/// byte, stdout and stderr, apart from the added `"nmax_selection": "given"` line.
+/// `--nmax` given: the output of the binary before the automatic choice (issue 15), stdout and
+/// stderr, apart from the added `"nmax_selection": "given"` and the `"warnings": []` of
+/// issue 13 (compared as JSON: every number parses to the same f64, every other field equal).
 #[test]
 fn mobility_with_nmax_given_is_unchanged() {
     let out = Command::cargo_bin("tirevib")
@@ -161,9 +162,12 @@ fn mobility_with_nmax_given_is_unchanged() {
     let data = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
     let before = std::fs::read_to_string(data.join("belt_mobility_nmax6_before_issue15.json")).unwrap();
     let now = String::from_utf8(out.stdout).unwrap();
-    let (with, without): (Vec<&str>, Vec<&str>) = now.lines().partition(|l| l.contains("\"nmax_selection\""));
-    assert_eq!(with, vec!["  \"nmax_selection\": \"given\","]);
-    assert_eq!(without, before.lines().collect::<Vec<_>>());
+    let mut now: serde_json::Value = serde_json::from_str(&now).unwrap();
+    let before: serde_json::Value = serde_json::from_str(&before).unwrap();
+    let fields = now.as_object_mut().unwrap();
+    assert_eq!(fields.remove("nmax_selection"), Some(serde_json::json!("given")));
+    assert_eq!(fields.remove("warnings"), Some(serde_json::json!([])));
+    assert_eq!(now, before);
     let stderr = std::fs::read_to_string(data.join("belt_mobility_nmax6_before_issue15.stderr")).unwrap();
     assert_eq!(String::from_utf8(out.stderr).unwrap(), stderr);
     assert!(stderr.contains("truncating the sum at N = 3 instead of 6"), "{stderr}");
