@@ -38,7 +38,8 @@ impl Ring {
     ///
     /// Returns a `Table` ("modes") with columns `model, branch, n, speed_rad_s, direction,
     /// f_rotating_hz, f_fixed_hz, direction_fixed, standing_hz, node_speed_ratio, p_rad_s`;
-    /// `meta["unstable"]` lists the (model, n, speed) without a real frequency. `spin_tension=True`
+    /// `meta["unstable"]` lists the (model, n, speed) without a real frequency, `meta["warnings"]`
+    /// the numerical-health warnings (as the CLI JSON's `warnings`). `spin_tension=True`
     /// adds the hoop tension ρha²Ω² of the spin (beyond the paper; `--spin-tension`).
     #[pyo3(signature = (speeds_rad_s = None, n = None, model = "both", spin_tension = false))]
     fn modes<'py>(
@@ -59,7 +60,9 @@ impl Ring {
         }
         let model: RingModel = crate::args::choice("model", model)?;
         let res = ring::modes(&p, &settings.model(model)).map_err(py_err)?;
-        let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name, "unstable": res.unstable }.map_err(py_err)?;
+        let meta =
+            tirevib::json_object! { "tyre": self.tyre.tyre.name, "unstable": res.unstable, "warnings": res.warnings }
+                .map_err(py_err)?;
         table_nodefault(py, "modes", &res.modes, Some(with_spin_flag(&p, meta)))
     }
 

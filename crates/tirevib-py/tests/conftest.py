@@ -26,6 +26,15 @@ def cli_json(*args: str):
     return json.loads(out.stdout)
 
 
+def cli_json_without_warnings(*args: str):
+    """`cli_json` less its top-level `warnings`, which must be empty: the Python results of the
+    shell, rolling and belt models do not carry the numerical-health warnings yet (README
+    "Numerical health"), so only a clean CLI result can be compared with them."""
+    out = cli_json(*args)
+    assert out.pop("warnings") == [], f"tirevib {' '.join(args)}: warnings"
+    return out
+
+
 def assert_same(py, cli, path="$", rel=1e-12):
     """Equal structures: the same keys and lengths, strings/bools/None equal, numbers to `rel`
     relative (absolute `rel` near zero)."""

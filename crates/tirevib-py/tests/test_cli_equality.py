@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import tirevib
-from conftest import assert_same, cli_json
+from conftest import assert_same, cli_json, cli_json_without_warnings
 
 PRESETS = tirevib.presets()
 
@@ -54,20 +54,20 @@ def test_ring(preset):
 def test_shell(preset):
     t = tirevib.Tyre.preset(preset)
     py = t.shell.modes(speed_rad_s=[0.0, 100.0], n=range(0, 17), fmax_hz=1500.0).to_json()
-    assert_same(py, cli_json("shell", "modes", "--preset", preset, "--speeds", "0,100", "--n", "0..16",
+    assert_same(py, cli_json_without_warnings("shell", "modes", "--preset", preset, "--speeds", "0,100", "--n", "0..16",
                              "--fmax", "1500"))
     py = t.shell.modes(speed_rad_s=[0.0, 100.0], n=range(0, 6), fmax_hz=600.0, theory="sanders").to_json()
     assert py["theory"] == "sanders"
-    assert_same(py, cli_json("shell", "modes", "--preset", preset, "--speeds", "0,100", "--n", "0..5",
+    assert_same(py, cli_json_without_warnings("shell", "modes", "--preset", preset, "--speeds", "0,100", "--n", "0..5",
                              "--fmax", "600", "--theory", "sanders"))
     assert_same(t.shell.shape(n=2, m=0, points=21, theory="sanders").to_json(),
                 cli_json("shell", "shape", "--preset", preset, "--n", "2", "--m", "0", "--points", "21",
                          "--theory", "sanders"))
     py = t.shell.modes(speed_rad_s=50.0, n=range(0, 5), fmax_hz=900.0, verify=True).to_json()
-    assert_same(py, cli_json("shell", "modes", "--preset", preset, "--speeds", "50", "--n", "0..4",
+    assert_same(py, cli_json_without_warnings("shell", "modes", "--preset", preset, "--speeds", "50", "--n", "0..4",
                              "--fmax", "900", "--verify"))
     py = t.shell.campbell(speed_range=(0, 100, 6), n=range(2, 5), fmax_hz=800.0).to_json()
-    assert_same(py, cli_json("shell", "campbell", "--preset", preset, "--speed-range", "0:100:6", "--n", "2..4",
+    assert_same(py, cli_json_without_warnings("shell", "campbell", "--preset", preset, "--speed-range", "0:100:6", "--n", "2..4",
                              "--fmax", "800"))
     py = t.shell.shape(n=9, m=0, speed_rad_s=30.0, direction="forward", points=21).to_json()
     assert_same(py, cli_json("shell", "shape", "--preset", preset, "--n", "9", "--m", "0", "--speed", "30",
@@ -84,17 +84,17 @@ BELT_CLI = ["--nmax", "8", "--fmax", "300", "--df", "2"]
 @pytest.mark.parametrize("preset", with_section("belt"))
 def test_belt(preset):
     t = tirevib.Tyre.preset(preset)
-    assert_same(t.belt.map(**BELT_ARGS).to_json(), cli_json("belt", "map", "--preset", preset, *BELT_CLI))
+    assert_same(t.belt.map(**BELT_ARGS).to_json(), cli_json_without_warnings("belt", "map", "--preset", preset, *BELT_CLI))
     py = t.belt.map(speed_rad_s=40.0, force="circumferential", response="axial", force_at_m=0.02,
                     response_at_m=-0.03, **BELT_ARGS).to_json()
-    assert_same(py, cli_json("belt", "map", "--preset", preset, *BELT_CLI, "--speed", "40", "--force",
+    assert_same(py, cli_json_without_warnings("belt", "map", "--preset", preset, *BELT_CLI, "--speed", "40", "--force",
                              "circumferential", "--response", "axial", "--force-at", "0.02", "--response-at=-0.03"))
     py = t.belt.mobility(theta_deg=[0, 45, 90, 180], **BELT_ARGS).to_json()
-    assert_same(py, cli_json("belt", "mobility", "--preset", preset, *BELT_CLI, "--theta", "0,45,90,180"))
+    assert_same(py, cli_json_without_warnings("belt", "mobility", "--preset", preset, *BELT_CLI, "--theta", "0,45,90,180"))
     py = t.belt.peaks(n=[0, 1, 2], **BELT_ARGS).to_json()
     assert_same(py, cli_json("belt", "peaks", "--preset", preset, *BELT_CLI, "--n", "0..2"))
     py = t.belt.impulse(theta_deg=[0, 90], **BELT_ARGS).to_json()
-    assert_same(py, cli_json("belt", "impulse", "--preset", preset, *BELT_CLI, "--theta", "0,90"))
+    assert_same(py, cli_json_without_warnings("belt", "impulse", "--preset", preset, *BELT_CLI, "--theta", "0,90"))
     assert_same(t.belt.closed_form().to_json(), cli_json("belt", "closed-form", "--preset", preset))
     py = t.belt.closed_form(phi_s_deg=33.0, rotation_frequency_hz=53.5, arc_length_m=0.11,
                             bandwidth_hz=(53.5, 2.1), breathing_frequency_hz=376.0, bending_n=[9, 12]).to_json()
@@ -123,15 +123,15 @@ def test_belt_mobility_uff58(tmp_path):
 def test_rolling(preset, tmp_path):
     t = tirevib.Tyre.preset(preset)
     py = t.rolling.modes(speeds_rad_s=[0, 152.55], fmax_hz=200.0).to_json()
-    assert_same(py, cli_json("rolling", "modes", "--preset", preset, "--speeds", "0,152.55", "--fmax", "200"))
+    assert_same(py, cli_json_without_warnings("rolling", "modes", "--preset", preset, "--speeds", "0,152.55", "--fmax", "200"))
     py = t.rolling.modes(speeds_kmh=[50, 120], fmax_hz=150.0, which="unloaded").to_json()
-    assert_same(py, cli_json("rolling", "modes", "--preset", preset, "--speeds-kmh", "50,120", "--fmax", "150",
+    assert_same(py, cli_json_without_warnings("rolling", "modes", "--preset", preset, "--speeds-kmh", "50,120", "--fmax", "150",
                              "--which", "unloaded"))
     assert_same(t.rolling.special_point(), cli_json("rolling", "special-point", "--preset", preset))
     assert_same(t.rolling.discriminant(speed_rad_s=150.0, fmax_hz=200.0),
                 cli_json("rolling", "discriminant", "--preset", preset, "--speed", "150", "--fmax", "200"))
     assert_same(t.rolling.campbell(speed_range=(0, 200, 41), fmax_hz=150.0).to_json(),
-                cli_json("rolling", "campbell", "--preset", preset, "--speed-range", "0:200:41", "--fmax", "150"))
+                cli_json_without_warnings("rolling", "campbell", "--preset", preset, "--speed-range", "0:200:41", "--fmax", "150"))
     f = float(t.rolling.modes(speeds_rad_s=[100.0], which="loaded").f_hz[0])
     assert_same(t.rolling.shape(speed_rad_s=100.0, f_hz=f, points=19).to_json(),
                 cli_json("rolling", "shape", "--preset", preset, "--speed", "100", "--f", repr(f), "--points", "19"))
