@@ -26,12 +26,16 @@ def cli_json(*args: str):
     return json.loads(out.stdout)
 
 
-def cli_json_without_warnings(*args: str):
-    """`cli_json` less its top-level `warnings`, which must be empty: the Python results of the
-    shell, rolling and belt models do not carry the numerical-health warnings yet (README
-    "Numerical health"), so only a clean CLI result can be compared with them."""
+def cli_json_without_warnings(*args: str, expected=()):
+    """`cli_json` less its top-level `warnings`, which must be exactly the `expected` (kind, n,
+    f_hz) triples (default none): the Python results of the shell, rolling and belt models do
+    not carry the numerical-health warnings yet (README "Numerical health"), so only a CLI
+    result whose warnings are known can be compared with them."""
     out = cli_json(*args)
-    assert out.pop("warnings") == [], f"tirevib {' '.join(args)}: warnings"
+    got = [(w["kind"], w.get("n"), w.get("f_hz")) for w in out.pop("warnings")]
+    assert len(got) == len(expected), f"tirevib {' '.join(args)}: warnings {got}"
+    for (kind, n, f), (ekind, en, ef) in zip(got, expected):
+        assert (kind, n) == (ekind, en) and abs(f - ef) <= 1e-9 * ef, f"tirevib {' '.join(args)}: warnings {got}"
     return out
 
 

@@ -58,8 +58,11 @@ def test_shell(preset):
                              "--fmax", "1500"))
     py = t.shell.modes(speed_rad_s=[0.0, 100.0], n=range(0, 6), fmax_hz=600.0, theory="sanders").to_json()
     assert py["theory"] == "sanders"
+    # Sanders: the n = 1 rigid translation at Ω = 100 rad/s is a double mode at Ω/2π in the
+    # rotating frame (a two-dimensional null space), which the CLI flags.
     assert_same(py, cli_json_without_warnings("shell", "modes", "--preset", preset, "--speeds", "0,100", "--n", "0..5",
-                             "--fmax", "600", "--theory", "sanders"))
+                                              "--fmax", "600", "--theory", "sanders",
+                                              expected=[("ill-conditioned", 1, 100.0 / (2 * np.pi))]))
     assert_same(t.shell.shape(n=2, m=0, points=21, theory="sanders").to_json(),
                 cli_json("shell", "shape", "--preset", preset, "--n", "2", "--m", "0", "--points", "21",
                          "--theory", "sanders"))
