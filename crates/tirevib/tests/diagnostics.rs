@@ -1,6 +1,7 @@
 //! Numerical health (issue 13): every model's result carries its warnings; the presets give
 //! none, and genuinely untrustworthy cases are flagged.
 
+use crate::support::bisect;
 use tirevib::diagnostics::{pivot_ratio_limit, WarningKind, TARGET_ACCURACY};
 use tirevib::{belt, ring, rolling, shell, tyre};
 
@@ -112,23 +113,6 @@ fn belt_presets_give_no_warnings() {
 
 /// Without damping the coupled edge system of order n is singular at each natural frequency of
 /// that order: on one (located as a zero of 1/Y), the belt's map flags the solve.
-/// A sign change of `f` in [a, b] refined by bisection until the interval stops shrinking.
-fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
-    let fa = f(a);
-    assert!(fa.signum() != f(b).signum(), "no sign change in [{a}, {b}]");
-    loop {
-        let m = 0.5 * (a + b);
-        if m <= a || m >= b {
-            return m;
-        }
-        if f(m).signum() == fa.signum() {
-            a = m;
-        } else {
-            b = m;
-        }
-    }
-}
-
 #[test]
 fn undamped_belt_on_a_resonance_is_ill_conditioned() {
     let t = belt::BeltTyre::from_tyre(&tyre::preset("wrangler-fig13").unwrap().tyre).unwrap();
@@ -143,7 +127,7 @@ fn undamped_belt_on_a_resonance_is_ill_conditioned() {
     };
     let inv_y = |f: f64| (1.0 / solve(f).displacement(belt::Component::Radial, 0.0)).re;
     // The n = 2 resonance of the undamped wrangler-fig13 belt lies in (109.8, 109.9) Hz.
-    let z = bisect(inv_y, 109.8, 109.9);
+    let z = bisect(inv_y, 109.8, 109.9).expect("a sign change of 1/Y in (109.8, 109.9) Hz");
     assert!(
         solve(z).pivot_ratio() < pivot_ratio_limit(8),
         "{}",

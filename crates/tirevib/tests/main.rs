@@ -17,3 +17,4 @@ mod shell_completeness;
 mod shell_exact;
 mod shell_ritz;
 mod shell_sanders;
+mod support;

@@ -1,6 +1,7 @@
 //! Model-level checks of the rolling tyre: the second method (shooting), the spurious zeros
 //! of the paper's f, limits and symmetries.
 
+use crate::support::bisect;
 use tirevib::rolling::{frequency, quartic, unloaded, RollingParams};
 use tirevib::C64;
 
@@ -11,31 +12,6 @@ fn input_i() -> RollingParams {
 }
 
 const OM200: f64 = 2.0 * PI * 200.0;
-
-/// A zero of `f` in [a, b] by bisection to 1e-12 relative (independent of the library's
-/// bracketing code), or `None` without a sign change.
-fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> Option<f64> {
-    let mut fa = f(a);
-    if fa == 0.0 {
-        return Some(a);
-    }
-    if fa.signum() == f(b).signum() {
-        return None;
-    }
-    while b - a > 1e-12 * a.abs().max(b.abs()) {
-        let m = 0.5 * (a + b);
-        let fm = f(m);
-        if fm == 0.0 {
-            return Some(m);
-        }
-        if fm.signum() == fa.signum() {
-            (a, fa) = (m, fm);
-        } else {
-            b = m;
-        }
-    }
-    Some(0.5 * (a + b))
-}
 
 /// Second method: classical RK4 shooting on (3.4) as a first-order system, from the clamped
 /// state at α2 with the two initial vectors (0,0,1,0) and (0,0,0,1) over the free arc; the
