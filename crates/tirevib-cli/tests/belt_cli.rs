@@ -4,7 +4,8 @@ use assert_cmd::Command;
 use serde_json::Value;
 use std::f64::consts::TAU;
 
-fn run_json(args: &[&str]) -> Value {
+/// `tirevib ARGS --format json`: its JSON and its stderr.
+fn run(args: &[&str]) -> (Value, String) {
     let out = Command::cargo_bin("tirevib")
         .unwrap()
         .args(args)
@@ -12,7 +13,14 @@ fn run_json(args: &[&str]) -> Value {
         .output()
         .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    serde_json::from_slice(&out.stdout).unwrap()
+    (
+        serde_json::from_slice(&out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+fn run_json(args: &[&str]) -> Value {
+    run(args).0
 }
 
 fn c(v: &Value) -> (f64, f64) {
@@ -150,26 +158,18 @@ fn out_file_is_written() {
 /// issue 13 (compared as JSON: every number parses to the same f64, every other field equal).
 #[test]
 fn mobility_with_nmax_given_is_unchanged() {
-    let out = Command::cargo_bin("tirevib")
-        .unwrap()
-        .args([
-            "belt", "mobility", "--nmax", "6", "--fmax", "20", "--df", "5", "--theta", "0,90",
-        ])
-        .args(["--format", "json"])
-        .output()
-        .unwrap();
-    assert!(out.status.success());
+    let (mut now, now_stderr) = run(&[
+        "belt", "mobility", "--nmax", "6", "--fmax", "20", "--df", "5", "--theta", "0,90",
+    ]);
     let data = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
     let before = std::fs::read_to_string(data.join("belt_mobility_nmax6_before_issue15.json")).unwrap();
-    let now = String::from_utf8(out.stdout).unwrap();
-    let mut now: serde_json::Value = serde_json::from_str(&now).unwrap();
     let before: serde_json::Value = serde_json::from_str(&before).unwrap();
     let fields = now.as_object_mut().unwrap();
     assert_eq!(fields.remove("nmax_selection"), Some(serde_json::json!("given")));
     assert_eq!(fields.remove("warnings"), Some(serde_json::json!([])));
     assert_eq!(now, before);
     let stderr = std::fs::read_to_string(data.join("belt_mobility_nmax6_before_issue15.stderr")).unwrap();
-    assert_eq!(String::from_utf8(out.stderr).unwrap(), stderr);
+    assert_eq!(now_stderr, stderr);
     assert!(stderr.contains("truncating the sum at N = 3 instead of 6"), "{stderr}");
 }
 
@@ -179,15 +179,7 @@ fn mobility_with_nmax_given_is_unchanged() {
 #[test]
 fn mobility_without_nmax_chooses_a_converged_n() {
     let args = ["belt", "mobility", "--fmax", "300", "--df", "3", "--theta", "0,90"];
-    let out = Command::cargo_bin("tirevib")
-        .unwrap()
-        .args(args)
-        .args(["--format", "json"])
-        .output()
-        .unwrap();
-    assert!(out.status.success());
-    let auto: Value = serde_json::from_slice(&out.stdout).unwrap();
-    let stderr = String::from_utf8(out.stderr).unwrap();
+    let (auto, stderr) = run(&args);
     assert_eq!(auto["nmax_selection"], "auto");
     assert_eq!(auto["nmax_tolerance"], 0.01);
     assert_eq!(auto["nmax_cap"], 576);

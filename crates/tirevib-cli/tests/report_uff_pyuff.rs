@@ -82,17 +82,22 @@ for s in sets:
 print(json.dumps(out))
 "#;
 
-/// Read `uff` with pyuff and compare each dataset with the rows of `csv` of the same curve.
-/// Returns the number of datasets checked.
-fn compare(py: &Path, uff: &Path, csv: &Path) -> usize {
-    let out = Command::new(py).arg("-c").arg(READER).arg(uff).output().unwrap();
+/// The datasets of `uff` as the pyuff `script` prints them (a JSON list).
+fn read_with(py: &Path, script: &str, uff: &Path) -> Vec<serde_json::Value> {
+    let out = Command::new(py).arg("-c").arg(script).arg(uff).output().unwrap();
     assert!(
         out.status.success(),
         "pyuff could not read {}: {}",
         uff.display(),
         String::from_utf8_lossy(&out.stderr)
     );
-    let sets: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+/// Read `uff` with pyuff and compare each dataset with the rows of `csv` of the same curve.
+/// Returns the number of datasets checked.
+fn compare(py: &Path, uff: &Path, csv: &Path) -> usize {
+    let sets = read_with(py, READER, uff);
     let mut rdr = csv::Reader::from_path(csv).unwrap();
     let mut rows: Vec<(String, f64, f64, f64)> = Vec::new();
     for r in rdr.records() {
@@ -325,14 +330,7 @@ print(json.dumps(out))
 "#;
 
 fn read55(py: &Path, uff: &Path) -> (serde_json::Value, serde_json::Value) {
-    let out = Command::new(py).arg("-c").arg(READER55).arg(uff).output().unwrap();
-    assert!(
-        out.status.success(),
-        "pyuff could not read {}: {}",
-        uff.display(),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let sets: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
+    let sets = read_with(py, READER55, uff);
     assert_eq!(sets.len(), 2, "geometry and mode");
     assert_eq!(sets[0]["type"], 2411);
     assert_eq!(sets[1]["type"], 55);
