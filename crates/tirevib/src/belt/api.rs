@@ -2,12 +2,12 @@
 //! ([`BeltSettings`]) in, plain data out ([`MobilityMap`], [`ThetaMobility`], [`PeakRow`],
 //! [`ImpulseResponse`]), the rows and grids of `tirevib belt map | mobility | peaks | impulse`.
 
-use super::peaks::{find_peaks, Peak};
+use super::peaks::{find_peaks_checked, Peak, PeakOptions, GOLDEN_REL_TOL};
 use super::sweep::{self, deg, impulse_response, truncation_change, Probe};
 use super::{solve, BeltError, BeltModel, BeltParams, BeltSettings, FrequencyContext, SidewallParams};
 use crate::grid::Grid;
 use crate::input::InputError;
-use crate::numerics::diagnostics::Warning;
+use crate::numerics::diagnostics::{pivot_ratio_limit, Refinement, Warning, WarningKind, TARGET_ACCURACY};
 use crate::numerics::C64;
 use crate::progress::Progress;
 use serde::Serialize;
@@ -248,22 +248,111 @@ impl PeakRow {
 /// maximum refined by golden-section search on [`point_mobility`] and its half-power points.
 /// A failed solve inside the refinement is NaN in the row (refused by the output check).
 pub fn peaks_of_map(model: &BeltModel, probe: &Probe, ns: &[i64], f_hz: &[f64], map: &[Vec<C64>]) -> Vec<PeakRow> {
+    peaks_of_map_checked(model, probe, ns, f_hz, map, PeakOptions::default()).0
+}
+
+/// [`peaks_of_map`] with the search options, and the warnings of each peak's numerical
+/// health: the golden-section refinement stopped at its iteration limit (`not-converged`), the
+/// refined maximum fell more than [`TARGET_ACCURACY`] below the grid sample it started from
+/// (`bracket-lost`: two maxima within two grid steps), a half-power point's Brent refinement
+/// stopped at its limit (`not-converged`), or the coupled 8×8 edge system at the peak
+/// frequency has a pivot ratio below [`pivot_ratio_limit`]`(8)` (`ill-conditioned`: an
+/// undamped resonance, where |Y| has a pole and the height means nothing).
+pub fn peaks_of_map_checked(
+    model: &BeltModel,
+    probe: &Probe,
+    ns: &[i64],
+    f_hz: &[f64],
+    map: &[Vec<C64>],
+    options: PeakOptions,
+) -> (Vec<PeakRow>, Vec<Warning>) {
     let mut rows = Vec::new();
+    let mut warnings = Vec::new();
+    let speed = Some(model.belt.speed);
     for (&n, y) in ns.iter().zip(map) {
         let v: Vec<f64> = y.iter().map(|z| z.norm()).collect();
         let mag = |f: f64| point_mobility(model, probe, n, f).map(|z| z.norm()).unwrap_or(f64::NAN);
-        rows.extend(find_peaks(mag, f_hz, &v).into_iter().map(|p| PeakRow::new(n, p)));
+        for (p, health) in find_peaks_checked(mag, f_hz, &v, options) {
+            let at = |w: Warning| w.at(Some(n), speed, Some(p.f_hz));
+            let what = format!("belt peak n = {n} at {} Hz", p.f_hz);
+            match health.refinement {
+                Refinement::Converged => {}
+                Refinement::IterationLimit => warnings.push(at(Warning::new(
+                    WarningKind::NotConverged,
+                    format!(
+                        "{what}: the golden-section refinement stopped at its iteration limit ({}) with the bracket {:.1e} of the frequency wide (tolerance {GOLDEN_REL_TOL:.0e})",
+                        options.max_iter, health.bracket_width
+                    ),
+                    health.bracket_width,
+                    GOLDEN_REL_TOL,
+                ))),
+                Refinement::BracketLost => warnings.push(at(Warning::new(
+                    WarningKind::BracketLost,
+                    format!(
+                        "{what}: the refined maximum is {:.1e} below the grid sample it started from (limit {TARGET_ACCURACY:.0e}): |Y| has two maxima within two grid steps, the peak reported may not be the highest; lower --df",
+                        health.shortfall
+                    ),
+                    health.shortfall,
+                    TARGET_ACCURACY,
+                ))),
+            }
+            if health.half_power_not_converged > 0 {
+                warnings.push(at(Warning::new(
+                    WarningKind::NotConverged,
+                    format!(
+                        "{what}: the refinement of {} half-power point(s) stopped at its iteration limit; left out (bandwidth and loss factor missing)",
+                        health.half_power_not_converged
+                    ),
+                    health.half_power_not_converged as f64,
+                    0.0,
+                )));
+            }
+            let limit = pivot_ratio_limit(8);
+            let ratio = peak_pivot_ratio(model, probe, n, p.f_hz);
+            if ratio.is_nan() || ratio < limit {
+                warnings.push(at(Warning::new(
+                    WarningKind::IllConditioned,
+                    format!(
+                        "{what}: the coupled 8x8 edge system at the peak is ill-conditioned (pivot ratio {ratio:.1e}, limit {limit:.1e}): the height and the half-power band may have fewer than 6 significant digits (an undamped resonance?)"
+                    ),
+                    ratio,
+                    limit,
+                )));
+            }
+            rows.push(PeakRow::new(n, p));
+        }
     }
-    rows
+    (rows, warnings)
+}
+
+/// The pivot ratio of the coupled solve of order n at f \[Hz\] (NaN when the solve fails:
+/// flagged as ill-conditioned).
+fn peak_pivot_ratio(model: &BeltModel, probe: &Probe, n: i64, f_hz: f64) -> f64 {
+    FrequencyContext::new(model, TAU * f_hz)
+        .and_then(|ctx| solve(model, &ctx, n, probe.force, probe.force_at))
+        .map(|sol| sol.pivot_ratio())
+        .unwrap_or(f64::NAN)
 }
 
 /// The resonance peaks of the settings' orders n (`tirevib belt peaks`): location, height,
 /// half-power band and loss factor of each local maximum of |Y(n, f)| on the grid.
 pub fn peaks(tyre: &BeltTyre, settings: &BeltSettings) -> Result<Vec<PeakRow>, BeltError> {
+    Ok(peaks_checked(tyre, settings)?.0)
+}
+
+/// [`peaks`] and the warnings of each peak's numerical health ([`peaks_of_map_checked`]).
+pub fn peaks_checked(tyre: &BeltTyre, settings: &BeltSettings) -> Result<(Vec<PeakRow>, Vec<Warning>), BeltError> {
     let model = tyre.setup(settings)?;
     let (probe, ns, f_hz) = (settings.probe(), settings.get_n(), settings.frequencies_hz());
     let m = sweep::map(&model, &probe, ns, &f_hz, None)?;
-    Ok(peaks_of_map(&model, &probe, ns, &f_hz, &m))
+    Ok(peaks_of_map_checked(
+        &model,
+        &probe,
+        ns,
+        &f_hz,
+        &m,
+        PeakOptions::default(),
+    ))
 }
 
 /// Velocity impulse responses at the angles θ.

@@ -43,8 +43,8 @@ pub mod sweep;
 mod transfer;
 
 pub use api::{
-    impulse, impulse_of, map, mobility, orders, peaks, peaks_of_map, point_mobility, BeltTyre, ImpulseResponse,
-    MobilityMap, NmaxSelection, PeakRow, ThetaMobility,
+    impulse, impulse_of, map, mobility, orders, peaks, peaks_checked, peaks_of_map, peaks_of_map_checked,
+    point_mobility, BeltTyre, ImpulseResponse, MobilityMap, NmaxSelection, PeakRow, ThetaMobility,
 };
 pub use junction::Component;
 pub use model::{BeltModel, Coefficients};

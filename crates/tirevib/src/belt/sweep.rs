@@ -82,6 +82,23 @@ pub fn map_checked(
     f_hz: &[f64],
     progress: Option<&dyn Progress>,
 ) -> Result<(Vec<Vec<C64>>, Vec<Warning>), BeltError> {
+    let (values, pivots) = map_with_pivots(model, probe, ns, f_hz, progress)?;
+    let warnings = pivot_warnings(model, ns, f_hz, &pivots);
+    Ok((values, warnings))
+}
+
+/// [`map`] and the pivot ratio of every solve behind it: `(values, pivots)`, both
+/// `[i][k]` for ns\[i\], f\[k\] (the raw measure of [`map_checked`]'s warnings, for callers
+/// that sweep the frequencies in blocks and build the warnings of the whole grid with
+/// [`pivot_warnings`]).
+#[allow(clippy::type_complexity)]
+pub fn map_with_pivots(
+    model: &BeltModel,
+    probe: &Probe,
+    ns: &[i64],
+    f_hz: &[f64],
+    progress: Option<&dyn Progress>,
+) -> Result<(Vec<Vec<C64>>, Vec<Vec<f64>>), BeltError> {
     probe.check(model)?;
     if let Some(p) = progress {
         p.start(f_hz.len());
@@ -97,13 +114,21 @@ pub fn map_checked(
         })
         .collect::<Result<Vec<Vec<(C64, f64)>>, BeltError>>()?;
     let values = (0..ns.len()).map(|i| cols.iter().map(|c| c[i].0).collect()).collect();
+    let pivots = (0..ns.len()).map(|i| cols.iter().map(|c| c[i].1).collect()).collect();
+    Ok((values, pivots))
+}
+
+/// The warnings of a map's solves from their pivot ratios `pivots[i][k]` (orders `ns`,
+/// frequencies `f_hz`, as [`map_with_pivots`] returns them): one per order n whose coupled
+/// 8×8 edge system is ill-conditioned at some frequency — pivot ratio below
+/// [`pivot_ratio_limit`]`(8)` — with the number of such frequencies and the worst one.
+pub fn pivot_warnings(model: &BeltModel, ns: &[i64], f_hz: &[f64], pivots: &[Vec<f64>]) -> Vec<Warning> {
     let limit = pivot_ratio_limit(8);
     let mut warnings = Vec::new();
-    for (i, &n) in ns.iter().enumerate() {
+    for (&n, row) in ns.iter().zip(pivots) {
         let mut bad = 0usize;
         let mut worst = (f64::INFINITY, 0.0);
-        for (c, &f) in cols.iter().zip(f_hz) {
-            let r = c[i].1;
+        for (&r, &f) in row.iter().zip(f_hz) {
             if r < limit {
                 bad += 1;
                 if r < worst.0 {
@@ -127,12 +152,12 @@ pub fn map_checked(
             );
         }
     }
-    Ok((values, warnings))
+    warnings
 }
 
 /// Wave numbers of a θ synthesis: −N..N. At rest ĝ(−n) = ±ĝ(n) (sign = product of the
 /// force and response parities, − for one circumferential component), so only 0..N is solved.
-pub(crate) fn synthesis_orders(model: &BeltModel, nmax: u32) -> Vec<i64> {
+pub fn synthesis_orders(model: &BeltModel, nmax: u32) -> Vec<i64> {
     let n = nmax as i64;
     if model.belt.speed == 0.0 {
         (0..=n).collect()
@@ -174,6 +199,21 @@ pub fn theta_mobility_checked(
     let ns = synthesis_orders(model, nmax);
     let (m, warnings) = map_checked(model, probe, &ns, f_hz, progress)?;
     Ok((synthesise(model, probe, &ns, &m, nmax, theta_rad, f_hz.len()), warnings))
+}
+
+/// [`theta_mobility`] and the pivot ratios of its solves, `pivots[i][k]` for the orders
+/// [`synthesis_orders`]`(model, nmax)` and the frequencies `f_hz` (for [`pivot_warnings`]).
+pub fn theta_mobility_with_pivots(
+    model: &BeltModel,
+    probe: &Probe,
+    nmax: u32,
+    theta_rad: &[f64],
+    f_hz: &[f64],
+    progress: Option<&dyn Progress>,
+) -> Result<(ThetaMobility, Vec<Vec<f64>>), BeltError> {
+    let ns = synthesis_orders(model, nmax);
+    let (m, pivots) = map_with_pivots(model, probe, &ns, f_hz, progress)?;
+    Ok((synthesise(model, probe, &ns, &m, nmax, theta_rad, f_hz.len()), pivots))
 }
 
 /// The θ sums of [`theta_mobility`] from the map rows `m[i]` of the orders `ns` (those of

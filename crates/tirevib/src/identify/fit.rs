@@ -4,6 +4,7 @@
 
 use super::params::{set, FitParam};
 use crate::input::InputError;
+use crate::numerics::diagnostics::{Warning, WarningKind, MAX_CORRELATION};
 use crate::numerics::lsq::{self, LsqError, LsqOptions};
 use crate::tyre::Tyre;
 use serde::Serialize;
@@ -48,6 +49,72 @@ pub struct Fitted {
     pub evaluations: usize,
     /// Why the solver stopped (`cost`, `step`, `damping`, `iterations`).
     pub termination: &'static str,
+    /// The warnings of the fit's numerical health ([`fit_warnings`]): empty when the solver
+    /// converged inside the bounds and the data determine every parameter separately.
+    pub warnings: Vec<Warning>,
+}
+
+/// The warnings of a fit: the Levenberg–Marquardt iteration stopped at its limit
+/// (`not-converged`: neither the cost nor the step converged), a parameter ended at a bound of
+/// its range (`ill-determined`: the minimum may lie beyond it, and its standard error means
+/// little), or two parameters are correlated beyond
+/// [`MAX_CORRELATION`] (`ill-determined`: the data fix only a combination of them). A
+/// singular Jacobian (a parameter the data do not determine at all) is an error of [`fit`]
+/// itself, never a result.
+pub fn fit_warnings(
+    params: &[FittedParam],
+    bounds: &[(f64, f64)],
+    correlation: &[Vec<f64>],
+    termination: &str,
+    iterations: usize,
+    max_iterations: usize,
+) -> Vec<Warning> {
+    let mut out = Vec::new();
+    if termination == lsq::Termination::Iterations.name() {
+        out.push(Warning::new(
+            WarningKind::NotConverged,
+            format!(
+                "identify: the Levenberg-Marquardt fit stopped at its iteration limit ({iterations} of {max_iterations} steps) before the cost or the step converged: the parameters may not be at the optimum"
+            ),
+            iterations as f64,
+            max_iterations as f64,
+        ));
+    }
+    for (p, &(lo, hi)) in params.iter().zip(bounds) {
+        if p.at_bound {
+            let bound = if (p.fitted - lo).abs() <= (p.fitted - hi).abs() {
+                lo
+            } else {
+                hi
+            };
+            out.push(Warning::new(
+                WarningKind::IllDetermined,
+                format!(
+                    "identify: {} = {} {} ended at the bound {bound} of its range: the optimum may lie beyond it, its standard error means little",
+                    p.name, p.fitted, p.unit
+                ),
+                p.fitted,
+                bound,
+            ));
+        }
+    }
+    for i in 0..params.len() {
+        for j in i + 1..params.len() {
+            let c = correlation[i][j];
+            if c.is_nan() || c.abs() > MAX_CORRELATION {
+                out.push(Warning::new(
+                    WarningKind::IllDetermined,
+                    format!(
+                        "identify: {} and {} are correlated {c:.4} (limit |r| <= {MAX_CORRELATION}): the data determine only a combination of them; fix one or add measurements",
+                        params[i].name, params[j].name
+                    ),
+                    c.abs(),
+                    MAX_CORRELATION,
+                ));
+            }
+        }
+    }
+    out
 }
 
 /// Fit `params` of `start` by minimising Σ r² of `residuals(tyre)` (None where the model
@@ -94,7 +161,7 @@ where
     let covariance: Vec<Vec<f64>> = (0..p)
         .map(|i| (0..p).map(|j| r.covariance[i][j] * d[i] * d[j]).collect())
         .collect();
-    let rows = params
+    let rows: Vec<FittedParam> = params
         .iter()
         .enumerate()
         .map(|(j, pp)| FittedParam {
@@ -107,10 +174,21 @@ where
         })
         .collect();
     let m = r.residuals.len().max(1) as f64;
+    let correlation = r.correlation();
+    let bounds: Vec<(f64, f64)> = params.iter().map(|p| (p.lo, p.hi)).collect();
+    let warnings = fit_warnings(
+        &rows,
+        &bounds,
+        &correlation,
+        r.termination.name(),
+        r.iterations,
+        opts.max_iterations,
+    );
     Ok(Fitted {
         tyre,
         params: rows,
-        correlation: r.correlation(),
+        correlation,
+        warnings,
         covariance,
         start_rms: (2.0 * r.start_cost / m).sqrt(),
         rms: (2.0 * r.cost / m).sqrt(),

@@ -14,9 +14,12 @@
 //! | root refinement | [`Refinement`] of Brent's method on the cell that bracketed the root | not [`Refinement::Converged`] |
 //! | residual of a characteristic function | \|F(x*)\| / max(\|F(a)\|, \|F(b)\|) over the bracketing cell \[a, b\] (`bracket::Zero::residual`) | above [`root_residual_limit`]`(cells)` |
 //! | residual of the boundary conditions (shell) | the largest relative residual of the four free-edge conditions of the mode shape (`ModeShape::edge_residual`) | above [`MAX_EDGE_RESIDUAL`] |
+//! | residual of the boundary conditions (rolling shape) | σ_min/σ_max of the boundary-condition matrix at the shape's frequency (`Shape::bc_residual`) | above [`MAX_SHAPE_RESIDUAL`] |
 //! | second singular value of the boundary matrix at a root (shell) | σ₃/σ₁ of the row-equilibrated 4×4 boundary matrix (σ₄ ≈ 0 at a root) | below [`MIN_NULL_GAP`] (a two-dimensional null space: two modes at one frequency) |
 //! | pivots of a linear system (belt) | min \|u_kk\| / max \|u_kk\| of the row-equilibrated LU (pivot ratio, ≈ 1/condition) | below [`pivot_ratio_limit`]`(N)` |
 //! | cancellation of a closed form (ring) | estimated relative error ε·(Σ\|terms\|)/\|result\| of p̄ and of the fixed-frame frequency | above [`TARGET_ACCURACY`] |
+//! | cancellation of a closed form (belt) | [`cancellation_error`] of Eq (93)'s stiffness and of the denominator sin φ_s − (1 − p_iR_s/a_s) φ_s cos φ_s of Eqs (45)–(47) | above [`TARGET_ACCURACY`] |
+//! | a fit (identification) | Levenberg–Marquardt status, parameters at their bounds, the rank of the Jacobian, the correlations of the parameters | not converged, at a bound, singular, or \|correlation\| above [`MAX_CORRELATION`] |
 
 use serde::Serialize;
 
@@ -46,6 +49,14 @@ pub fn root_residual_limit(cells: usize) -> f64 {
 /// separates the two with a margin of 1000 over the clean cases.
 pub const MAX_EDGE_RESIDUAL: f64 = 1e-7;
 
+/// The largest acceptable σ_min/σ_max of the rolling tyre's boundary-condition matrix at the
+/// frequency of a mode shape (`rolling::shape::Shape::bc_residual`): its relative distance
+/// from a singular matrix, which grows in proportion to the distance of the frequency from a
+/// natural one. Natural frequencies found by the root finder give 1e-16…1e-10; above
+/// [`TARGET_ACCURACY`] the frequency is not a natural frequency to six digits and the shape is
+/// only the best approximate solution of the boundary conditions.
+pub const MAX_SHAPE_RESIDUAL: f64 = TARGET_ACCURACY;
+
 /// The smallest acceptable σ₃/σ₁ of the shell's row-equilibrated 4×4 boundary matrix at a
 /// root. At a simple natural frequency only σ₄ vanishes; when σ₃ is also at the round-off
 /// level two modes of one parity share the frequency (or the root is double), so the mode
@@ -59,6 +70,31 @@ pub const MIN_NULL_GAP: f64 = 4.0 * f64::EPSILON / TARGET_ACCURACY;
 /// so the limit is N·ε/[`TARGET_ACCURACY`] (1.8e-9 for the belt's 8×8 edge system).
 pub fn pivot_ratio_limit(n: usize) -> f64 {
     n as f64 * f64::EPSILON / TARGET_ACCURACY
+}
+
+/// The estimated relative error of a sum of terms from cancellation: ε · Σ|terms| / |Σ terms|
+/// (`sum_abs` = Σ|terms|, `result` = Σ terms, both as computed). About ε for a sum of
+/// terms of one sign; above [`TARGET_ACCURACY`] fewer than six digits of the result are
+/// significant. 0 for an exact zero of every term, infinite when only the result vanishes.
+pub fn cancellation_error(sum_abs: f64, result: f64) -> f64 {
+    if sum_abs == 0.0 {
+        0.0
+    } else {
+        f64::EPSILON * sum_abs / result.abs()
+    }
+}
+
+/// The largest |correlation| of two fitted parameters that leaves them separately determined
+/// by the data: beyond 0.99 the standard errors grow by more than √(1/(1 − 0.99²)) ≈ 7 over
+/// those of independent parameters, and the fit trades one parameter for the other.
+pub const MAX_CORRELATION: f64 = 0.99;
+
+/// The smallest acceptable min R_jj / max R_jj of the QR factor of a column-scaled N-column
+/// least-squares matrix (an estimate of its inverse condition number κ⁻¹). A least-squares
+/// solution with a non-zero residual — measured data — has a relative error of about
+/// N·ε·κ², so the limit is √(N·ε/[`TARGET_ACCURACY`]) (2.6e-5 for three columns).
+pub fn lsq_ratio_limit(n: usize) -> f64 {
+    (n as f64 * f64::EPSILON / TARGET_ACCURACY).sqrt()
 }
 
 /// How the refinement of a bracketed root ended.
@@ -104,6 +140,13 @@ pub enum WarningKind {
     /// A closed form loses digits by cancellation near a critical speed (ring: p̄ → 0, or the
     /// backward wave nearly standing in space).
     NearCritical,
+    /// A closed form (or its denominator) is a difference of nearly equal terms: estimated
+    /// relative error [`cancellation_error`] above [`TARGET_ACCURACY`] (belt closed forms).
+    Cancellation,
+    /// A fit did not reach its optimum or its parameters are not determined by the data:
+    /// Levenberg–Marquardt not converged, a parameter at its bound, a singular Jacobian or two
+    /// parameters correlated beyond [`MAX_CORRELATION`] (identification).
+    IllDetermined,
 }
 
 impl WarningKind {
@@ -115,6 +158,8 @@ impl WarningKind {
             WarningKind::Residual => "residual",
             WarningKind::IllConditioned => "ill-conditioned",
             WarningKind::NearCritical => "near-critical",
+            WarningKind::Cancellation => "cancellation",
+            WarningKind::IllDetermined => "ill-determined",
         }
     }
 }

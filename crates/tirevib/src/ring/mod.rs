@@ -414,6 +414,65 @@ pub fn critical_speeds(params: &RingParams, settings: &RingSettings) -> Vec<Crit
         .collect()
 }
 
+/// The Newton correction of a critical speed, relative to the speed: for the instability
+/// speed (`standing = false`) the zero of p̄²(Ω) = A − BΩ², δΩ/Ω = p̄²(Ω)/(2BΩ²); for the
+/// standing-wave speed (`standing = true`) the zero of g(Ω) = p̄² − (s r Ω)² = A − (B + s²r²)Ω²
+/// (r = (s²−1)/(s²+1)), δΩ/Ω = g(Ω)/(2(B + s²r²)Ω²). About ε at a computed critical speed
+/// (the closed forms are sums of non-negative terms, nothing cancels); the measure of
+/// [`critical_speeds_checked`]'s warnings, above [`TARGET_ACCURACY`](diagnostics::TARGET_ACCURACY)
+/// the speed does not solve its own equation to six digits. Infinite (flagged) when the speed
+/// or a term is not finite.
+pub fn critical_speed_correction(params: &RingParams, s: u32, omega: f64, standing: bool) -> f64 {
+    let b = inextensible::rotation_coefficient(params, s);
+    let sr2 = if standing {
+        (s as f64 * inextensible::node_speed_ratio(s)).powi(2)
+    } else {
+        0.0
+    };
+    let g = inextensible::pbar_squared(params, s, omega) - sr2 * omega * omega;
+    let slope = 2.0 * (b + sr2) * omega * omega;
+    let c = (g / slope).abs();
+    if c.is_finite() {
+        c
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// [`critical_speeds`] and the warnings of the speeds that do not solve their own equation
+/// to [`TARGET_ACCURACY`](diagnostics::TARGET_ACCURACY) ([`critical_speed_correction`], kind
+/// `residual`): empty for every valid ring (the check guards against overflow and against
+/// changes of the closed forms).
+pub fn critical_speeds_checked(params: &RingParams, settings: &RingSettings) -> (Vec<CriticalSpeed>, Vec<Warning>) {
+    let rows = critical_speeds(params, settings);
+    let limit = diagnostics::TARGET_ACCURACY;
+    let mut warnings = Vec::new();
+    for r in &rows {
+        for (speed, standing, what) in [
+            (r.instability_rad_s, false, "instability speed (pbar = 0)"),
+            (r.standing_wave_rad_s, true, "standing-wave speed"),
+        ] {
+            let Some(omega) = speed else { continue };
+            let c = critical_speed_correction(params, r.n, omega, standing);
+            if c.is_nan() || c > limit {
+                warnings.push(
+                    Warning::new(
+                        WarningKind::Residual,
+                        format!(
+                            "ring n = {}: the {what} {omega} rad/s does not solve its equation (relative Newton correction {c:.1e}, limit {limit:.0e})",
+                            r.n
+                        ),
+                        c,
+                        limit,
+                    )
+                    .at(Some(r.n as i64), Some(omega), None),
+                );
+            }
+        }
+    }
+    (rows, warnings)
+}
+
 /// One point of a ring mode shape in the space-fixed frame.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ShapePoint {
@@ -473,20 +532,25 @@ pub struct CampbellPoint {
 /// The inextensible ring's Campbell diagram (Eqs 31, 33, 40): for every wave number and speed of
 /// the settings, in that order, the two waves p₊ (first) and p₋, in the rotating and the fixed
 /// frame. Speeds beyond a wave number's critical speed (no real frequency) have no points and
-/// are listed in `unstable`. The settings' model is not used.
+/// are listed in `unstable`; points that lose digits near a critical speed are flagged in
+/// `warnings` (as [`modes`]). The settings' model is not used.
 pub fn campbell(params: &RingParams, settings: &RingSettings) -> Result<RingCampbell, RingError> {
     let mut out = RingCampbell::default();
     for &s in settings.get_n() {
         for &omega in settings.get_speeds_rad_s() {
             match inextensible_modes(params, s, omega) {
-                Ok(m) => out.points.extend(m.iter().map(|mode| CampbellPoint {
-                    n: s,
-                    speed_rad_s: omega,
-                    direction: mode.direction,
-                    f_rotating_hz: mode.f_rotating_hz,
-                    f_fixed_hz: mode.f_fixed_hz,
-                    direction_fixed: mode.direction_fixed,
-                })),
+                Ok(m) => {
+                    out.warnings
+                        .extend(m.iter().filter_map(|mode| cancellation_warning(params, mode)));
+                    out.points.extend(m.iter().map(|mode| CampbellPoint {
+                        n: s,
+                        speed_rad_s: omega,
+                        direction: mode.direction,
+                        f_rotating_hz: mode.f_rotating_hz,
+                        f_fixed_hz: mode.f_fixed_hz,
+                        direction_fixed: mode.direction_fixed,
+                    }))
+                }
                 Err(e @ RingError::Unstable { .. }) => out.unstable.push(Unstable {
                     model: "inextensible",
                     n: s,
@@ -507,4 +571,9 @@ pub struct RingCampbell {
     pub points: Vec<CampbellPoint>,
     /// The (n, speed) pairs beyond the critical speed.
     pub unstable: Vec<Unstable>,
+    /// The points whose frequencies lose digits by cancellation near a critical speed (the
+    /// measure of [`RingModes::warnings`], [`cancellation_error`]); not part of the points'
+    /// own JSON.
+    #[serde(skip)]
+    pub warnings: Vec<Warning>,
 }

@@ -12,6 +12,7 @@
 //! re-orthogonalisation (three columns) on column-scaled data.
 
 use super::RollingError;
+use crate::numerics::diagnostics::{lsq_ratio_limit, Warning, WarningKind};
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -53,6 +54,12 @@ pub struct Identified {
     /// Σ_i |A⁺_{ki}| for k = 0, 1, 2 (in units of a_i/m): |δ(a_k/m)| ≤ (2ε + ε²) × this when
     /// every frequency has a relative error of at most ε.
     pub sensitivity: [f64; 3],
+    /// The warnings of the fit's numerical health: the least-squares matrix (column-scaled)
+    /// is ill-conditioned — min R_jj / max R_jj of its QR factor below
+    /// [`lsq_ratio_limit`]`(3)` (`ill-conditioned`: wave numbers too close together to
+    /// separate a0, a1, a2) — or the fitted coefficients give no real frequency for a measured
+    /// wave number (`residual`: its `f_fitted_hz` is written as 0).
+    pub warnings: Vec<Warning>,
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -145,7 +152,40 @@ pub fn identify(data: &[Measured], rho_r3: f64) -> Result<Identified, RollingErr
         });
     }
     let rms_hz = (residuals.iter().map(|r| r.residual_hz.powi(2)).sum::<f64>() / rows as f64).sqrt();
+    let mut warnings = Vec::new();
+    let diag = [r[0][0], r[1][1], r[2][2]];
+    let ratio = diag.iter().copied().fold(f64::INFINITY, f64::min) / diag.iter().copied().fold(0.0, f64::max);
+    let limit = lsq_ratio_limit(3);
+    if ratio.is_nan() || ratio < limit {
+        warnings.push(Warning::new(
+            WarningKind::IllConditioned,
+            format!(
+                "rolling identify: the least-squares problem for a0, a1, a2 is ill-conditioned (min/max R_jj {ratio:.1e}, limit {limit:.1e}): the measured wave numbers hardly separate the coefficients, which may have fewer than 6 significant digits"
+            ),
+            ratio,
+            limit,
+        ));
+    }
+    for (res, d) in residuals.iter().zip(data) {
+        if res.f_fitted_hz == 0.0 {
+            let n2 = (d.n as f64).powi(2);
+            let w2 = (-at[0] * n2 * n2 + at[1] * n2 - at[2]) / (n2 + 1.0);
+            warnings.push(
+                Warning::new(
+                    WarningKind::Residual,
+                    format!(
+                        "rolling identify n = {}: the fitted coefficients give omega^2 = {w2:.4e} rad^2/s^2 <= 0, no real frequency for the measured {} Hz (f_fitted_hz written as 0)",
+                        d.n, d.f_hz
+                    ),
+                    w2,
+                    0.0,
+                )
+                .at(Some(i64::from(d.n)), Some(0.0), Some(d.f_hz)),
+            );
+        }
+    }
     Ok(Identified {
+        warnings,
         a: at.map(|x| x * rho_r3),
         a_over_rho_r3: at,
         rho_r3,

@@ -211,6 +211,35 @@ pub fn shape(params: &RollingParams, settings: &ShapeSettings) -> Result<shape::
     shape::mode_shape(params, 2.0 * PI * settings.get_f_hz(), settings.get_speed_rad_s())
 }
 
+/// [`shape`] and the warning of its numerical health: a `residual` warning when its
+/// `bc_residual` (σ_min/σ_max of the boundary-condition matrix) is above
+/// [`MAX_SHAPE_RESIDUAL`](crate::numerics::diagnostics::MAX_SHAPE_RESIDUAL), i.e. the
+/// frequency is not a natural frequency at the speed to six digits.
+pub fn shape_checked(
+    params: &RollingParams,
+    settings: &ShapeSettings,
+) -> Result<(shape::Shape, Vec<Warning>), RollingError> {
+    use crate::numerics::diagnostics::{WarningKind, MAX_SHAPE_RESIDUAL};
+    let s = shape(params, settings)?;
+    let (speed, f_hz) = (settings.get_speed_rad_s(), settings.get_f_hz());
+    let r = s.bc_residual;
+    let mut warnings = Vec::new();
+    if r.is_nan() || r > MAX_SHAPE_RESIDUAL {
+        warnings.push(
+            Warning::new(
+                WarningKind::Residual,
+                format!(
+                    "{f_hz} Hz is not a natural frequency at {speed} rad/s (boundary-condition residual {r:.3e}); the shape is the best approximate solution"
+                ),
+                r,
+                MAX_SHAPE_RESIDUAL,
+            )
+            .at(None, Some(speed), Some(f_hz)),
+        );
+    }
+    Ok((s, warnings))
+}
+
 /// The paper's Input I (the `input-i` preset), for tests.
 #[cfg(test)]
 pub(crate) fn input_i() -> RollingParams {

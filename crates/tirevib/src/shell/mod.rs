@@ -318,6 +318,18 @@ pub fn campbell_checked(
 /// backward otherwise) and the family (in-plane, or bending with the rigid modes whose radial
 /// kinetic share is at least 1/4). [`ShellError::NoSuchMode`] when there is none.
 pub fn find_mode(params: &ShellParams, settings: &ShapeSettings) -> Result<ShellMode, ShellError> {
+    Ok(find_mode_checked(params, settings)?.0)
+}
+
+/// [`find_mode`] and the warnings of that mode's numerical health, as [`spectrum_checked`]
+/// gives them for it: the refinement and residual ratio of F at its root, the relative
+/// residual of the free-edge conditions of its shape ([`ModeShape::edge_residual`] above
+/// [`MAX_EDGE_RESIDUAL`](crate::numerics::diagnostics::MAX_EDGE_RESIDUAL)) and the null-space
+/// gap of its boundary matrix.
+pub fn find_mode_checked(
+    params: &ShellParams,
+    settings: &ShapeSettings,
+) -> Result<(ShellMode, Vec<Warning>), ShellError> {
     let (n, m, speed, fmax) = (
         settings.get_n(),
         settings.get_m(),
@@ -335,7 +347,8 @@ pub fn find_mode(params: &ShellParams, settings: &ShapeSettings) -> Result<Shell
         Direction::Backward
     });
     let in_plane = settings.get_in_plane();
-    spectrum(params, &[n], speed, fmax)?
+    let (modes, warnings) = spectrum_checked(params, &[n], speed, fmax)?;
+    let mode = modes
         .into_iter()
         .find(|x| {
             x.m == m
@@ -350,13 +363,32 @@ pub fn find_mode(params: &ShellParams, settings: &ShapeSettings) -> Result<Shell
             direction: direction.to_string(),
             speed_rad_s: speed,
             fmax_hz: fmax,
-        })
+        })?;
+    // The warnings of one root carry its (n, speed, f); a sign change that was not a zero is
+    // at another frequency.
+    let warnings = warnings
+        .into_iter()
+        .filter(|w| w.f_hz == Some(mode.f_hz) && w.kind != crate::numerics::diagnostics::WarningKind::BracketLost)
+        .collect();
+    Ok((mode, warnings))
 }
 
 /// The mode of [`find_mode`] and its shape U, V, W(x) (Eqs 12–14); sample it with
 /// [`ModeShape::sample`]`(settings.get_points())` or [`ModeShape::field`].
 pub fn mode_shape(params: &ShellParams, settings: &ShapeSettings) -> Result<(ShellMode, ModeShape), ShellError> {
-    let mode = find_mode(params, settings)?;
+    let (mode, shape, _) = mode_shape_checked(params, settings)?;
+    Ok((mode, shape))
+}
+
+/// The mode, its shape and the warnings of its numerical health (`tirevib shell shape`;
+/// [`find_mode_checked`]): flagged when the shape does not satisfy the free-edge conditions
+/// to [`MAX_EDGE_RESIDUAL`](crate::numerics::diagnostics::MAX_EDGE_RESIDUAL), when two modes
+/// share the frequency (the shape is not determined) or when its root did not converge.
+pub fn mode_shape_checked(
+    params: &ShellParams,
+    settings: &ShapeSettings,
+) -> Result<(ShellMode, ModeShape, Vec<Warning>), ShellError> {
+    let (mode, warnings) = find_mode_checked(params, settings)?;
     let shape = ModeShape::new(
         params,
         mode.n,
@@ -364,5 +396,5 @@ pub fn mode_shape(params: &ShellParams, settings: &ShapeSettings) -> Result<(She
         settings.get_speed_rad_s(),
         mode.omega_rad_s,
     )?;
-    Ok((mode, shape))
+    Ok((mode, shape, warnings))
 }

@@ -49,6 +49,30 @@ impl BreathingBelt {
         }
     }
 
+    /// The estimated relative error of [`stiffness`](Self::stiffness) from cancellation
+    /// ([`cancellation_error`](crate::numerics::diagnostics::cancellation_error) of its terms):
+    /// large when a22/R² nearly equals the pressure and coupling terms it is reduced by.
+    pub fn stiffness_cancellation(&self, terms: PressureTerms) -> f64 {
+        let r = self.radius;
+        let sum_abs = match terms {
+            PressureTerms::Kept => {
+                let c = self.a12 / r - 0.5 * self.pressure;
+                (self.a22 / (r * r)).abs() + (self.pressure / r).abs() + c * c / self.a11.abs()
+            }
+            PressureTerms::Dropped => (self.a22.abs() + self.a12 * self.a12 / self.a11.abs()) / (r * r),
+        };
+        crate::numerics::diagnostics::cancellation_error(sum_abs, self.stiffness(terms))
+    }
+
+    /// The estimated relative error of
+    /// [`breathing_combination`](Self::breathing_combination) from cancellation.
+    pub fn combination_cancellation(&self) -> f64 {
+        crate::numerics::diagnostics::cancellation_error(
+            self.a22.abs() + self.a12 * self.a12 / self.a11.abs(),
+            self.breathing_combination(),
+        )
+    }
+
     /// Eq (93) \[Hz\] with the sidewalls represented as the added mass per belt area
     /// `added_mass` = −2z_r/(bω²) [kg/m²]: 0 for "sidewall impedance neglected",
     /// 2M_s l_s/b for "the full sidewall mass". Fails if the stiffness is not positive.

@@ -36,5 +36,5 @@ pub use azimuthal::{AzimuthalBelt, AzimuthalResponse};
 pub use breathing::{bending_branch_frequency, BreathingBelt, PressureTerms};
 pub use effective_mass::{effective_mass_ratio, ThicknessTable};
 pub use geometry::{axial_tension, radius_from_arc_length, sidewall_tension, SidewallAngles};
-pub use report::{report, Quantity, ReportOptions};
+pub use report::{report, report_checked, Quantity, ReportOptions};
 pub use static_stiffness::{StaticShape, SymmetricSidewall};

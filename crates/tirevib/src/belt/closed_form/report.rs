@@ -11,6 +11,7 @@ use super::geometry::{
 use super::static_stiffness::SymmetricSidewall;
 use crate::belt::{BeltParams, SidewallParams};
 use crate::input::InputError;
+use crate::numerics::diagnostics::{Warning, WarningKind, TARGET_ACCURACY};
 use serde::Serialize;
 
 /// One closed-form result.
@@ -76,6 +77,87 @@ impl Rows {
             note: note.into(),
         });
     }
+}
+
+/// [`report`] and the warnings of its numerical health: every row whose formula cancels —
+/// estimated relative error ([`cancellation_error`](crate::numerics::diagnostics::cancellation_error)) above [`TARGET_ACCURACY`], kind
+/// `cancellation` — namely Eq (93)'s stiffness (the breathing rows, a22 − a12²/a11) and the
+/// denominator sin φ_s − (1 − p_iR_s/a_s) φ_s cos φ_s of the radial stiffness (Eq 47) and of
+/// the static shapes behind the effective mass (Eqs 94–95), which cancels for a flat sidewall
+/// (φ_s → 0). A frequency ∝ √stiffness carries half the stiffness's relative error. The
+/// formulas' domains are errors of [`report`] itself (an arc length no sidewall has, a
+/// bandwidth beyond 2 f_0, a non-positive Eq 93 stiffness), so only cancellation can pass
+/// silently.
+pub fn report_checked(
+    belt: &BeltParams,
+    sw: &SidewallParams,
+    opts: &ReportOptions,
+) -> Result<(Vec<Quantity>, Vec<Warning>), InputError> {
+    let rows = report(belt, sw, opts)?;
+    let limit = TARGET_ACCURACY;
+    let ang = SidewallAngles::from_radius(sw.radius, sw.height, sw.rim_offset)?;
+    let phi_s = opts.phi_s.unwrap_or_else(|| ang.phi_s());
+    let stretch = belt.pressure * sw.radius / sw.extensional_stiffness;
+    let ext = SymmetricSidewall { phi_s, stretch };
+    let inext = SymmetricSidewall { phi_s, stretch: 0.0 };
+    let br = BreathingBelt {
+        radius: belt.radius,
+        mass_per_area: belt.mass_per_area,
+        pressure: belt.pressure,
+        a11: belt.a11,
+        a12: belt.a12,
+        a22: belt.a22,
+    };
+    let (kept, dropped) = (
+        br.stiffness_cancellation(PressureTerms::Kept),
+        br.stiffness_cancellation(PressureTerms::Dropped),
+    );
+    let measures = [
+        (
+            "radial_stiffness",
+            ext.denominator_cancellation(),
+            "its denominator sin phi_s - (1 - p_i R_s/a_s) phi_s cos phi_s",
+        ),
+        (
+            "radial_stiffness_inextensible",
+            inext.denominator_cancellation(),
+            "its denominator sin phi_s - phi_s cos phi_s",
+        ),
+        (
+            "effective_mass_ratio",
+            inext.denominator_cancellation(),
+            "the denominator of its static shape",
+        ),
+        (
+            "effective_mass_ratio_extensible",
+            ext.denominator_cancellation(),
+            "the denominator of its static shape",
+        ),
+        ("breathing_eq93", 0.5 * kept, "Eq 93's stiffness"),
+        ("breathing_eq93_sidewall_mass", 0.5 * kept, "Eq 93's stiffness"),
+        ("breathing_eq93_no_pi", 0.5 * dropped, "Eq 93's stiffness"),
+        ("breathing_eq93_no_pi_sidewall_mass", 0.5 * dropped, "Eq 93's stiffness"),
+        (
+            "breathing_combination",
+            br.combination_cancellation(),
+            "a22 - a12^2/a11",
+        ),
+    ];
+    let mut warnings = Vec::new();
+    for (key, err, what) in measures {
+        if err.is_nan() || err > limit {
+            let value = rows.iter().find(|r| r.key == key).map_or(f64::NAN, |r| r.value);
+            warnings.push(Warning::new(
+                WarningKind::Cancellation,
+                format!(
+                    "belt closed form {key} = {value}: {what} cancels (estimated relative error {err:.1e}, limit {limit:.0e}); fewer than 6 significant digits"
+                ),
+                err,
+                limit,
+            ));
+        }
+    }
+    Ok((rows, warnings))
 }
 
 /// Evaluate every closed form for the tyre at rest. Errors name the field or measurement

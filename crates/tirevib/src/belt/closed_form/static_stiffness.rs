@@ -53,6 +53,19 @@ impl SymmetricSidewall {
         p.sin() - self.k() * p * p.cos()
     }
 
+    /// The estimated relative error of the denominator sin φ_s − (1 − p_iR_s/a_s) φ_s cos φ_s
+    /// of Eqs (45)–(47) from cancellation
+    /// ([`cancellation_error`](crate::numerics::diagnostics::cancellation_error)): the two
+    /// terms agree to O(φ_s²) as φ_s → 0 (the denominator is ≈ φ_s³/3 there), so a flat
+    /// sidewall loses digits in the radial stiffness and the static shapes.
+    pub fn denominator_cancellation(&self) -> f64 {
+        let p = self.phi_s;
+        crate::numerics::diagnostics::cancellation_error(
+            p.sin().abs() + (self.k() * p * p.cos()).abs(),
+            self.denominator(),
+        )
+    }
+
     /// Eqs (43)–(44) with the constants v_0, w_0 of a unit displacement.
     fn shape(&self, v0: f64, w0: f64, psi: f64) -> StaticShape {
         let k = self.k();
