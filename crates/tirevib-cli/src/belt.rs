@@ -442,8 +442,11 @@ fn run_peaks(a: &PeaksArgs) -> crate::Result<()> {
         "--n, --fmax or raise --df",
     )?;
     // A failure inside the refinement is NaN in a row, refused by the output check.
-    let rows = belt::peaks(&s.tyre, &s.settings)?;
-    let extra = merge(meta(&s, c)?, tirevib::json_object! { "f_hz_grid_step": c.df }?);
+    let (rows, warnings) = belt::peaks_checked(&s.tyre, &s.settings)?;
+    let extra = with_warnings(
+        merge(meta(&s, c)?, tirevib::json_object! { "f_hz_grid_step": c.df }?),
+        &warnings,
+    )?;
     emit_rows(
         &rows,
         "peaks",
@@ -451,7 +454,9 @@ fn run_peaks(a: &PeaksArgs) -> crate::Result<()> {
         c.output.format,
         c.output.out.as_deref(),
         || "no resonance peak on the frequency grid (a peak needs a local maximum between df and fmax)".into(),
-    )
+    )?;
+    print_warnings(&warnings);
+    Ok(())
 }
 
 fn run_impulse(a: &ImpulseArgs) -> crate::Result<()> {

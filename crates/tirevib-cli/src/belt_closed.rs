@@ -2,10 +2,10 @@
 //! inversions of the user's measurements (parameter identification).
 
 use super::common::{parse_f64_list, parse_int_list, read_file, OutputArgs, TyreArgs};
-use crate::common::emit;
+use crate::common::{emit, print_warnings, with_warnings};
 use clap::Args;
 use std::path::PathBuf;
-use tirevib::belt::closed_form::{report, ReportOptions, ThicknessTable};
+use tirevib::belt::closed_form::{report_checked, ReportOptions, ThicknessTable};
 use tirevib::output::render_rows;
 use tirevib::tyre::InputError;
 
@@ -102,7 +102,7 @@ pub fn run(a: &ClosedFormArgs) -> crate::Result<()> {
     let tyre = a.tyre.load(DEFAULT_PRESET)?;
     let (belt, sidewall) = tyre.belt()?;
     let opts = options(a)?;
-    let rows = report(belt, sidewall, &opts)?;
+    let (rows, warnings) = report_checked(belt, sidewall, &opts)?;
     let inputs = tirevib::json_object! {
         "tyre": tyre.name,
         "origin": tyre.origin,
@@ -119,8 +119,10 @@ pub fn run(a: &ClosedFormArgs) -> crate::Result<()> {
     let text = render_rows(
         &rows,
         "quantities",
-        Some(tirevib::json_object! { "inputs": inputs }?),
+        Some(with_warnings(tirevib::json_object! { "inputs": inputs }?, &warnings)?),
         a.output.format,
     )?;
-    emit(&text, a.output.out.as_deref())
+    emit(&text, a.output.out.as_deref())?;
+    print_warnings(&warnings);
+    Ok(())
 }

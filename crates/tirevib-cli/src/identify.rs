@@ -1,6 +1,6 @@
 //! `tirevib identify …`: fit tyre-file parameters to measured data and write the fitted tyre.
 
-use crate::common::{choice, emit, read_file, TyreArgs};
+use crate::common::{choice, emit, print_warnings, read_file, TyreArgs};
 use clap::{Args, Subcommand};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -97,7 +97,9 @@ fn run_fit(a: &CommonArgs, model: FrequencyModel, default_preset: &str, rolling:
         tyre.description = Some(describe(&start.origin, &origin, &fit));
         tirevib::output::write_atomic(path, to_toml(&tyre)?.as_bytes())?;
     }
-    emit(&render(&fit, a, seconds)?, None)
+    emit(&render(&fit, a, seconds)?, None)?;
+    print_warnings(&fit.fitted.warnings);
+    Ok(())
 }
 
 /// The fitted tyre's description: where it came from.
@@ -130,6 +132,7 @@ fn render(fit: &FrequencyFit, a: &CommonArgs, seconds: f64) -> crate::Result<Str
                 "termination": fit.fitted.termination,
                 "seconds": seconds,
                 "measured": a.measured.display().to_string(),
+                "warnings": fit.fitted.warnings,
             }?;
             if !fit.derived.is_empty() {
                 extra["derived"] = tirevib::output::value("derived", &fit.derived)?;
@@ -255,6 +258,7 @@ fn belt_cmd(a: &BeltArgs) -> crate::Result<()> {
                 "nmax": a.nmax,
                 "seconds": seconds,
                 "measured": origin,
+                "warnings": g.warnings,
             }?;
             if let Some(p) = &a.out {
                 extra["out"] = serde_json::Value::String(p.display().to_string());
@@ -290,7 +294,9 @@ fn belt_cmd(a: &BeltArgs) -> crate::Result<()> {
             )
         }
     };
-    emit(&text, None)
+    emit(&text, None)?;
+    print_warnings(&g.warnings);
+    Ok(())
 }
 
 #[derive(Serialize)]

@@ -94,6 +94,14 @@ pub fn run(a: &ReportArgs) -> crate::Result<()> {
         s.files.len(),
         s.elapsed.as_secs_f64()
     );
+    for w in &s.warnings {
+        eprintln!(
+            "warning: {} / {}: {}",
+            w.tyre,
+            w.model,
+            tirevib::input::one_line(&w.warning.message)
+        );
+    }
     if a.open {
         open(&s.index);
     }

@@ -170,11 +170,14 @@ pub fn run(cmd: &RingCommand) -> crate::Result<()> {
         RingCommand::CriticalSpeeds(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
             let params = ring_params(&tyre, a.spin_tension)?;
-            let rows = ring::critical_speeds(&params, &with_n(RingSettings::default(), &a.n)?);
+            let (rows, warnings) = ring::critical_speeds_checked(&params, &with_n(RingSettings::default(), &a.n)?);
             if rows.iter().any(|r| r.note.is_some()) {
                 eprintln!("note: critical speeds: {}", ring::NO_CRITICAL_SPEED);
             }
-            let extra = with_spin_flag(&params, tirevib::json_object! { "tyre": tyre.name }?);
+            let extra = with_spin_flag(
+                &params,
+                with_warnings(tirevib::json_object! { "tyre": tyre.name }?, &warnings)?,
+            );
             emit_rows(
                 &rows,
                 "critical_speeds",
@@ -182,7 +185,9 @@ pub fn run(cmd: &RingCommand) -> crate::Result<()> {
                 a.output.format,
                 a.output.out.as_deref(),
                 || "only wave numbers s >= 2 have critical speeds (s = 1 is a rigid translation)".into(),
-            )
+            )?;
+            print_warnings(&warnings);
+            Ok(())
         }
         RingCommand::Shape(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;

@@ -302,21 +302,20 @@ fn shape_cmd(a: &ShapeArgs) -> crate::Result<()> {
         })?
         .points(a.points)?;
     check_work(a.points as f64 * ROW_COST, "one row per point", "--points")?;
-    let s = rolling::shape(p, &settings)?;
-    if s.bc_residual > 1e-6 {
-        eprintln!(
-            "warning: {} Hz is not a natural frequency at {} rad/s (boundary-condition residual {:.3e}); the shape is the best approximate solution",
-            a.f, a.speed, s.bc_residual
-        );
-    }
-    let extra = tirevib::json_object! {
-        "tyre": tyre.name, "speed_rad_s": a.speed, "f_hz": a.f,
-        "bc_residual": s.bc_residual, "basis": s.basis, "radius_m": p.radius,
-    }?;
+    let (s, warnings) = rolling::shape_checked(p, &settings)?;
+    let extra = with_warnings(
+        tirevib::json_object! {
+            "tyre": tyre.name, "speed_rad_s": a.speed, "f_hz": a.f,
+            "bc_residual": s.bc_residual, "basis": s.basis, "radius_m": p.radius,
+        }?,
+        &warnings,
+    )?;
     emit(
         &render_rows(&s.sample(a.points), "shape", Some(extra), a.format)?,
         a.out.as_deref(),
-    )
+    )?;
+    print_warnings(&warnings);
+    Ok(())
 }
 
 #[derive(Debug, Serialize)]
@@ -339,12 +338,15 @@ fn identify_cmd(a: &IdentifyArgs) -> crate::Result<()> {
     let text = read_file(&a.frequencies, "cannot read frequencies file")?;
     let data = identify::parse_csv(&text, &a.frequencies.display().to_string())?;
     let id = identify::identify(&data, rho_r3)?;
-    let extra = tirevib::json_object! {
-        "a0": id.a[0], "a1": id.a[1], "a2": id.a[2], "rho_r3": id.rho_r3,
-        "a0_over_rho_r3": id.a_over_rho_r3[0], "a1_over_rho_r3": id.a_over_rho_r3[1],
-        "a2_over_rho_r3": id.a_over_rho_r3[2], "rms_hz": id.rms_hz,
-        "sensitivity_over_rho_r3": id.sensitivity,
-    }?;
+    let extra = with_warnings(
+        tirevib::json_object! {
+            "a0": id.a[0], "a1": id.a[1], "a2": id.a[2], "rho_r3": id.rho_r3,
+            "a0_over_rho_r3": id.a_over_rho_r3[0], "a1_over_rho_r3": id.a_over_rho_r3[1],
+            "a2_over_rho_r3": id.a_over_rho_r3[2], "rms_hz": id.rms_hz,
+            "sensitivity_over_rho_r3": id.sensitivity,
+        }?,
+        &id.warnings,
+    )?;
     let text = match a.output.format {
         Format::Json => render_rows(&id.residuals, "residuals", Some(extra), Format::Json)?,
         f => {
@@ -363,7 +365,9 @@ fn identify_cmd(a: &IdentifyArgs) -> crate::Result<()> {
             format!("{head}\n{}", render_rows(&id.residuals, "residuals", None, f)?)
         }
     };
-    emit(&text, a.output.out.as_deref())
+    emit(&text, a.output.out.as_deref())?;
+    print_warnings(&id.warnings);
+    Ok(())
 }
 
 pub fn run(cmd: &RollingCommand) -> crate::Result<()> {

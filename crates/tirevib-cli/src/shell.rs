@@ -309,11 +309,16 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
                 "the scan of one wave number plus 10 per output row",
                 "--points, --phi-points or --fmax",
             )?;
-            let (mode, shape) = shell::mode_shape(params, &settings)?;
+            let (mode, shape, warnings) = shell::mode_shape_checked(params, &settings)?;
             if uff55 {
-                return emit(&shape_uff55(&tyre.name, params, a, &mode, &shape)?, a.out.as_deref());
+                emit(&shape_uff55(&tyre.name, params, a, &mode, &shape)?, a.out.as_deref())?;
+                print_warnings(&warnings);
+                return Ok(());
             }
-            let extra = with_theory_flag(params, tirevib::json_object! { "tyre": tyre.name, "mode": mode }?);
+            let extra = with_theory_flag(
+                params,
+                with_warnings(tirevib::json_object! { "tyre": tyre.name, "mode": mode }?, &warnings)?,
+            );
             let text = if a.field {
                 render_rows(
                     &shape.field(a.points, a.phi_points, a.time, a.speed),
@@ -324,7 +329,9 @@ pub fn run(cmd: &ShellCommand) -> crate::Result<()> {
             } else {
                 render_rows(&shape.sample(a.points), "shape", Some(extra), a.format)?
             };
-            emit(&text, a.out.as_deref())
+            emit(&text, a.out.as_deref())?;
+            print_warnings(&warnings);
+            Ok(())
         }
         ShellCommand::Campbell(a) => {
             let tyre = a.tyre.load(DEFAULT_PRESET)?;
