@@ -144,7 +144,7 @@ fn block_html(b: &Block) -> String {
 }
 
 /// Render the whole page.
-pub fn page(parts: &[TyrePart], footer: &str) -> String {
+pub fn page(parts: &[TyrePart], health: &[String], footer: &str) -> String {
     let mut o = String::new();
     o.push_str("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">");
     o.push_str("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">");
@@ -161,6 +161,7 @@ pub fn page(parts: &[TyrePart], footer: &str) -> String {
         }
     }
     o.push_str("</nav>\n<main>\n");
+    o.push_str(&health_html(health));
     for p in parts {
         o.push_str(&format!(
             "<section class=\"tyre\" id=\"{}\"><h2>{}</h2><p class=\"data\">source: {}</p>",
@@ -187,6 +188,26 @@ pub fn page(parts: &[TyrePart], footer: &str) -> String {
         o.push_str("</section>\n");
     }
     o.push_str(&format!("</main><footer>{}</footer></body></html>\n", escape(footer)));
+    o
+}
+
+/// The "Numerical health" list: every warning of the report's results, or a line saying
+/// there are none (README "Numerical health").
+fn health_html(health: &[String]) -> String {
+    let mut o = String::from("<section class=\"health\" id=\"numerical-health\"><h2>Numerical health</h2>");
+    if health.is_empty() {
+        o.push_str("<p>No warnings: every result passed its numerical checks (root refinement, residuals, conditioning, cancellation).</p>");
+    } else {
+        o.push_str(&format!(
+            "<p>{} result(s) may have fewer than 6 significant digits or were not determined:</p><ul>",
+            health.len()
+        ));
+        for h in health {
+            o.push_str(&format!("<li>{}</li>", escape(h)));
+        }
+        o.push_str("</ul>");
+    }
+    o.push_str("</section>\n");
     o
 }
 
@@ -238,7 +259,7 @@ mod tests {
                 })],
             }],
         };
-        let html = page(&[part], "f");
+        let html = page(&[part], &[], "f");
         assert!(html.contains("T &lt;1&gt;") && html.contains("<td>1.5</td>") && html.contains("class=\"l\">a<"));
         assert_eq!(references(&html), vec!["t/a.svg", "t/inputs.csv", "t/a.json"]);
     }

@@ -21,6 +21,7 @@ use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 use thiserror::Error;
+use tirevib::diagnostics::Warning;
 use tirevib::output::{render_rows, uff, write_atomic, Format};
 use tirevib::progress::Progress;
 use tirevib::tyre::Tyre;
@@ -131,6 +132,7 @@ pub struct Ctx {
     root: PathBuf,
     dir: String,
     files: Vec<String>,
+    warnings: Vec<Warning>,
 }
 
 impl Ctx {
@@ -140,7 +142,23 @@ impl Ctx {
             root: root.to_path_buf(),
             dir: dir.to_string(),
             files: Vec::new(),
+            warnings: Vec::new(),
         }
+    }
+
+    /// Record the numerical-health warnings of a result shown in the section (README
+    /// "Numerical health"); the report lists them all, each once, at the top of the page.
+    pub fn warn(&mut self, warnings: &[Warning]) {
+        for w in warnings {
+            if !self.warnings.contains(w) {
+                self.warnings.push(w.clone());
+            }
+        }
+    }
+
+    /// The warnings recorded so far.
+    pub fn warnings(&self) -> &[Warning] {
+        &self.warnings
     }
 
     /// The tyre's directory name (used as a prefix for anchors).
@@ -250,8 +268,20 @@ impl Ctx {
     }
 }
 
-/// A finished job: tyre index, its section (if the tyre has that model), files written.
-type JobOutput = (usize, Option<Built>, Vec<String>);
+/// A finished job: tyre index, its section (if the tyre has that model), files written, and
+/// the warnings of its results.
+type JobOutput = (usize, Option<Built>, Vec<String>, Vec<Warning>);
+
+/// A numerical-health warning of one report section: the tyre, the model and the warning.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SectionWarning {
+    /// The tyre's name.
+    pub tyre: String,
+    /// The model section (`ring`, `shell`, `belt`, `rolling`).
+    pub model: &'static str,
+    /// The warning.
+    pub warning: Warning,
+}
 
 /// One FRF curve for [`Ctx::frf`].
 #[derive(Debug, Clone, PartialEq)]
@@ -286,6 +316,9 @@ pub struct Summary {
     pub tyres: usize,
     pub sections: usize,
     pub elapsed: Duration,
+    /// The numerical-health warnings of every section (listed on the page, "Numerical
+    /// health"; the command line prints each as a `warning:` line).
+    pub warnings: Vec<SectionWarning>,
 }
 
 /// A directory name from a preset name or file stem: `[a-z0-9-_]`, never empty.
@@ -405,15 +438,21 @@ fn build(tyres: &[(Tyre, String)], out: &Path, progress: Option<&dyn Progress>) 
             if let Some(p) = progress {
                 p.advance(1);
             }
-            Ok((t, b, ctx.files))
+            Ok((t, b, ctx.files, ctx.warnings))
         })
         .collect();
     let mut parts: Vec<html::TyrePart> = Vec::new();
     let mut files: Vec<String> = Vec::new();
     let mut per_tyre: Vec<(Vec<html::Section>, Vec<InputRow>)> = (0..tyres.len()).map(|_| Default::default()).collect();
-    for r in built {
-        let (t, b, f) = r?;
+    let mut warnings: Vec<SectionWarning> = Vec::new();
+    for (r, &(_, kind)) in built.into_iter().zip(&jobs) {
+        let (t, b, f, w) = r?;
         files.extend(f);
+        warnings.extend(w.into_iter().map(|warning| SectionWarning {
+            tyre: tyres[t].0.name.clone(),
+            model: kind.model,
+            warning,
+        }));
         if let Some(b) = b {
             per_tyre[t].0.push(b.section);
             per_tyre[t].1.extend(b.inputs);
@@ -451,7 +490,11 @@ fn build(tyres: &[(Tyre, String)], out: &Path, progress: Option<&dyn Progress>) 
         env!("CARGO_PKG_VERSION"),
         elapsed.as_secs_f64()
     );
-    let page = html::page(&parts, &footer);
+    let health: Vec<String> = warnings
+        .iter()
+        .map(|w| format!("{} / {}: {}", w.tyre, w.model, w.warning.message))
+        .collect();
+    let page = html::page(&parts, &health, &footer);
     let index = out.join("index.html");
     write_atomic(&index, page.as_bytes())?;
     files.push("index.html".into());
@@ -461,6 +504,7 @@ fn build(tyres: &[(Tyre, String)], out: &Path, progress: Option<&dyn Progress>) 
         tyres: tyres.len(),
         sections: n_sections,
         elapsed: start.elapsed(),
+        warnings,
     })
 }
 

@@ -187,7 +187,8 @@ pub fn build(tyre: &Tyre, ctx: &mut Ctx) -> crate::Result<Option<Built>> {
          (both forms listed), Eq (93)'s stated values need the p_i terms dropped (both variants listed)."
             .into(),
     )];
-    let rows = closed_form::report(b, s, &ReportOptions::default())?;
+    let (rows, warnings) = closed_form::report_checked(b, s, &ReportOptions::default())?;
+    ctx.warn(&warnings);
     let data = ctx.data(
         "belt_closed_forms",
         "quantities",
@@ -340,7 +341,8 @@ fn wavenumber_map(model: &BeltModel, b: &BeltParams, ctx: &mut Ctx) -> crate::Re
     let df = 2.0;
     let f = sweep::frequency_grid(FMAX, df);
     let ns: Vec<i64> = (0..=i64::from(NMAX)).collect();
-    let m = sweep::map(model, &RADIAL_CENTRE, &ns, &f, None)?;
+    let (m, warnings) = sweep::map_checked(model, &RADIAL_CENTRE, &ns, &f, None)?;
+    ctx.warn(&warnings);
     // Rows = n, columns = f: log10 |Y|.
     let values: Vec<f64> = m.iter().flat_map(|row| row.iter().map(|y| y.norm().log10())).collect();
     let t_i = tension(b);
@@ -406,7 +408,8 @@ fn theta_mobilities(tyre: &Tyre, model: &BeltModel, ctx: &mut Ctx) -> crate::Res
     let f = sweep::frequency_grid(FMAX, 1.0);
     let angles = [0.0, 45.0, 90.0, 180.0];
     let th: Vec<f64> = angles.iter().map(|&a| sweep::deg(a)).collect();
-    let y = sweep::theta_mobility(model, &RADIAL_CENTRE, NMAX, &th, &f, None)?;
+    let (y, warnings) = sweep::theta_mobility_checked(model, &RADIAL_CENTRE, NMAX, &th, &f, None)?;
+    ctx.warn(&warnings);
     let curves: Vec<FrfCurve> = angles
         .iter()
         .zip(&y.mobility)

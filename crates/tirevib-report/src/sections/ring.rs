@@ -188,7 +188,8 @@ fn rest_table(p: &RingParams, ctx: &mut Ctx) -> crate::Result<Block> {
 }
 
 fn critical_table(p: &RingParams, ctx: &mut Ctx) -> crate::Result<Block> {
-    let rows = ring::critical_speeds(p, &RingSettings::default().n(2..=8)?);
+    let (rows, warnings) = ring::critical_speeds_checked(p, &RingSettings::default().n(2..=8)?);
+    ctx.warn(&warnings);
     let data = ctx.data("ring_critical_speeds", "critical_speeds", &rows, None)?;
     Ok(table(
         "Critical speeds: standing wave in space (backward wave at zero fixed-frame frequency) and p̄ = 0",
@@ -232,6 +233,7 @@ fn speed_table(
         .speeds_rad_s(&[speed])?
         .model(RingModel::Inextensible);
     let res = ring::modes(p, &settings)?;
+    ctx.warn(&res.warnings);
     let data = ctx.data(
         "ring_modes_at_speed",
         "modes",
@@ -256,7 +258,9 @@ fn speed_table(
 
 fn campbell(p: &RingParams, speeds: &[f64], ctx: &mut Ctx) -> crate::Result<Vec<Block>> {
     let settings = RingSettings::default().n(CAMPBELL_N)?.speeds_rad_s(speeds)?;
-    let pts = ring::campbell(p, &settings)?.points;
+    let c = ring::campbell(p, &settings)?;
+    ctx.warn(&c.warnings);
+    let pts = c.points;
     // (n, forward, backward) curves in the rotating and the fixed frame; the points come two per
     // stable (n, speed), in the settings' order, and an unstable speed has none (a gap).
     let mut rot: Vec<Series> = Vec::new();
@@ -343,6 +347,7 @@ fn campbell(p: &RingParams, speeds: &[f64], ctx: &mut Ctx) -> crate::Result<Vec<
 
 fn models_figure(p: &RingParams, ctx: &mut Ctx) -> crate::Result<Block> {
     let res = ring::modes(p, &RingSettings::default().n(1..=12)?.speeds_rad_s(&[0.0])?)?;
+    ctx.warn(&res.warnings);
     let pick = |model: &str| -> Vec<(f64, f64)> {
         let mut v: Vec<(f64, f64)> = res
             .modes

@@ -145,10 +145,9 @@ fn natural_table(p: &RollingParams, special: Option<f64>, ctx: &mut Ctx) -> crat
     }
     let mut rows = Vec::new();
     for &s in &speeds {
-        for (i, w) in frequency::natural_frequencies(p, s, TAU * F_MAX_HZ)?
-            .into_iter()
-            .enumerate()
-        {
+        let (roots, warnings) = frequency::natural_frequencies_checked(p, s, TAU * F_MAX_HZ)?;
+        ctx.warn(&warnings);
+        for (i, w) in roots.into_iter().enumerate() {
             rows.push(NaturalRow {
                 speed_rad_s: s,
                 speed_kmh: p.speed_kmh(s),
@@ -294,6 +293,7 @@ fn campbell_figure(p: &RollingParams, ctx: &mut Ctx) -> crate::Result<Block> {
     let speeds: Vec<f64> = (0..=80).map(|k| SPEED_MAX * k as f64 / 80.0).collect();
     let settings = RollingSettings::default().speeds_rad_s(&speeds)?.fmax_hz(F_MAX_HZ)?;
     let c = tirevib::rolling::campbell(p, &settings)?;
+    ctx.warn(&c.warnings);
     let mut names: Vec<(String, bool)> = Vec::new();
     for q in &c.points {
         if !names.iter().any(|(n, _)| n == &q.branch) {

@@ -94,7 +94,8 @@ pub fn build(tyre: &Tyre, ctx: &mut Ctx) -> crate::Result<Option<Built>> {
         return Ok(None);
     };
     let ns: Vec<u32> = NS.collect();
-    let modes = shell::spectrum(p, &ns, 0.0, F_MAX_HZ)?;
+    let (modes, warnings) = shell::spectrum_checked(p, &ns, 0.0, F_MAX_HZ)?;
+    ctx.warn(&warnings);
     let data = ctx.data(
         "shell_modes",
         "modes",
@@ -156,7 +157,8 @@ fn campbell_figure(p: &ShellParams, ctx: &mut Ctx) -> crate::Result<Block> {
         .n(ns.iter().copied())?
         .speeds_rad_s(&speeds)?
         .fmax_hz(F_MAX_HZ)?;
-    let pts = shell::campbell(p, &settings)?;
+    let (pts, warnings) = shell::campbell_checked(p, &settings)?;
+    ctx.warn(&warnings);
     let om = speeds.last().copied().unwrap_or(1.0);
     // One panel per axial family (the branch's m at rest), so that each shows at most five
     // colours (n = 1…5), each with its forward (solid) and backward (dashed) branch.
