@@ -9,9 +9,10 @@ use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::path::PathBuf;
-use tirevib::belt::closed_form::{report, ReportOptions, ThicknessTable};
+use tirevib::belt::closed_form::{report_checked, ReportOptions, ThicknessTable};
 use tirevib::belt::sweep::{self, deg, impulse_response, truncation_change, Probe};
 use tirevib::belt::{self, BeltError, BeltModel, BeltSettings, BeltTyre, Component};
+use tirevib::diagnostics::Warning;
 use tirevib::input::InputError;
 use tirevib::C64;
 
@@ -23,8 +24,9 @@ const CONVENTION: &str = "mobility = i*omega*g(n, l, omega), g the transform of 
 /// Ctrl-C answers within a fraction of a second.
 const SOLVES_PER_CHUNK: usize = 16384;
 
-/// The full and the N/2-truncated mobilities at every angle, at one frequency.
-type Column2 = (Vec<C64>, Vec<C64>);
+/// The full and the N/2-truncated mobilities at every angle, and the pivot ratio of every
+/// order's solve, at one frequency.
+type Column2 = (Vec<C64>, Vec<C64>, Vec<f64>);
 
 /// The belt + sidewall model of a tyre (its `[belt]` and `[sidewall]` sections).
 #[pyclass(module = "tirevib", frozen)]
@@ -94,25 +96,38 @@ impl Belt {
     }
 
     /// `sweep::map` over blocks of frequencies with the GIL released; `rows[i][k]` for ns[i],
-    /// f_hz[k].
-    fn map_chunked(py: Python<'_>, s: &Setup, ns: &[i64]) -> PyResult<Vec<Vec<C64>>> {
+    /// f_hz[k], and the warnings of the whole grid (`sweep::pivot_warnings`, as the CLI's).
+    fn map_chunked(py: Python<'_>, s: &Setup, ns: &[i64]) -> PyResult<(Vec<Vec<C64>>, Vec<Warning>)> {
         let chunk = (SOLVES_PER_CHUNK / ns.len().max(1)).max(16);
         let cols = chunked(
             py,
             &s.f_hz,
             chunk,
-            |f| -> Result<Vec<Vec<C64>>, BeltError> {
-                let m = sweep::map(&s.model, &s.probe, ns, f, None)?;
+            |f| -> Result<Vec<Vec<(C64, f64)>>, BeltError> {
+                let (m, pivots) = sweep::map_with_pivots(&s.model, &s.probe, ns, f, None)?;
                 // Transpose to one column (all n) per frequency, so chunks concatenate.
-                Ok((0..f.len()).map(|k| m.iter().map(|row| row[k]).collect()).collect())
+                Ok((0..f.len())
+                    .map(|k| m.iter().zip(&pivots).map(|(row, r)| (row[k], r[k])).collect())
+                    .collect())
             },
             py_err,
         )?;
-        Ok((0..ns.len()).map(|i| cols.iter().map(|c| c[i]).collect()).collect())
+        let pivots: Vec<Vec<f64>> = (0..ns.len()).map(|i| cols.iter().map(|c| c[i].1).collect()).collect();
+        let warnings = sweep::pivot_warnings(&s.model, ns, &s.f_hz, &pivots);
+        Ok((
+            (0..ns.len()).map(|i| cols.iter().map(|c| c[i].0).collect()).collect(),
+            warnings,
+        ))
     }
 
-    /// `sweep::theta_mobility` over blocks of frequencies with the GIL released.
-    fn theta_chunked(py: Python<'_>, s: &Setup, nmax: u32, theta_rad: &[f64]) -> PyResult<sweep::ThetaMobility> {
+    /// `sweep::theta_mobility` over blocks of frequencies with the GIL released, and the
+    /// warnings of its solves over the whole grid (`sweep::pivot_warnings`, as the CLI's).
+    fn theta_chunked(
+        py: Python<'_>,
+        s: &Setup,
+        nmax: u32,
+        theta_rad: &[f64],
+    ) -> PyResult<(sweep::ThetaMobility, Vec<Warning>)> {
         let solves = nmax as usize * 2 + 1;
         let chunk = (SOLVES_PER_CHUNK / solves).max(16);
         let cols = chunked(
@@ -120,12 +135,13 @@ impl Belt {
             &s.f_hz,
             chunk,
             |f| -> Result<Vec<Column2>, BeltError> {
-                let r = sweep::theta_mobility(&s.model, &s.probe, nmax, theta_rad, f, None)?;
+                let (r, pivots) = sweep::theta_mobility_with_pivots(&s.model, &s.probe, nmax, theta_rad, f, None)?;
                 Ok((0..f.len())
                     .map(|k| {
                         (
                             r.mobility.iter().map(|row| row[k]).collect(),
                             r.mobility_half.iter().map(|row| row[k]).collect(),
+                            pivots.iter().map(|row| row[k]).collect(),
                         )
                     })
                     .collect())
@@ -137,10 +153,16 @@ impl Belt {
                 .map(|j| cols.iter().map(|c| if half { c.1[j] } else { c.0[j] }).collect())
                 .collect()
         };
-        Ok(sweep::ThetaMobility {
-            mobility: rows(false),
-            mobility_half: rows(true),
-        })
+        let ns = sweep::synthesis_orders(&s.model, nmax);
+        let pivots: Vec<Vec<f64>> = (0..ns.len()).map(|i| cols.iter().map(|c| c.2[i]).collect()).collect();
+        let warnings = sweep::pivot_warnings(&s.model, &ns, &s.f_hz, &pivots);
+        Ok((
+            sweep::ThetaMobility {
+                mobility: rows(false),
+                mobility_half: rows(true),
+            },
+            warnings,
+        ))
     }
 
     fn angles(theta_deg: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
@@ -230,9 +252,10 @@ impl Belt {
         } else {
             (-n..=n).collect()
         };
-        let m = Belt::map_chunked(py, &s, &ns)?;
+        let (m, warnings) = Belt::map_chunked(py, &s, &ns)?;
         let d = self.meta(py, &s)?;
         d.set_item("mobility", complex_grid(py, &m, s.f_hz.len())?)?;
+        d.set_item("warnings", py_object(py, "warnings", &warnings)?)?;
         d.set_item("f_hz", PyArray1::from_slice(py, &s.f_hz))?;
         d.set_item("n", PyArray1::from_vec(py, ns))?;
         result(py, d)
@@ -276,7 +299,7 @@ impl Belt {
             None => vec![0.0, 45.0, 90.0, 180.0],
         };
         let rad: Vec<f64> = th.iter().map(|&t| deg(t)).collect();
-        let r = Belt::theta_chunked(py, &s, nmax, &rad)?;
+        let (r, warnings) = Belt::theta_chunked(py, &s, nmax, &rad)?;
         let change: Vec<f64> = r
             .mobility
             .iter()
@@ -310,6 +333,7 @@ impl Belt {
         }
         .map_err(py_err)?;
         d.set_item("truncation", crate::py_value(py, &truncation)?)?;
+        d.set_item("warnings", py_object(py, "warnings", &warnings)?)?;
         result(py, d)
     }
 
@@ -348,7 +372,7 @@ impl Belt {
             None => vec![0.0, 45.0, 90.0, 180.0],
         };
         let rad: Vec<f64> = th.iter().map(|&t| deg(t)).collect();
-        let r = Belt::theta_chunked(py, &s, nmax, &rad)?;
+        let (r, _) = Belt::theta_chunked(py, &s, nmax, &rad)?;
         let date = tirevib::output::uff::uff_date_now();
         let frfs: Vec<tirevib::output::uff::Frf58> = th
             .iter()
@@ -409,9 +433,10 @@ impl Belt {
             None => vec![0],
         };
         BeltSettings::default().n(&ns).map_err(py_err)?;
-        let m = Belt::map_chunked(py, &s, &ns)?;
+        let (m, _) = Belt::map_chunked(py, &s, &ns)?;
         // A failure inside the refinement is NaN, refused by the finiteness check.
-        let rows = py.detach(|| belt::peaks_of_map(&s.model, &s.probe, &ns, &s.f_hz, &m));
+        let (rows, warnings) =
+            py.detach(|| belt::peaks_of_map_checked(&s.model, &s.probe, &ns, &s.f_hz, &m, Default::default()));
         let meta = tirevib::json_object! {
             "tyre": self.tyre.tyre.name,
             "force": s.probe.force,
@@ -422,6 +447,7 @@ impl Belt {
             "sidewall_form": s.model.sidewall.form,
             "convention": CONVENTION,
             "f_hz_grid_step": df_hz,
+            "warnings": warnings,
         }
         .map_err(py_err)?;
         table(py, "peaks", &rows, Some(meta))
@@ -463,7 +489,7 @@ impl Belt {
             None => vec![0.0],
         };
         let rad: Vec<f64> = th.iter().map(|&t| deg(t)).collect();
-        let r = Belt::theta_chunked(py, &s, nmax, &rad)?;
+        let (r, warnings) = Belt::theta_chunked(py, &s, nmax, &rad)?;
         let (t_s, vel) = py.detach(|| {
             let mut t_s = Vec::new();
             let mut vel = Vec::new();
@@ -480,6 +506,7 @@ impl Belt {
         d.set_item("velocity", real_grid(py, &vel, t_s.len())?)?;
         d.set_item("nmax", nmax)?;
         d.set_item("units", "m/s per N s (velocity response to a unit impulse)")?;
+        d.set_item("warnings", py_object(py, "warnings", &warnings)?)?;
         result(py, d)
     }
 
@@ -568,7 +595,7 @@ impl Belt {
             bending_orders,
             thickness,
         };
-        let rows = report(belt, sidewall, &opts).map_err(py_err)?;
+        let (rows, warnings) = report_checked(belt, sidewall, &opts).map_err(py_err)?;
         let inputs = tirevib::json_object! {
             "tyre": t.name,
             "origin": t.origin,
@@ -583,7 +610,7 @@ impl Belt {
             "thickness_table": opts.thickness.origin,
         }
         .map_err(py_err)?;
-        let meta = tirevib::json_object! { "inputs": inputs }.map_err(py_err)?;
+        let meta = tirevib::json_object! { "inputs": inputs, "warnings": warnings }.map_err(py_err)?;
         table_nodefault(py, "quantities", &rows, Some(meta))
     }
 

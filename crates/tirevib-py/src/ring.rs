@@ -81,8 +81,8 @@ impl Ring {
         if let Some(n) = n {
             settings = settings.n(ints(n, "n")?).map_err(py_err)?;
         }
-        let rows = ring::critical_speeds(&p, &settings);
-        let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name }.map_err(py_err)?;
+        let (rows, warnings) = ring::critical_speeds_checked(&p, &settings);
+        let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name, "warnings": warnings }.map_err(py_err)?;
         table(py, "critical_speeds", &rows, Some(with_spin_flag(&p, meta)))
     }
 

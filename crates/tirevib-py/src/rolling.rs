@@ -9,6 +9,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use std::f64::consts::PI;
 use std::path::PathBuf;
+use tirevib::diagnostics::Warning;
 use tirevib::input::InputError;
 use tirevib::rolling::{
     self, identify, quartic, special, RollingError, RollingParams, RollingSettings, ShapeSettings, Which,
@@ -63,17 +64,23 @@ impl Rolling {
         .map_err(py_err)?
         .which(which);
         // One speed per chunk, so Ctrl-C is seen between speeds.
-        let rows = chunked(
+        let per_speed = chunked(
             py,
             settings.get_speeds_rad_s(),
             1,
-            |s| -> Result<Vec<rolling::RollingMode>, RollingError> {
-                rolling::modes(&p, &settings.clone().speeds_rad_s(s)?)
+            |s| -> Result<Vec<(Vec<rolling::RollingMode>, Vec<Warning>)>, RollingError> {
+                Ok(vec![rolling::modes_checked(&p, &settings.clone().speeds_rad_s(s)?)?])
             },
             py_err,
         )?;
+        let (mut rows, mut warnings) = (Vec::new(), Vec::new());
+        for (r, w) in per_speed {
+            rows.extend(r);
+            warnings.extend(w);
+        }
         let meta = tirevib::json_object! {
-            "tyre": self.tyre.tyre.name, "fmax_hz": fmax_hz, "frame": "space-fixed (Eulerian alpha)"
+            "tyre": self.tyre.tyre.name, "fmax_hz": fmax_hz, "frame": "space-fixed (Eulerian alpha)",
+            "warnings": warnings,
         }
         .map_err(py_err)?;
         table(py, "modes", &rows, Some(meta))
@@ -178,8 +185,10 @@ impl Rolling {
             )));
         }
         let c = background(py, move || rolling::campbell(&p, &settings))?.map_err(py_err)?;
-        let meta = tirevib::json_object! { "tyre": self.tyre.tyre.name, "fmax_hz": fmax_hz, "veering": c.veering }
-            .map_err(py_err)?;
+        let meta = tirevib::json_object! {
+            "tyre": self.tyre.tyre.name, "fmax_hz": fmax_hz, "veering": c.veering, "warnings": c.warnings
+        }
+        .map_err(py_err)?;
         table(py, "campbell", &c.points, Some(meta))
     }
 
@@ -194,19 +203,14 @@ impl Rolling {
         let settings = ShapeSettings::new(float(speed_rad_s, "speed_rad_s")?, f_hz)
             .and_then(|s| s.points(points))
             .map_err(py_err)?;
-        let s = py.detach(|| rolling::shape(&p, &settings)).map_err(py_err)?;
-        if s.bc_residual > 1e-6 {
-            crate::shell::warn(
-                py,
-                &format!(
-                    "{} Hz is not a natural frequency at {} rad/s (boundary-condition residual {:.3e}); the shape is the best approximate solution",
-                    f_hz, speed_rad_s, s.bc_residual
-                ),
-            )?;
+        let (s, warnings) = py.detach(|| rolling::shape_checked(&p, &settings)).map_err(py_err)?;
+        for w in &warnings {
+            crate::shell::warn(py, &w.message)?;
         }
         let meta = tirevib::json_object! {
             "tyre": self.tyre.tyre.name, "speed_rad_s": speed_rad_s, "f_hz": f_hz,
             "bc_residual": s.bc_residual, "basis": s.basis, "radius_m": p.radius,
+            "warnings": warnings,
         }
         .map_err(py_err)?;
         table_nodefault(py, "shape", &s.sample(points), Some(meta))
@@ -237,7 +241,7 @@ impl Rolling {
             "a0": id.a[0], "a1": id.a[1], "a2": id.a[2], "rho_r3": id.rho_r3,
             "a0_over_rho_r3": id.a_over_rho_r3[0], "a1_over_rho_r3": id.a_over_rho_r3[1],
             "a2_over_rho_r3": id.a_over_rho_r3[2], "rms_hz": id.rms_hz,
-            "sensitivity_over_rho_r3": id.sensitivity,
+            "sensitivity_over_rho_r3": id.sensitivity, "warnings": id.warnings,
         }
         .map_err(py_err)?;
         let d = py_value(py, &extra)?.cast_into::<PyDict>()?;

@@ -13,7 +13,13 @@ use tirevib::shell::{
 };
 
 /// The spectrum at one speed and its verification (with `verify=True`).
-type SpeedModes = (Vec<ShellMode>, Option<shell::Verification>);
+/// The modes of one speed, their verification (with `verify`) and their numerical-health
+/// warnings.
+type SpeedModes = (
+    Vec<ShellMode>,
+    Option<shell::Verification>,
+    Vec<tirevib::diagnostics::Warning>,
+);
 
 /// The free-edge shell model of a tyre (its `[shell]` section).
 #[pyclass(module = "tirevib", frozen)]
@@ -134,16 +140,19 @@ impl Shell {
                 let one = settings.clone().speeds_rad_s(s)?;
                 Ok(vec![if verify {
                     let r = shell::verified_modes(&p, &one)?;
-                    (r.modes, r.checks.into_iter().next().map(|c| c.verification))
+                    (r.modes, r.checks.into_iter().next().map(|c| c.verification), r.warnings)
                 } else {
-                    (shell::modes(&p, &one)?, None)
+                    let (m, w) = shell::modes_checked(&p, &one)?;
+                    (m, None, w)
                 }])
             },
             py_err,
         )?;
         let mut modes = Vec::new();
         let mut checks = Vec::new();
-        for (&s, (m, v)) in speeds.iter().zip(per_speed) {
+        let mut warnings = Vec::new();
+        for (&s, (m, v, w)) in speeds.iter().zip(per_speed) {
+            warnings.extend(w);
             if let Some(v) = v {
                 for r in &v.recovered {
                     warn(py, &format!(
@@ -165,6 +174,7 @@ impl Shell {
             "tyre": self.tyre.tyre.name,
             "edge_conditions": p.edge_conditions,
             "fmax_hz": fmax_hz,
+            "warnings": warnings,
         }
         .map_err(py_err)?;
         meta = Shell::theory_flag(&p, meta);
@@ -214,20 +224,21 @@ impl Shell {
             .map_err(py_err)?;
         let direction = direction.map(|d| choice::<Direction>("direction", d)).transpose()?;
         let settings = settings.direction(direction).in_plane(in_plane);
-        let (mode, rows) = py
+        let (mode, rows, warnings) = py
             .detach(|| -> Result<_, ShellError> {
-                let (mode, shape) = shell::mode_shape(&p, &settings)?;
+                let (mode, shape, warnings) = shell::mode_shape_checked(&p, &settings)?;
                 let rows = if field {
                     Samples::Field(shape.field(points, phi_points, time_s, speed_rad_s))
                 } else {
                     Samples::Axial(shape.sample(points))
                 };
-                Ok((mode, rows))
+                Ok((mode, rows, warnings))
             })
             .map_err(py_err)?;
         let meta = Shell::theory_flag(
             &p,
-            tirevib::json_object! { "tyre": self.tyre.tyre.name, "mode": mode }.map_err(py_err)?,
+            tirevib::json_object! { "tyre": self.tyre.tyre.name, "mode": mode, "warnings": warnings }
+                .map_err(py_err)?,
         );
         match rows {
             Samples::Axial(s) => table_nodefault(py, "shape", &s, Some(meta)),
@@ -267,10 +278,10 @@ impl Shell {
             .fmax_hz(float(fmax_hz, "fmax_hz")?)
             .map_err(py_err)?;
         Shell::note_non_self_adjoint(py, &p)?;
-        let pts = background(py, move || shell::campbell(&p, &settings))?.map_err(py_err)?;
+        let (pts, warnings) = background(py, move || shell::campbell_checked(&p, &settings))?.map_err(py_err)?;
         let meta = Shell::theory_flag(
             &p,
-            tirevib::json_object! { "tyre": self.tyre.tyre.name, "edge_conditions": p.edge_conditions }
+            tirevib::json_object! { "tyre": self.tyre.tyre.name, "edge_conditions": p.edge_conditions, "warnings": warnings }
                 .map_err(py_err)?,
         );
         table(py, "branches", &pts, Some(meta))
