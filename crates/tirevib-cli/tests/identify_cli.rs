@@ -97,6 +97,7 @@ fn ring_fit_recovers_e_and_k_and_writes_a_usable_tyre() {
         s(&fitted),
     ]);
     let e = param(&v, "ring.youngs_modulus");
+    assert_eq!(v["warnings"], serde_json::json!([]), "{v}");
     assert_eq!(e["start"].as_f64().unwrap(), 6.455e9);
     assert!((e["fitted"].as_f64().unwrap() / 7.42325e9 - 1.0).abs() < 1e-6, "{v}");
     let k = param(&v, "ring.foundation_stiffness");
@@ -201,6 +202,7 @@ fn shell_fit_recovers_youngs_modulus_from_labelled_modes() {
         "--out",
         s(&fitted),
     ]);
+    assert_eq!(v["warnings"], serde_json::json!([]), "{v}");
     assert!(
         (param(&v, "shell.youngs_modulus")["fitted"].as_f64().unwrap() / 0.504e9 - 1.0).abs() < 1e-5,
         "{v}"
@@ -233,6 +235,7 @@ fn rolling_fit_starts_from_remark_1_and_writes_a0_a1_a2() {
     .unwrap();
     let fitted = dir.path().join("fitted.toml");
     let v = run_json(&["identify", "rolling", "--measured", s(&measured), "--out", s(&fitted)]);
+    assert_eq!(v["warnings"], serde_json::json!([]), "{v}");
     assert!(
         (param(&v, "rolling.a0")["fitted"].as_f64().unwrap() + 8045.37).abs() < 1e-2,
         "{v}"
@@ -346,6 +349,7 @@ fn belt_fit_from_a_measured_csv_writes_a_usable_tyre() {
         s(&fitted),
     ]);
     let a22 = param(&v, "belt.a22");
+    assert_eq!(v["warnings"], serde_json::json!([]), "{v}");
     assert_eq!(a22["start"].as_f64().unwrap(), 20e6);
     assert!((a22["fitted"].as_f64().unwrap() / 23e6 - 1.0).abs() < 1e-5, "{v}");
     assert!(
@@ -399,4 +403,64 @@ fn belt_fit_from_a_measured_csv_writes_a_usable_tyre() {
     std::fs::write(&bad, csv).unwrap();
     let (_, e) = failure(&["identify", "belt", "--measured", s(&bad), "--stages", "paper"]);
     assert!(e.contains("radians"), "{e}");
+}
+
+/// Frequencies of a ring with half the foundation and no pressure, fitted by the pressure
+/// alone from ring-wrangler: the optimum lies below 0 Pa, the fit stops at the bound and says
+/// so in `warnings` and on stderr.
+#[test]
+fn a_fit_at_its_bound_is_flagged() {
+    let dir = tempfile::tempdir().unwrap();
+    let truth = dir.path().join("soft.toml");
+    std::fs::write(
+        &truth,
+        perturbed(
+            "ring-wrangler",
+            &[("ring.pressure", 0.0), ("ring.foundation_stiffness", 0.952e7)],
+        ),
+    )
+    .unwrap();
+    let modes = run_json(&[
+        "ring",
+        "modes",
+        "--tire",
+        s(&truth),
+        "--speeds",
+        "0",
+        "--n",
+        "2..6",
+        "--model",
+        "inextensible",
+    ]);
+    let mut csv = String::from("n,f_hz\n");
+    for m in modes["modes"].as_array().unwrap().iter().step_by(2) {
+        csv += &format!("{},{}\n", m["n"], m["f_rotating_hz"]);
+    }
+    let measured = dir.path().join("soft.csv");
+    std::fs::write(&measured, csv).unwrap();
+    let args = [
+        "identify",
+        "ring",
+        "--measured",
+        s(&measured),
+        "--preset",
+        "ring-wrangler",
+        "--fit",
+        "ring.pressure",
+    ];
+    let v = run_json(&args);
+    assert_eq!(param(&v, "ring.pressure")["at_bound"], true, "{v}");
+    let w = v["warnings"].as_array().unwrap();
+    assert_eq!(w.len(), 1, "{v}");
+    assert_eq!(w[0]["kind"], "ill-determined");
+    assert!(w[0]["message"].as_str().unwrap().contains("ring.pressure"), "{v}");
+    let out = tirevib().args(args).assert().success().get_output().clone();
+    let e = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(
+        e.lines()
+            .filter(|l| l.starts_with("warning: identify: ring.pressure"))
+            .count(),
+        1,
+        "{e}"
+    );
 }

@@ -68,6 +68,16 @@ fn default_report_is_complete_and_self_contained() {
         html.matches("<figure>").count() <= html.matches("data: <a").count(),
         "a figure without data links"
     );
+    // Numerical health: every warning of the sections is listed on the page and printed as a
+    // `warning:` line (the ring's Campbell grid passes through the n = 6 standing-wave speed,
+    // where the fixed-frame frequency is 0 and has no significant digit).
+    assert!(html.contains("<h2>Numerical health</h2>"), "no health list");
+    let lines: Vec<&str> = stderr.lines().filter(|l| l.starts_with("warning: ")).collect();
+    assert_eq!(html.matches("<li>").count(), lines.len(), "{stderr}");
+    for l in &lines {
+        let text = tirevib_report::html::escape(l.trim_start_matches("warning: "));
+        assert!(html.contains(&format!("<li>{text}</li>")), "{l} not on the page");
+    }
     // Ring tables: n, Hz.
     assert!(html.contains("Natural frequencies at rest"));
     assert!(
@@ -160,6 +170,16 @@ fn tyre_file_with_one_section_reports_only_that_model() {
     assert_eq!(html.matches("<section class=\"model\"").count(), 1);
     // NAFEMS free steel ring: n = 2 at 53.38 Hz (inextensible 53.39, extensible 53.376).
     assert!(html.contains("<td>53.3762</td>"), "extensible n = 2 of the steel ring");
+    // The Campbell grid passes exactly through the n = 2 standing-wave speed (0.8 of its top
+    // speed): there the fixed-frame frequency is 0 to round-off, and the health list says so.
+    assert_eq!(html.matches("<li>").count(), 1, "{html}");
+    assert!(html.contains("<li>NAFEMS-style free steel ring / ring: ring inextensible n = 2 backward"));
+    assert!(html.contains("Hz rotating, 0.000000 Hz fixed) lose digits by cancellation"));
+    let (html, stderr) = report(&["--preset", "shell-example"], &dir.path().join("shell"));
+    assert!(
+        html.contains("<h2>Numerical health</h2><p>No warnings") && !stderr.contains("warning"),
+        "the shell's results are all healthy: {stderr}"
+    );
 }
 
 #[test]
@@ -256,7 +276,10 @@ fn report_open_without_a_browser_prints_one_note() {
         .unwrap();
     assert!(out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
-    let lines: Vec<&str> = err.lines().filter(|l| !l.starts_with("report: ")).collect();
+    let lines: Vec<&str> = err
+        .lines()
+        .filter(|l| !l.starts_with("report: ") && !l.starts_with("warning: "))
+        .collect();
     assert_eq!(lines.len(), 1, "{err}");
     assert!(
         lines[0].starts_with("note: xdg-open found no way to open a browser") && lines[0].ends_with("yourself"),

@@ -99,3 +99,92 @@ fn a_flagged_result_is_in_the_json_and_on_stderr() {
         .iter()
         .all(|l| l.starts_with("warning: ") && l.contains("estimated relative error")));
 }
+
+/// The commands that gained their diagnostics with the shapes, peaks, closed forms and fits:
+/// the presets give an empty `warnings` array and no `warning:` line.
+#[test]
+fn the_other_commands_have_a_warnings_array_too() {
+    let dir = tempfile::tempdir().unwrap();
+    let (m, _) = json(&[
+        "rolling", "modes", "--speeds", "100", "--which", "loaded", "--fmax", "150",
+    ]);
+    let f = m["modes"][0]["f_hz"].as_f64().unwrap().to_string();
+    let freq = dir.path().join("f.csv");
+    std::fs::write(
+        &freq,
+        "n,f_hz\n0,99.13841513741201\n1,101.49766226\n2,117.69287738\n3,143.10115097\n4,173.00344113\n",
+    )
+    .unwrap();
+    let freq = freq.to_str().unwrap();
+    let commands: [&[&str]; 9] = [
+        &["belt", "peaks", "--n", "0..2", "--fmax", "300", "--df", "2"],
+        &["ring", "critical-speeds"],
+        &["ring", "critical-speeds", "--spin-tension"],
+        &["shell", "shape", "--points", "5"],
+        &[
+            "shell",
+            "shape",
+            "--points",
+            "3",
+            "--field",
+            "--phi-points",
+            "3",
+            "--speed",
+            "20",
+        ],
+        &["rolling", "shape", "--speed", "100", "--f", &f, "--points", "5"],
+        &["belt", "closed-form"],
+        &["rolling", "identify", "--frequencies", freq],
+        &["identify", "rolling", "--measured", freq],
+    ];
+    for args in commands {
+        let (v, e) = json(args);
+        let w = v
+            .get("warnings")
+            .unwrap_or_else(|| panic!("{args:?}: no warnings field"));
+        assert_eq!(w.as_array().map(Vec::len), Some(0), "{args:?}: {w}");
+        assert!(!e.contains("warning: "), "{args:?}: {e}");
+    }
+}
+
+/// A nearly flat sidewall (φ_s = 0.001°) makes Eq 47's denominator cancel; a frequency that is
+/// not natural gives a rolling shape with a large boundary residual: both in the JSON and on
+/// stderr, the rows unchanged.
+#[test]
+fn closed_form_and_shape_warnings_reach_json_and_stderr() {
+    let (v, e) = json(&["belt", "closed-form", "--phi-s", "0.001"]);
+    let w = v["warnings"].as_array().unwrap();
+    assert_eq!(w.len(), 2, "{w:?}");
+    assert!(w.iter().all(|x| x["kind"] == "cancellation"), "{w:?}");
+    assert_eq!(
+        e.lines().filter(|l| l.starts_with("warning: belt closed form")).count(),
+        2,
+        "{e}"
+    );
+    let (plain, _) = json(&["belt", "closed-form"]);
+    assert_eq!(
+        v["quantities"].as_array().unwrap().len(),
+        plain["quantities"].as_array().unwrap().len()
+    );
+    let (v, e) = json(&["rolling", "shape", "--speed", "100", "--f", "50", "--points", "5"]);
+    let w = v["warnings"].as_array().unwrap();
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert_eq!(
+        (w[0]["kind"].as_str(), w[0]["f_hz"].as_f64()),
+        (Some("residual"), Some(50.0))
+    );
+    assert_eq!(w[0]["value"], v["bc_residual"]);
+    assert_eq!(
+        e.lines()
+            .filter(|l| l.starts_with("warning: 50 Hz is not a natural frequency"))
+            .count(),
+        1,
+        "{e}"
+    );
+    // CSV: the rows only, the warning on stderr.
+    let (o, e) = run(&[
+        "rolling", "shape", "--speed", "100", "--f", "50", "--points", "5", "--format", "csv",
+    ]);
+    assert_eq!(o.lines().count(), 6, "{o}");
+    assert!(e.starts_with("warning: "), "{e}");
+}
