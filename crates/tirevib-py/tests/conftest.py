@@ -26,13 +26,13 @@ def cli_json(*args: str):
     return json.loads(out.stdout)
 
 
-def cli_json_without_warnings(*args: str, expected=()):
-    """`cli_json` less its top-level `warnings`, which must be exactly the `expected` (kind, n,
-    f_hz) triples (default none): the Python results of the shell, rolling and belt models do
-    not carry the numerical-health warnings yet (README "Numerical health"), so only a CLI
-    result whose warnings are known can be compared with them."""
+def cli_json_warned(*args: str, expected=()):
+    """`cli_json`, whose top-level `warnings` must be exactly the `expected` (kind, n, f_hz)
+    triples (default none), so that comparing them with the Python result's
+    `meta["warnings"]` (the same library diagnostics) is not a comparison of two empty lists
+    by accident."""
     out = cli_json(*args)
-    got = [(w["kind"], w.get("n"), w.get("f_hz")) for w in out.pop("warnings")]
+    got = [(w["kind"], w.get("n"), w.get("f_hz")) for w in out["warnings"]]
     assert len(got) == len(expected), f"tirevib {' '.join(args)}: warnings {got}"
     for (kind, n, f), (ekind, en, ef) in zip(got, expected):
         assert (kind, n) == (ekind, en) and abs(f - ef) <= 1e-9 * ef, f"tirevib {' '.join(args)}: warnings {got}"

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import tirevib
-from conftest import assert_same, cli_json, cli_json_without_warnings
+from conftest import assert_same, cli_json, cli_json_warned
 
 PRESETS = tirevib.presets()
 
@@ -36,15 +36,15 @@ def test_presets_list_and_toml():
 def test_ring(preset):
     t = tirevib.Tyre.preset(preset)
     py = t.ring.modes(speeds_rad_s=[0, 50, 100], n=range(2, 9), model="both").to_json()
-    assert_same(py, cli_json("ring", "modes", "--preset", preset, "--speeds", "0,50,100", "--n", "2..8"))
+    assert_same(py, cli_json_warned("ring", "modes", "--preset", preset, "--speeds", "0,50,100", "--n", "2..8"))
     py = t.ring.modes(speeds_rad_s=[-30.0], n=[1, 3], model="extensible").to_json()
-    assert_same(py, cli_json("ring", "modes", "--preset", preset, "--speeds=-30", "--n", "1,3", "--model", "extensible"))
+    assert_same(py, cli_json_warned("ring", "modes", "--preset", preset, "--speeds=-30", "--n", "1,3", "--model", "extensible"))
     assert_same(t.ring.critical_speeds(n=range(1, 9)).to_json(),
-                cli_json("ring", "critical-speeds", "--preset", preset, "--n", "1..8"))
+                cli_json_warned("ring", "critical-speeds", "--preset", preset, "--n", "1..8"))
     py = t.ring.modes(speeds_rad_s=[0, 80], n=range(2, 5), spin_tension=True).to_json()
-    assert_same(py, cli_json("ring", "modes", "--preset", preset, "--speeds", "0,80", "--n", "2..4", "--spin-tension"))
+    assert_same(py, cli_json_warned("ring", "modes", "--preset", preset, "--speeds", "0,80", "--n", "2..4", "--spin-tension"))
     assert_same(t.ring.critical_speeds(n=range(2, 6), spin_tension=True).to_json(),
-                cli_json("ring", "critical-speeds", "--preset", preset, "--n", "2..5", "--spin-tension"))
+                cli_json_warned("ring", "critical-speeds", "--preset", preset, "--n", "2..5", "--spin-tension"))
     assert_same(t.ring.shape(n=3, speed_rad_s=20.0, time_s=0.01, points=37).to_json(),
                 cli_json("ring", "shape", "--preset", preset, "--n", "3", "--speed", "20", "--time", "0.01",
                          "--points", "37"))
@@ -54,29 +54,29 @@ def test_ring(preset):
 def test_shell(preset):
     t = tirevib.Tyre.preset(preset)
     py = t.shell.modes(speed_rad_s=[0.0, 100.0], n=range(0, 17), fmax_hz=1500.0).to_json()
-    assert_same(py, cli_json_without_warnings("shell", "modes", "--preset", preset, "--speeds", "0,100", "--n", "0..16",
+    assert_same(py, cli_json_warned("shell", "modes", "--preset", preset, "--speeds", "0,100", "--n", "0..16",
                              "--fmax", "1500"))
     py = t.shell.modes(speed_rad_s=[0.0, 100.0], n=range(0, 6), fmax_hz=600.0, theory="sanders").to_json()
     assert py["theory"] == "sanders"
     # Sanders: the n = 1 rigid translation at Ω = 100 rad/s is a double mode at Ω/2π in the
     # rotating frame (a two-dimensional null space), which the CLI flags.
-    assert_same(py, cli_json_without_warnings("shell", "modes", "--preset", preset, "--speeds", "0,100", "--n", "0..5",
+    assert_same(py, cli_json_warned("shell", "modes", "--preset", preset, "--speeds", "0,100", "--n", "0..5",
                                               "--fmax", "600", "--theory", "sanders",
                                               expected=[("ill-conditioned", 1, 100.0 / (2 * np.pi))]))
     assert_same(t.shell.shape(n=2, m=0, points=21, theory="sanders").to_json(),
-                cli_json("shell", "shape", "--preset", preset, "--n", "2", "--m", "0", "--points", "21",
+                cli_json_warned("shell", "shape", "--preset", preset, "--n", "2", "--m", "0", "--points", "21",
                          "--theory", "sanders"))
     py = t.shell.modes(speed_rad_s=50.0, n=range(0, 5), fmax_hz=900.0, verify=True).to_json()
-    assert_same(py, cli_json_without_warnings("shell", "modes", "--preset", preset, "--speeds", "50", "--n", "0..4",
+    assert_same(py, cli_json_warned("shell", "modes", "--preset", preset, "--speeds", "50", "--n", "0..4",
                              "--fmax", "900", "--verify"))
     py = t.shell.campbell(speed_range=(0, 100, 6), n=range(2, 5), fmax_hz=800.0).to_json()
-    assert_same(py, cli_json_without_warnings("shell", "campbell", "--preset", preset, "--speed-range", "0:100:6", "--n", "2..4",
+    assert_same(py, cli_json_warned("shell", "campbell", "--preset", preset, "--speed-range", "0:100:6", "--n", "2..4",
                              "--fmax", "800"))
     py = t.shell.shape(n=9, m=0, speed_rad_s=30.0, direction="forward", points=21).to_json()
-    assert_same(py, cli_json("shell", "shape", "--preset", preset, "--n", "9", "--m", "0", "--speed", "30",
+    assert_same(py, cli_json_warned("shell", "shape", "--preset", preset, "--n", "9", "--m", "0", "--speed", "30",
                              "--direction", "forward", "--points", "21"))
     py = t.shell.shape(n=4, m=-1, field=True, points=5, phi_points=7, time_s=0.001).to_json()
-    assert_same(py, cli_json("shell", "shape", "--preset", preset, "--n", "4", "--m=-1", "--field", "--points", "5",
+    assert_same(py, cli_json_warned("shell", "shape", "--preset", preset, "--n", "4", "--m=-1", "--field", "--points", "5",
                              "--phi-points", "7", "--time", "0.001"))
 
 
@@ -87,23 +87,39 @@ BELT_CLI = ["--nmax", "8", "--fmax", "300", "--df", "2"]
 @pytest.mark.parametrize("preset", with_section("belt"))
 def test_belt(preset):
     t = tirevib.Tyre.preset(preset)
-    assert_same(t.belt.map(**BELT_ARGS).to_json(), cli_json_without_warnings("belt", "map", "--preset", preset, *BELT_CLI))
+    assert_same(t.belt.map(**BELT_ARGS).to_json(), cli_json_warned("belt", "map", "--preset", preset, *BELT_CLI))
     py = t.belt.map(speed_rad_s=40.0, force="circumferential", response="axial", force_at_m=0.02,
                     response_at_m=-0.03, **BELT_ARGS).to_json()
-    assert_same(py, cli_json_without_warnings("belt", "map", "--preset", preset, *BELT_CLI, "--speed", "40", "--force",
+    assert_same(py, cli_json_warned("belt", "map", "--preset", preset, *BELT_CLI, "--speed", "40", "--force",
                              "circumferential", "--response", "axial", "--force-at", "0.02", "--response-at=-0.03"))
     py = t.belt.mobility(theta_deg=[0, 45, 90, 180], **BELT_ARGS).to_json()
-    assert_same(py, cli_json_without_warnings("belt", "mobility", "--preset", preset, *BELT_CLI, "--theta", "0,45,90,180"))
+    assert_same(py, cli_json_warned("belt", "mobility", "--preset", preset, *BELT_CLI, "--theta", "0,45,90,180"))
     py = t.belt.peaks(n=[0, 1, 2], **BELT_ARGS).to_json()
-    assert_same(py, cli_json("belt", "peaks", "--preset", preset, *BELT_CLI, "--n", "0..2"))
+    assert_same(py, cli_json_warned("belt", "peaks", "--preset", preset, *BELT_CLI, "--n", "0..2"))
     py = t.belt.impulse(theta_deg=[0, 90], **BELT_ARGS).to_json()
-    assert_same(py, cli_json_without_warnings("belt", "impulse", "--preset", preset, *BELT_CLI, "--theta", "0,90"))
-    assert_same(t.belt.closed_form().to_json(), cli_json("belt", "closed-form", "--preset", preset))
+    assert_same(py, cli_json_warned("belt", "impulse", "--preset", preset, *BELT_CLI, "--theta", "0,90"))
+    assert_same(t.belt.closed_form().to_json(), cli_json_warned("belt", "closed-form", "--preset", preset))
     py = t.belt.closed_form(phi_s_deg=33.0, rotation_frequency_hz=53.5, arc_length_m=0.11,
                             bandwidth_hz=(53.5, 2.1), breathing_frequency_hz=376.0, bending_n=[9, 12]).to_json()
-    assert_same(py, cli_json("belt", "closed-form", "--preset", preset, "--phi-s", "33", "--rotation-frequency",
+    assert_same(py, cli_json_warned("belt", "closed-form", "--preset", preset, "--phi-s", "33", "--rotation-frequency",
                              "53.5", "--arc-length", "0.11", "--bandwidth", "53.5,2.1", "--breathing-frequency",
                              "376", "--bending-n", "9,12"))
+
+
+def test_flagged_results_carry_the_cli_warnings():
+    """Results the diagnostics flag: the Python meta["warnings"] is the CLI JSON's, and the
+    rolling shape's warning is also a Python warning (the CLI's stderr line)."""
+    t = tirevib.Tyre.preset("input-i")
+    with pytest.warns(UserWarning, match="50 Hz is not a natural frequency at 100 rad/s"):
+        py = t.rolling.shape(speed_rad_s=100.0, f_hz=50.0, points=7).to_json()
+    cli = cli_json_warned("rolling", "shape", "--preset", "input-i", "--speed", "100", "--f", "50", "--points", "7",
+                          expected=[("residual", None, 50.0)])
+    assert_same(py, cli)
+    t = tirevib.Tyre.preset("wrangler-fig13")
+    py = t.belt.closed_form(phi_s_deg=0.001).to_json()
+    cli = cli_json("belt", "closed-form", "--preset", "wrangler-fig13", "--phi-s", "0.001")
+    assert [w["kind"] for w in cli["warnings"]] == ["cancellation", "cancellation"], cli["warnings"]
+    assert_same(py, cli)
 
 
 def test_belt_mobility_uff58(tmp_path):
@@ -126,18 +142,18 @@ def test_belt_mobility_uff58(tmp_path):
 def test_rolling(preset, tmp_path):
     t = tirevib.Tyre.preset(preset)
     py = t.rolling.modes(speeds_rad_s=[0, 152.55], fmax_hz=200.0).to_json()
-    assert_same(py, cli_json_without_warnings("rolling", "modes", "--preset", preset, "--speeds", "0,152.55", "--fmax", "200"))
+    assert_same(py, cli_json_warned("rolling", "modes", "--preset", preset, "--speeds", "0,152.55", "--fmax", "200"))
     py = t.rolling.modes(speeds_kmh=[50, 120], fmax_hz=150.0, which="unloaded").to_json()
-    assert_same(py, cli_json_without_warnings("rolling", "modes", "--preset", preset, "--speeds-kmh", "50,120", "--fmax", "150",
+    assert_same(py, cli_json_warned("rolling", "modes", "--preset", preset, "--speeds-kmh", "50,120", "--fmax", "150",
                              "--which", "unloaded"))
     assert_same(t.rolling.special_point(), cli_json("rolling", "special-point", "--preset", preset))
     assert_same(t.rolling.discriminant(speed_rad_s=150.0, fmax_hz=200.0),
                 cli_json("rolling", "discriminant", "--preset", preset, "--speed", "150", "--fmax", "200"))
     assert_same(t.rolling.campbell(speed_range=(0, 200, 41), fmax_hz=150.0).to_json(),
-                cli_json_without_warnings("rolling", "campbell", "--preset", preset, "--speed-range", "0:200:41", "--fmax", "150"))
+                cli_json_warned("rolling", "campbell", "--preset", preset, "--speed-range", "0:200:41", "--fmax", "150"))
     f = float(t.rolling.modes(speeds_rad_s=[100.0], which="loaded").f_hz[0])
     assert_same(t.rolling.shape(speed_rad_s=100.0, f_hz=f, points=19).to_json(),
-                cli_json("rolling", "shape", "--preset", preset, "--speed", "100", "--f", repr(f), "--points", "19"))
+                cli_json_warned("rolling", "shape", "--preset", preset, "--speed", "100", "--f", repr(f), "--points", "19"))
     unloaded = t.rolling.modes(speeds_rad_s=[0.0], which="unloaded")
     unloaded = unloaded[np.unique(unloaded.n, return_index=True)[1]]
     assert len(unloaded) >= 3
@@ -145,7 +161,7 @@ def test_rolling(preset, tmp_path):
     csv.write_text("n,f_hz\n" + "".join(f"{int(n)},{float(fr)!r}\n" for n, fr in zip(unloaded.n, unloaded.f_hz)))
     py = t.rolling.identify(str(csv))
     py["residuals"] = py["residuals"].to_dicts()
-    cli = cli_json("rolling", "identify", "--preset", preset, "--frequencies", str(csv))
+    cli = cli_json_warned("rolling", "identify", "--preset", preset, "--frequencies", str(csv))
     assert_same(py, cli)
     py2 = t.rolling.identify({"n": unloaded.n.astype(int), "f_hz": unloaded.f_hz})
     py2["residuals"] = py2["residuals"].to_dicts()
