@@ -35,7 +35,7 @@ def test_shell_modes_table_columns():
     assert set(m.direction) == {"forward", "backward", "standing"}
     rows = m.to_dicts()
     assert rows[5] == m[5] and set(rows[5]) == set(m.columns)
-    assert m.meta == {"tyre": t.name, "edge_conditions": "paper", "fmax_hz": 1500.0}
+    assert m.meta == {"tyre": t.name, "edge_conditions": "paper", "fmax_hz": 1500.0, "warnings": []}
     fwd = m.where(direction="forward", n=9)
     assert len(fwd) > 0 and set(fwd.n) == {9}
     assert pickle.loads(pickle.dumps(m)).to_json() == m.to_json()
