@@ -15,6 +15,9 @@ use tirevib::rolling::{
     self, identify, quartic, special, RollingError, RollingParams, RollingSettings, ShapeSettings, Which,
 };
 
+/// The modes of one speed and their numerical-health warnings.
+type SpeedModes = (Vec<rolling::RollingMode>, Vec<Warning>);
+
 /// The rolling-tyre model of a tyre (its `[rolling]` section).
 #[pyclass(module = "tirevib", frozen)]
 pub struct Rolling {
@@ -68,7 +71,7 @@ impl Rolling {
             py,
             settings.get_speeds_rad_s(),
             1,
-            |s| -> Result<Vec<(Vec<rolling::RollingMode>, Vec<Warning>)>, RollingError> {
+            |s| -> Result<Vec<SpeedModes>, RollingError> {
                 Ok(vec![rolling::modes_checked(&p, &settings.clone().speeds_rad_s(s)?)?])
             },
             py_err,
