@@ -211,7 +211,7 @@ pub fn shape(params: &RollingParams, settings: &ShapeSettings) -> Result<shape::
     shape::mode_shape(params, 2.0 * PI * settings.get_f_hz(), settings.get_speed_rad_s())
 }
 
-/// [`shape`] and the warning of its numerical health: a `residual` warning when its
+/// [`shape()`] and the warning of its numerical health: a `residual` warning when its
 /// `bc_residual` (σ_min/σ_max of the boundary-condition matrix) is above
 /// [`MAX_SHAPE_RESIDUAL`](crate::numerics::diagnostics::MAX_SHAPE_RESIDUAL), i.e. the
 /// frequency is not a natural frequency at the speed to six digits.
