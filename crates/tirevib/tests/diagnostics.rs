@@ -374,7 +374,11 @@ fn belt_closed_forms_flag_cancellation() {
         .map(|w| w.message.split(' ').nth(3).unwrap_or(""))
         .collect();
     // With p_i R_s/a_s kept the denominator is ≈ (p_i R_s/a_s) φ: nothing cancels there.
-    assert_eq!(keys, ["radial_stiffness_inextensible", "effective_mass_ratio"], "{warnings:?}");
+    assert_eq!(
+        keys,
+        ["radial_stiffness_inextensible", "effective_mass_ratio"],
+        "{warnings:?}"
+    );
     assert!(warnings
         .iter()
         .all(|w| w.kind == WarningKind::Cancellation && w.value > w.limit));
