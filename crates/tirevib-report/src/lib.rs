@@ -11,6 +11,7 @@
 //! atomically under `DIR/<tyre>/`, then writes `DIR/index.html`. A progress bar is drawn on
 //! stderr only when stderr is a terminal.
 
+pub mod bitmap_text;
 pub mod font;
 pub mod html;
 pub mod plot;

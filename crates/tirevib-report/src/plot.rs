@@ -7,6 +7,7 @@
 //! plotters as `sans-serif`, so the PNGs render identically on a machine without system fonts.
 
 use super::Error;
+use crate::bitmap_text::GoodText;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::colors::colormaps::ViridisRGB;
@@ -833,7 +834,7 @@ pub fn colour_map_png(m: &ColourMap, size: (u32, u32)) -> Result<Vec<u8>, Error>
     let (w, h) = size;
     let mut buf = vec![255u8; (w * h * 3) as usize];
     {
-        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+        let root = GoodText::new(BitMapBackend::with_buffer(&mut buf, (w, h))).into_drawing_area();
         root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
         let (main, bar) = root.split_horizontally(w.saturating_sub(110));
         let (x0, x1) = m.x_range;
