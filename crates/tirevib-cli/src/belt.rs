@@ -40,7 +40,8 @@ pub struct ResponseArgs {
     pub tyre: TyreArgs,
     /// Highest Fourier order N (maps: n = 0..N at rest, −N..N when rotating; sums: −N..N).
     /// Default 36; `belt mobility` without --nmax chooses N itself: 36 doubled until the
-    /// truncation change is at most 1 % of the peak at every angle (at most N = 576).
+    /// truncation change is at most --nmax-tolerance (1 %) of the peak at every angle, at most
+    /// N = --nmax-cap (576).
     #[arg(long)]
     pub nmax: Option<u32>,
     /// Highest frequency [Hz].
@@ -81,6 +82,16 @@ pub struct MobilityArgs {
     /// Angles θ between force and response [deg], comma-separated.
     #[arg(long, default_value = "0,45,90,180", allow_hyphen_values = true)]
     pub theta: String,
+    /// The automatic choice of N (without --nmax) stops when truncating the sum at N/2 changes
+    /// the mobility by at most this fraction of its peak at every angle, in [1e-6, 1]
+    /// [default: 0.01]. Not with --nmax (a given N is not chosen).
+    #[arg(long = "nmax-tolerance", value_name = "FRACTION", conflicts_with = "nmax")]
+    pub nmax_tolerance: Option<f64>,
+    /// The largest N the automatic choice (without --nmax) tries, in [36, 2000]
+    /// [default: 576]; the result is marked not converged if the tolerance is still missed
+    /// there. Not with --nmax.
+    #[arg(long = "nmax-cap", value_name = "N", conflicts_with = "nmax")]
+    pub nmax_cap: Option<u32>,
 }
 
 #[derive(Debug, Args)]
@@ -103,6 +114,8 @@ pub struct ImpulseArgs {
 
 /// The library's names of the settings and the options that set them.
 const OPTIONS: &[(&str, &str)] = &[
+    ("nmax_tolerance", "--nmax-tolerance"),
+    ("nmax_cap", "--nmax-cap"),
     ("nmax", "--nmax"),
     ("fmax_hz", "--fmax"),
     ("df_hz", "--df"),
@@ -258,15 +271,19 @@ fn flatten<K: Copy, R>(keys: &[K], f_hz: &[f64], values: &Grid<C64>, row: impl F
 /// The set-up, the angles θ [deg] of `--theta` and the mobility synthesised at them (with a
 /// progress bar on a terminal): the common part of `belt mobility` and `belt impulse`.
 ///
-/// With `auto` and no `--nmax`, N is chosen by the library ([`BeltSettings::auto_nmax`]); the
-/// work check then counts the cap's N: doubling keeps the solved orders, so the cap bounds the
-/// solves.
-fn theta_sweep(c: &ResponseArgs, theta: &str, auto: bool) -> crate::Result<(Setup, Vec<f64>, belt::ThetaMobility)> {
+/// With `auto` = Some((tolerance, cap)) and no `--nmax`, N is chosen by the library
+/// ([`BeltSettings::auto_nmax`]); the work check then counts the cap's N: doubling keeps the
+/// solved orders, so the cap bounds the solves.
+fn theta_sweep(
+    c: &ResponseArgs,
+    theta: &str,
+    auto: Option<(f64, u32)>,
+) -> crate::Result<(Setup, Vec<f64>, belt::ThetaMobility)> {
     let mut s = setup(c, Some(theta))?;
-    if auto && c.nmax.is_none() {
+    if let (Some((tolerance, cap)), None) = (auto, c.nmax) {
         s.settings = s
             .settings
-            .auto_nmax(belt::AUTO_NMAX_TOLERANCE, belt::AUTO_NMAX_CAP)
+            .auto_nmax(tolerance, cap)
             .map_err(|e| e.for_options(OPTIONS))?;
         s.settings.check(&s.tyre.belt).map_err(|e| e.for_options(OPTIONS))?;
     }
@@ -295,7 +312,11 @@ fn theta_sweep(c: &ResponseArgs, theta: &str, auto: bool) -> crate::Result<(Setu
 
 fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
     let c = &a.common;
-    let (s, th, r) = theta_sweep(c, &a.theta, true)?;
+    let auto = (
+        a.nmax_tolerance.unwrap_or(belt::AUTO_NMAX_TOLERANCE),
+        a.nmax_cap.unwrap_or(belt::AUTO_NMAX_CAP),
+    );
+    let (s, th, r) = theta_sweep(c, &a.theta, Some(auto))?;
     let change = &r.truncation_change;
     let nmax = r.nmax;
     if let belt::NmaxSelection::Auto {
@@ -311,14 +332,15 @@ fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
                 "note: N = {nmax} chosen automatically: truncating the sum at N = {} instead changes the mobility by at most {:.2} % of its peak at every theta (tolerance {} %; give --nmax to fix N)",
                 nmax / 2,
                 100.0 * worst,
-                100.0 * tolerance
+                percent(*tolerance)
             );
         } else {
             eprintln!(
-                "note: N = {nmax} (the automatic choice's cap {cap}) does not meet the tolerance of {} %: truncating the sum at N = {} changes the mobility by up to {:.1} % of its peak; give a larger --nmax to converge",
-                100.0 * tolerance,
+                "note: N = {nmax} (the automatic choice's cap {cap}) does not meet the tolerance of {} %: truncating the sum at N = {} changes the mobility by up to {:.1} % of its peak; raise --nmax-cap (up to {}) or --nmax-tolerance",
+                percent(*tolerance),
                 nmax / 2,
-                100.0 * worst
+                100.0 * worst,
+                belt::MAX_NMAX
             );
         }
     }
@@ -369,6 +391,12 @@ fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
     emit(&text, c.output.out.as_deref())?;
     print_warnings(&r.warnings);
     Ok(())
+}
+
+/// A fraction as a percentage with the digits it needs (0.01 → "1", 1e-6 → "0.0001").
+fn percent(fraction: f64) -> String {
+    let t = format!("{:.10}", 100.0 * fraction);
+    t.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
 /// The JSON fields of how N was chosen: `nmax_selection: "given"`, or `"auto"` with
@@ -456,7 +484,7 @@ fn run_peaks(a: &PeaksArgs) -> crate::Result<()> {
 
 fn run_impulse(a: &ImpulseArgs) -> crate::Result<()> {
     let c = &a.common;
-    let (s, th, r) = theta_sweep(c, &a.theta, false)?;
+    let (s, th, r) = theta_sweep(c, &a.theta, None)?;
     let imp = belt::impulse_of(&r, c.df);
     let (t_s, vel) = (imp.t_s, imp.velocity);
     let text = match c.output.format {

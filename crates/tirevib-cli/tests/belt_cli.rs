@@ -207,3 +207,105 @@ fn mobility_without_nmax_chooses_a_converged_n() {
     assert_eq!(auto["mobility"], given["mobility"]);
     assert_eq!(auto["truncation"], given["truncation"]);
 }
+
+/// `--nmax-tolerance` and `--nmax-cap` set the automatic choice: a tighter tolerance picks an
+/// N at least as large, a looser one at most as large, each meeting its own tolerance; the
+/// JSON reports the values given; a cap reached first is marked not converged.
+#[test]
+fn mobility_tolerance_and_cap_options_steer_the_automatic_n() {
+    let args = ["belt", "mobility", "--fmax", "300", "--df", "3", "--theta", "0,90"];
+    let nmax_of = |extra: &[&str]| -> (Value, u64) {
+        let j = run_json(&[&args[..], extra].concat());
+        let n = j["nmax"].as_u64().unwrap();
+        (j, n)
+    };
+    let (default, n_default) = nmax_of(&[]);
+    assert_eq!(default["nmax_tolerance"], 0.01);
+    let (loose, n_loose) = nmax_of(&["--nmax-tolerance", "0.05"]);
+    let (tight, n_tight) = nmax_of(&["--nmax-tolerance", "0.004", "--nmax-cap", "1000"]);
+    assert!(
+        n_loose <= n_default && n_default <= n_tight,
+        "{n_loose} {n_default} {n_tight}"
+    );
+    assert!(
+        n_loose < n_tight,
+        "the tolerances 5 % and 0.4 % pick the same N = {n_loose}"
+    );
+    for (j, tol, cap) in [(&loose, 0.05, 576), (&tight, 0.004, 1000)] {
+        assert_eq!(j["nmax_selection"], "auto");
+        assert_eq!(j["nmax_tolerance"], tol);
+        assert_eq!(j["nmax_cap"], cap);
+        assert_eq!(j["nmax_converged"], true);
+        let changes: Vec<f64> = serde_json::from_value(j["truncation"]["max_relative_change"].clone()).unwrap();
+        assert!(changes.iter().all(|&c| c <= tol), "{tol}: {changes:?}");
+    }
+
+    let (capped, stderr) = run(&[&args[..], &["--nmax-tolerance", "1e-6", "--nmax-cap", "100"]].concat());
+    assert_eq!(capped["nmax"], 100);
+    assert_eq!(capped["nmax_cap"], 100);
+    assert_eq!(capped["nmax_tolerance"], 1e-6);
+    assert_eq!(capped["nmax_converged"], false);
+    let tried: Vec<u64> = capped["nmax_tried"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t[0].as_u64().unwrap())
+        .collect();
+    assert_eq!(tried, [36, 72, 100]);
+    assert!(
+        stderr.starts_with("note: N = 100 (the automatic choice's cap 100) does not meet the tolerance of 0.0001 %"),
+        "{stderr}"
+    );
+}
+
+/// Out-of-range `--nmax-tolerance` / `--nmax-cap`: one line naming the option, the value and
+/// the allowed range (exit status 1); with `--nmax` they are refused as a usage error (exit
+/// status 2), since a given N is not chosen.
+#[test]
+fn nmax_tolerance_and_cap_out_of_range_or_with_nmax_are_refused() {
+    let base = ["belt", "mobility", "--fmax", "30", "--df", "3"];
+    for (extra, code, line) in [
+        (
+            &["--nmax-tolerance", "0"][..],
+            1,
+            r#"error: --nmax-tolerance = "0" is invalid: allowed range [1e-6, 1] (a fraction of the peak)"#,
+        ),
+        (
+            &["--nmax-tolerance", "1.5"],
+            1,
+            r#"error: --nmax-tolerance = "1.5" is invalid: allowed range [1e-6, 1] (a fraction of the peak)"#,
+        ),
+        (
+            &["--nmax-cap", "20"],
+            1,
+            r#"error: --nmax-cap = "20" is invalid: allowed range [36, 2000] (at least the first N tried, 36)"#,
+        ),
+        (
+            &["--nmax-cap", "2001"],
+            1,
+            r#"error: --nmax-cap = "2001" is invalid: allowed range [36, 2000] (at least the first N tried, 36)"#,
+        ),
+        (
+            &["--nmax", "10", "--nmax-cap", "100"],
+            2,
+            "error: the argument '--nmax <NMAX>' cannot be used with '--nmax-cap <N>'",
+        ),
+        (
+            &["--nmax-tolerance", "0.1", "--nmax", "10"],
+            2,
+            "error: the argument '--nmax-tolerance <FRACTION>' cannot be used with '--nmax <NMAX>'",
+        ),
+    ] {
+        let out = Command::cargo_bin("tirevib")
+            .unwrap()
+            .args(base)
+            .args(extra)
+            .output()
+            .unwrap();
+        let e = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(code), "{extra:?}: {e}");
+        assert_eq!(e.lines().count(), 1, "{extra:?}: {e}");
+        assert!(e.starts_with(line), "{extra:?}: {e}");
+        assert!(out.stdout.is_empty(), "{extra:?}");
+    }
+}

@@ -336,12 +336,22 @@ fn automatic_nmax_meets_its_tolerance() {
         let e = base.clone().auto_nmax(tol, cap).unwrap_err().to_string();
         assert!(e.contains(field), "{e}");
     }
-    let e = base
-        .clone()
-        .auto_nmax(0.01, 4)
-        .unwrap()
-        .check(&tyre.belt)
-        .unwrap_err()
-        .to_string();
-    assert!(e.contains("nmax") && e.contains("nmax_cap = 4"), "{e}");
+    // A cap below the first N tried: refused by the builder (N set first) or by `check` (N
+    // raised after the cap).
+    let e = base.clone().auto_nmax(0.01, 4).unwrap_err().to_string();
+    assert_eq!(
+        e,
+        r#"nmax_cap = "4" is invalid: allowed range [8, 2000] (at least the first N tried, 8)"#
+    );
+    let late = BeltSettings::default().nmax(1).unwrap().auto_nmax(0.01, 4).unwrap();
+    let e = late.clone().nmax(8).unwrap().check(&tyre.belt).unwrap_err().to_string();
+    assert_eq!(
+        e,
+        r#"nmax_cap = "4" is invalid: allowed range [8, 2000] (at least the first N tried, 8)"#
+    );
+    let e = late.nmax(0).unwrap().check(&tyre.belt).unwrap_err().to_string();
+    assert_eq!(
+        e,
+        r#"nmax = "0" is invalid: the automatic choice of N starts at N >= 1"#
+    );
 }

@@ -117,19 +117,43 @@ impl BeltSettings {
     /// Choose N of [`mobility`](super::mobility) automatically ([`AutoNmax`]): start at the
     /// settings' N ([`nmax`](Self::nmax), default 36), double it until every angle's truncation
     /// change is at most `tolerance` (a fraction of the peak, in [1e-6, 1]) or N reaches `cap`
-    /// (in [1, [`MAX_NMAX`]]; [`check`](Self::check) verifies cap ≥ N ≥ 1). Without this call N
-    /// is used as given. Maps, peaks and impulse responses use N as given.
+    /// (in [N, [`MAX_NMAX`]] with N the starting N; set [`nmax`](Self::nmax) first,
+    /// [`check`](Self::check) checks again and that N ≥ 1). Without this call N is used as
+    /// given. Maps, peaks and impulse responses use N as given.
+    ///
+    /// ```
+    /// use tirevib::belt::BeltSettings;
+    /// let e = BeltSettings::default().auto_nmax(0.01, 20).unwrap_err();
+    /// assert_eq!(
+    ///     e.to_string(),
+    ///     r#"nmax_cap = "20" is invalid: allowed range [36, 2000] (at least the first N tried, 36)"#
+    /// );
+    /// assert!(BeltSettings::default().nmax(8)?.auto_nmax(0.01, 20).is_ok());
+    /// # Ok::<(), tirevib::input::InputError>(())
+    /// ```
     pub fn auto_nmax(mut self, tolerance: f64, cap: u32) -> Result<Self, InputError> {
         validate::each_in_range("nmax_tolerance", &[tolerance], 1e-6, 1.0, "(a fraction of the peak)")?;
-        if !(1..=MAX_NMAX).contains(&cap) {
-            return Err(InputError::bad_option(
-                "nmax_cap",
-                cap.to_string(),
-                format!("allowed range [1, {MAX_NMAX}]"),
-            ));
-        }
+        Self::check_cap(self.nmax, cap)?;
         self.auto_nmax = Some(AutoNmax { tolerance, cap });
         Ok(self)
+    }
+
+    /// The cap of the automatic choice lies in [max(1, start), [`MAX_NMAX`]].
+    fn check_cap(start: u32, cap: u32) -> Result<(), InputError> {
+        let lo = start.max(1);
+        if (lo..=MAX_NMAX).contains(&cap) {
+            return Ok(());
+        }
+        let why = if start > 1 {
+            format!(" (at least the first N tried, {start})")
+        } else {
+            String::new()
+        };
+        Err(InputError::bad_option(
+            "nmax_cap",
+            cap.to_string(),
+            format!("allowed range [{lo}, {MAX_NMAX}]{why}"),
+        ))
     }
 
     /// Highest frequency \[Hz\] in [[`MIN_HZ`], [`MAX_FMAX_HZ`]].
@@ -209,17 +233,18 @@ impl BeltSettings {
     }
 
     /// The checks that need the tyre: both positions on the belt, |l| ≤ b/2; the step
-    /// against the limit; with [`auto_nmax`](Self::auto_nmax), a starting N ≥ 1 and ≤ the cap.
+    /// against the limit; with [`auto_nmax`](Self::auto_nmax), a starting N ≥ 1 and a cap ≥ it.
     pub fn check(&self, belt: &BeltParams) -> Result<(), InputError> {
         Self::check_step(self.fmax_hz, self.df_hz)?;
         if let Some(a) = self.auto_nmax {
-            if self.nmax < 1 || self.nmax > a.cap {
+            if self.nmax < 1 {
                 return Err(InputError::bad_option(
                     "nmax",
                     self.nmax.to_string(),
-                    format!("the automatic choice starts at N in [1, nmax_cap = {}]", a.cap),
+                    "the automatic choice of N starts at N >= 1",
                 ));
             }
+            Self::check_cap(self.nmax, a.cap)?;
         }
         let half = 0.5 * belt.width;
         validate::each_in_range("force_at_m", &[self.force_at_m], -half, half, ON_THE_BELT)?;
