@@ -319,30 +319,8 @@ fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
     let (s, th, r) = theta_sweep(c, &a.theta, Some(auto))?;
     let change = &r.truncation_change;
     let nmax = r.nmax;
-    if let belt::NmaxSelection::Auto {
-        tolerance,
-        cap,
-        converged,
-        tried,
-    } = &r.nmax_selection
-    {
-        let worst = tried.last().map_or(0.0, |t| t.1);
-        if *converged {
-            eprintln!(
-                "note: N = {nmax} chosen automatically: truncating the sum at N = {} instead changes the mobility by at most {:.2} % of its peak at every theta (tolerance {} %; give --nmax to fix N)",
-                nmax / 2,
-                100.0 * worst,
-                percent(*tolerance)
-            );
-        } else {
-            eprintln!(
-                "note: N = {nmax} (the automatic choice's cap {cap}) does not meet the tolerance of {} %: truncating the sum at N = {} changes the mobility by up to {:.1} % of its peak; raise --nmax-cap (up to {}) or --nmax-tolerance",
-                percent(*tolerance),
-                nmax / 2,
-                100.0 * worst,
-                belt::MAX_NMAX
-            );
-        }
+    if let Some(note) = r.nmax_selection.note(nmax) {
+        eprintln!("note: {}", option_names(&note));
     }
     for (t, ch) in th.iter().zip(change) {
         if *ch > 0.05 {
@@ -393,10 +371,30 @@ fn run_mobility(a: &MobilityArgs) -> crate::Result<()> {
     Ok(())
 }
 
-/// A fraction as a percentage with the digits it needs (0.01 → "1", 1e-6 → "0.0001").
-fn percent(fraction: f64) -> String {
-    let t = format!("{:.10}", 100.0 * fraction);
-    t.trim_end_matches('0').trim_end_matches('.').to_string()
+/// A library text with its settings' names (whole words such as `nmax_cap`) as the options
+/// that set them (`--nmax-cap`).
+fn option_names(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut word = String::new();
+    let flush = |word: &mut String, out: &mut String| {
+        let w = std::mem::take(word);
+        out.push_str(
+            OPTIONS
+                .iter()
+                .find(|(lib, _)| *lib == w)
+                .map_or(w.as_str(), |(_, opt)| opt),
+        );
+    };
+    for c in text.chars() {
+        if c.is_ascii_alphanumeric() || c == '_' {
+            word.push(c);
+        } else {
+            flush(&mut word, &mut out);
+            out.push(c);
+        }
+    }
+    flush(&mut word, &mut out);
+    out
 }
 
 /// The JSON fields of how N was chosen: `nmax_selection: "given"`, or `"auto"` with

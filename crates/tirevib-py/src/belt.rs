@@ -3,7 +3,7 @@
 
 use crate::args::{choice, float, floats, int_in, ints};
 use crate::tyre::Tyre;
-use crate::work::chunked;
+use crate::work::{background, chunked};
 use crate::{py_err, py_object, result, table, table_nodefault};
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
@@ -32,8 +32,11 @@ pub struct Belt {
     pub tyre: Tyre,
 }
 
-/// The model, probe and frequency grid of one response call (the CLI's `setup`).
+/// The model, probe and frequency grid of one response call (the CLI's `setup`), with the
+/// tyre and the checked settings for the library's entry functions.
 struct Setup {
+    tyre: BeltTyre,
+    settings: BeltSettings,
     model: BeltModel,
     probe: Probe,
     f_hz: Vec<f64>,
@@ -70,9 +73,11 @@ impl Belt {
         let settings = settings.force(force).response(response);
         let model = tyre.model(o.speed_rad_s).map_err(py_err)?;
         Ok(Setup {
+            tyre,
             model,
             probe: settings.probe(),
             f_hz: settings.frequencies_hz(),
+            settings,
             speed: o.speed_rad_s,
         })
     }
@@ -148,6 +153,96 @@ impl Belt {
         BeltSettings::default().theta_deg(&t).map_err(py_err)?;
         Ok(t)
     }
+
+    /// The mobility at the angles with N chosen by the library (`tirevib belt mobility`
+    /// without `--nmax`: [`belt::mobility`] with [`BeltSettings::auto_nmax`], starting at
+    /// N = 36), on a worker thread while the caller checks signals; its notes as Python
+    /// warnings, as the CLI prints them on stderr (`nmax` for `--nmax`, …).
+    fn auto_mobility(
+        py: Python<'_>,
+        s: &Setup,
+        theta_deg: &[f64],
+        tolerance: Option<f64>,
+        cap: Option<i64>,
+    ) -> PyResult<belt::ThetaMobility> {
+        let start = s.settings.get_nmax();
+        let tolerance = float(tolerance.unwrap_or(belt::AUTO_NMAX_TOLERANCE), "nmax_tolerance")?;
+        let cap: u32 = match cap {
+            Some(c) => int_in("nmax_cap", c, i64::from(start.max(1)), i64::from(belt::MAX_NMAX))?,
+            None => belt::AUTO_NMAX_CAP,
+        };
+        let settings = s
+            .settings
+            .clone()
+            .theta_deg(theta_deg)
+            .and_then(|x| x.auto_nmax(tolerance, cap))
+            .map_err(py_err)?;
+        settings.check(&s.tyre.belt).map_err(py_err)?;
+        let tyre = s.tyre;
+        let r = background(py, move || belt::mobility(&tyre, &settings, None))?.map_err(py_err)?;
+        let nmax = r.nmax;
+        if let Some(note) = r.nmax_selection.note(nmax) {
+            crate::shell::warn(py, &note)?;
+        }
+        for (t, ch) in theta_deg.iter().zip(&r.truncation_change) {
+            if *ch > 0.05 {
+                crate::shell::warn(
+                    py,
+                    &format!(
+                        "theta = {t} deg: truncating the sum at N = {} instead of {} changes the mobility by up to {:.1} % of its peak; raise nmax to check convergence",
+                        nmax / 2,
+                        nmax,
+                        100.0 * ch
+                    ),
+                )?;
+            }
+        }
+        Ok(r)
+    }
+}
+
+/// `nmax` as given, or `None` for the automatic choice; `nmax_tolerance` and `nmax_cap` only
+/// steer the automatic choice, so they are refused with a given `nmax` (as `--nmax` with
+/// `--nmax-tolerance`/`--nmax-cap` in the CLI).
+fn given_nmax(nmax: Option<i64>, tolerance: Option<f64>, cap: Option<i64>) -> PyResult<Option<u32>> {
+    let Some(n) = nmax else {
+        return Ok(None);
+    };
+    let n: u32 = int_in("nmax", n, 0, i64::from(belt::MAX_NMAX))?;
+    let given = [
+        ("nmax_tolerance", tolerance.map(|t| tirevib::input::Num(t).to_string())),
+        ("nmax_cap", cap.map(|c| c.to_string())),
+    ];
+    if let Some((k, v)) = given.into_iter().find_map(|(k, v)| v.map(|v| (k, v))) {
+        return Err(py_err(InputError::bad_option(
+            k,
+            v,
+            format!("it steers the automatic choice of N and cannot be used with nmax = {n} (leave nmax = None to choose N)"),
+        )));
+    }
+    Ok(Some(n))
+}
+
+/// The CLI's JSON fields of how N was chosen (`nmax_selection`, and for `auto`
+/// `nmax_tolerance`, `nmax_cap`, `nmax_converged`, `nmax_tried`).
+fn nmax_selection<'py>(py: Python<'py>, d: &Bound<'py, PyDict>, sel: &belt::NmaxSelection) -> PyResult<()> {
+    match sel {
+        belt::NmaxSelection::Given => d.set_item("nmax_selection", "given"),
+        belt::NmaxSelection::Auto {
+            tolerance,
+            cap,
+            converged,
+            tried,
+        } => {
+            d.set_item("nmax_selection", "auto")?;
+            d.set_item("nmax_tolerance", *tolerance)?;
+            d.set_item("nmax_cap", *cap)?;
+            d.set_item("nmax_converged", *converged)?;
+            let tried =
+                serde_json::to_value(tried).map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+            d.set_item("nmax_tried", crate::py_value(py, &tried)?)
+        }
+    }
 }
 
 /// A (rows × columns) complex numpy array.
@@ -155,6 +250,11 @@ fn complex_grid<'py>(py: Python<'py>, rows: &[Vec<C64>], cols: usize) -> PyResul
     tirevib::output::ensure_finite(rows).map_err(py_err)?;
     let flat: Vec<C64> = rows.iter().flatten().copied().collect();
     Ok(PyArray1::from_vec(py, flat).reshape([rows.len(), cols])?.into_any())
+}
+
+/// The rows of a grid, for [`complex_grid`].
+fn grid_rows(g: &tirevib::grid::Grid<C64>) -> Vec<Vec<C64>> {
+    g.rows().map(<[C64]>::to_vec).collect()
 }
 
 /// A (rows × columns) real numpy array.
@@ -239,19 +339,24 @@ impl Belt {
     }
 
     /// Transfer mobility at angles θ [deg] between force and response (`tirevib belt
-    /// mobility`): (1/2π) Σ_{n=−N..N} iω ĝ(n) e^{inθ}, N = nmax [m/s/N], the inverse of the
-    /// transform of Eq (25) with ĝ(n) from Eqs (29)–(33) as in `map`.
+    /// mobility`): (1/2π) Σ_{n=−N..N} iω ĝ(n) e^{inθ} [m/s/N], the inverse of the transform
+    /// of Eq (25) with ĝ(n) from Eqs (29)–(33) as in `map`. N = nmax as given (`--nmax`), or
+    /// with nmax=None chosen as the CLI chooses it without `--nmax`: 36 doubled until
+    /// truncating the sum at N/2 changes the mobility by at most `nmax_tolerance` (0.01) of
+    /// its peak at every angle, at most N = `nmax_cap` (576); `nmax_tolerance` and `nmax_cap`
+    /// are refused with a given nmax.
     ///
     /// Returns a `Result` with `theta_deg`, `f_hz`, `mobility` (complex128, shape
-    /// (len(theta_deg), len(f_hz))), `nmax`, `truncation` (the change when the sum stops at
-    /// N/2) and the CLI's JSON fields.
-    #[pyo3(signature = (theta_deg = None, nmax = 36, fmax_hz = 1000.0, df_hz = 1.0, speed_rad_s = 0.0, force = "radial", response = None, force_at_m = 0.0, response_at_m = 0.0))]
+    /// (len(theta_deg), len(f_hz))), `nmax`, `nmax_selection` ("given" or "auto"; "auto" adds
+    /// `nmax_tolerance`, `nmax_cap`, `nmax_converged`, `nmax_tried`), `truncation` (the change
+    /// when the sum stops at N/2) and the CLI's JSON fields.
+    #[pyo3(signature = (theta_deg = None, nmax = None, fmax_hz = 1000.0, df_hz = 1.0, speed_rad_s = 0.0, force = "radial", response = None, force_at_m = 0.0, response_at_m = 0.0, nmax_tolerance = None, nmax_cap = None))]
     #[allow(clippy::too_many_arguments)]
     fn mobility<'py>(
         &self,
         py: Python<'py>,
         theta_deg: Option<&Bound<'py, PyAny>>,
-        nmax: i64,
+        nmax: Option<i64>,
         fmax_hz: f64,
         df_hz: f64,
         speed_rad_s: f64,
@@ -259,8 +364,11 @@ impl Belt {
         response: Option<&str>,
         force_at_m: f64,
         response_at_m: f64,
+        nmax_tolerance: Option<f64>,
+        nmax_cap: Option<i64>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let nmax: u32 = int_in("nmax", nmax, 0, i64::from(belt::MAX_NMAX))?;
+        let given = given_nmax(nmax, nmax_tolerance, nmax_cap)?;
+        let nmax = given.unwrap_or(BeltSettings::default().get_nmax());
         let s = self.setup(&options!(
             nmax,
             fmax_hz,
@@ -275,6 +383,23 @@ impl Belt {
             Some(t) => Belt::angles(t)?,
             None => vec![0.0, 45.0, 90.0, 180.0],
         };
+        if given.is_none() {
+            let r = Belt::auto_mobility(py, &s, &th, nmax_tolerance, nmax_cap)?;
+            let d = self.meta(py, &s)?;
+            d.set_item("f_hz", PyArray1::from_slice(py, &s.f_hz))?;
+            d.set_item("theta_deg", PyArray1::from_slice(py, &th))?;
+            d.set_item("mobility", complex_grid(py, &grid_rows(&r.mobility), s.f_hz.len())?)?;
+            d.set_item("nmax", r.nmax)?;
+            nmax_selection(py, &d, &r.nmax_selection)?;
+            let truncation = tirevib::json_object! {
+                "compared_nmax": r.nmax / 2,
+                "max_relative_change": r.truncation_change,
+                "meaning": "max over f of |Y_N - Y_{N/2}| / max over f of |Y_N|, per theta",
+            }
+            .map_err(py_err)?;
+            d.set_item("truncation", crate::py_value(py, &truncation)?)?;
+            return result(py, d);
+        }
         let rad: Vec<f64> = th.iter().map(|&t| deg(t)).collect();
         let r = Belt::theta_chunked(py, &s, nmax, &rad)?;
         let change: Vec<f64> = r
@@ -301,7 +426,7 @@ impl Belt {
         d.set_item("theta_deg", PyArray1::from_slice(py, &th))?;
         d.set_item("mobility", complex_grid(py, &r.mobility, s.f_hz.len())?)?;
         d.set_item("nmax", nmax)?;
-        // N as given, as `tirevib belt mobility --nmax N` (the CLI's automatic N is not offered).
+        // N as given, as `tirevib belt mobility --nmax N`.
         d.set_item("nmax_selection", "given")?;
         let truncation = tirevib::json_object! {
             "compared_nmax": nmax / 2,
@@ -315,15 +440,16 @@ impl Belt {
 
     /// The transfer mobilities of `mobility(...)` written as UFF dataset 58 records to `path`
     /// (atomically; `tirevib belt mobility --format uff58`): node 1 is the forcing point, node
-    /// k + 1 the k-th angle; axial +X, circumferential +Y, radial +Z.
-    #[pyo3(signature = (path, theta_deg = None, nmax = 36, fmax_hz = 1000.0, df_hz = 1.0, speed_rad_s = 0.0, force = "radial", response = None, force_at_m = 0.0, response_at_m = 0.0))]
+    /// k + 1 the k-th angle; axial +X, circumferential +Y, radial +Z. nmax=None chooses N as
+    /// `mobility` does (with its notes as warnings).
+    #[pyo3(signature = (path, theta_deg = None, nmax = None, fmax_hz = 1000.0, df_hz = 1.0, speed_rad_s = 0.0, force = "radial", response = None, force_at_m = 0.0, response_at_m = 0.0, nmax_tolerance = None, nmax_cap = None))]
     #[allow(clippy::too_many_arguments)]
     fn mobility_uff58(
         &self,
         py: Python<'_>,
         path: PathBuf,
         theta_deg: Option<&Bound<'_, PyAny>>,
-        nmax: i64,
+        nmax: Option<i64>,
         fmax_hz: f64,
         df_hz: f64,
         speed_rad_s: f64,
@@ -331,8 +457,11 @@ impl Belt {
         response: Option<&str>,
         force_at_m: f64,
         response_at_m: f64,
+        nmax_tolerance: Option<f64>,
+        nmax_cap: Option<i64>,
     ) -> PyResult<()> {
-        let nmax: u32 = int_in("nmax", nmax, 0, i64::from(belt::MAX_NMAX))?;
+        let given = given_nmax(nmax, nmax_tolerance, nmax_cap)?;
+        let nmax = given.unwrap_or(BeltSettings::default().get_nmax());
         let s = self.setup(&options!(
             nmax,
             fmax_hz,
@@ -347,12 +476,17 @@ impl Belt {
             Some(t) => Belt::angles(t)?,
             None => vec![0.0, 45.0, 90.0, 180.0],
         };
-        let rad: Vec<f64> = th.iter().map(|&t| deg(t)).collect();
-        let r = Belt::theta_chunked(py, &s, nmax, &rad)?;
+        let mobility = match given {
+            Some(nmax) => {
+                let rad: Vec<f64> = th.iter().map(|&t| deg(t)).collect();
+                Belt::theta_chunked(py, &s, nmax, &rad)?.mobility
+            }
+            None => grid_rows(&Belt::auto_mobility(py, &s, &th, nmax_tolerance, nmax_cap)?.mobility),
+        };
         let date = tirevib::output::uff::uff_date_now();
         let frfs: Vec<tirevib::output::uff::Frf58> = th
             .iter()
-            .zip(&r.mobility)
+            .zip(&mobility)
             .enumerate()
             .map(|(k, (t, y))| tirevib::output::uff::Frf58 {
                 description: format!(

@@ -106,6 +106,73 @@ def test_belt(preset):
                              "376", "--bending-n", "9,12"))
 
 
+AUTO_ARGS = dict(fmax_hz=300.0, df_hz=3.0, theta_deg=[0, 90])
+AUTO_CLI = ["--fmax", "300", "--df", "3", "--theta", "0,90"]
+
+
+def cli_notes(*args):
+    """The `note: ` lines `tirevib ARGS --format json` prints on stderr, with the options
+    under their Python keyword names (`--nmax-cap` → `nmax_cap`)."""
+    import subprocess
+    from conftest import cli_path
+
+    out = subprocess.run([str(cli_path()), *args, "--format", "json"], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    notes = [line.removeprefix("note: ") for line in out.stderr.splitlines() if line.startswith("note: ")]
+    return [n.replace("--nmax-cap", "nmax_cap").replace("--nmax-tolerance", "nmax_tolerance").replace("--nmax", "nmax")
+            for n in notes]
+
+
+@pytest.mark.parametrize("preset", with_section("belt"))
+@pytest.mark.parametrize("steer", [{}, {"nmax_tolerance": 0.004, "nmax_cap": 1000},
+                                   {"nmax_tolerance": 1e-6, "nmax_cap": 100}], ids=["default", "tight", "capped"])
+def test_belt_mobility_automatic_n(preset, steer):
+    """nmax=None is `tirevib belt mobility` without --nmax: the same N, the same selection
+    fields (nmax_tolerance, nmax_cap, nmax_converged, nmax_tried) and numbers, and the CLI's
+    notes as warnings."""
+    t = tirevib.Tyre.preset(preset)
+    cli_steer = [a for k, v in steer.items() for a in ("--" + k.replace("_", "-"), repr(v))]
+    with pytest.warns(UserWarning) as caught:
+        py = t.belt.mobility(**AUTO_ARGS, **steer).to_json()
+    cli = cli_json_without_warnings("belt", "mobility", "--preset", preset, *AUTO_CLI, *cli_steer)
+    assert cli["nmax_selection"] == "auto" and py["nmax_selection"] == "auto"
+    assert_same(py, cli)
+    assert [str(w.message) for w in caught] == cli_notes("belt", "mobility", "--preset", preset, *AUTO_CLI, *cli_steer)
+    assert py["nmax_tolerance"] == steer.get("nmax_tolerance", 0.01)
+    assert py["nmax_cap"] == steer.get("nmax_cap", 576)
+    assert py["nmax_converged"] == (steer.get("nmax_cap") != 100)
+
+
+def test_belt_mobility_automatic_n_is_the_given_n_once_chosen():
+    """The automatic result equals the result with its N given (the CLI's `--nmax N`), apart
+    from how N was chosen."""
+    t = tirevib.Tyre.preset("wrangler-fig13")
+    with pytest.warns(UserWarning, match="chosen automatically"):
+        auto = t.belt.mobility(**AUTO_ARGS)
+    assert auto.nmax > 36 and auto.nmax_tried[0][0] == 36 and auto.nmax_tried[-1][0] == auto.nmax
+    given = t.belt.mobility(nmax=auto.nmax, **AUTO_ARGS)
+    assert given.nmax_selection == "given" and not hasattr(given, "nmax_tried")
+    assert np.array_equal(auto.mobility, given.mobility)
+    assert auto.truncation == given.truncation
+
+
+def test_belt_mobility_uff58_automatic_n(tmp_path):
+    import subprocess
+    from conftest import cli_path
+
+    t = tirevib.Tyre.preset("wrangler-fig13")
+    with pytest.warns(UserWarning, match="chosen automatically"):
+        t.belt.mobility_uff58(tmp_path / "py.uff", **AUTO_ARGS)
+    out = subprocess.run([str(cli_path()), "belt", "mobility", "--preset", "wrangler-fig13", *AUTO_CLI,
+                          "--format", "uff58"], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    py_lines = (tmp_path / "py.uff").read_text().splitlines()
+    cli_lines = out.stdout.splitlines()
+    assert len(py_lines) == len(cli_lines) > 20
+    diff = [i for i, (a, b) in enumerate(zip(py_lines, cli_lines)) if a != b]
+    assert all(py_lines[i].strip().count(":") == 2 for i in diff), [py_lines[i] for i in diff]
+
+
 def test_belt_mobility_uff58(tmp_path):
     import subprocess
     from conftest import cli_path

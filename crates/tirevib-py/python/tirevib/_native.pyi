@@ -111,7 +111,7 @@ class Belt:
     def mobility(
         self,
         theta_deg: Optional[Numbers] = None,
-        nmax: int = 36,
+        nmax: Optional[int] = None,
         fmax_hz: float = 1000.0,
         df_hz: float = 1.0,
         speed_rad_s: float = 0.0,
@@ -119,12 +119,14 @@ class Belt:
         response: Optional[Component] = None,
         force_at_m: float = 0.0,
         response_at_m: float = 0.0,
+        nmax_tolerance: Optional[float] = None,
+        nmax_cap: Optional[int] = None,
     ) -> Result: ...
     def mobility_uff58(
         self,
         path: Path,
         theta_deg: Optional[Numbers] = None,
-        nmax: int = 36,
+        nmax: Optional[int] = None,
         fmax_hz: float = 1000.0,
         df_hz: float = 1.0,
         speed_rad_s: float = 0.0,
@@ -132,6 +134,8 @@ class Belt:
         response: Optional[Component] = None,
         force_at_m: float = 0.0,
         response_at_m: float = 0.0,
+        nmax_tolerance: Optional[float] = None,
+        nmax_cap: Optional[int] = None,
     ) -> None: ...
     def peaks(
         self,

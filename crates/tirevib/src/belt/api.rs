@@ -4,7 +4,7 @@
 
 use super::peaks::{find_peaks, Peak};
 use super::sweep::{self, deg, impulse_response, truncation_change, Probe};
-use super::{solve, BeltError, BeltModel, BeltParams, BeltSettings, FrequencyContext, SidewallParams};
+use super::{solve, BeltError, BeltModel, BeltParams, BeltSettings, FrequencyContext, SidewallParams, MAX_NMAX};
 use crate::grid::Grid;
 use crate::input::InputError;
 use crate::numerics::diagnostics::Warning;
@@ -140,6 +140,45 @@ pub enum NmaxSelection {
         /// Each N tried, with its largest truncation change over the angles.
         tried: Vec<(u32, f64)>,
     },
+}
+
+impl NmaxSelection {
+    /// The note on an automatic choice of N (`None` for N as given), as the command line prints
+    /// it on stderr and the Python package warns: the N chosen and its truncation change, or
+    /// that the cap missed the tolerance. Options are named as the settings (`nmax`,
+    /// `nmax_cap`, `nmax_tolerance`; the command line renames them to its options).
+    pub fn note(&self, nmax: u32) -> Option<String> {
+        let NmaxSelection::Auto {
+            tolerance,
+            cap,
+            converged,
+            tried,
+        } = self
+        else {
+            return None;
+        };
+        let worst = tried.last().map_or(0.0, |t| t.1);
+        let tolerance = percent(*tolerance);
+        Some(if *converged {
+            format!(
+                "N = {nmax} chosen automatically: truncating the sum at N = {} instead changes the mobility by at most {:.2} % of its peak at every theta (tolerance {tolerance} %; give nmax to fix N)",
+                nmax / 2,
+                100.0 * worst,
+            )
+        } else {
+            format!(
+                "N = {nmax} (the automatic choice's cap {cap}) does not meet the tolerance of {tolerance} %: truncating the sum at N = {} changes the mobility by up to {:.1} % of its peak; raise nmax_cap (up to {MAX_NMAX}) or nmax_tolerance",
+                nmax / 2,
+                100.0 * worst,
+            )
+        })
+    }
+}
+
+/// A fraction as a percentage with the digits it needs (0.01 → "1", 1e-6 → "0.0001").
+fn percent(fraction: f64) -> String {
+    let t = format!("{:.10}", 100.0 * fraction);
+    t.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
 /// The transfer mobility at the settings' angles θ (`tirevib belt mobility`): the inverse DFT
