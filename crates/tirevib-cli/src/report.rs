@@ -22,6 +22,11 @@ pub struct ReportArgs {
     /// Open index.html with xdg-open when done (a missing xdg-open is not an error).
     #[arg(long)]
     pub open: bool,
+    /// Append "Beyond the papers: against finite elements" (ring with/without spin tension,
+    /// shell in the paper's and Sanders' theory, against CalculiX). The default report (no
+    /// --tire, no --preset) always has it.
+    #[arg(long)]
+    pub fe: bool,
 }
 
 /// The tyres to report, each with its directory name.
@@ -84,7 +89,10 @@ fn open(index: &Path) {
 pub fn run(a: &ReportArgs) -> crate::Result<()> {
     let tyres = tyres(a)?;
     let bar = Bar::on_terminal("report {bar:30} {pos}/{len} sections {elapsed}");
-    let s = report::run(&tyres, &a.out, bar.as_ref().map(|b| b as &dyn Progress))?;
+    let options = report::Options {
+        fe_comparison: a.fe || (a.tire.is_empty() && a.preset.is_empty()),
+    };
+    let s = report::run_with(&tyres, &a.out, bar.as_ref().map(|b| b as &dyn Progress), options)?;
     drop(bar);
     eprintln!(
         "report: {} ({} tyres, {} sections, {} files) in {:.2} s",

@@ -264,3 +264,72 @@ fn report_open_without_a_browser_prints_one_note() {
     );
     assert!(!err.contains("w3m"), "{err}");
 }
+
+/// The FE part (issue 14): in the default report and with `--fe`, not otherwise; its tables
+/// hold the fixture's numbers (FE ring n = 2 forward at 100 rad/s 35.00 Hz, the issue's 34.99; FE shell Love
+/// n = 2 19.071 Hz against the paper's 20.660 Hz) and its figures show every series.
+#[test]
+fn fe_comparison_part_is_in_the_default_report_and_with_fe() {
+    let dir = tempfile::tempdir().unwrap();
+    let (html, _) = report(&[], dir.path());
+    assert!(
+        html.contains("id=\"fe-comparison\""),
+        "the default report has the FE part"
+    );
+    assert!(html.contains("Beyond the papers: against finite elements"));
+    let dir = tempfile::tempdir().unwrap();
+    let (html, _) = report(&["--preset", "shell-example"], dir.path());
+    assert!(!html.contains("fe-comparison") && !dir.path().join("fe").exists());
+    let dir = tempfile::tempdir().unwrap();
+    let (html, _) = report(&["--preset", "shell-example", "--fe"], dir.path());
+    check_self_contained(&html);
+    let refs = check_references(&html, dir.path());
+    for f in [
+        "fe/fe_ring.csv",
+        "fe/fe_ring_errors.svg",
+        "fe/fe_shell.json",
+        "fe/fe_shell_errors.svg",
+    ] {
+        assert!(refs.iter().any(|r| r == f), "{f} not referenced");
+    }
+    let json = |name: &str| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("fe").join(name)).unwrap()).unwrap()
+    };
+    let ring = json("fe_ring.json");
+    let n2 = ring["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["n"] == 2 && r["speed_rad_s"] == 100.0 && r["direction"] == "forward")
+        .unwrap();
+    assert!((n2["fe_hz"].as_f64().unwrap() - 34.99).abs() < 0.02, "{n2}");
+    let tension = n2["tension_inextensible_hz"].as_f64().unwrap() / n2["fe_hz"].as_f64().unwrap() - 1.0;
+    assert!(tension.abs() < 0.01, "{n2}");
+    let shell = json("fe_shell.json");
+    let love2 = shell["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["n"] == 2 && r["axial_nodes"] == 1)
+        .unwrap();
+    assert!((love2["fe_hz"].as_f64().unwrap() - 19.071).abs() < 0.01, "{love2}");
+    assert!((love2["paper_hz"].as_f64().unwrap() - 20.660).abs() < 0.01, "{love2}");
+    let texts = svg_texts(&std::fs::read_to_string(dir.path().join("fe/fe_ring_errors.svg")).unwrap());
+    for label in [
+        "paper, inextensible, forward",
+        "spin tension, extensible, backward",
+        "(model − FE)/FE [%]",
+    ] {
+        assert!(
+            texts.iter().any(|t| t == label),
+            "ring figure lacks {label:?}: {texts:?}"
+        );
+    }
+    let texts = svg_texts(&std::fs::read_to_string(dir.path().join("fe/fe_shell_errors.svg")).unwrap());
+    for label in ["paper, Love (1 axial node)", "Sanders, Rayleigh (0 axial nodes)"] {
+        assert!(
+            texts.iter().any(|t| t == label),
+            "shell figure lacks {label:?}: {texts:?}"
+        );
+    }
+}

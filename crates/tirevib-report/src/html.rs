@@ -144,7 +144,7 @@ fn block_html(b: &Block) -> String {
 }
 
 /// Render the whole page.
-pub fn page(parts: &[TyrePart], footer: &str) -> String {
+pub fn page(parts: &[TyrePart], extra: &[Section], footer: &str) -> String {
     let mut o = String::new();
     o.push_str("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">");
     o.push_str("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">");
@@ -160,6 +160,9 @@ pub fn page(parts: &[TyrePart], footer: &str) -> String {
             o.push_str(&format!("<a href=\"#{}\">{}</a>", escape(&s.id), escape(&s.title)));
         }
     }
+    for s in extra {
+        o.push_str(&format!("<a href=\"#{}\">{}</a>", escape(&s.id), escape(&s.title)));
+    }
     o.push_str("</nav>\n<main>\n");
     for p in parts {
         o.push_str(&format!(
@@ -173,21 +176,29 @@ pub fn page(parts: &[TyrePart], footer: &str) -> String {
         }
         o.push_str(&table_html(&p.inputs));
         for s in &p.sections {
-            o.push_str(&format!(
-                "<section class=\"model\" id=\"{}\"><h3>{}</h3>",
-                escape(&s.id),
-                escape(&s.title)
-            ));
-            for b in &s.blocks {
-                o.push_str(&block_html(b));
-                o.push('\n');
-            }
-            o.push_str("</section>\n");
+            section_html(&mut o, s, "model", "h3");
         }
         o.push_str("</section>\n");
     }
+    for s in extra {
+        section_html(&mut o, s, "tyre", "h2");
+    }
     o.push_str(&format!("</main><footer>{}</footer></body></html>\n", escape(footer)));
     o
+}
+
+/// One section: its heading and blocks, as `<section class="{class}">` with a `<{heading}>`.
+fn section_html(o: &mut String, s: &Section, class: &str, heading: &str) {
+    o.push_str(&format!(
+        "<section class=\"{class}\" id=\"{}\"><{heading}>{}</{heading}>",
+        escape(&s.id),
+        escape(&s.title)
+    ));
+    for b in &s.blocks {
+        o.push_str(&block_html(b));
+        o.push('\n');
+    }
+    o.push_str("</section>\n");
 }
 
 /// Every `src="…"` and `href="…"` target of a page (anchors `#…` excluded).
@@ -238,7 +249,7 @@ mod tests {
                 })],
             }],
         };
-        let html = page(&[part], "f");
+        let html = page(&[part], &[], "f");
         assert!(html.contains("T &lt;1&gt;") && html.contains("<td>1.5</td>") && html.contains("class=\"l\">a<"));
         assert_eq!(references(&html), vec!["t/a.svg", "t/inputs.csv", "t/a.json"]);
     }

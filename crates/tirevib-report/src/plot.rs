@@ -81,6 +81,17 @@ impl Series {
         self.markers = true;
         self
     }
+
+    /// An unlabelled thin grey dotted reference line (a zero line, an asymptote).
+    pub fn reference(points: Vec<(f64, f64)>) -> Self {
+        Series {
+            label: None,
+            points,
+            hue: Hue::Grey,
+            dash: Dash::Dotted,
+            markers: false,
+        }
+    }
 }
 
 /// A line plot on linear axes.

@@ -31,6 +31,9 @@ pub enum Error {
     /// The free-edge shell model.
     #[error(transparent)]
     Shell(#[from] crate::shell::ShellError),
+    /// The finite-element reference data or their comparison with a model.
+    #[error(transparent)]
+    Fe(#[from] crate::fe_reference::FeError),
     /// Reading or writing a file.
     #[error("{action} {path}: {source}", path = path.display())]
     Io {
@@ -108,6 +111,11 @@ impl Error {
                     ErrorKind::Numerical
                 }
                 _ => ErrorKind::Input,
+            },
+            Error::Fe(e) => match e {
+                crate::fe_reference::FeError::Ring(r) => Error::from(r.clone()).kind(),
+                crate::fe_reference::FeError::Shell(s) => Error::from(s.clone()).kind(),
+                _ => ErrorKind::Numerical,
             },
         }
     }

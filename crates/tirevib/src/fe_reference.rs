@@ -11,7 +11,7 @@
 //! shell). See the README's ring and shell sections for the set-up and the agreement.
 
 use crate::ring::{self, Direction, RingError, RingParams};
-use crate::shell::ShellParams;
+use crate::shell::{self, Kind, Parity, ShellError, ShellMode, ShellParams, Theory};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use thiserror::Error;
@@ -70,6 +70,9 @@ pub enum FeError {
     /// The ring model failed.
     #[error(transparent)]
     Ring(#[from] RingError),
+    /// The shell model failed.
+    #[error(transparent)]
+    Shell(#[from] ShellError),
 }
 
 /// The `[fe]` section of a case file.
@@ -323,6 +326,126 @@ pub fn ring_comparison(name: &str, ns: &[u32]) -> Result<Vec<RingComparison>, Fe
                 });
             }
         }
+    }
+    Ok(out)
+}
+
+/// One bending mode of a shell case at rest: FE (both meshes) against the shell in the paper's
+/// theory and in Sanders–Koiter's. Frequencies \[Hz\].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ShellComparison {
+    /// Circumferential wave number.
+    pub n: u32,
+    /// `symmetric` or `antisymmetric` about the mid-plane x = 0.
+    pub parity: String,
+    /// Nodes of the radial profile W(x) along the axis in FE.
+    pub axial_nodes: u32,
+    /// The model's axial index m = axial nodes − 1 (−1 Rayleigh, 0 Love, …).
+    pub m: i32,
+    /// FE, finest mesh.
+    pub fe_hz: f64,
+    /// FE, coarsest mesh.
+    pub fe_coarse_hz: f64,
+    /// The paper's shell theory (Love-type twist).
+    pub paper_hz: f64,
+    /// Sanders–Koiter theory.
+    pub sanders_hz: f64,
+}
+
+impl ShellComparison {
+    /// (model − FE)/FE of the paper's theory and of Sanders–Koiter's.
+    pub fn errors(&self) -> [f64; 2] {
+        [self.paper_hz, self.sanders_hz].map(|f| f / self.fe_hz - 1.0)
+    }
+}
+
+/// Purity (share of the kinetic energy in one harmonic) below which an FE mode's label is not
+/// trusted for a comparison.
+pub const CLEAN_PURITY: f64 = 0.9;
+
+/// The bending modes up to `fmax_hz` of the shell case `name` at rest against both shell
+/// theories, one row per (n, parity, axial nodes), in the FE table's order (by frequency).
+/// FE modes are those of the finest mesh labelled `bending` with purity ≥ [`CLEAN_PURITY`]
+/// (the cos/sin pair of every n ≥ 1 is listed once); each must have exactly one mode of the
+/// same n, parity and m in each theory and a clean counterpart in the coarsest mesh.
+pub fn shell_comparison(name: &str, fmax_hz: f64) -> Result<Vec<ShellComparison>, FeError> {
+    let c = case(name)?;
+    let paper = c.shell.ok_or(FeError::MissingSection {
+        case: name.to_string(),
+        section: "shell",
+    })?;
+    let table = modes(name)?;
+    let mesh_names = meshes(&c);
+    let (coarse, fine) = (&mesh_names[0], &mesh_names[mesh_names.len() - 1]);
+    let clean = |mesh: &str, fmax: f64| -> Vec<&FeMode> {
+        let mut out: Vec<&FeMode> = Vec::new();
+        for m in &table {
+            if m.mesh != mesh || m.kind != "bending" || m.f_hz > fmax || m.purity < CLEAN_PURITY || m.speed_rad_s != 0.0
+            {
+                continue;
+            }
+            if !out
+                .iter()
+                .any(|o| (o.n, &o.parity, o.axial_nodes) == (m.n, &m.parity, m.axial_nodes))
+            {
+                out.push(m);
+            }
+        }
+        out
+    };
+    let rows = clean(fine, fmax_hz);
+    // The coarse mesh's modes slightly above fmax_hz may be the fine mesh's below it.
+    let coarse_rows = clean(coarse, 1.1 * fmax_hz);
+    let n_max = rows.iter().map(|m| m.n).max().unwrap_or(0);
+    let ns: Vec<u32> = (0..=n_max).collect();
+    let f_model = 1.25 * fmax_hz;
+    let in_paper = shell::spectrum(&paper, &ns, 0.0, f_model)?;
+    let in_sanders = shell::spectrum(&paper.with_theory(Theory::Sanders), &ns, 0.0, f_model)?;
+    let mut out = Vec::with_capacity(rows.len());
+    for f in rows {
+        let m = f.axial_nodes as i32 - 1;
+        let parity = if f.parity == "symmetric" {
+            Parity::Symmetric
+        } else {
+            Parity::Antisymmetric
+        };
+        let what = |theory: &str| format!("the {theory} shell, n = {}, m = {m}, {}", f.n, f.parity);
+        let pick = |modes: &[ShellMode], theory: &str| -> Result<f64, FeError> {
+            let hits: Vec<&ShellMode> = modes
+                .iter()
+                .filter(|x| x.n == f.n && x.m == m && x.parity == parity && x.kind == Kind::Bending)
+                .collect();
+            match hits.as_slice() {
+                [one] => Ok(one.f_hz),
+                _ => Err(FeError::Unmatched {
+                    case: name.to_string(),
+                    what: what(theory),
+                    count: hits.len(),
+                }),
+            }
+        };
+        let fe_coarse_hz = coarse_rows
+            .iter()
+            .find(|c| (c.n, &c.parity, c.axial_nodes) == (f.n, &f.parity, f.axial_nodes))
+            .map(|c| c.f_hz)
+            .ok_or_else(|| FeError::Unmatched {
+                case: name.to_string(),
+                what: format!(
+                    "n = {}, {}, {} axial nodes, mesh {coarse}",
+                    f.n, f.parity, f.axial_nodes
+                ),
+                count: 0,
+            })?;
+        out.push(ShellComparison {
+            n: f.n,
+            parity: f.parity.clone(),
+            axial_nodes: f.axial_nodes,
+            m,
+            fe_hz: f.f_hz,
+            fe_coarse_hz,
+            paper_hz: pick(&in_paper, "paper")?,
+            sanders_hz: pick(&in_sanders, "Sanders")?,
+        });
     }
     Ok(out)
 }

@@ -2,6 +2,7 @@
 //! numbers behind every figure as CSV and JSON.
 
 pub mod belt;
+pub mod fe;
 pub mod ring;
 pub mod rolling;
 pub mod shell;
