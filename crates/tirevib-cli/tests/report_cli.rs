@@ -171,10 +171,9 @@ fn tyre_file_with_one_section_reports_only_that_model() {
     // NAFEMS free steel ring: n = 2 at 53.38 Hz (inextensible 53.39, extensible 53.376).
     assert!(html.contains("<td>53.3762</td>"), "extensible n = 2 of the steel ring");
     // The Campbell grid passes exactly through the n = 2 standing-wave speed (0.8 of its top
-    // speed): there the fixed-frame frequency is 0 to round-off, and the health list says so.
-    assert_eq!(html.matches("<li>").count(), 1, "{html}");
-    assert!(html.contains("<li>NAFEMS-style free steel ring / ring: ring inextensible n = 2 backward"));
-    assert!(html.contains("Hz rotating, 0.000000 Hz fixed) lose digits by cancellation"));
+    // speed): there the fixed-frame frequency is 0 to round-off, a standing wave to the target
+    // accuracy, not a loss of digits (`ring::cancellation_error`): no warning.
+    assert!(html.contains("<h2>Numerical health</h2><p>No warnings"), "{html}");
     let (html, stderr) = report(&["--preset", "shell-example"], &dir.path().join("shell"));
     assert!(
         html.contains("<h2>Numerical health</h2><p>No warnings") && !stderr.contains("warning"),

@@ -184,9 +184,11 @@ pub struct RingModes {
 /// * the rotating-frame root p = 2Ωs/(s²+1) ± p̄: δp = ε(|2Ωs/(s²+1)| + |p|) + δp̄, relative to
 ///   |p|;
 /// * the fixed-frame frequency p − sΩ (the backward wave near its standing-wave speed):
-///   δp + ε(|p| + |sΩ|), relative to |p − sΩ|.
+///   δp + ε(|p| + |sΩ|), relative to |p − sΩ|, or to `TARGET_ACCURACY`·(|p| + |sΩ|) when it is
+///   smaller: at the standing-wave speed itself the wave stands in space to the target accuracy
+///   and its fixed-frame frequency is zero to round-off, which is not a loss of accuracy.
 ///
-/// Infinite where a frequency is exactly zero (at the critical speed itself). Zero for s = 1,
+/// Infinite where p̄ or p is exactly zero (at the critical speed p̄ = 0 itself). Zero for s = 1,
 /// the rigid translation: it has no critical speed (p̄ does not depend on Ω) and its
 /// fixed-frame frequency is ±p̄ by structure (exactly 0 without a foundation).
 pub fn cancellation_error(params: &RingParams, m: &RingMode) -> f64 {
@@ -213,7 +215,13 @@ pub fn cancellation_error(params: &RingParams, m: &RingMode) -> f64 {
     let s_omega = (s as f64 * omega).abs();
     let d_fixed = dp + eps * (p.abs() + s_omega);
     let rel = |d: f64, x: f64| if d == 0.0 { 0.0 } else { d / x.abs() };
-    rel_pbar.max(rel(dp, p)).max(rel(d_fixed, p - s as f64 * omega))
+    // A fixed-frame frequency within the target accuracy of zero, on the scale |p| + |sΩ| of
+    // the two terms it is the difference of, is a standing wave to that accuracy: its error
+    // counts against that floor, not against its own (round-off) size.
+    let fixed = (p - s as f64 * omega)
+        .abs()
+        .max(diagnostics::TARGET_ACCURACY * (p.abs() + s_omega));
+    rel_pbar.max(rel(dp, p)).max(rel(d_fixed, fixed))
 }
 
 /// The warning of a ring mode whose [`cancellation_error`] exceeds the target accuracy.
