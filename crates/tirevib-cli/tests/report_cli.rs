@@ -69,9 +69,10 @@ fn default_report_is_complete_and_self_contained() {
         "a figure without data links"
     );
     // Numerical health: every warning of the sections is listed on the page and printed as a
-    // `warning:` line (the ring's Campbell grid passes through the n = 6 standing-wave speed,
-    // where the fixed-frame frequency is 0 and has no significant digit).
-    assert!(html.contains("<h2>Numerical health</h2>"), "no health list");
+    // `warning:` line; the paper presets have none (the ring's Campbell grid passes through the
+    // n = 6 standing-wave speed, where the fixed-frame frequency is 0 to round-off: a standing
+    // wave, not a loss of digits).
+    assert!(html.contains("<h2>Numerical health</h2><p>No warnings"), "{stderr}");
     let lines: Vec<&str> = stderr.lines().filter(|l| l.starts_with("warning: ")).collect();
     assert_eq!(html.matches("<li>").count(), lines.len(), "{stderr}");
     for l in &lines {
