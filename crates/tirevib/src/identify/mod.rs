@@ -2,6 +2,8 @@
 //! (issue 11; the belt paper's Section 4 as a tool).
 //!
 //! * [`csv`] — readers of measured mobilities and natural frequencies;
+//! * [`uff`] — the reader of measured mobilities from Universal Files (datasets 58 with the
+//!   geometry of 2411/15 and the coordinate systems of 2420/18);
 //! * [`fourier`] — θ × f grids and their Fourier components (mirror + DFT, Section 3.3);
 //! * [`params`] — the fittable tyre-file fields and their scaling;
 //! * [`fit`](mod@fit) — the driver around the bounded Levenberg–Marquardt solver
@@ -20,6 +22,7 @@ pub mod fit;
 pub mod fourier;
 pub mod frequencies;
 pub mod params;
+pub mod uff;
 
 pub use fit::{fit, Fitted, FittedParam};
 pub use frequencies::{fit_frequencies, FrequencyFit, FrequencyModel};
