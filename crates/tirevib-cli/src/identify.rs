@@ -8,6 +8,7 @@ use tirevib::identify::belt::{identify_belt, BeltData, Stages};
 use tirevib::identify::csv::{read_frequency_csv, read_mobility_csv};
 use tirevib::identify::frequencies::{self, default_fit, fit_frequencies, FrequencyFit, FrequencyModel};
 use tirevib::identify::params::{parse_list, to_toml};
+use tirevib::identify::uff::{is_uff, read_mobility_uff, TyreAxis, UffOptions};
 use tirevib::labels::Frame;
 use tirevib::output::{render_rows, Format};
 use tirevib::ring::RingModel;
@@ -180,9 +181,14 @@ pub fn run(cmd: &IdentifyCommand) -> crate::Result<()> {
 
 #[derive(Debug, Args)]
 pub struct BeltArgs {
-    /// Measured mobilities (CSV `f_hz,theta_deg,l_m,force,response,re,im[,force_l_m]`).
-    #[arg(long, value_name = "FILE.csv")]
+    /// Measured mobilities: CSV `f_hz,theta_deg,l_m,force,response,re,im[,force_l_m]`, or a
+    /// UFF (datasets 58 with the geometry of 2411/15; by the name .uff/.unv/.uf or the content).
+    #[arg(long, value_name = "FILE")]
     pub measured: PathBuf,
+    /// UFF with Cartesian geometry: the global axis that is the tyre axis (default x; θ from
+    /// +y towards +z for x, +z towards +x for y, +x towards +y for z).
+    #[arg(long, value_parser = choice::<TyreAxis>(), value_name = "x|y|z")]
+    pub uff_axis: Option<TyreAxis>,
     #[command(flatten)]
     pub tyre: TyreArgs,
     /// Tyre-file fields of the global fit, comma-separated (default: the fields the stages set).
@@ -218,8 +224,32 @@ fn belt_cmd(a: &BeltArgs) -> crate::Result<()> {
         );
     }
     let origin = a.measured.display().to_string();
-    let text = read_file(&a.measured, "cannot read measured file")?;
-    let points = read_mobility_csv(&text, &origin)?;
+    let bytes = std::fs::read(&a.measured).map_err(|source| tirevib::Error::Io {
+        action: "cannot read measured file",
+        path: a.measured.clone(),
+        source,
+    })?;
+    let lossy = String::from_utf8_lossy(&bytes);
+    let points = if is_uff(&origin, &lossy) {
+        let (belt, _) = start.belt()?;
+        let opts = UffOptions {
+            axis: a.uff_axis,
+            belt_radius_m: Some(belt.radius),
+            belt_width_m: Some(belt.width),
+        };
+        read_mobility_uff(&lossy, &origin, &opts)?
+    } else {
+        if a.uff_axis.is_some() {
+            return Err(tirevib::input::InputError::bad_option(
+                "--uff-axis",
+                a.uff_axis.map(|x| x.to_string()).unwrap_or_default(),
+                "only for UFF measured files (the CSV gives theta_deg and l_m directly)",
+            )
+            .into());
+        }
+        let text = read_file(&a.measured, "cannot read measured file")?;
+        read_mobility_csv(&text, &origin)?
+    };
     let data = BeltData::new(&points, &origin, &start)?;
     let solves = data.len() as f64 / data.sets.len().max(1) as f64 * (a.nmax as f64 + 1.0);
     crate::common::check_work(

@@ -5,6 +5,7 @@
 mod belt_cli;
 mod belt_closed_form;
 mod identify_cli;
+mod identify_uff_pyuff;
 mod output_safety;
 mod readme_commands;
 mod reliability;

@@ -18,7 +18,7 @@ use tirevib_report::{Ctx, FrfCurve};
 /// The tests of this file run as threads of one process: the first to get here creates the
 /// venv and the others wait for it (two `python3 -m venv` on one directory race and fail with
 /// "File exists" on a fresh clone).
-fn pyuff_python() -> Option<PathBuf> {
+pub(crate) fn pyuff_python() -> Option<PathBuf> {
     static VENV: std::sync::OnceLock<Option<PathBuf>> = std::sync::OnceLock::new();
     VENV.get_or_init(make_pyuff_venv).clone()
 }
