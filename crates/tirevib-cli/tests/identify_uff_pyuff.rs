@@ -84,12 +84,17 @@ struct Truth {
 /// Radial/radial mobilities of `wrangler-fig13` with a22 and b22 changed, at 19 angles, two
 /// axial positions and 60 frequencies.
 fn truth() -> Truth {
+    let theta: Vec<f64> = (0..=18).map(|j| j as f64 * 10.0).collect();
+    let f: Vec<f64> = (1..=60).map(|k| k as f64 * 8.0).collect();
+    truth_on(theta, vec![0.0, 0.06], f)
+}
+
+/// Radial/radial mobilities of `wrangler-fig13` with a22 = 23e6 N/m and b22 = 14 N m
+/// (the preset: 20e6, 16) on the grid given.
+fn truth_on(theta: Vec<f64>, ls: Vec<f64>, f: Vec<f64>) -> Truth {
     use tirevib::identify::fourier::MeasuredSet;
     let start = tirevib::tyre::preset("wrangler-fig13").unwrap().tyre;
     let tyre = tirevib::identify::params::set(&start, &["belt.a22", "belt.b22"], &[23e6, 14.0]).unwrap();
-    let theta: Vec<f64> = (0..=18).map(|j| j as f64 * 10.0).collect();
-    let ls = vec![0.0, 0.06];
-    let f: Vec<f64> = (1..=60).map(|k| k as f64 * 8.0).collect();
     let sets: Vec<MeasuredSet> = ls
         .iter()
         .map(|&l| MeasuredSet {
@@ -573,5 +578,64 @@ fn pyuff_files_with_missing_or_inconsistent_data_are_refused_in_one_line() {
     assert!(
         code == Some(1) && e.contains("--uff-axis z applies to Cartesian geometry"),
         "{e}"
+    );
+}
+
+/// The README's example `docs/examples/measured-belt.uff` as pyuff writes it: units (SI), a
+/// cylindrical coordinate system about the global X (2420), 19 nodes at θ = 0, 10, …, 180° on
+/// the belt centre line (2411) and their radial/radial mobilities at 16, 32, …, 480 Hz (58).
+fn example_spec(path: &Path) -> Value {
+    let theta: Vec<f64> = (0..=18).map(|j| j as f64 * 10.0).collect();
+    let f: Vec<f64> = (1..=30).map(|k| k as f64 * 16.0).collect();
+    let t = truth_on(theta, vec![0.0], f);
+    let r = t.radius;
+    let mut sets = vec![
+        json!({"type": 164, "units_code": 1, "units_description": "SI", "temp_mode": 2,
+               "length": 1.0, "force": 1.0, "temp": 1.0, "temp_offset": 273.15}),
+        systems(&[(2, 1, cyl_about_x([0.0; 3]))]),
+        geometry(2411, &t.nodes(0.0), &|_| 2, &|_| 2, &|l, th| [r, th, l]),
+    ];
+    sets.extend(t.frfs(11, true, true, &|_| (1, 1, 1.0)));
+    json!({path.display().to_string(): sets})
+}
+
+/// The README's command, run from the repository root.
+const README_EXAMPLE: &str = "tirevib identify belt --measured docs/examples/measured-belt.uff --preset wrangler-fig13 --fit belt.a22,belt.b22 --stages global --nmax 18";
+
+#[test]
+fn the_readme_uff_example_is_what_pyuff_writes_and_fits_back() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+    assert!(readme.contains(README_EXAMPLE), "the README shows {README_EXAMPLE}");
+    let committed = root.join("docs/examples/measured-belt.uff");
+    if let Some(py) = pyuff_python() {
+        let dir = tempfile::tempdir().unwrap();
+        let fresh = dir.path().join("measured-belt.uff");
+        write_files(&py, dir.path(), &example_spec(&fresh));
+        let fresh = std::fs::read(&fresh).unwrap();
+        if std::env::var_os("TIREVIB_BLESS").is_some() {
+            std::fs::create_dir_all(committed.parent().unwrap()).unwrap();
+            std::fs::write(&committed, &fresh).unwrap();
+        }
+        assert!(
+            std::fs::read(&committed).ok() == Some(fresh),
+            "{} differs from what pyuff writes (TIREVIB_BLESS=1 rewrites it)",
+            committed.display()
+        );
+    }
+    let args: Vec<&str> = README_EXAMPLE.split_whitespace().skip(1).collect();
+    let out = Command::new(env!("CARGO_BIN_EXE_tirevib"))
+        .args(&args)
+        .args(["--format", "json"])
+        .current_dir(&root)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["measured_values"], 19 * 30);
+    let fitted = |k: usize| v["parameters"][k]["fitted"].as_f64().unwrap();
+    assert!(
+        (fitted(0) / 23e6 - 1.0).abs() < 1e-5 && (fitted(1) / 14.0 - 1.0).abs() < 1e-5,
+        "{v}"
     );
 }
