@@ -579,6 +579,24 @@ fn pyuff_files_with_missing_or_inconsistent_data_are_refused_in_one_line() {
         code == Some(1) && e.contains("--uff-axis z applies to Cartesian geometry"),
         "{e}"
     );
+    let csv = dir.path().join("m.csv");
+    std::fs::write(
+        &csv,
+        "f_hz,theta_deg,l_m,force,response,re,im\n10,0,0,radial,radial,1,0\n",
+    )
+    .unwrap();
+    let (code, e) = run(&[
+        "identify",
+        "belt",
+        "--measured",
+        csv.to_str().unwrap(),
+        "--uff-axis",
+        "y",
+    ]);
+    assert!(
+        code == Some(1) && e.contains("--uff-axis") && e.contains("only for UFF"),
+        "{e}"
+    );
 }
 
 /// The README's example `docs/examples/measured-belt.uff` as pyuff writes it: units (SI), a

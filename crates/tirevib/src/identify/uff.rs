@@ -917,7 +917,7 @@ fn read(text: &str, opts: &UffOptions) -> Result<Vec<MobilityPoint>, String> {
         let n = nodes[&u];
         let cs = lookup(u, n.def_cs, "definition")?;
         let same = if cylindrical {
-            n.def_cs == nodes[&first].def_cs || (n.def_cs <= 1 && nodes[&first].def_cs <= 1)
+            n.def_cs == nodes[&first].def_cs
         } else {
             cs.kind == CsKind::Cartesian
         };
