@@ -23,9 +23,9 @@ use plotters_backend::{BackendColor, BackendCoord, BackendStyle, BackendTextStyl
 /// pixel `(-left, -top)` of the buffer (the ink may stick out of the box).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TextRaster {
-    /// Width of the buffer [px].
+    /// Width of the buffer \[px\].
     pub w: usize,
-    /// Height of the buffer [px].
+    /// Height of the buffer \[px\].
     pub h: usize,
     /// Coverage, `h` rows of `w`.
     pub coverage: Vec<f32>,
@@ -33,9 +33,9 @@ pub struct TextRaster {
     pub left: i32,
     /// Row of the buffer where the layout box starts.
     pub top: i32,
-    /// Width of the layout box (sum of advances and kerning) [px].
+    /// Width of the layout box (sum of advances and kerning) \[px\].
     pub box_w: f32,
-    /// Height of the layout box (ascent − descent) [px].
+    /// Height of the layout box (ascent − descent) \[px\].
     pub box_h: f32,
 }
 
