@@ -150,7 +150,7 @@ def test_belt_mobility_automatic_n(preset, steer):
     cli_steer = [a for k, v in steer.items() for a in ("--" + k.replace("_", "-"), repr(v))]
     with pytest.warns(UserWarning) as caught:
         py = t.belt.mobility(**AUTO_ARGS, **steer).to_json()
-    cli = cli_json_without_warnings("belt", "mobility", "--preset", preset, *AUTO_CLI, *cli_steer)
+    cli = cli_json_warned("belt", "mobility", "--preset", preset, *AUTO_CLI, *cli_steer)
     assert cli["nmax_selection"] == "auto" and py["nmax_selection"] == "auto"
     assert_same(py, cli)
     assert [str(w.message) for w in caught] == cli_notes("belt", "mobility", "--preset", preset, *AUTO_CLI, *cli_steer)
