@@ -18,7 +18,7 @@
 //! must be defined by a dataset 2420 (rows 1–3 of its matrix: the unit vectors of the local X,
 //! Y, Z axes in global coordinates, row 4: the origin; a point (x, y, z) of the CS is at
 //! origin + x·row1 + y·row2 + z·row3) or 18 (origin, a point on +X, a point in the XZ plane,
-//! given in its reference CS). A Cartesian CS holds (x, y, z), a cylindrical one (r, θ [deg],
+//! given in its reference CS). A Cartesian CS holds (x, y, z), a cylindrical one (r, θ \[deg\],
 //! z) with the displacement directions 1 = r, 2 = θ, 3 = z at the node; spherical systems are
 //! refused.
 //!
@@ -301,7 +301,7 @@ const GLOBAL: Cs = Cs {
 };
 
 impl Cs {
-    /// Global position of local coordinates `c` (x, y, z or r, θ [deg], z).
+    /// Global position of local coordinates `c` (x, y, z or r, θ \[deg\], z).
     fn position(&self, c: V3) -> V3 {
         let local = match self.kind {
             CsKind::Cartesian => c,
