@@ -701,9 +701,9 @@ fn read58(b: &Block) -> Result<Frf, String> {
             "{who}: abscissa spacing {even} is neither 1 (even) nor 0 (uneven)"
         ));
     }
-    if n < 1 {
+    if !(1..=100_000_000).contains(&n) {
         return Err(format!(
-            "{who}: number of data values {n} (record 7) must be at least 1"
+            "{who}: number of data values {n} (record 7) must be in [1, 100000000]"
         ));
     }
     let n = n as usize;
@@ -734,7 +734,7 @@ fn read58(b: &Block) -> Result<Frf, String> {
         (false, false) => &[13, 20, 20],
     };
     let per_point = if even == 1 { 2 } else { 3 };
-    let mut values = Vec::with_capacity(per_point * n);
+    let mut values = Vec::new();
     for (k, line) in b.body.iter().enumerate().skip(11) {
         let line = line.trim_end();
         let mut pos = 0;
@@ -1193,6 +1193,26 @@ mod tests {
             s += &node2411(*k, 0, 0, *p);
         }
         s + "    -1\n"
+    }
+
+    #[test]
+    fn damaged_files_fail_without_panicking() {
+        let y = [C64::new(1.0, 2.0), C64::new(3.0, -1.0), C64::new(-1.0, 0.5)];
+        let text = geometry(&[(1, [0.0, 0.3, 0.0]), (2, [0.0, 0.0, 0.3])]) + &frf58((2, 3), (1, 2), 10.0, 5.0, &y, 11);
+        assert_eq!(read(&text, &UffOptions::default()).unwrap().len(), 3);
+        let lines: Vec<&str> = text.lines().collect();
+        for k in 0..lines.len() {
+            let mut l = lines.clone();
+            l.remove(k);
+            let _ = read(&l.join("\n"), &UffOptions::default());
+        }
+        for (i, _) in text.char_indices() {
+            for c in ["x", "-", "9", " ", "é", "\n"] {
+                let mut t = text.clone();
+                t.replace_range(i..i + 1, c);
+                let _ = read(&t, &UffOptions::default());
+            }
+        }
     }
 
     #[test]
