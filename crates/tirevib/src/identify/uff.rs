@@ -144,6 +144,16 @@ impl Block<'_> {
         format!("dataset {} at line {}", self.number, self.line)
     }
 
+    /// The first body line of each item of `size` records after `skip` leading records, or an
+    /// error saying the records do not divide into items (`what`: what one item needs).
+    fn items(&self, skip: usize, size: usize, what: &str) -> Result<std::iter::StepBy<std::ops::Range<usize>>, String> {
+        let n = self.body.len().saturating_sub(skip);
+        if n % size != 0 {
+            return Err(format!("{}: {n} records{what}", self.name()));
+        }
+        Ok((skip..skip + n).step_by(size))
+    }
+
     /// Body line `k` (0-based) or an error saying the record is missing.
     fn rec(&self, k: usize, what: &str) -> Result<&str, String> {
         self.body
@@ -398,16 +408,11 @@ fn cs_kind(b: &Block, k: usize, code: i64, label: i64) -> Result<CsKind, String>
 
 fn read2420(b: &Block, systems: &mut HashMap<i64, Cs>) -> Result<(), String> {
     // Records 1-2: part UID and name; then 6 records per system.
-    let n = b.body.len().saturating_sub(2);
-    if n % 6 != 0 {
-        return Err(format!(
-            "{}: {} records after the part name; each coordinate system needs 6 (label/type/colour, name, 4 matrix rows)",
-            b.name(),
-            n
-        ));
-    }
-    for s in 0..n / 6 {
-        let k = 2 + 6 * s;
+    for k in b.items(
+        2,
+        6,
+        " after the part name; each coordinate system needs 6 (label/type/colour, name, 4 matrix rows)",
+    )? {
         let label = b.int(k, 0, 10, "coordinate system label")?;
         let code = b.int(k, 10, 20, "coordinate system type")?;
         let kind = cs_kind(b, k, code, label)?;
@@ -464,15 +469,11 @@ fn insert_cs(systems: &mut HashMap<i64, Cs>, label: i64, cs: Cs, b: &Block) -> R
 }
 
 fn read18(b: &Block, systems: &mut HashMap<i64, Cs>) -> Result<(), String> {
-    if b.body.len() % 4 != 0 {
-        return Err(format!(
-            "{}: {} records; each coordinate system needs 4 (numbers, name, origin and X point, XZ point)",
-            b.name(),
-            b.body.len()
-        ));
-    }
-    for s in 0..b.body.len() / 4 {
-        let k = 4 * s;
+    for k in b.items(
+        0,
+        4,
+        "; each coordinate system needs 4 (numbers, name, origin and X point, XZ point)",
+    )? {
         let label = b.int(k, 0, 10, "coordinate system number")?;
         let code = b.int(k, 10, 20, "coordinate system type")?;
         let kind = cs_kind(b, k, code, label)?;
@@ -548,15 +549,7 @@ fn insert_node(nodes: &mut HashMap<i64, Node>, label: i64, node: Node, b: &Block
 }
 
 fn read2411(b: &Block, nodes: &mut HashMap<i64, Node>) -> Result<(), String> {
-    if b.body.len() % 2 != 0 {
-        return Err(format!(
-            "{}: {} records; each node needs 2 (label and systems, coordinates)",
-            b.name(),
-            b.body.len()
-        ));
-    }
-    for s in 0..b.body.len() / 2 {
-        let k = 2 * s;
+    for k in b.items(0, 2, "; each node needs 2 (label and systems, coordinates)")? {
         let label = b.int(k, 0, 10, "node label")?;
         let def_cs = b.int(k, 10, 20, &format!("export coordinate system of node {label}"))?;
         let disp_cs = b.int(k, 20, 30, &format!("displacement coordinate system of node {label}"))?;
