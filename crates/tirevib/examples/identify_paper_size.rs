@@ -10,16 +10,13 @@
 //! cargo run --release --example identify_paper_size -- global  # or paper
 //! ```
 //!
-//! Prints the time of the data generation and of the fit, the evaluations, each stage, and
-//! each fitted field against the truth (in standard errors).
+//! Prints the time of the data generation and of the fit, the evaluations, each stage, the
+//! warnings, and each fitted field against the truth (in standard errors).
 
-use num_complex::Complex64 as C64;
 use std::time::Instant;
-use tirevib::belt::Component;
-use tirevib::identify::belt::{identify_belt, model_mobilities, BeltData, Stages};
-use tirevib::identify::csv::MobilityPoint;
-use tirevib::identify::fourier::MeasuredSet;
+use tirevib::identify::belt::{identify_belt, BeltData, Stages};
 use tirevib::identify::params::{get, set};
+use tirevib::identify::synthetic::{synthetic_mobilities, MeasurementGrid};
 use tirevib::input::Named;
 use tirevib::tyre::preset;
 
@@ -48,49 +45,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let theta: Vec<f64> = (0..37).map(|j| 5.0 * j as f64).collect();
     let f_hz: Vec<f64> = (1..=300).map(|k| 2.0 * k as f64).collect();
     let positions = [-0.06, -0.03, 0.0, 0.03, 0.06];
-    let sets: Vec<MeasuredSet> = positions
-        .iter()
-        .map(|&l| MeasuredSet {
-            force: Component::Radial,
-            force_l_m: 0.0,
-            response: Component::Radial,
-            l_m: l,
-            theta_deg: theta.clone(),
-            f_hz: f_hz.clone(),
-            y: vec![vec![C64::new(0.0, 0.0); f_hz.len()]; theta.len()],
-        })
-        .collect();
+    let grid = MeasurementGrid::radial(&positions, &theta, &f_hz, NMAX);
 
     let t0 = Instant::now();
-    let y = model_mobilities(&truth, &sets, NMAX)?;
-    // 2 % relative complex noise: Gaussian magnitude, uniform phase (a fixed-seed LCG).
-    let mut state = 7u64;
-    let mut rnd = || {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let mut points = Vec::new();
-    for (s, ys) in sets.iter().zip(&y) {
-        for (j, &th) in s.theta_deg.iter().enumerate() {
-            for (k, &f) in s.f_hz.iter().enumerate() {
-                let (u1, u2) = (rnd().max(1e-300), rnd());
-                let g = (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos();
-                let e = C64::from_polar(NOISE * g, std::f64::consts::TAU * rnd());
-                points.push(MobilityPoint {
-                    line: points.len() + 2,
-                    f_hz: f,
-                    theta_deg: th,
-                    l_m: s.l_m,
-                    force: Component::Radial,
-                    force_l_m: 0.0,
-                    response: Component::Radial,
-                    y: ys[j][k] * (1.0 + e),
-                });
-            }
-        }
-    }
+    // 2 % relative complex noise (Gaussian magnitude, uniform phase), seed 7.
+    let points = synthetic_mobilities(&truth, &grid, NOISE, 7)?;
     let generated = t0.elapsed().as_secs_f64();
 
     let t1 = Instant::now();
@@ -124,6 +83,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             st.feature,
             changes.join(", ")
         );
+    }
+    for w in &r.warnings {
+        println!("warning: {}", w.message);
     }
     for p in &r.global.params {
         let name = p.name.as_str();

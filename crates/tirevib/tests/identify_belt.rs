@@ -9,6 +9,7 @@ use tirevib::identify::belt::{identify_belt, model_mobilities, BeltData, Stages}
 use tirevib::identify::csv::MobilityPoint;
 use tirevib::identify::fourier::MeasuredSet;
 use tirevib::identify::params::{get, set};
+use tirevib::identify::synthetic::{synthetic_mobilities, MeasurementGrid};
 use tirevib::tyre::{preset, Tyre};
 
 fn start() -> Tyre {
@@ -43,8 +44,7 @@ fn empty_set(response: Component, l: f64, theta_deg: &[f64], f_hz: &[f64]) -> Me
     }
 }
 
-/// Measured points of `tyre` on the grid, with relative complex noise of size `noise`
-/// (deterministic pseudo-random, uniform phase).
+/// Measured radial points of `tyre` on the grid, with relative complex noise of size `noise`.
 fn measure(
     tyre: &Tyre,
     positions: &[f64],
@@ -54,40 +54,8 @@ fn measure(
     noise: f64,
     seed: u64,
 ) -> Vec<MobilityPoint> {
-    let sets: Vec<MeasuredSet> = positions
-        .iter()
-        .map(|&l| empty_set(Component::Radial, l, theta_deg, f_hz))
-        .collect();
-    let y = model_mobilities(tyre, &sets, nmax).unwrap();
-    let mut state = seed;
-    let mut rnd = || {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let mut out = Vec::new();
-    for (s, ys) in sets.iter().zip(&y) {
-        for (j, &th) in s.theta_deg.iter().enumerate() {
-            for (k, &f) in s.f_hz.iter().enumerate() {
-                // Gaussian magnitude (Box–Muller), uniform phase.
-                let (u1, u2) = (rnd().max(1e-300), rnd());
-                let g = (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos();
-                let e = C64::from_polar(noise * g, std::f64::consts::TAU * rnd());
-                out.push(MobilityPoint {
-                    line: out.len() + 2,
-                    f_hz: f,
-                    theta_deg: th,
-                    l_m: s.l_m,
-                    force: Component::Radial,
-                    force_l_m: 0.0,
-                    response: Component::Radial,
-                    y: ys[j][k] * (1.0 + e),
-                });
-            }
-        }
-    }
-    out
+    let grid = MeasurementGrid::radial(positions, theta_deg, f_hz, nmax);
+    synthetic_mobilities(tyre, &grid, noise, seed).unwrap()
 }
 
 fn grid() -> (Vec<f64>, Vec<f64>) {
@@ -261,10 +229,93 @@ fn stages_match_their_closed_forms() {
     let by = |stage: &str| r.stages.iter().find(|x| x.stage == stage).unwrap();
     let lf = by("loss_factors");
     assert!(lf.changes.iter().all(|c| (c.after - 0.075).abs() < 0.003), "{lf:?}");
-    let b22 = by("bending_stiffness").changes[0].after;
-    assert!((b22 / 16.0 - 1.0).abs() < 0.01, "{b22}");
+    // Eq (75) through the seven peaks gives b22 = 16 back (the full model's refinement that
+    // follows does not apply to peaks that are not the belt model's).
+    let feature = &by("bending_stiffness").feature;
+    let b22: f64 = feature
+        .split("Eq (75) gives b22 = ")
+        .nth(1)
+        .and_then(|t| t.split(' ').next())
+        .and_then(|t| t.parse().ok())
+        .unwrap_or_else(|| panic!("{feature}"));
+    assert!((b22 / 16.0 - 1.0).abs() < 0.01, "{feature}");
+    assert!(feature.contains("n = 9: ") && feature.contains(", 15: "), "{feature}");
     assert!(by("breathing").feature.contains("376"), "{:?}", by("breathing"));
     assert_eq!(r.stages.len(), 7);
+}
+
+/// Eq (75) by least squares through exact bending-branch frequencies returns b22; no peaks or
+/// peaks below the tension's branch give none.
+#[test]
+fn eq75_least_squares_inverts_the_bending_branch() {
+    use tirevib::belt::closed_form::bending_branch_frequency;
+    use tirevib::identify::belt::eq75_b22;
+    let (m, r, ti) = (19.2, 0.346, 76120.0);
+    let peaks: Vec<(u32, f64)> = (9..=15)
+        .map(|n| (n, bending_branch_frequency(m, 14.08, ti, r, n)))
+        .collect();
+    let b22 = eq75_b22(m, r, ti, &peaks).unwrap();
+    assert!((b22 / 14.08 - 1.0).abs() < 1e-12, "{b22}");
+    assert_eq!(eq75_b22(m, r, ti, &[]), None);
+    let low: Vec<(u32, f64)> = (9..=15)
+        .map(|n| (n, bending_branch_frequency(m, 0.0, ti, r, n) * 0.9))
+        .collect();
+    assert_eq!(eq75_b22(m, r, ti, &low), None);
+}
+
+/// Section 4.2.3 on model maps with 2 % noise at the paper's angles and band (5° steps,
+/// 4–600 Hz): the n = 9..15 bending-branch resonances lie at 276–526 Hz, the noise makes
+/// ripples that are local maxima too, and the stage still returns b22 (12 % off at the start).
+#[test]
+fn bending_stage_recovers_b22_from_noisy_maps() {
+    let s = start();
+    let t = set(&s, &["belt.b22"], &[14.08]).unwrap();
+    let theta: Vec<f64> = (0..=36).map(|j| 5.0 * j as f64).collect();
+    let f: Vec<f64> = (1..=150).map(|k| 4.0 * k as f64).collect();
+    let pts = measure(&t, &[0.0], &theta, &f, 24, 0.02, 3);
+    let data = BeltData::new(&pts, "synthetic", &s).unwrap();
+    let r = identify_belt(&s, &data, Some("belt.b22"), Stages::Paper, 24).unwrap();
+    let st = r.stages.iter().find(|x| x.stage == "bending_stiffness").unwrap();
+    assert!(!st.skipped, "{st:?}");
+    let b22 = st.changes[0].after;
+    assert!((b22 / 14.08 - 1.0).abs() < 0.02, "{b22}: {st:?}");
+}
+
+/// Stage features the data do not determine are warned: a circumferential peak whose
+/// half-power bandwidth (≈ 2.1 Hz) is below the 6 Hz step; radial peaks well inside the band
+/// and resolved by its 1 Hz step are not.
+#[test]
+fn poorly_determined_stage_features_are_warned() {
+    let s = start();
+    let coarse: Vec<f64> = (1..=50).map(|k| 6.0 * k as f64).collect();
+    let mut pts = sdof_set(
+        Component::Circumferential,
+        Component::Circumferential,
+        &[(0, 53.5, 0.04)],
+        &coarse,
+        36,
+    );
+    let f: Vec<f64> = (1..=380).map(|k| k as f64).collect();
+    pts.extend(sdof_set(
+        Component::Radial,
+        Component::Radial,
+        &[(0, 379.2, 0.075), (1, 87.0, 0.075)],
+        &f,
+        36,
+    ));
+    let data = BeltData::new(&pts, "synthetic", &s).unwrap();
+    let r = identify_belt(&s, &data, Some("sidewall.k_theta"), Stages::Paper, 36).unwrap();
+    let msgs: Vec<&str> = r.warnings.iter().map(|w| w.message.as_str()).collect();
+    let has = |a: &str, b: &str| msgs.iter().any(|m| m.contains(a) && m.contains(b));
+    assert!(
+        has(
+            "stage circumferential_stiffness",
+            "narrower than the frequency step 6 Hz"
+        ),
+        "{msgs:#?}"
+    );
+    assert!(r.warnings.iter().all(|w| w.kind.as_str() == "ill-determined"));
+    assert!(!has("stage loss_factors", ""), "{msgs:#?}");
 }
 
 #[test]

@@ -15,8 +15,13 @@
 //!    (rigid-rotation limit Eq 86), η_θ from its half-power width;
 //! 2. `loss_factors` (4.2.2): η_a = η_b = η_as = η_bs = the median half-power bandwidth Δf/f0 of
 //!    the radial n = 0 and n = 1 peaks;
-//! 3. `bending_stiffness` (4.2.3): b22 by least squares on Eq (75) through the lowest peak of the
-//!    radial components n = 9..15;
+//! 3. `bending_stiffness` (4.2.3): the bending-branch resonances of the radial components
+//!    n = 9..15 (the lowest peak of each with both half-power points and at least half the
+//!    component's maximum, so that ripples of measurement noise are not taken for peaks);
+//!    b22 by least squares on Eq (75) through them ([`eq75_b22`]), kept as the start when it
+//!    is closer than the current value, then b22 by the full model on those components near
+//!    their peaks (Eq 75 leaves out the sidewalls' radial foundation, which at n ≈ 10 adds
+//!    about as much stiffness as b22 does);
 //! 4. `breathing` (4.2.4): a22 from the n = 0 breathing peak by Eq (93), then a22 and η_a by the
 //!    full model on the n = 0 component near that peak;
 //! 5. `sidewall_radius` (4.2.5): R_s and η_bs by the full model on the n = 1 component near the
@@ -24,9 +29,13 @@
 //! 6. `sidewall_mass` (4.2.5): the sidewall mass scale on the n = 1 and 2 components;
 //! 7. `anisotropy` (4.2.6): b11, a11, a12 on the n = 0 and 1 components.
 //!
-//! Stages 1–3 are closed forms on measured peaks; 4–7 are small least-squares fits on the
-//! Fourier components of the radial/radial data (mirror + DFT of Section 3.3). A stage whose
-//! data are missing is skipped with a note.
+//! Stages 1–2 are closed forms on measured peaks; 3–4 start from a closed form and refine by
+//! the full model; 5–7 are small least-squares fits on the Fourier components of the
+//! radial/radial data (mirror + DFT of Section 3.3). A stage whose data are missing is skipped
+//! with a note. A stage whose feature is poorly determined by the data — a peak within one
+//! frequency step of the band's edge, a half-power bandwidth narrower than the frequency step,
+//! a fit window with fewer than [`MIN_STAGE_FREQUENCIES`] frequencies, Eq (75) through a single
+//! order — adds an `ill-determined` warning ([`BeltFit::warnings`]).
 
 use super::csv::MobilityPoint;
 use super::fit::{fit, Fitted};
@@ -36,6 +45,7 @@ use crate::belt::closed_form::{AzimuthalBelt, BreathingBelt};
 use crate::belt::peaks::{find_peaks, Peak};
 use crate::belt::{solve, BeltModel, Component, FrequencyContext};
 use crate::input::{InputError, Num};
+use crate::numerics::diagnostics::{Warning, WarningKind};
 use crate::numerics::lsq::LsqOptions;
 use crate::numerics::C64;
 use crate::tyre::Tyre;
@@ -269,15 +279,12 @@ fn measured_radial_components(data: &BeltData) -> Result<Vec<(usize, Components)
     Ok(out)
 }
 
-/// The radial/radial set nearest the belt centre (force and response), if any.
-fn central(comps: &[(usize, Vec<Vec<C64>>)], data: &BeltData) -> Option<usize> {
-    (0..comps.len()).min_by(|&a, &b| {
-        let key = |q: usize| {
-            let s = &data.sets[comps[q].0];
-            s.l_m.abs() + s.force_l_m.abs()
-        };
-        key(a).total_cmp(&key(b))
-    })
+/// Index of the radial/radial set nearest the belt centre (force and response), if any.
+pub(crate) fn central_radial(data: &BeltData) -> Option<usize> {
+    let key = |i: usize| data.sets[i].l_m.abs() + data.sets[i].force_l_m.abs();
+    (0..data.sets.len())
+        .filter(|&i| data.sets[i].force == Component::Radial && data.sets[i].response == Component::Radial)
+        .min_by(|&a, &b| key(a).total_cmp(&key(b)))
 }
 
 fn peaks_of(f: &[f64], y: &[C64]) -> Vec<Peak> {
@@ -345,6 +352,26 @@ pub struct BeltFit {
     pub start_residual_rms: f64,
     /// The same for the identified tyre.
     pub final_residual_rms: f64,
+    /// The warnings of the stages (poorly determined features) followed by those of the
+    /// global fit ([`Fitted::warnings`]).
+    pub warnings: Vec<Warning>,
+}
+
+/// A stage's fit window needs at least this many measured frequencies.
+pub const MIN_STAGE_FREQUENCIES: usize = 5;
+
+/// b22 by least squares on Eq (75), M ω² = b22 k⁴ + t_i k² with k = n/R, through measured
+/// bending-branch peaks (n, f \[Hz\]): b22 = Σ k⁴ (M ω² − t_i k²) / Σ k⁸; `None` without peaks
+/// or when the peaks lie below the tension's branch (b22 ≤ 0).
+pub fn eq75_b22(mass_per_area: f64, radius: f64, tension: f64, peaks: &[(u32, f64)]) -> Option<f64> {
+    let (mut num, mut den) = (0.0, 0.0);
+    for &(n, f_hz) in peaks {
+        let k = f64::from(n) / radius;
+        let w = TAU * f_hz;
+        num += k.powi(4) * (mass_per_area * w * w - tension * k * k);
+        den += k.powi(8);
+    }
+    (den > 0.0 && num > 0.0).then(|| num / den)
 }
 
 /// The default parameters of the global fit: the ones the stages set (k_θ, η_θ only with
@@ -371,6 +398,7 @@ struct Pipeline<'a> {
     nmax: u32,
     tyre: Tyre,
     reports: Vec<StageReport>,
+    warnings: Vec<Warning>,
 }
 
 impl Pipeline<'_> {
@@ -416,18 +444,88 @@ impl Pipeline<'_> {
         }
     }
 
-    /// A small least-squares stage on Fourier components: parameters `names`, components
-    /// `ns` of the radial/radial sets within [flo, fhi] Hz.
+    fn warn(&mut self, stage: &str, message: String, value: f64, limit: f64, n: Option<i64>, f_hz: Option<f64>) {
+        self.warnings.push(
+            Warning::new(
+                WarningKind::IllDetermined,
+                format!("identify belt stage {stage}: {message}"),
+                value,
+                limit,
+            )
+            .at(n, None, f_hz),
+        );
+    }
+
+    /// Warnings of a peak a stage uses: within one frequency step of the band's edge, or a
+    /// half-power bandwidth narrower than the frequency step.
+    fn check_peak(&mut self, stage: &str, what: &str, n: Option<i64>, pk: &Peak, f: &[f64]) {
+        let k = f.partition_point(|&v| v < pk.f_hz).clamp(1, f.len() - 1);
+        let df = f[k] - f[k - 1];
+        let (lo, hi) = (f[0], f[f.len() - 1]);
+        if pk.f_hz <= lo + df || pk.f_hz >= hi - df {
+            let edge = if pk.f_hz <= lo + df { lo } else { hi };
+            self.warn(
+                stage,
+                format!(
+                    "the {what} at {} Hz lies within one frequency step ({} Hz) of the edge {} Hz of the measured band: its frequency and width are not determined",
+                    Num(pk.f_hz),
+                    Num(df),
+                    Num(edge)
+                ),
+                pk.f_hz,
+                edge,
+                n,
+                Some(pk.f_hz),
+            );
+        }
+        if let Some(bw) = pk.bandwidth_hz.filter(|&bw| bw < df) {
+            self.warn(
+                stage,
+                format!(
+                    "the {what} at {} Hz has a half-power bandwidth {} Hz narrower than the frequency step {} Hz: its loss factor is not resolved",
+                    Num(pk.f_hz),
+                    Num(bw),
+                    Num(df)
+                ),
+                bw,
+                df,
+                n,
+                Some(pk.f_hz),
+            );
+        }
+    }
+
+    /// A small least-squares stage on Fourier components from `start`: parameters `names`,
+    /// components `ns` of the radial/radial sets within the band [flo, fhi] Hz. A window with fewer
+    /// than [`MIN_STAGE_FREQUENCIES`] frequencies adds a warning.
     fn component_fit(
-        &self,
+        &mut self,
+        stage: &str,
+        start: &Tyre,
         comps: &[(usize, Vec<Vec<C64>>)],
         names: &str,
         ns: &[usize],
-        flo: f64,
-        fhi: f64,
+        (flo, fhi): (f64, f64),
     ) -> Result<Tyre, InputError> {
-        let params: Vec<FitParam> = parse_list(&self.tyre, names)?;
+        let params: Vec<FitParam> = parse_list(start, names)?;
         let sets: Vec<MeasuredSet> = comps.iter().map(|(i, _)| self.data.sets[*i].clone()).collect();
+        let inside = sets
+            .first()
+            .map_or(0, |s| s.f_hz.iter().filter(|&&fk| fk >= flo && fk <= fhi).count());
+        if inside < MIN_STAGE_FREQUENCIES {
+            self.warn(
+                stage,
+                format!(
+                    "only {inside} measured frequencies within [{}, {}] Hz (fewer than {MIN_STAGE_FREQUENCIES}): the fit of {names} is poorly determined",
+                    Num(flo),
+                    Num(fhi)
+                ),
+                inside as f64,
+                MIN_STAGE_FREQUENCIES as f64,
+                None,
+                None,
+            );
+        }
         let nmax = *ns.iter().max().unwrap_or(&0) as u32;
         let resid = |t: &Tyre| -> Option<Vec<f64>> {
             let mc = model_components(t, &sets, nmax).ok()?;
@@ -452,7 +550,7 @@ impl Pipeline<'_> {
             cost_tolerance: 1e-8,
             ..LsqOptions::default()
         };
-        Ok(fit(&self.tyre, &params, resid, opts)?.tyre)
+        Ok(fit(start, &params, resid, opts)?.tyre)
     }
 }
 
@@ -470,6 +568,7 @@ pub fn identify_belt(
         nmax,
         tyre: start.clone(),
         reports: Vec::new(),
+        warnings: Vec::new(),
     };
     let start_residual_rms = global_residuals(start, data, nmax).map(|r| rms(&r)).ok_or_else(|| {
         err(
@@ -512,12 +611,15 @@ pub fn identify_belt(
         p.record("global", feature, &names, Some(global.tyre.clone()))?;
     }
     let final_residual_rms = p.residual(&p.tyre);
+    let mut warnings = p.warnings;
+    warnings.extend(global.warnings.iter().cloned());
     Ok(BeltFit {
         tyre: p.tyre,
         stages: p.reports,
         global,
         start_residual_rms,
         final_residual_rms,
+        warnings,
     })
 }
 
@@ -538,6 +640,7 @@ fn run_stages(p: &mut Pipeline<'_>) -> Result<(), crate::Error> {
             let pk = peaks_of(&s.f_hz, &y).into_iter().next();
             match pk {
                 Some(pk) => {
+                    p.check_peak("circumferential_stiffness", what, Some(0), &pk, &s.f_hz);
                     let (b, sw) = p.tyre.belt()?;
                     let model = BeltModel::new(b, sw, 0.0)?;
                     let az = AzimuthalBelt::new(b, sw, model.belt.si.re);
@@ -568,7 +671,7 @@ fn run_stages(p: &mut Pipeline<'_>) -> Result<(), crate::Error> {
         )?,
     }
     let comps = measured_radial_components(data)?;
-    let Some(c0) = central(&comps, data) else {
+    let Some(c0) = central_radial(data).and_then(|i| comps.iter().position(|(j, _)| *j == i)) else {
         for st in [
             "loss_factors",
             "bending_stiffness",
@@ -590,12 +693,15 @@ fn run_stages(p: &mut Pipeline<'_>) -> Result<(), crate::Error> {
     let cc = &comps[c0].1;
     let kmax = cc.len() - 1;
     // 2. Loss factors: median half-power bandwidth of the n = 0, 1 peaks.
-    let mut etas: Vec<f64> = [0usize, 1]
-        .iter()
-        .flat_map(|&n| peaks_of(&f, &cc[n]))
-        .filter_map(|pk| pk.loss_factor)
-        .filter(|e| *e > 0.0 && *e < 1.0)
-        .collect();
+    let mut etas: Vec<f64> = Vec::new();
+    for n in [0usize, 1] {
+        for pk in peaks_of(&f, &cc[n]) {
+            if let Some(e) = pk.loss_factor.filter(|e| *e > 0.0 && *e < 1.0) {
+                p.check_peak("loss_factors", &format!("radial n = {n} peak"), Some(n as i64), &pk, &f);
+                etas.push(e);
+            }
+        }
+    }
     etas.sort_by(f64::total_cmp);
     let names = ["belt.eta_a", "belt.eta_b", "sidewall.eta_as", "sidewall.eta_bs"];
     if etas.is_empty() {
@@ -615,38 +721,90 @@ fn run_stages(p: &mut Pipeline<'_>) -> Result<(), crate::Error> {
         );
         p.record("loss_factors", feature, &names, Some(t))?;
     }
-    // 3. b22 from the first bending branch, Eq (75), n = 9..15.
+    // 3. b22 from the bending branch, n = 9..15: the lowest resonance of each component (both
+    // half-power points, at least half the component's maximum: measurement noise makes
+    // ripples that are local maxima too), Eq (75) through them, then the full model.
     let (b, _) = p.tyre.belt()?;
     let (m, r) = (b.mass_per_area, b.radius);
     let ti = b.circumferential_tension.unwrap_or(b.pressure * r);
-    let mut num = 0.0;
-    let mut den = 0.0;
-    let mut used = Vec::new();
+    let mut branch: Vec<(u32, Peak)> = Vec::new();
     for (n, comp) in cc.iter().enumerate().take(16).skip(9) {
         let pks = peaks_of(&f, comp);
         let top = pks.iter().map(|q| q.height).fold(0.0, f64::max);
-        if let Some(pk) = pks.iter().find(|q| q.height >= 0.1 * top) {
-            let kk = n as f64 / r;
-            let w = TAU * pk.f_hz;
-            num += kk.powi(4) * (m * w * w - ti * kk * kk);
-            den += kk.powi(8);
-            used.push(n);
+        if let Some(pk) = pks
+            .into_iter()
+            .find(|q| q.loss_factor.is_some() && q.height >= 0.5 * top)
+        {
+            branch.push((n as u32, pk));
         }
     }
-    if used.is_empty() || num <= 0.0 {
+    let fmax = *f.last().unwrap_or(&0.0);
+    if branch.is_empty() {
         p.record(
             "bending_stiffness",
             format!(
-                "skipped: no bending-branch peak for n = 9..15 (components up to n = {kmax}, f up to {} Hz)",
-                Num(*f.last().unwrap_or(&0.0))
+                "skipped: no resonance (both half-power points, at least half the component's maximum) in the radial n = 9..15 components (components up to n = {kmax}, f up to {} Hz)",
+                Num(fmax)
             ),
             &[],
             None,
         )?;
     } else {
-        let t = set(&p.tyre, &["belt.b22"], &[num / den])?;
-        let feature = format!("lowest peaks of n = {}..{} on Eq (75)", used[0], used[used.len() - 1]);
-        p.record("bending_stiffness", feature, &["belt.b22"], Some(t))?;
+        for (n, pk) in &branch {
+            p.check_peak(
+                "bending_stiffness",
+                &format!("radial n = {n} peak"),
+                Some(i64::from(*n)),
+                pk,
+                &f,
+            );
+        }
+        if branch.len() == 1 {
+            let (n, pk) = &branch[0];
+            p.warn(
+                "bending_stiffness",
+                format!("Eq (75) through a single order (n = {n}): b22 rests on one peak"),
+                1.0,
+                2.0,
+                Some(i64::from(*n)),
+                Some(pk.f_hz),
+            );
+        }
+        let nf: Vec<(u32, f64)> = branch.iter().map(|(n, pk)| (*n, pk.f_hz)).collect();
+        let eq75 = eq75_b22(m, r, ti, &nf);
+        let mut from = p.tyre.clone();
+        let mut kept = false;
+        if let Some(v) = eq75 {
+            if let Ok(t) = set(&p.tyre, &["belt.b22"], &[v]) {
+                if p.residual(&t) < p.residual(&p.tyre) {
+                    from = t;
+                    kept = true;
+                }
+            }
+        }
+        let ns: Vec<usize> = branch.iter().map(|(n, _)| *n as usize).collect();
+        let flo = 0.85 * branch.iter().map(|(_, pk)| pk.f_hz).fold(f64::INFINITY, f64::min);
+        let fhi = 1.15 * branch.iter().map(|(_, pk)| pk.f_hz).fold(0.0, f64::max);
+        let list: Vec<String> = branch.iter().map(|(n, pk)| format!("{n}: {:.1}", pk.f_hz)).collect();
+        let eq = match eq75 {
+            Some(v) => format!(
+                "Eq (75) gives b22 = {v:.4} N m ({})",
+                if kept {
+                    "kept as the start"
+                } else {
+                    "not closer than the current value"
+                }
+            ),
+            None => "Eq (75) gives no b22 > 0".to_string(),
+        };
+        let feature = format!(
+            "bending-branch peaks n = {} Hz; {eq}; then the full model on these components within [{:.1}, {:.1}] Hz",
+            list.join(", "),
+            flo,
+            fhi
+        );
+        let t = p.component_fit("bending_stiffness", &from, &comps, "belt.b22", &ns, (flo, fhi));
+        p.record_fit("bending_stiffness", feature, &["belt.b22"], t)?;
     }
     // 4. Breathing: Eq (93), then the full model on n = 0 near the peak.
     let pk0 = peaks_of(&f, &cc[0])
@@ -654,6 +812,7 @@ fn run_stages(p: &mut Pipeline<'_>) -> Result<(), crate::Error> {
         .max_by(|a, b| a.height.total_cmp(&b.height));
     match pk0 {
         Some(pk) => {
+            p.check_peak("breathing", "n = 0 breathing peak", Some(0), &pk, &f);
             let (b, _) = p.tyre.belt()?;
             let bb = BreathingBelt {
                 radius: b.radius,
@@ -672,11 +831,16 @@ fn run_stages(p: &mut Pipeline<'_>) -> Result<(), crate::Error> {
             } else {
                 p.tyre.clone()
             };
-            let saved = std::mem::replace(&mut p.tyre, start);
             let names = ["belt.a22", "belt.eta_a"];
-            let fitted = p.component_fit(&comps, &names.join(","), &[0], 0.7 * pk.f_hz, 1.3 * pk.f_hz);
-            let before = std::mem::replace(&mut p.tyre, saved);
-            let t = fitted.unwrap_or(before);
+            let fitted = p.component_fit(
+                "breathing",
+                &start,
+                &comps,
+                &names.join(","),
+                &[0],
+                (0.7 * pk.f_hz, 1.3 * pk.f_hz),
+            );
+            let t = fitted.unwrap_or(start);
             let feature = format!(
                 "n = 0 breathing peak at {:.2} Hz (Eq 93: a22 = {:.4e} N/m, then the full model)",
                 pk.f_hz, a22
@@ -689,16 +853,32 @@ fn run_stages(p: &mut Pipeline<'_>) -> Result<(), crate::Error> {
     let pk1 = peaks_of(&f, &cc[1]).into_iter().next();
     match pk1 {
         Some(pk) => {
+            p.check_peak("sidewall_radius", "n = 1 bounce peak", Some(1), &pk, &f);
             let names = ["sidewall.radius", "sidewall.eta_bs"];
             let feature = format!("n = 1 bounce peak at {:.2} Hz", pk.f_hz);
-            let t = p.component_fit(&comps, &names.join(","), &[1], 0.6 * pk.f_hz, 1.4 * pk.f_hz);
+            let from = p.tyre.clone();
+            let t = p.component_fit(
+                "sidewall_radius",
+                &from,
+                &comps,
+                &names.join(","),
+                &[1],
+                (0.6 * pk.f_hz, 1.4 * pk.f_hz),
+            );
             p.record_fit("sidewall_radius", feature, &names, t)?;
         }
         None => p.record("sidewall_radius", "skipped: no n = 1 radial peak".into(), &[], None)?,
     }
     // 6. Sidewall mass on n = 1, 2; 7. anisotropy on n = 0, 1.
-    let fmax = *f.last().unwrap_or(&0.0);
-    let t = p.component_fit(&comps, "sidewall.mass_scale", &[1, 2], 0.0, fmax);
+    let from = p.tyre.clone();
+    let t = p.component_fit(
+        "sidewall_mass",
+        &from,
+        &comps,
+        "sidewall.mass_scale",
+        &[1, 2],
+        (0.0, fmax),
+    );
     p.record_fit(
         "sidewall_mass",
         "n = 1, 2 components, all frequencies".into(),
@@ -706,7 +886,8 @@ fn run_stages(p: &mut Pipeline<'_>) -> Result<(), crate::Error> {
         t,
     )?;
     let names = ["belt.b11", "belt.a11", "belt.a12"];
-    let t = p.component_fit(&comps, &names.join(","), &[0, 1], 0.0, fmax);
+    let from = p.tyre.clone();
+    let t = p.component_fit("anisotropy", &from, &comps, &names.join(","), &[0, 1], (0.0, fmax));
     p.record_fit("anisotropy", "n = 0, 1 components, all frequencies".into(), &names, t)?;
     Ok(())
 }

@@ -70,7 +70,8 @@ pub fn fit_warnings(
     max_iterations: usize,
 ) -> Vec<Warning> {
     let mut out = Vec::new();
-    if termination == lsq::Termination::Iterations.name() {
+    // No steps asked for (the standard errors at given values): nothing to converge.
+    if max_iterations > 0 && termination == lsq::Termination::Iterations.name() {
         out.push(Warning::new(
             WarningKind::NotConverged,
             format!(

@@ -10,6 +10,8 @@
 //!   (`numerics::lsq`) with standard errors and correlations;
 //! * [`belt`] — the belt + sidewall fit to measured mobilities: the paper's Section 4.2
 //!   stages and a global fit on log-magnitude and phase;
+//! * [`synthetic`] — synthetic measurements: model mobilities on a measurement grid with
+//!   seeded relative complex noise (tests, examples, trying the fit without a rig);
 //! * [`frequencies`] — ring (K, H of Tielking's Eq 26), shell and rolling fits to natural
 //!   frequencies.
 //!
@@ -22,6 +24,7 @@ pub mod fit;
 pub mod fourier;
 pub mod frequencies;
 pub mod params;
+pub mod synthetic;
 pub mod uff;
 
 pub use fit::{fit, Fitted, FittedParam};
