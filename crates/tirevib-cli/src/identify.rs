@@ -288,7 +288,7 @@ fn belt_cmd(a: &BeltArgs) -> crate::Result<()> {
                 "nmax": a.nmax,
                 "seconds": seconds,
                 "measured": origin,
-                "warnings": g.warnings,
+                "warnings": r.warnings,
             }?;
             if let Some(p) = &a.out {
                 extra["out"] = serde_json::Value::String(p.display().to_string());
@@ -325,7 +325,7 @@ fn belt_cmd(a: &BeltArgs) -> crate::Result<()> {
         }
     };
     emit(&text, None)?;
-    print_warnings(&g.warnings);
+    print_warnings(&r.warnings);
     Ok(())
 }
 

@@ -314,6 +314,10 @@ fn poorly_determined_stage_features_are_warned() {
         ),
         "{msgs:#?}"
     );
+    assert!(
+        has("stage breathing", "of the edge 380 Hz of the measured band"),
+        "{msgs:#?}"
+    );
     assert!(r.warnings.iter().all(|w| w.kind.as_str() == "ill-determined"));
     assert!(!has("stage loss_factors", ""), "{msgs:#?}");
 }

@@ -32,8 +32,8 @@
 //! Stages 1–2 are closed forms on measured peaks; 3–4 start from a closed form and refine by
 //! the full model; 5–7 are small least-squares fits on the Fourier components of the
 //! radial/radial data (mirror + DFT of Section 3.3). A stage whose data are missing is skipped
-//! with a note. A stage whose feature is poorly determined by the data — a peak within one
-//! frequency step of the band's edge, a half-power bandwidth narrower than the frequency step,
+//! with a note. A stage whose feature is poorly determined by the data — a peak within 1.5
+//! frequency steps of the band's edge, a half-power bandwidth narrower than the frequency step,
 //! a fit window with fewer than [`MIN_STAGE_FREQUENCIES`] frequencies, Eq (75) through a single
 //! order — adds an `ill-determined` warning ([`BeltFit::warnings`]).
 
@@ -456,18 +456,20 @@ impl Pipeline<'_> {
         );
     }
 
-    /// Warnings of a peak a stage uses: within one frequency step of the band's edge, or a
-    /// half-power bandwidth narrower than the frequency step.
+    /// Warnings of a peak a stage uses: within 1.5 frequency steps of the band's edge (a
+    /// maximum on the last inner grid point, which the refinement may move a little inwards,
+    /// does not show where the peak is), or a half-power bandwidth narrower than the step.
     fn check_peak(&mut self, stage: &str, what: &str, n: Option<i64>, pk: &Peak, f: &[f64]) {
         let k = f.partition_point(|&v| v < pk.f_hz).clamp(1, f.len() - 1);
         let df = f[k] - f[k - 1];
         let (lo, hi) = (f[0], f[f.len() - 1]);
-        if pk.f_hz <= lo + df || pk.f_hz >= hi - df {
-            let edge = if pk.f_hz <= lo + df { lo } else { hi };
+        let near = 1.5 * df;
+        if pk.f_hz <= lo + near || pk.f_hz >= hi - near {
+            let edge = if pk.f_hz <= lo + near { lo } else { hi };
             self.warn(
                 stage,
                 format!(
-                    "the {what} at {} Hz lies within one frequency step ({} Hz) of the edge {} Hz of the measured band: its frequency and width are not determined",
+                    "the {what} at {} Hz lies within 1.5 frequency steps (step {} Hz) of the edge {} Hz of the measured band: its frequency and width are not determined",
                     Num(pk.f_hz),
                     Num(df),
                     Num(edge)
