@@ -123,20 +123,53 @@ fn polish_all(p: &[C64; 5], guess: &[C64; 4]) -> Option<[C64; 4]> {
     Some(out)
 }
 
-/// cosh(αξ)/cosh(Re α ℓ) and sinh(αξ)/cosh(Re α ℓ) for |ξ| ≤ ℓ, Re α ≥ 0, without overflow.
+/// The scaled hyperbolics cosh(αξ)/cosh(Re α ℓ) and sinh(αξ)/cosh(Re α ℓ) of one root α
+/// (|ξ| ≤ ℓ, Re α ≥ 0, no overflow): the factors that depend on the root only, not on ξ,
+/// t = Re α ℓ and the denominator 1 + e^{−2t}, computed once (a shape evaluates them at many ξ).
+#[derive(Debug, Clone, Copy)]
+pub struct Scaling {
+    t: f64,
+    den: f64,
+}
+
+impl Scaling {
+    /// The factors of root α for the half length ℓ.
+    #[inline]
+    pub fn new(alpha: C64, half_len: f64) -> Self {
+        let t = alpha.re * half_len;
+        Scaling {
+            t,
+            den: 1.0 + (-2.0 * t).exp(),
+        }
+    }
+
+    /// (cosh(αξ), sinh(αξ))/cosh(Re α ℓ) at ξ for the root α these factors belong to.
+    #[inline]
+    pub fn cosh_sinh(&self, alpha: C64, xi: f64) -> (C64, C64) {
+        let (ep, em) = complex::exp_pair_scaled(alpha * xi, self.t);
+        ((ep + em) / self.den, (ep - em) / self.den)
+    }
+}
+
+/// [`Scaling::cosh_sinh`] at the edge ξ = ℓ, where e^{αℓ−t} = e^{i Im α ℓ} and
+/// e^{−αℓ−t} = e^{−2t} e^{−i Im α ℓ}: one real exponential (shared with the denominator)
+/// instead of three. The same floating-point operations as the general form there
+/// (Re(αℓ) − t is exactly 0), so the same values to the last bit.
 #[inline]
-pub fn scaled_cosh_sinh(alpha: C64, xi: f64, half_len: f64) -> (C64, C64) {
+pub fn edge_cosh_sinh(alpha: C64, half_len: f64) -> (C64, C64) {
     let t = alpha.re * half_len;
-    let (ep, em) = complex::exp_pair_scaled(alpha * xi, t);
-    let den = 1.0 + (-2.0 * t).exp();
+    let (s, c) = (alpha.im * half_len).sin_cos();
+    let e2 = (-2.0 * t).exp();
+    let den = 1.0 + e2;
+    let (ep, em) = (C64::new(c, s), C64::new(e2 * c, -e2 * s));
     ((ep + em) / den, (ep - em) / den)
 }
 
 /// State (U, U′, V, V′, W, W′, W″, W‴) at ξ of the solution of one root pair, scaled by
-/// 1/cosh(Re α ℓ).
+/// 1/cosh(Re α ℓ), from the scaled hyperbolics (ch, sh) of α at ξ ([`Scaling::cosh_sinh`], or
+/// [`edge_cosh_sinh`] at ξ = ℓ).
 #[inline]
-pub fn column_state(alpha: C64, v: &[C64; 3], parity: Parity, xi: f64, half_len: f64) -> [C64; 8] {
-    let (ch, sh) = scaled_cosh_sinh(alpha, xi, half_len);
+pub fn column_from((ch, sh): (C64, C64), alpha: C64, v: &[C64; 3], parity: Parity) -> [C64; 8] {
     let (even, odd) = match parity {
         Parity::Symmetric => (ch, sh),
         Parity::Antisymmetric => (sh, ch),
@@ -186,7 +219,7 @@ pub fn edge_resultants(c: &Coeffs, n: u32, st: &[C64; 8]) -> [C64; 4] {
 pub fn boundary_matrix(c: &Coeffs, n: u32, parity: Parity, r: &RootSet) -> [[C64; 4]; 4] {
     let mut b = [[ZERO; 4]; 4];
     for k in 0..4 {
-        let st = column_state(r.alpha[k], &r.vec[k], parity, c.half_len, c.half_len);
+        let st = column_from(edge_cosh_sinh(r.alpha[k], c.half_len), r.alpha[k], &r.vec[k], parity);
         let res = edge_resultants(c, n, &st);
         for i in 0..4 {
             b[i][k] = res[i];
@@ -194,6 +227,25 @@ pub fn boundary_matrix(c: &Coeffs, n: u32, parity: Parity, r: &RootSet) -> [[C64
     }
     b
 }
+
+/// The boundary matrices of both parities, `[symmetric, antisymmetric]` (the hyperbolics at
+/// the edge are computed once for both): each equal to [`boundary_matrix`] of its parity.
+fn boundary_matrices(c: &Coeffs, n: u32, r: &RootSet) -> [[[C64; 4]; 4]; 2] {
+    let mut b = [[[ZERO; 4]; 4]; 2];
+    for k in 0..4 {
+        let edge = edge_cosh_sinh(r.alpha[k], c.half_len);
+        for (bp, parity) in b.iter_mut().zip(PARITIES) {
+            let res = edge_resultants(c, n, &column_from(edge, r.alpha[k], &r.vec[k], parity));
+            for i in 0..4 {
+                bp[i][k] = res[i];
+            }
+        }
+    }
+    b
+}
+
+/// The two parities in the order of [`characteristics_of`].
+pub const PARITIES: [Parity; 2] = [Parity::Symmetric, Parity::Antisymmetric];
 
 /// Initial data of the columns at ξ = 0 (unscaled).
 fn initial_matrix(parity: Parity, r: &RootSet) -> [[C64; 4]; 4] {
@@ -235,6 +287,13 @@ pub fn characteristic_of(c: &Coeffs, n: u32, parity: Parity, r: &RootSet) -> C64
     det4(boundary_matrix(c, n, parity, r)) / det4(initial_matrix(parity, r))
 }
 
+/// F of both parities, `[symmetric, antisymmetric]` ([`PARITIES`]), from one root set: each
+/// equal to [`characteristic_of`] of its parity, with the edge hyperbolics shared.
+pub fn characteristics_of(c: &Coeffs, n: u32, r: &RootSet) -> [C64; 2] {
+    let b = boundary_matrices(c, n, r);
+    [0, 1].map(|p| det4(b[p]) / det4(initial_matrix(PARITIES[p], r)))
+}
+
 /// Determinant of a 4×4 complex matrix (Gaussian elimination, partial pivoting).
 pub fn det4(mut a: [[C64; 4]; 4]) -> C64 {
     let mut det = C64::new(1.0, 0.0);
@@ -250,9 +309,10 @@ pub fn det4(mut a: [[C64; 4]; 4]) -> C64 {
             det = -det;
         }
         det *= a[k][k];
+        // Column k below the pivot is never read again: update the columns right of it only.
         for i in k + 1..4 {
             let f = a[i][k] / a[k][k];
-            for j in k..4 {
+            for j in k + 1..4 {
                 let t = a[k][j];
                 a[i][j] -= f * t;
             }
@@ -282,11 +342,36 @@ mod tests {
     #[test]
     fn scaled_hyperbolics_match_direct_values_and_stay_bounded() {
         let alpha = C64::new(3.0, 2.0);
-        let (ch, sh) = scaled_cosh_sinh(alpha, 0.4, 1.0);
+        let (ch, sh) = Scaling::new(alpha, 1.0).cosh_sinh(alpha, 0.4);
         let s = 3.0f64.cosh();
         assert!((ch - (alpha * 0.4).cosh() / s).norm() < 1e-14);
         assert!((sh - (alpha * 0.4).sinh() / s).norm() < 1e-14);
-        let (ch, sh) = scaled_cosh_sinh(C64::new(900.0, 5.0), 1.0, 1.0);
+        let big = C64::new(900.0, 5.0);
+        let (ch, sh) = Scaling::new(big, 1.0).cosh_sinh(big, 1.0);
         assert!(ch.norm() <= 1.0 + 1e-12 && sh.norm() <= 1.0 + 1e-12);
+    }
+
+    /// The one-exponential edge form is the general form at ξ = ℓ to the last bit, for
+    /// oscillating, growing and overflowing roots.
+    #[test]
+    fn edge_hyperbolics_equal_the_general_form_bit_for_bit() {
+        for (re, im, l) in [
+            (3.0, 2.0, 0.3),
+            (0.0, 7.5, 1.7),
+            (1e-9, -4.0, 0.25),
+            (900.0, 5.0, 1.0),
+            (0.37, 0.0, 2.0),
+        ] {
+            let alpha = C64::new(re, im);
+            let (ch, sh) = Scaling::new(alpha, l).cosh_sinh(alpha, l);
+            let (ce, se) = edge_cosh_sinh(alpha, l);
+            for (a, b) in [(ch, ce), (sh, se)] {
+                assert_eq!(
+                    (a.re.to_bits(), a.im.to_bits()),
+                    (b.re.to_bits(), b.im.to_bits()),
+                    "{alpha} {l}"
+                );
+            }
+        }
     }
 }

@@ -1,10 +1,10 @@
 //! Mode shapes U(x), V(x), W(x) (Eqs 30–32, 35 in their general form), the full field
 //! u, v, w(x, φ, t), energy shares, and the free-edge residuals of a shape.
 
-use super::charfn::{boundary_matrix, column_state, edge_resultants, RootSet};
+use super::charfn::{boundary_matrix, column_from, edge_resultants, RootSet, Scaling};
 use super::coeffs::{Coeffs, Freq};
 use super::{Parity, ShellError, ShellParams};
-use crate::numerics::{linalg, C64};
+use crate::numerics::{linalg, C64, ZERO};
 use serde::Serialize;
 
 /// Points used for normalisation and energy quadrature along the length.
@@ -20,8 +20,12 @@ pub struct ModeShape {
     n: u32,
     parity: Parity,
     roots: RootSet,
+    /// The per-root factors of the scaled hyperbolics (computed once, used at every ξ).
+    scaling: [Scaling; 4],
     coef: [C64; 4],
     radius: f64,
+    /// Energy shares, from the same quadrature samples as the normalisation.
+    energy: EnergyShares,
     /// Signed co-rotating angular frequency ω \[rad/s\].
     pub omega_rad_s: f64,
     /// σ_min/σ_max of the boundary matrix (~1e-16 at an exact natural frequency).
@@ -106,62 +110,41 @@ impl ModeShape {
         let row_max = row_abs.map(|m| if m.max(floor) > 0.0 { 1.0 / m.max(floor) } else { 1.0 });
         let m = linalg::mat_from_fn(4, 4, |i, j| b[i][j] * row_max[i]);
         let (v, cond, gap) = linalg::null_vector_with_gap(&m)?;
-        let mut shape = ModeShape {
+        let scaling = roots.alpha.map(|a| Scaling::new(a, c.half_len));
+        // The root-pair columns at the quadrature points serve the normalisation and the
+        // energy shares.
+        let quad: Vec<[[C64; 8]; 4]> = grid(c.half_len, QUAD_POINTS)
+            .map(|xi| columns(&roots, &scaling, parity, xi))
+            .collect();
+        let coef = normalised(std::array::from_fn(|j| v[j]), &quad);
+        Ok(ModeShape {
             c,
             n,
             parity,
             roots,
-            coef: std::array::from_fn(|j| v[j]),
+            scaling,
+            coef,
             radius: p.radius,
+            energy: energy_shares(&c, n, &coef, &quad),
             omega_rad_s,
             boundary_conditioning: cond,
             null_space_gap: gap,
-        };
-        shape.normalise();
-        Ok(shape)
-    }
-
-    /// Scale so that max_x √(U²+V²+W²) = 1 and the largest component is real and positive.
-    fn normalise(&mut self) {
-        let mut best = C64::new(0.0, 0.0);
-        let mut max_norm = 0.0f64;
-        for xi in self.grid(QUAD_POINTS) {
-            let st = self.state(xi);
-            let nrm = (st[0].norm_sqr() + st[2].norm_sqr() + st[4].norm_sqr()).sqrt();
-            max_norm = max_norm.max(nrm);
-            for z in [st[0], st[2], st[4]] {
-                if z.norm() > best.norm() {
-                    best = z;
-                }
-            }
-        }
-        if max_norm > 0.0 && best.norm() > 0.0 {
-            let f = best.conj() / best.norm() / max_norm;
-            self.coef = self.coef.map(|z| z * f);
-        }
+        })
     }
 
     fn grid(&self, npts: usize) -> impl Iterator<Item = f64> {
-        let l = self.c.half_len;
-        (0..npts).map(move |k| -l + 2.0 * l * k as f64 / (npts - 1) as f64)
+        grid(self.c.half_len, npts)
+    }
+
+    /// The four root-pair columns (U, U′, V, V′, W, W′, W″, W‴) at ξ, before the
+    /// coefficients C_r.
+    fn columns(&self, xi: f64) -> [[C64; 8]; 4] {
+        columns(&self.roots, &self.scaling, self.parity, xi)
     }
 
     /// State (U, U′, V, V′, W, W′, W″, W‴) at ξ = x/a (′ = a d/dx), complex.
     pub fn state(&self, xi: f64) -> [C64; 8] {
-        let mut out = [C64::new(0.0, 0.0); 8];
-        for r in 0..4 {
-            let st = column_state(
-                self.roots.alpha[r],
-                &self.roots.vec[r],
-                self.parity,
-                xi,
-                self.c.half_len,
-            );
-            for k in 0..8 {
-                out[k] += self.coef[r] * st[k];
-            }
-        }
-        out
+        combine(&self.coef, &self.columns(xi))
     }
 
     /// U, V, W at x \[m\] (real parts after normalisation).
@@ -246,12 +229,12 @@ impl ModeShape {
         }
         let mut worst = 0.0f64;
         for xi in [-l, l] {
-            let st = self.state(xi);
+            let cols = self.columns(xi);
+            let st = combine(&self.coef, &cols);
             let r = edge_resultants(&self.c, self.n, &st);
             let mut pairs = [0.0f64; 4];
-            for k in 0..4 {
-                let col =
-                    column_state(self.roots.alpha[k], &self.roots.vec[k], self.parity, xi, l).map(|z| z * self.coef[k]);
+            for (col, &ck) in cols.iter().zip(&self.coef) {
+                let col = col.map(|z| z * ck);
                 for (acc, z) in pairs.iter_mut().zip(edge_resultants(&self.c, self.n, &col)) {
                     *acc += z.norm();
                 }
@@ -270,36 +253,88 @@ impl ModeShape {
 
     /// Kinetic and strain energy shares by quadrature over the length.
     pub fn energy_shares(&self) -> EnergyShares {
-        let (mu, b, nn) = (self.c.mu, self.c.beta, self.n as f64);
-        let (mut t, mut em, mut eb) = ([0.0f64; 3], 0.0f64, 0.0f64);
-        for (k, xi) in self.grid(QUAD_POINTS).enumerate() {
-            let wgt = if k == 0 || k == QUAD_POINTS - 1 { 0.5 } else { 1.0 };
-            let s = self.state(xi);
-            let (u, du, v, dv, w, dw, ddw) = (s[0], s[1], s[2], s[3], s[4], s[5], s[6]);
-            t[0] += wgt * u.norm_sqr();
-            t[1] += wgt * v.norm_sqr();
-            t[2] += wgt * w.norm_sqr();
-            let (ex, ep, g) = (du, v * nn + w, dv - u * nn);
-            em += wgt
-                * (ex.norm_sqr() + ep.norm_sqr() + 2.0 * mu * (ex * ep.conj()).re + 0.5 * (1.0 - mu) * g.norm_sqr());
-            // Twist: Love's for the paper form (a diagnostic), Sanders–Koiter's for `sanders`.
-            let tau = if self.c.sanders {
-                dv * 0.75 + dw * nn + u * (0.25 * nn)
-            } else {
-                dv + dw * nn
-            };
-            let (kx, kp) = (ddw, -(w * nn * nn + v * nn));
-            eb += wgt
-                * b
-                * (kx.norm_sqr() + kp.norm_sqr() + 2.0 * mu * (kx * kp.conj()).re + 2.0 * (1.0 - mu) * tau.norm_sqr());
+        self.energy
+    }
+}
+
+/// `npts` equally spaced ξ from −ℓ to ℓ.
+fn grid(l: f64, npts: usize) -> impl Iterator<Item = f64> {
+    (0..npts).map(move |k| -l + 2.0 * l * k as f64 / (npts - 1) as f64)
+}
+
+/// The four root-pair columns at ξ (see [`ModeShape::state`]).
+fn columns(roots: &RootSet, scaling: &[Scaling; 4], parity: Parity, xi: f64) -> [[C64; 8]; 4] {
+    std::array::from_fn(|r| {
+        let a = roots.alpha[r];
+        column_from(scaling[r].cosh_sinh(a, xi), a, &roots.vec[r], parity)
+    })
+}
+
+/// The state Σ_r C_r column_r.
+fn combine(coef: &[C64; 4], cols: &[[C64; 8]; 4]) -> [C64; 8] {
+    let mut out = [ZERO; 8];
+    for r in 0..4 {
+        for k in 0..8 {
+            out[k] += coef[r] * cols[r][k];
         }
-        let tt = t.iter().sum::<f64>().max(f64::MIN_POSITIVE);
-        let strain = em + eb;
-        EnergyShares {
-            kinetic: t.map(|x| x / tt),
-            bending: if strain > 0.0 { eb / strain } else { 0.0 },
-            strain_per_kinetic: strain / tt,
+    }
+    out
+}
+
+/// The coefficients scaled so that max_x √(U²+V²+W²) = 1 over the quadrature points and the
+/// largest component is real and positive.
+fn normalised(coef: [C64; 4], quad: &[[[C64; 8]; 4]]) -> [C64; 4] {
+    let mut best = C64::new(0.0, 0.0);
+    let mut max_norm = 0.0f64;
+    for cols in quad {
+        let st = combine(&coef, cols);
+        let nrm = (st[0].norm_sqr() + st[2].norm_sqr() + st[4].norm_sqr()).sqrt();
+        max_norm = max_norm.max(nrm);
+        for z in [st[0], st[2], st[4]] {
+            if z.norm() > best.norm() {
+                best = z;
+            }
         }
+    }
+    if max_norm > 0.0 && best.norm() > 0.0 {
+        let f = best.conj() / best.norm() / max_norm;
+        coef.map(|z| z * f)
+    } else {
+        coef
+    }
+}
+
+/// Kinetic and strain energy shares by trapezoidal quadrature over the points `quad` (the
+/// root-pair columns at [`QUAD_POINTS`] equally spaced ξ).
+fn energy_shares(c: &Coeffs, n: u32, coef: &[C64; 4], quad: &[[[C64; 8]; 4]]) -> EnergyShares {
+    let (mu, b, nn) = (c.mu, c.beta, n as f64);
+    let (mut t, mut em, mut eb) = ([0.0f64; 3], 0.0f64, 0.0f64);
+    for (k, cols) in quad.iter().enumerate() {
+        let wgt = if k == 0 || k == quad.len() - 1 { 0.5 } else { 1.0 };
+        let s = combine(coef, cols);
+        let (u, du, v, dv, w, dw, ddw) = (s[0], s[1], s[2], s[3], s[4], s[5], s[6]);
+        t[0] += wgt * u.norm_sqr();
+        t[1] += wgt * v.norm_sqr();
+        t[2] += wgt * w.norm_sqr();
+        let (ex, ep, g) = (du, v * nn + w, dv - u * nn);
+        em += wgt * (ex.norm_sqr() + ep.norm_sqr() + 2.0 * mu * (ex * ep.conj()).re + 0.5 * (1.0 - mu) * g.norm_sqr());
+        // Twist: Love's for the paper form (a diagnostic), Sanders–Koiter's for `sanders`.
+        let tau = if c.sanders {
+            dv * 0.75 + dw * nn + u * (0.25 * nn)
+        } else {
+            dv + dw * nn
+        };
+        let (kx, kp) = (ddw, -(w * nn * nn + v * nn));
+        eb += wgt
+            * b
+            * (kx.norm_sqr() + kp.norm_sqr() + 2.0 * mu * (kx * kp.conj()).re + 2.0 * (1.0 - mu) * tau.norm_sqr());
+    }
+    let tt = t.iter().sum::<f64>().max(f64::MIN_POSITIVE);
+    let strain = em + eb;
+    EnergyShares {
+        kinetic: t.map(|x| x / tt),
+        bending: if strain > 0.0 { eb / strain } else { 0.0 },
+        strain_per_kinetic: strain / tt,
     }
 }
 

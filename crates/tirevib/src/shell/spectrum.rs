@@ -1,7 +1,7 @@
 //! Natural frequencies: coarse sign-change scan of the real characteristic function, Brent
 //! refinement, explicit rigid-mode test at ω = 0, labels.
 
-use super::charfn::{characteristic, characteristic_of, characteristic_with_guess, RootSet};
+use super::charfn::{characteristic, characteristic_with_guess, characteristics_of, RootSet, PARITIES};
 use super::coeffs::{Coeffs, Freq};
 use super::shape::ModeShape;
 use super::{Direction, Kind, Parity, ShellError, ShellMode, ShellParams};
@@ -157,14 +157,13 @@ fn roots_with(c: &Coeffs, n: u32, wmax: f64, opts: ScanOptions) -> Result<(Vec<R
         // An even number of points keeps ω = 0 off the grid.
         bracket::linspace(-reach, reach, 2 * npts + 4)
     };
-    const PARITIES: [Parity; 2] = [Parity::Symmetric, Parity::Antisymmetric];
     let mut vals = [Vec::with_capacity(grid.len()), Vec::with_capacity(grid.len())];
     let mut guess: Option<[C64; 4]> = None;
     for &t in &grid {
         match RootSet::with_guess(c, n, freq(t), guess.as_ref()) {
             Ok(r) => {
-                for (v, parity) in vals.iter_mut().zip(PARITIES) {
-                    v.push(characteristic_of(c, n, parity, &r).re);
+                for (v, f) in vals.iter_mut().zip(characteristics_of(c, n, &r)) {
+                    v.push(f.re);
                 }
                 guess = Some(r.s);
             }
@@ -346,7 +345,7 @@ pub(crate) fn spectrum_with_shapes(
     speed_rad_s: f64,
     fmax_hz: f64,
 ) -> Result<Vec<(ShellMode, ModeShape)>, ShellError> {
-    Ok(spectrum_checked_with_shapes(p, ns, speed_rad_s, fmax_hz)?.0)
+    Ok(shapes(p, ns, speed_rad_s, fmax_hz, false)?.0)
 }
 
 /// Modes with their shapes, and the warnings of their numerical health.
@@ -359,6 +358,18 @@ pub(crate) fn spectrum_checked_with_shapes(
     speed_rad_s: f64,
     fmax_hz: f64,
 ) -> Result<CheckedShapes, ShellError> {
+    shapes(p, ns, speed_rad_s, fmax_hz, true)
+}
+
+/// The modes with their shapes, and with `warn` the warnings of their numerical health (without,
+/// none: the edge residuals of the shapes are not computed, the modes are the same).
+fn shapes(
+    p: &ShellParams,
+    ns: &[u32],
+    speed_rad_s: f64,
+    fmax_hz: f64,
+    warn: bool,
+) -> Result<CheckedShapes, ShellError> {
     check_inputs(p, ns, speed_rad_s, fmax_hz)?;
     let c = Coeffs::new(p, speed_rad_s);
     let wmax = 2.0 * PI * fmax_hz / c.omega_c;
@@ -370,10 +381,12 @@ pub(crate) fn spectrum_checked_with_shapes(
             let mut warnings = Vec::new();
             for r in &roots {
                 let (m, s) = describe(p, &c, n, *r, speed_rad_s)?;
-                warnings.extend(root_warnings(&m, &s, r));
+                if warn {
+                    warnings.extend(root_warnings(&m, &s, r));
+                }
                 modes.push((m, s));
             }
-            for (wbar, parity, residual) in lost {
+            for (wbar, parity, residual) in lost.into_iter().filter(|_| warn) {
                 let f_hz = (wbar * c.omega_c).abs() / (2.0 * PI);
                 warnings.push(
                     Warning::new(
