@@ -3,6 +3,9 @@
 reproducers (fuzz/regressions/TARGET/issue13-*). The model targets read their bytes as in
 crates/tirevib-fuzz (Bytes): a u16 preset choice, one tag byte per field of each section in
 sorted key order (0 = keep, 0x60 + 8 bytes = these f64 bits), then the settings.
+The uff target reads its bytes as the text of a Universal File: its seeds are the example file
+docs/examples/measured-belt.uff and small hand-made files with datasets 58, 15, 2411, 2420, 18
+and 164.
 Usage: cargo build --release && python3 fuzz/make_seeds.py"""
 import os, struct, subprocess
 
@@ -68,6 +71,85 @@ def write(sub, target, name, data):
         f.write(data if isinstance(data, bytes) else data.encode())
 
 
+# Universal Files (fixed columns as crates/tirevib/src/identify/uff.rs reads them).
+R = 0.346  # the radius of the belt of wrangler-fig13, so that the reads with its belt pass too
+DELIM = '    -1\n'
+
+
+def ds(number, records):
+    return DELIM + f'{number:6}\n' + ''.join(r + '\n' for r in records) + DELIM
+
+
+def ds164(length=1.0, force=1.0):
+    return ds(164, [f'{1:10}{"SI":>20}{2:10}', f'{length:25.16E}{force:25.16E}{1.0:25.16E}'.replace('E', 'D'),
+                    f'{273.15:25.16E}'.replace('E', 'D')])
+
+
+def ds2411(nodes):  # (label, definition CS, displacement CS, (x, y, z))
+    return ds(2411, [r for (k, d, u, p) in nodes
+                     for r in (f'{k:10}{d:10}{u:10}{11:10}', ''.join(f'{v:25.16e}' for v in p))])
+
+
+def ds15(nodes):
+    return ds(15, [f'{k:10}{d:10}{u:10}{11:10}' + ''.join(f'{v:13.5E}' for v in p) for (k, d, u, p) in nodes])
+
+
+def ds2420(systems):  # (label, type 0/1, rows of the matrix: X, Y, Z axes, origin)
+    recs = [f'{1:10}', 'part']
+    for (k, t, rows) in systems:
+        recs += [f'{k:10}{t:10}{1:10}', f'CS{k}'] + [''.join(f'{v:25.16e}' for v in r) for r in rows]
+    return ds(2420, recs)
+
+
+def ds18(systems):  # (label, type, reference CS, origin, point on +X, point in the XZ plane)
+    recs = []
+    for (k, t, ref, o, px, pxz) in systems:
+        recs += [f'{k:10}{t:10}{ref:10}{1:10}{1:10}', f'CS{k}', ''.join(f'{v:13.5E}' for v in o + px),
+                 ''.join(f'{v:13.5E}' for v in pxz)]
+    return ds(18, recs)
+
+
+def ds58(rsp, ref, ys, f0=16.0, df=16.0, num=11, dtype=6, fs=None):
+    """An FRF: complex values ys, evenly spaced from f0 by df, or at the frequencies fs (uneven)."""
+    even = 0 if fs else 1
+    recs = ['FRF', 'NONE', 'NONE', 'NONE', 'NONE',
+            f'{4:5}{0:10}{0:5}{0:10} {"NONE":<10}{rsp[0]:10}{rsp[1]:4} {"NONE":<10}{ref[0]:10}{ref[1]:4}',
+            f'{dtype:10}{len(ys):10}{even:10}{f0 if even else 0.0:13.5e}{df if even else 0.0:13.5e}{0.0:13.5e}']
+    recs += [f'{t:10}{0:5}{0:5}{0:5} {"NONE":<20} {"NONE":<20}' for t in (18, num, 13, 0)]
+    if dtype == 5:
+        vals = [v for y in ys for v in (y.real, y.imag)] if even else [v for f, y in zip(fs, ys) for v in (f, y.real, y.imag)]
+        recs += [''.join(f'{v:13.5E}' for v in vals[i:i + 6]) for i in range(0, len(vals), 6)]
+    elif even:
+        vals = [v for y in ys for v in (y.real, y.imag)]
+        recs += [''.join(f'{v:20.11e}' for v in vals[i:i + 4]) for i in range(0, len(vals), 4)]
+    else:
+        recs += [f'{f:13.5e}{y.real:20.11e}{y.imag:20.11e}' for f, y in zip(fs, ys)]
+    return ds(58, recs)
+
+
+Y = [1e-3 + 2e-3j, 3e-3 - 1e-3j, -1e-3 + 5e-4j]
+cart = [(1, 0, 0, (0.0, R, 0.0)), (2, 0, 0, (0.01, 0.0, R)), (3, 0, 0, (0.0, -R, 0.0))]
+cyl = [(1, 2, 2, (R, 0.0, 0.0)), (2, 2, 2, (R, 90.0, 0.01)), (3, 2, 2, (R, 180.0, -0.01))]
+cyl_rows = [(0, 1, 0), (0, 0, 1), (1, 0, 0), (0, 0, 0)]  # as measured-belt.uff: tyre axis along X
+with open(os.path.join(ROOT, '..', 'docs', 'examples', 'measured-belt.uff')) as f:
+    example = f.read()
+uff = [
+    example,
+    # the example cut to its geometry and its first FRF, with 3 values
+    example[:example.index(DELIM + '    58')] + ds58((1, 1), (1, 1), Y),
+    ds164() + ds2411(cart) + ds58((1, 2), (1, 2), Y) + ds58((2, 3), (1, -2), Y, num=8)
+    + ds58((3, -2), (1, 2), Y, f0=0.0, df=5.0, num=12),
+    ds15(cyl) + ds18([(2, 1, 0, [0.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 0.0])])
+    + ds58((1, 1), (1, 1), Y, dtype=5) + ds58((2, 2), (1, 1), Y, dtype=5, fs=[10.0, 20.0, 40.0]),
+    ds2420([(2, 1, cyl_rows)]) + ds2411(cyl) + ds58((2, 3), (1, 1), Y, fs=[5.0, 7.5, 12.5]),
+    ds2420([(5, 0, [(1, 0, 0), (0, 1, 0), (0, 0, 1), (0.0, 0.0, 0.0)])])
+    + ds2411([(k, 5, 5, p) for (k, _, _, p) in cart]) + ds58((3, 2), (1, 2), Y),
+    ds164(length=0.001) + ds2411(cart) + ds58((1, 2), (1, 2), Y),  # not SI: refused
+    ds18([(3, 2, 0, [0.0] * 3, [1.0, 0.0, 0.0], [1.0, 0.0, 1.0])]) + ds2411(cart),  # spherical: refused
+    DELIM + '   151\nheader of another dataset\n' + DELIM + ds2411(cart),  # skipped dataset, no FRF
+    '',
+]
+
 seeds = {
     'ring': [b'', ring(), ring(preset=1), ring(flag=255), ring(model=2, ns=(1, 2, 40)),
              ring(speeds=(0.9999, 0.0001)), ring(over={'pressure': 0.0, 'foundation_stiffness': 0.0})],
@@ -77,6 +159,7 @@ seeds = {
     'rolling': [b'', rolling(), rolling(sp=0.6), rolling(fmax=0.8), rolling(sp=0.45)],
     'identify_csv': ['n,f_hz\n0,37.2\n2,81.5\n3,96.1\n4,112.0\n', 'f_hz,n,comment\n80,2,a\n95,3,b\n111,4,c\n',
                      'n,f_hz\n', 'n\n1\n', 'n,f_hz\n2,-1\n', 'n,f_hz\n2,80\n2,80\n2,80\n'],
+    'uff': uff,
 }
 for t, items in seeds.items():
     for k, d in enumerate(items):

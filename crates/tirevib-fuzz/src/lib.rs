@@ -8,7 +8,8 @@
 //! - a panic or abort inside tirevib (also `capacity overflow`, index out of range);
 //! - an error whose message is empty or spans several lines (the command line prints one);
 //! - a result holding NaN or infinity (`output::finite::check`);
-//! - a valid tyre that does not survive a round trip through its TOML text.
+//! - a valid tyre that does not survive a round trip through its TOML text;
+//! - measured values read from a file that are NaN or infinite.
 //!
 //! Hangs and memory blow-ups are caught by the runner: libFuzzer's `-timeout` and
 //! `-rss_limit_mb`/`-malloc_limit_mb`, and the watchdog of the corpus replay test.
@@ -27,6 +28,7 @@ use bytes::Bytes;
 use serde::Serialize;
 use std::fmt::Display;
 use tirevib::belt::{self, sweep::Probe, BeltModel, Component, SidewallForm};
+use tirevib::identify::uff::{self, UffOptions};
 use tirevib::input::{fields, Named};
 use tirevib::ring::{self, RingModel, RingSettings};
 use tirevib::rolling::{self, frequency, special, unloaded};
@@ -52,6 +54,7 @@ pub const TARGETS: &[(&str, Target)] = &[
     ("belt", belt),
     ("rolling", rolling),
     ("identify_csv", identify_csv),
+    ("uff", uff),
 ];
 
 /// The target of this name.
@@ -416,5 +419,34 @@ pub fn identify_csv(data: &[u8]) {
                 finite("Identified", &(id.0.a, id.0.rms_hz, id.0.sensitivity, &id.0.residuals));
             }
         }
+    }
+}
+
+/// A measured file as `tirevib identify belt --measured FILE.uff` reads it: the bytes as text
+/// (invalid UTF-8 replaced, as the command line does), the content test `is_uff`, then
+/// `read_mobility_uff` without a start tyre and, when that reads, again with the belt radius
+/// and width of the command's default preset (which add the range checks of the nodes).
+pub fn uff(data: &[u8]) {
+    let text = String::from_utf8_lossy(data);
+    trace!("is_uff: {}", uff::is_uff("fuzz.dat", &text));
+    let read = |opts: &UffOptions| {
+        let r = uff::read_mobility_uff(&text, "fuzz.uff", opts).map(|points| {
+            let values: Vec<[f64; 6]> = points
+                .iter()
+                .map(|p| [p.f_hz, p.theta_deg, p.l_m, p.force_l_m, p.y.re, p.y.im])
+                .collect();
+            trace!("{} points", values.len());
+            values
+        });
+        outcome("identify::uff::read_mobility_uff", r)
+    };
+    if read(&UffOptions::default()).is_some() {
+        let start = tyre::preset("wrangler-fig13").expect("preset").tyre;
+        let (belt, _) = start.belt().expect("belt preset");
+        read(&UffOptions {
+            axis: None,
+            belt_radius_m: Some(belt.radius),
+            belt_width_m: Some(belt.width),
+        });
     }
 }

@@ -766,6 +766,15 @@ fn read58(b: &Block) -> Result<Frf, String> {
         if n > 1 && step <= 0.0 {
             return Err(format!("{who}: abscissa increment {} Hz must be > 0", Num(step)));
         }
+        let last = start + (n - 1) as f64 * step;
+        if !last.is_finite() {
+            return Err(format!(
+                "{who}: the last frequency, abscissa minimum {} Hz + {} increments of {} Hz, overflows (beyond 1.8e308)",
+                Num(start),
+                n - 1,
+                Num(step)
+            ));
+        }
         values
             .chunks(2)
             .enumerate()
@@ -801,6 +810,14 @@ fn read58(b: &Block) -> Result<Frf, String> {
                 ));
             }
         };
+        if !(y.re.is_finite() && y.im.is_finite()) {
+            return Err(format!(
+                "{who}: the mobility at {} Hz (value re {}, im {}) overflows: beyond 1.8e308 m/s/N",
+                Num(f),
+                Num(h.re),
+                Num(h.im)
+            ));
+        }
         fs.push(f);
         ys.push(y);
     }
@@ -1206,6 +1223,28 @@ mod tests {
                 let _ = read(&t, &UffOptions::default());
             }
         }
+    }
+
+    #[test]
+    fn overflowing_frequencies_and_mobilities_are_errors() {
+        let g = geometry(&[(1, [0.0, 0.3, 0.0])]);
+        let y = [C64::new(1.0, 2.0), C64::new(3.0, -1.0), C64::new(-1.0, 0.5)];
+        let e = read(
+            &(g.clone() + &frf58((1, 2), (1, 2), 1e308, 1e308, &y, 11)),
+            &UffOptions::default(),
+        )
+        .unwrap_err();
+        assert!(e.contains("the last frequency") && e.contains("overflows"), "{e}");
+        let big = [C64::new(1e300, 0.0)];
+        let e = read(
+            &(g + &frf58((1, 2), (1, 2), 1e10, 1.0, &big, 8)),
+            &UffOptions::default(),
+        )
+        .unwrap_err();
+        assert!(
+            e.contains("the mobility at 1e10 Hz (value re 1e300, im 0) overflows"),
+            "{e}"
+        );
     }
 
     #[test]
