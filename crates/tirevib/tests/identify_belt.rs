@@ -299,7 +299,7 @@ fn poorly_determined_stage_features_are_warned() {
     pts.extend(sdof_set(
         Component::Radial,
         Component::Radial,
-        &[(0, 379.2, 0.075), (1, 87.0, 0.075)],
+        &[(0, 378.5, 0.075), (1, 87.0, 0.075)],
         &f,
         36,
     ));
@@ -316,7 +316,8 @@ fn poorly_determined_stage_features_are_warned() {
     );
     assert!(
         has("stage breathing", "of the edge 380 Hz of the measured band"),
-        "{msgs:#?}"
+        "{msgs:#?} {:#?}",
+        r.stages
     );
     assert!(r.warnings.iter().all(|w| w.kind.as_str() == "ill-determined"));
     assert!(!has("stage loss_factors", ""), "{msgs:#?}");
