@@ -8,9 +8,10 @@
 //!    `ĝ_p(l) = Σ_{Re s_j<0} q_j φ_j e^{s_j (l − l_d)}` for l > l_d and
 //!    `ĝ_p(l) = −Σ_{Re s_j≥0} q_j φ_j e^{s_j (l − l_d)}` for l < l_d, with Φ q = Δĝ,
 //!    which decays away from the load.
-//! 3. The homogeneous part `ĝ_h(l) = Σ_j h_j φ_j e^{s_j (l − l_j)}`, l_j = +b/2 for Re s_j ≥ 0
-//!    and −b/2 otherwise (every exponential has modulus ≤ 1 on the belt), takes the eight
-//!    edge conditions ([`super::junction`]): an 8×8 system.
+//! 3. The homogeneous part `ĝ_h(l) = Σ_j h_j φ_j e^{s_j (l − l_j)}`, l_j = +b/2 for the
+//!    modes j < 4 (Re s_j ≥ 0) and −b/2 for their mirrors (every exponential has modulus ≤ 1
+//!    on the belt), takes the eight edge conditions ([`super::junction`]): an 8×8 system,
+//!    solved as two 4×4 systems (below).
 //!
 //! This is algebraically the paper's 24×24 system (c^± = h + (particular), d^± eliminated),
 //! but never forms an exponential larger than one, so it stays accurate at any n and ω.
@@ -33,7 +34,20 @@
 //! odd rows for the o), of which a point load needs one (its jump is odd for a radial or
 //! circumferential force, even for an axial one); each edge row acts on E_k and D_k through
 //! its even and its odd entries (most of them zero). Exponentials are remembered by argument
-//! (`ExpMemo`): mirrored exponents at mirrored edges give bit-identical arguments.
+//! (`ExpMemo`): mirrored exponents at mirrored positions give bit-identical arguments.
+//!
+//! **Mirror symmetry of the edges.** Both sidewalls are the same, and the belt equations are
+//! invariant under l → −l with the odd components negated (P = diag(±1), −1 at [`ODD`]): the
+//! edge rows at −b/2 are those at +b/2 applied to P ĝ, up to the sign of each row
+//! ([`super::junction::edge_rows`]: axial force and moment rows keep their sign, the radial
+//! and the circumferential force rows change it). P maps mode k, e^{s_k (l − b/2)}, onto mode
+//! k + 4, e^{−s_k (l + b/2)}, and a regular pair's C onto C and S onto −S. So with R the
+//! rows at +b/2, X_k = R φ_k and Y_k = R φ_{k+4} e^{−s_k b}, the right edge reads
+//! Σ h_k X_k + h_{k+4} Y_k = −R ĝ_p(b/2) and the mirrored left edge
+//! Σ h_k Y_k + h_{k+4} X_k = −R P ĝ_p(−b/2): their sum and difference are two 4×4 systems,
+//! for h_k + h_{k+4} (columns X_k + Y_k) and h_k − h_{k+4} (columns X_k − Y_k); a regular
+//! pair gives the columns R C(b/2) for 2h_k and R S(b/2) for 2h_{k+4}. This is exact (no
+//! approximation), and it needs the edge rows of one edge only.
 
 #![allow(clippy::needless_range_loop)] // index-heavy small dense numerics
 
@@ -44,6 +58,8 @@ use super::sidewall::{junction_stiffness, sidewall_stiffness, M2};
 use super::BeltError;
 use crate::numerics::small::{self, Mat};
 use crate::numerics::{NumericsError, C64, ZERO};
+
+const ONE: C64 = C64::new(1.0, 0.0);
 
 /// What depends on the frequency only: ω and the sidewall junction stiffness.
 #[derive(Debug, Clone, Copy)]
@@ -80,12 +96,12 @@ pub const EVEN: [usize; 4] = [1, 2, 4, 6];
 /// … and those that are opposite.
 pub const ODD: [usize; 4] = [0, 3, 5, 7];
 
-/// Complex exponentials of one solve, remembered by their argument. The ± pairs of exponents
-/// (s_{k+4} = −s_k) at mirrored positions give bit-identical arguments — e^{s_k(−b)} of the
-/// homogeneous part at the edge l = −b/2 is e^{s_{k+4} b} at l = +b/2, and with the load or
-/// the response at l = 0 the particular and homogeneous parts share theirs — so a solve needs
-/// about a third of the exponentials it evaluates, and every value is exactly the one `exp`
-/// returns.
+/// Complex exponentials of the two modes of one pair, remembered by their argument. The ±
+/// exponents of a pair (s_{k+4} = −s_k) at mirrored positions give bit-identical arguments —
+/// the particular parts at the two edges for a load at l = 0, and the homogeneous part at a
+/// response at l = 0 with them — so a solve evaluates about half of the exponentials it
+/// uses, and every value is exactly the one `exp` returns. One memo per pair keeps each
+/// search to the few arguments of that pair.
 #[derive(Debug, Clone, Copy)]
 struct ExpMemo {
     len: usize,
@@ -93,8 +109,9 @@ struct ExpMemo {
     val: [C64; EXP_MEMO],
 }
 
-/// Distinct arguments of one solve: at most 8 (particular) + 16 (homogeneous) at the edges.
-const EXP_MEMO: usize = 24;
+/// Distinct arguments of one pair in one solve: two particular factors at the edges, the
+/// homogeneous factor at the far edge, and those of one evaluation point.
+const EXP_MEMO: usize = 6;
 
 impl ExpMemo {
     fn new() -> Self {
@@ -181,15 +198,17 @@ pub struct Solution {
     h: [C64; 8],
     l_d: f64,
     half: f64,
-    memo: ExpMemo,
-    /// Pivot ratio of the 8×8 edge system (see [`Solution::pivot_ratio`]).
+    /// The exponentials of the solve, pair by pair.
+    memo: [ExpMemo; 4],
+    /// Pivot ratio of the edge system (see [`Solution::pivot_ratio`]).
     pivots: f64,
 }
 
 impl Solution {
-    /// Pivot ratio min|u_kk| / max|u_kk| of the row-equilibrated LU of the coupled 8×8 edge
-    /// system of this solve (`numerics::small::solve_multi_pivots`): an estimate of its inverse
-    /// condition number, compared with
+    /// Pivot ratio of the coupled 8×8 edge system of this solve: the smaller of the ratios
+    /// min|u_kk| / max|u_kk| of the row-equilibrated LUs of its symmetric and antisymmetric
+    /// 4×4 parts (module docs; `numerics::small::solve_multi_pivots`), an estimate of its
+    /// inverse condition number, compared with
     /// [`pivot_ratio_limit`](crate::numerics::diagnostics::pivot_ratio_limit)`(8)`.
     pub fn pivot_ratio(&self) -> f64 {
         self.pivots
@@ -209,7 +228,7 @@ impl Solution {
     /// The particular part at l on the side `above` (l > l_d) or below the load, pair by
     /// pair (the amplitudes are q); at the left edge it is always taken below, so that a load
     /// at l_d = −b/2 acts on the belt (as at the right edge, where it is taken above).
-    fn particular_pairs(&self, l: f64, above: bool, exp: &mut impl FnMut(C64) -> C64) -> [Pair; 4] {
+    fn particular_pairs(&self, l: f64, above: bool, exp: &mut impl FnMut(usize, C64) -> C64) -> [Pair; 4] {
         std::array::from_fn(|k| {
             if self.regular[k] {
                 if above {
@@ -226,26 +245,26 @@ impl Solution {
 
     /// The factor ±e^{s_j (l − l_d)} of an exponential mode in the particular part at l on the
     /// side `above` (zero for a mode that does not appear on that side).
-    fn particular_factor(&self, j: usize, l: f64, above: bool, exp: &mut impl FnMut(C64) -> C64) -> C64 {
+    fn particular_factor(&self, j: usize, l: f64, above: bool, exp: &mut impl FnMut(usize, C64) -> C64) -> C64 {
         let growing = self.s[j].re >= 0.0;
         if above == growing {
             ZERO
         } else if above {
-            exp(self.s[j] * (l - self.l_d))
+            exp(j % 4, self.s[j] * (l - self.l_d))
         } else {
-            -exp(self.s[j] * (l - self.l_d))
+            -exp(j % 4, self.s[j] * (l - self.l_d))
         }
     }
 
-    /// The factor e^{s_j (l − l_j)} of an exponential homogeneous mode (|·| ≤ 1 on the belt).
-    fn homogeneous_factor(&self, j: usize, l: f64, exp: &mut impl FnMut(C64) -> C64) -> C64 {
-        let s = self.s[j];
-        let l_ref = if s.re >= 0.0 { self.half } else { -self.half };
-        exp(s * (l - l_ref))
+    /// The factor e^{s_j (l − l_j)} of an exponential homogeneous mode (|·| ≤ 1 on the belt):
+    /// l_j = +b/2 for the modes j < 4 (Re s_j ≥ 0), −b/2 for their mirrors.
+    fn homogeneous_factor(&self, j: usize, l: f64, exp: &mut impl FnMut(usize, C64) -> C64) -> C64 {
+        let l_ref = if j < 4 { self.half } else { -self.half };
+        exp(j % 4, self.s[j] * (l - l_ref))
     }
 
     /// The homogeneous part at l, pair by pair (the amplitudes are h).
-    fn homogeneous_pairs(&self, l: f64, exp: &mut impl FnMut(C64) -> C64) -> [Pair; 4] {
+    fn homogeneous_pairs(&self, l: f64, exp: &mut impl FnMut(usize, C64) -> C64) -> [Pair; 4] {
         std::array::from_fn(|k| {
             if self.regular[k] {
                 self.regular_pair(k, l)
@@ -258,7 +277,7 @@ impl Solution {
 
     /// The state at l as (e_k, o_k) of every pair (module docs).
     fn weights(&self, l: f64) -> [(C64, C64); 4] {
-        let mut exp = |z: C64| self.memo.get(z);
+        let mut exp = |k: usize, z: C64| self.memo[k].get(z);
         let p = self.particular_pairs(l, l >= self.l_d, &mut exp);
         let hp = self.homogeneous_pairs(l, &mut exp);
         std::array::from_fn(|k| {
@@ -368,47 +387,72 @@ pub fn solve(
         h: [ZERO; 8],
         l_d,
         half,
-        memo: ExpMemo::new(),
+        memo: [ExpMemo::new(); 4],
         pivots: 1.0,
     };
     sol.q = particular_amplitudes(&sol, &load_jump(&c, &model.belt, force)).map_err(err)?;
-    let mut memo = ExpMemo::new();
-    let mut a: Mat<8> = [[ZERO; 8]; 8];
-    let mut rhs = [ZERO; 8];
-    for (e, eps) in [-1.0f64, 1.0].into_iter().enumerate() {
-        let l = eps * half;
-        let rows = edge_rows(&model.belt, &c, nf, &ctx.k, model.sidewall.k_theta, eps);
-        let pp = sol.particular_pairs(l, eps > 0.0, &mut |z| memo.exp(z));
-        let pw: [(C64, C64); 4] = std::array::from_fn(|k| pp[k].weights(sol.q[k], sol.q[k + 4]));
-        let hp = sol.homogeneous_pairs(l, &mut |z| memo.exp(z));
-        for (r, row) in rows.iter().enumerate() {
-            let i = 4 * e + r;
-            // The edge rows are sparse: a zero entry adds an exact zero to the sums, skip it.
-            let nonzero = |idx: [usize; 4]| {
-                let mut nz = [(0usize, ZERO); 4];
-                let mut m = 0;
-                for (p, &c) in idx.iter().enumerate() {
-                    if row[c] != ZERO {
-                        nz[m] = (p, row[c]);
-                        m += 1;
-                    }
-                }
-                (nz, m)
-            };
-            let ((ne, me), (no, mo)) = (nonzero(EVEN), nonzero(ODD));
-            let mut t = ZERO;
-            for k in 0..4 {
-                // The row applied to E_k and to D_k.
-                let re: C64 = ne[..me].iter().map(|&(p, v)| v * sol.even[k][p]).sum();
-                let ro: C64 = no[..mo].iter().map(|&(p, v)| v * sol.odd[k][p]).sum();
-                a[i][k] = hp[k].even[0] * re + hp[k].odd[0] * ro;
-                a[i][k + 4] = hp[k].even[1] * re + hp[k].odd[1] * ro;
-                t += pw[k].0 * re + pw[k].1 * ro;
-            }
-            rhs[i] = -t;
+    let mut memo = [ExpMemo::new(); 4];
+    // The edge rows at l = +b/2; those at −b/2 are their mirror (module docs), so the state
+    // there enters with its odd parts negated.
+    let rows = edge_rows(&model.belt, &c, nf, &ctx.k, model.sidewall.k_theta, 1.0);
+    let above = sol.particular_pairs(half, true, &mut |k, z| memo[k].exp(z));
+    let below = sol.particular_pairs(-half, false, &mut |k, z| memo[k].exp(z));
+    let pa: [(C64, C64); 4] = std::array::from_fn(|k| above[k].weights(sol.q[k], sol.q[k + 4]));
+    let pb: [(C64, C64); 4] = std::array::from_fn(|k| below[k].weights(sol.q[k], sol.q[k + 4]));
+    // The homogeneous pairs at l = +b/2: mode k has the factor 1 there and mode k + 4 the
+    // factor e^{−s_k b}; a regular pair is C(b/2), S(b/2).
+    let hp: [Pair; 4] = std::array::from_fn(|k| {
+        if sol.regular[k] {
+            sol.regular_pair(k, half)
+        } else {
+            Pair::exponential(ONE, sol.homogeneous_factor(k + 4, half, &mut |j, z| memo[j].exp(z)))
         }
+    });
+    let mut sym: Mat<4> = [[ZERO; 4]; 4];
+    let mut anti: Mat<4> = [[ZERO; 4]; 4];
+    let (mut rhs_sym, mut rhs_anti) = ([ZERO; 4], [ZERO; 4]);
+    for (r, row) in rows.iter().enumerate() {
+        // The edge rows are sparse: a zero entry adds an exact zero to the sums, skip it.
+        let nonzero = |idx: [usize; 4]| {
+            let mut nz = [(0usize, ZERO); 4];
+            let mut m = 0;
+            for (p, &c) in idx.iter().enumerate() {
+                if row[c] != ZERO {
+                    nz[m] = (p, row[c]);
+                    m += 1;
+                }
+            }
+            (nz, m)
+        };
+        let ((ne, me), (no, mo)) = (nonzero(EVEN), nonzero(ODD));
+        let (mut t_right, mut t_left) = (ZERO, ZERO);
+        for k in 0..4 {
+            // The row applied to E_k and to D_k.
+            let re: C64 = ne[..me].iter().map(|&(p, v)| v * sol.even[k][p]).sum();
+            let ro: C64 = no[..mo].iter().map(|&(p, v)| v * sol.odd[k][p]).sum();
+            let first = hp[k].even[0] * re + hp[k].odd[0] * ro;
+            let second = hp[k].even[1] * re + hp[k].odd[1] * ro;
+            (sym[r][k], anti[r][k]) = if sol.regular[k] {
+                (first, second)
+            } else {
+                (first + second, first - second)
+            };
+            t_right += pa[k].0 * re + pa[k].1 * ro;
+            t_left += pb[k].0 * re - pb[k].1 * ro;
+        }
+        rhs_sym[r] = -(t_right + t_left);
+        rhs_anti[r] = -(t_right - t_left);
     }
-    (sol.h, sol.pivots) = small::solve_pivots(a, rhs).map_err(err)?;
+    let (u, pivots_sym) = small::solve_pivots(sym, rhs_sym).map_err(err)?;
+    let (v, pivots_anti) = small::solve_pivots(anti, rhs_anti).map_err(err)?;
+    for k in 0..4 {
+        (sol.h[k], sol.h[k + 4]) = if sol.regular[k] {
+            (0.5 * u[k], 0.5 * v[k])
+        } else {
+            (0.5 * (u[k] + v[k]), 0.5 * (u[k] - v[k]))
+        };
+    }
+    sol.pivots = pivots_sym.min(pivots_anti);
     sol.memo = memo;
     Ok(sol)
 }
