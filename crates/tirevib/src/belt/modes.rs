@@ -23,6 +23,7 @@
 #![allow(clippy::needless_range_loop)] // index-heavy small dense numerics
 
 use super::model::Coefficients;
+use crate::numerics::complex::modulus;
 use crate::numerics::{quartic, NumericsError, C64};
 
 /// Exponents and eigenvectors: column j of Φ is `phi[j]`, with ĝ ∝ `phi[j]` e^{s\[j\] l}.
@@ -36,10 +37,13 @@ pub struct Modes {
 
 type P5 = [C64; 5];
 
-fn pmul(a: &P5, b: &P5) -> P5 {
+/// The product of polynomials of degrees ≤ `da` and ≤ `db` (ascending coefficients,
+/// da + db ≤ 4). The zero coefficients beyond the degrees are left out, so each product
+/// coefficient is the same sum, in the same order, as over all five.
+fn pmul(a: &P5, da: usize, b: &P5, db: usize) -> P5 {
     let mut c = [C64::new(0.0, 0.0); 5];
-    for i in 0..5 {
-        for j in 0..5 - i {
+    for i in 0..=da {
+        for j in 0..=db {
             c[i + j] += a[i] * b[j];
         }
     }
@@ -69,13 +73,17 @@ fn ptilde(c: &Coefficients) -> [[P5; 3]; 3] {
     ]
 }
 
-/// Ascending coefficients of det P̃(x), a quartic.
+/// Ascending coefficients of det P̃(x), a quartic. The entries of P̃ are linear in x except
+/// the last (quadratic), and the first row's off-diagonal entries are constant.
 pub fn characteristic_quartic(c: &Coefficients) -> P5 {
     let p = ptilde(c);
-    let m0 = psub(&pmul(&p[1][1], &p[2][2]), &pmul(&p[1][2], &p[2][1]));
-    let m1 = psub(&pmul(&p[1][0], &p[2][2]), &pmul(&p[1][2], &p[2][0]));
-    let m2 = psub(&pmul(&p[1][0], &p[2][1]), &pmul(&p[1][1], &p[2][0]));
-    padd(&psub(&pmul(&p[0][0], &m0), &pmul(&p[0][1], &m1)), &pmul(&p[0][2], &m2))
+    let m0 = psub(&pmul(&p[1][1], 1, &p[2][2], 2), &pmul(&p[1][2], 1, &p[2][1], 1));
+    let m1 = psub(&pmul(&p[1][0], 1, &p[2][2], 2), &pmul(&p[1][2], 1, &p[2][0], 1));
+    let m2 = psub(&pmul(&p[1][0], 1, &p[2][1], 1), &pmul(&p[1][1], 1, &p[2][0], 1));
+    padd(
+        &psub(&pmul(&p[0][0], 1, &m0, 3), &pmul(&p[0][1], 0, &m1, 3)),
+        &pmul(&p[0][2], 0, &m2, 2),
+    )
 }
 
 fn cross(a: &[C64; 3], b: &[C64; 3]) -> [C64; 3] {
@@ -164,15 +172,22 @@ fn null_vector_of(p: &[[P5; 3]; 3], x: C64) -> [C64; 3] {
     }
 }
 
-/// The eight eigen-solutions at the given coefficients.
-pub fn modes(c: &Coefficients) -> Result<Modes, NumericsError> {
-    // Balance the quartic: x = σ X with σ the geometric mean of the root moduli, so the
-    // coefficients of X are of comparable size whatever the units.
+/// The four roots x_k = s_k² of the characteristic quartic ([`characteristic_quartic`]),
+/// balanced: x = σ X with σ the geometric mean of the root moduli, so that the coefficients
+/// in X are of comparable size whatever the units; then `numerics::quartic` (Ferrari,
+/// Newton-polished and verified).
+pub fn characteristic_roots(c: &Coefficients) -> Result<[C64; 4], NumericsError> {
     let q = characteristic_quartic(c);
-    let sigma = (q[0].norm() / q[4].norm()).powf(0.25);
+    // σ = (|q0| / |q4|)^{1/4} by square roots (no hypot or powf).
+    let sigma = (modulus(q[0]) / modulus(q[4])).sqrt().sqrt();
     let sigma = if sigma.is_finite() && sigma > 0.0 { sigma } else { 1.0 };
     let qs: P5 = std::array::from_fn(|k| q[k] * sigma.powi(k as i32));
-    let xs = quartic::quartic_roots(&qs)?.map(|x| x * sigma);
+    Ok(quartic::quartic_roots(&qs)?.map(|x| x * sigma))
+}
+
+/// The eight eigen-solutions at the given coefficients.
+pub fn modes(c: &Coefficients) -> Result<Modes, NumericsError> {
+    let xs = characteristic_roots(c)?;
     let mut s = [C64::new(0.0, 0.0); 8];
     let mut phi = [[C64::new(0.0, 0.0); 8]; 8];
     let p = ptilde(c);
