@@ -42,14 +42,6 @@ pub mod sweep;
 #[cfg(test)]
 mod transfer;
 
-/// The crate-private numerical kernels of one coupled solve, for the criterion benchmarks
-/// (`crates/tirevib-bench/benches/belt.rs`, which time them alone); not a supported interface.
-#[doc(hidden)]
-pub mod kernels {
-    pub use crate::numerics::quartic::quartic_roots;
-    pub use crate::numerics::small::solve_pivots;
-}
-
 pub use api::{
     impulse, impulse_of, map, mobility, orders, peaks, peaks_checked, peaks_of_map, peaks_of_map_checked,
     point_mobility, BeltTyre, ImpulseResponse, MobilityMap, NmaxSelection, PeakRow, ThetaMobility,
