@@ -7,7 +7,9 @@ and labels every computed mode from its shape: circumferential wave number n, pa
 (relative to the spin), and kind (bending / in-plane). Standard library only (Python 3.11+, for tomllib).
 
 Model: 20-node bricks with reduced integration (C3D20R), `nr` elements through the
-thickness, `nc` around, `nx` along the axis x; centre line r = a is a mesh surface (nr even).
+thickness, `nc` around, `nx` along the axis x; centre line r = a is a mesh surface (nr even);
+or, at rest only, 8-node shells (S8R; rotating S8R decks give wrong frequencies in CalculiX
+2.20 and are refused).
 Elastic foundation k_z (radial) and k_phi (tangential) [N/m^3, per unit mid-surface area] as
 two-node springs (SPRINGA) from the mid-surface nodes to fixed ground points, with positive
 lumped weights (Simpson along x, equal shares along the circumference).
@@ -223,6 +225,12 @@ def write_deck(case, mesh_name, speed, path):
     m = make_mesh(c, mesh_name)
     elem = c["element"]
     rot = speed != 0.0
+    if elem == "S8R" and rot:
+        # CalculiX 2.20 runs such a deck but its frequencies are wrong: the example shell on a
+        # foundation (32 x 4 S8R) at 100 rad/s gave the n = 2 Rayleigh pair at 29.35 (backward)
+        # and 39.74 Hz (forward), C3D20R bricks 49.18 and 23.71 Hz, as both shell theories.
+        raise SystemExit(f"case {case}: S8R shells give wrong rotating frequencies in CalculiX; "
+                         "use C3D20R bricks (2 through the thickness) for a speed other than 0")
     kstab = c["rho"] * c["h"] * (2 * math.pi * F_STAB) ** 2 if rot else 0.0
     out = []
     w = out.append
