@@ -8,7 +8,9 @@
 //! mode from its shape (n, parity, axial nodes, forward/backward, kind); the labelled tables
 //! are `fe/results/<name>.csv`, both meshes in one file (the mesh-convergence evidence). All
 //! frequencies are in the co-rotating frame (`f_rotating_hz` of the ring, `f_hz` of the
-//! shell). See the README's ring and shell sections for the set-up and the agreement.
+//! shell). Cases: `ring`, `shell` (the example shell at rest), `shell-foundation` (on a
+//! foundation, 0–200 rad/s) and the thickness study [`THICKNESS_CASES`]. See the README's ring
+//! and shell sections and "Finite-element checks" for the set-up and the agreement.
 
 use crate::ring::{self, Direction, RingError, RingParams};
 use crate::shell::{self, Kind, Parity, ShellError, ShellMode, ShellParams, Theory};
@@ -28,7 +30,31 @@ const CASES: &[(&str, &str, &str)] = &[
         include_str!("../../../fe/cases/shell.toml"),
         include_str!("../../../fe/results/shell.csv"),
     ),
+    (
+        "shell-foundation",
+        include_str!("../../../fe/cases/shell-foundation.toml"),
+        include_str!("../../../fe/results/shell-foundation.csv"),
+    ),
+    (
+        "shell-thin",
+        include_str!("../../../fe/cases/shell-thin.toml"),
+        include_str!("../../../fe/results/shell-thin.csv"),
+    ),
+    (
+        "shell-thick",
+        include_str!("../../../fe/cases/shell-thick.toml"),
+        include_str!("../../../fe/results/shell-thick.csv"),
+    ),
+    (
+        "shell-thicker",
+        include_str!("../../../fe/cases/shell-thicker.toml"),
+        include_str!("../../../fe/results/shell-thicker.csv"),
+    ),
 ];
+
+/// The shell cases at rest of the thickness study, thinnest first: the example shell of Table 2
+/// with h/a = 0.005, 0.02 (the example itself), 0.05 and 0.1.
+pub const THICKNESS_CASES: &[&str] = &["shell-thin", "shell", "shell-thick", "shell-thicker"];
 
 /// Failures of the reference data.
 #[derive(Debug, Error, Clone, PartialEq)]
@@ -330,12 +356,16 @@ pub fn ring_comparison(name: &str, ns: &[u32]) -> Result<Vec<RingComparison>, Fe
     Ok(out)
 }
 
-/// One bending mode of a shell case at rest: FE (both meshes) against the shell in the paper's
-/// theory and in Sanders–Koiter's. Frequencies \[Hz\].
+/// One bending mode of a shell case: FE (both meshes) against the shell in the paper's theory
+/// and in Sanders–Koiter's. Frequencies \[Hz\], in the rotating frame.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ShellComparison {
     /// Circumferential wave number.
     pub n: u32,
+    /// Speed Ω \[rad/s\].
+    pub speed_rad_s: f64,
+    /// `forward`, `backward` (relative to the spin) or `standing` (at rest, and n = 0).
+    pub direction: String,
     /// `symmetric` or `antisymmetric` about the mid-plane x = 0.
     pub parity: String,
     /// Nodes of the radial profile W(x) along the axis in FE.
@@ -363,89 +393,191 @@ impl ShellComparison {
 /// trusted for a comparison.
 pub const CLEAN_PURITY: f64 = 0.9;
 
-/// The bending modes up to `fmax_hz` of the shell case `name` at rest against both shell
-/// theories, one row per (n, parity, axial nodes), in the FE table's order (by frequency).
-/// FE modes are those of the finest mesh labelled `bending` with purity ≥ [`CLEAN_PURITY`]
-/// (the cos/sin pair of every n ≥ 1 is listed once); each must have exactly one mode of the
-/// same n, parity and m in each theory and a clean counterpart in the coarsest mesh.
-pub fn shell_comparison(name: &str, fmax_hz: f64) -> Result<Vec<ShellComparison>, FeError> {
+/// Travelling share (|A − B|/(A + B) of the e^{±inθ} energies) below which the direction label
+/// of a rotating FE mode with n ≥ 1 is not trusted for a comparison.
+pub const CLEAN_TRAVELLING: f64 = 0.9;
+
+/// The bending modes n ≥ `n_min` up to `fmax_hz` (rotating frame) of the shell case `name` at
+/// every FE speed against both shell theories, one row per (speed, n, direction, parity, axial nodes),
+/// in the FE table's order (by speed, then frequency). FE modes are those of the finest mesh
+/// labelled `bending` with purity ≥ [`CLEAN_PURITY`] (the cos/sin pair of every n ≥ 1 at rest
+/// is listed once) and, when rotating and n ≥ 1, travelling ≥ [`CLEAN_TRAVELLING`]; each must
+/// have exactly one mode of the same n, direction, parity and m in each theory and a clean
+/// counterpart in the coarsest mesh.
+pub fn shell_comparison(name: &str, n_min: u32, fmax_hz: f64) -> Result<Vec<ShellComparison>, FeError> {
     let c = case(name)?;
     let paper = c.shell.ok_or(FeError::MissingSection {
         case: name.to_string(),
         section: "shell",
     })?;
+    let sanders = paper.with_theory(Theory::Sanders);
     let table = modes(name)?;
     let mesh_names = meshes(&c);
     let (coarse, fine) = (&mesh_names[0], &mesh_names[mesh_names.len() - 1]);
-    let clean = |mesh: &str, fmax: f64| -> Vec<&FeMode> {
+    fn key(m: &FeMode) -> (u32, &str, &str, u32) {
+        (m.n, &m.direction, &m.parity, m.axial_nodes)
+    }
+    let clean = |mesh: &str, speed: f64, fmax: f64| -> Vec<&FeMode> {
         let mut out: Vec<&FeMode> = Vec::new();
         for m in &table {
-            if m.mesh != mesh || m.kind != "bending" || m.f_hz > fmax || m.purity < CLEAN_PURITY || m.speed_rad_s != 0.0
+            let travelling = speed == 0.0 || m.n == 0 || m.travelling >= CLEAN_TRAVELLING;
+            if m.mesh != mesh
+                || m.n < n_min
+                || m.speed_rad_s != speed
+                || m.kind != "bending"
+                || m.f_hz > fmax
+                || m.purity < CLEAN_PURITY
+                || !travelling
             {
                 continue;
             }
-            if !out
-                .iter()
-                .any(|o| (o.n, &o.parity, o.axial_nodes) == (m.n, &m.parity, m.axial_nodes))
-            {
+            if !out.iter().any(|o| key(o) == key(m)) {
                 out.push(m);
             }
         }
         out
     };
-    let rows = clean(fine, fmax_hz);
-    // The coarse mesh's modes slightly above fmax_hz may be the fine mesh's below it.
-    let coarse_rows = clean(coarse, 1.1 * fmax_hz);
-    let n_max = rows.iter().map(|m| m.n).max().unwrap_or(0);
-    let ns: Vec<u32> = (0..=n_max).collect();
-    let f_model = 1.25 * fmax_hz;
-    let in_paper = shell::spectrum(&paper, &ns, 0.0, f_model)?;
-    let in_sanders = shell::spectrum(&paper.with_theory(Theory::Sanders), &ns, 0.0, f_model)?;
-    let mut out = Vec::with_capacity(rows.len());
-    for f in rows {
-        let m = f.axial_nodes as i32 - 1;
-        let parity = if f.parity == "symmetric" {
-            Parity::Symmetric
-        } else {
-            Parity::Antisymmetric
-        };
-        let what = |theory: &str| format!("the {theory} shell, n = {}, m = {m}, {}", f.n, f.parity);
-        let pick = |modes: &[ShellMode], theory: &str| -> Result<f64, FeError> {
-            let hits: Vec<&ShellMode> = modes
+    let mut out = Vec::new();
+    for &speed in &c.fe.speeds {
+        let rows = clean(fine, speed, fmax_hz);
+        // The coarse mesh's modes slightly above fmax_hz may be the fine mesh's below it.
+        let coarse_rows = clean(coarse, speed, 1.1 * fmax_hz);
+        let n_max = rows.iter().map(|m| m.n).max().unwrap_or(0);
+        let ns: Vec<u32> = (0..=n_max).collect();
+        let f_model = 1.25 * fmax_hz;
+        let in_paper = shell::spectrum(&paper, &ns, speed, f_model)?;
+        let in_sanders = shell::spectrum(&sanders, &ns, speed, f_model)?;
+        for f in rows {
+            let m = f.axial_nodes as i32 - 1;
+            let parity = if f.parity == "symmetric" {
+                Parity::Symmetric
+            } else {
+                Parity::Antisymmetric
+            };
+            let what = |theory: &str| {
+                format!(
+                    "the {theory} shell, n = {}, m = {m}, {}, {}, {speed} rad/s",
+                    f.n, f.parity, f.direction
+                )
+            };
+            let pick = |modes: &[ShellMode], theory: &str| -> Result<f64, FeError> {
+                let hits: Vec<&ShellMode> = modes
+                    .iter()
+                    .filter(|x| {
+                        x.n == f.n
+                            && x.m == m
+                            && x.parity == parity
+                            && x.kind == Kind::Bending
+                            && x.direction.to_string() == f.direction
+                    })
+                    .collect();
+                match hits.as_slice() {
+                    [one] => Ok(one.f_hz),
+                    _ => Err(FeError::Unmatched {
+                        case: name.to_string(),
+                        what: what(theory),
+                        count: hits.len(),
+                    }),
+                }
+            };
+            let fe_coarse_hz = coarse_rows
                 .iter()
-                .filter(|x| x.n == f.n && x.m == m && x.parity == parity && x.kind == Kind::Bending)
-                .collect();
-            match hits.as_slice() {
-                [one] => Ok(one.f_hz),
-                _ => Err(FeError::Unmatched {
+                .find(|c| key(c) == key(f))
+                .map(|c| c.f_hz)
+                .ok_or_else(|| FeError::Unmatched {
                     case: name.to_string(),
-                    what: what(theory),
-                    count: hits.len(),
-                }),
-            }
-        };
-        let fe_coarse_hz = coarse_rows
+                    what: format!(
+                        "n = {}, {}, {}, {} axial nodes, {speed} rad/s, mesh {coarse}",
+                        f.n, f.direction, f.parity, f.axial_nodes
+                    ),
+                    count: 0,
+                })?;
+            out.push(ShellComparison {
+                n: f.n,
+                speed_rad_s: speed,
+                direction: f.direction.clone(),
+                parity: f.parity.clone(),
+                axial_nodes: f.axial_nodes,
+                m,
+                fe_hz: f.f_hz,
+                fe_coarse_hz,
+                paper_hz: pick(&in_paper, "paper")?,
+                sanders_hz: pick(&in_sanders, "Sanders")?,
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// One bending mode (n, m) at rest of a case of the thickness study: FE against both theories.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ThicknessComparison {
+    /// The case name.
+    pub case: String,
+    /// Thickness over mid-surface radius h/a.
+    pub h_over_a: f64,
+    /// Circumferential wave number.
+    pub n: u32,
+    /// The model's axial index (−1 Rayleigh, 0 Love, 1, …).
+    pub m: i32,
+    /// FE, finest mesh \[Hz\].
+    pub fe_hz: f64,
+    /// FE, coarsest mesh \[Hz\].
+    pub fe_coarse_hz: f64,
+    /// The paper's shell theory \[Hz\].
+    pub paper_hz: f64,
+    /// Sanders–Koiter theory \[Hz\].
+    pub sanders_hz: f64,
+}
+
+impl ThicknessComparison {
+    /// (model − FE)/FE of the paper's theory and of Sanders–Koiter's.
+    pub fn errors(&self) -> [f64; 2] {
+        [self.paper_hz, self.sanders_hz].map(|f| f / self.fe_hz - 1.0)
+    }
+}
+
+/// The modes `pairs` (n, m) of every case of [`THICKNESS_CASES`] at rest, against both theories
+/// (as [`shell_comparison`] of each case from the lowest n of `pairs` up to just above the highest
+/// of these modes in FE), in
+/// the order case, then `pairs`. Each pair must be in every case.
+pub fn thickness_study(pairs: &[(u32, i32)]) -> Result<Vec<ThicknessComparison>, FeError> {
+    let mut out = Vec::new();
+    for &name in THICKNESS_CASES {
+        let c = case(name)?;
+        let shell = c.shell.ok_or(FeError::MissingSection {
+            case: name.to_string(),
+            section: "shell",
+        })?;
+        let wanted = |n: u32, axial_nodes: u32| pairs.contains(&(n, axial_nodes as i32 - 1));
+        let fine = meshes(&c).pop().unwrap_or_default();
+        let fmax = modes(name)?
             .iter()
-            .find(|c| (c.n, &c.parity, c.axial_nodes) == (f.n, &f.parity, f.axial_nodes))
-            .map(|c| c.f_hz)
-            .ok_or_else(|| FeError::Unmatched {
+            .filter(|m| m.mesh == fine && m.kind == "bending" && m.purity >= CLEAN_PURITY && wanted(m.n, m.axial_nodes))
+            .map(|m| m.f_hz)
+            .fold(0.0, f64::max);
+        let n_min = pairs.iter().map(|p| p.0).min().unwrap_or(0);
+        let rows = shell_comparison(name, n_min, 1.001 * fmax)?;
+        for &(n, m) in pairs {
+            let row = rows
+                .iter()
+                .find(|r| r.n == n && r.m == m)
+                .ok_or_else(|| FeError::Unmatched {
+                    case: name.to_string(),
+                    what: format!("n = {n}, m = {m} at rest in FE"),
+                    count: 0,
+                })?;
+            out.push(ThicknessComparison {
                 case: name.to_string(),
-                what: format!(
-                    "n = {}, {}, {} axial nodes, mesh {coarse}",
-                    f.n, f.parity, f.axial_nodes
-                ),
-                count: 0,
-            })?;
-        out.push(ShellComparison {
-            n: f.n,
-            parity: f.parity.clone(),
-            axial_nodes: f.axial_nodes,
-            m,
-            fe_hz: f.f_hz,
-            fe_coarse_hz,
-            paper_hz: pick(&in_paper, "paper")?,
-            sanders_hz: pick(&in_sanders, "Sanders")?,
-        });
+                h_over_a: shell.thickness / shell.radius,
+                n,
+                m,
+                fe_hz: row.fe_hz,
+                fe_coarse_hz: row.fe_coarse_hz,
+                paper_hz: row.paper_hz,
+                sanders_hz: row.sanders_hz,
+            });
+        }
     }
     Ok(out)
 }

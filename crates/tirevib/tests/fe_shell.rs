@@ -6,7 +6,7 @@
 use tirevib::fe_reference::{self, ShellComparison};
 
 fn rows() -> Vec<ShellComparison> {
-    fe_reference::shell_comparison("shell", 700.0).unwrap()
+    fe_reference::shell_comparison("shell", 0, 700.0).unwrap()
 }
 
 #[test]

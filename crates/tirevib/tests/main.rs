@@ -7,6 +7,8 @@ mod belt_paper;
 mod diagnostics;
 mod fe_ring;
 mod fe_shell;
+mod fe_shell_foundation;
+mod fe_shell_thickness;
 mod identify_belt;
 mod input_fields;
 mod random_tyres;
