@@ -40,7 +40,7 @@ pub fn build(ctx: &mut Ctx) -> crate::Result<Section> {
     let ring = fe_reference::ring_comparison("ring", &RING_N.collect::<Vec<_>>())?;
     blocks.push(ring_table(&ring, ctx)?);
     blocks.push(ring_figure(&ring, ctx)?);
-    let shell = fe_reference::shell_comparison("shell", SHELL_FMAX_HZ)?;
+    let shell = fe_reference::shell_comparison("shell", 0, SHELL_FMAX_HZ)?;
     blocks.push(shell_table(&shell, ctx)?);
     blocks.push(shell_figure(&shell, ctx)?);
     Ok(Section {
