@@ -153,9 +153,30 @@ fn out_file_is_written() {
     assert_eq!(text.lines().count(), 5);
 }
 
+/// JSON values equal apart from numbers, which agree to `rel` of the larger magnitude (and
+/// the `scale` floor: the mobilities' round-off is relative to the largest of them).
+fn json_close(a: &serde_json::Value, b: &serde_json::Value, rel: f64, scale: f64) -> bool {
+    use serde_json::Value::{Array, Number, Object};
+    match (a, b) {
+        (Number(x), Number(y)) => {
+            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            (x - y).abs() <= rel * x.abs().max(y.abs()).max(scale)
+        }
+        (Array(x), Array(y)) => {
+            x.len() == y.len() && x.iter().zip(y).all(|(p, q)| json_close(p, q, rel, scale))
+        }
+        (Object(x), Object(y)) => {
+            x.len() == y.len()
+                && x.iter().all(|(k, v)| y.get(k).is_some_and(|w| json_close(v, w, rel, scale)))
+        }
+        _ => a == b,
+    }
+}
+
 /// `--nmax` given: the output of the binary before the automatic choice (issue 15), stdout and
 /// stderr, apart from the added `"nmax_selection": "given"` and the `"warnings": []` of
-/// issue 13 (compared as JSON: every number parses to the same f64, every other field equal).
+/// issue 13 (compared as JSON: every number within 1e-12 relative, since the belt's round 2 of
+/// issue 16 changed the solve's arithmetic at the 1e-14 level; every other field equal).
 #[test]
 fn mobility_with_nmax_given_is_unchanged() {
     let (mut now, now_stderr) = run(&[
@@ -167,7 +188,7 @@ fn mobility_with_nmax_given_is_unchanged() {
     let fields = now.as_object_mut().unwrap();
     assert_eq!(fields.remove("nmax_selection"), Some(serde_json::json!("given")));
     assert_eq!(fields.remove("warnings"), Some(serde_json::json!([])));
-    assert_eq!(now, before);
+    assert!(json_close(&now, &before, 1e-12, 1e-20), "{now}\n{before}");
     let stderr = std::fs::read_to_string(data.join("belt_mobility_nmax6_before_issue15.stderr")).unwrap();
     assert_eq!(now_stderr, stderr);
     assert!(stderr.contains("truncating the sum at N = 3 instead of 6"), "{stderr}");
