@@ -162,12 +162,11 @@ fn json_close(a: &serde_json::Value, b: &serde_json::Value, rel: f64, scale: f64
             let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
             (x - y).abs() <= rel * x.abs().max(y.abs()).max(scale)
         }
-        (Array(x), Array(y)) => {
-            x.len() == y.len() && x.iter().zip(y).all(|(p, q)| json_close(p, q, rel, scale))
-        }
+        (Array(x), Array(y)) => x.len() == y.len() && x.iter().zip(y).all(|(p, q)| json_close(p, q, rel, scale)),
         (Object(x), Object(y)) => {
             x.len() == y.len()
-                && x.iter().all(|(k, v)| y.get(k).is_some_and(|w| json_close(v, w, rel, scale)))
+                && x.iter()
+                    .all(|(k, v)| y.get(k).is_some_and(|w| json_close(v, w, rel, scale)))
         }
         _ => a == b,
     }
