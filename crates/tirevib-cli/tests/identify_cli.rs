@@ -293,32 +293,19 @@ fn bad_inputs_fail_with_one_line_naming_the_problem() {
 /// Radial/radial mobilities of `tyre` on a θ × l × f grid as a measured CSV (rows shuffled by
 /// writing frequency-major).
 fn belt_csv(tyre: &tirevib::tyre::Tyre, path: &Path, positions: &[f64], nmax: u32) {
-    use tirevib::belt::Component;
-    use tirevib::identify::fourier::MeasuredSet;
+    use tirevib::identify::synthetic::{synthetic_mobilities, MeasurementGrid};
     let theta: Vec<f64> = (0..=18).map(|j| j as f64 * 10.0).collect();
     let f: Vec<f64> = (1..=60).map(|k| k as f64 * 8.0).collect();
-    let sets: Vec<MeasuredSet> = positions
-        .iter()
-        .map(|&l| MeasuredSet {
-            force: Component::Radial,
-            force_l_m: 0.0,
-            response: Component::Radial,
-            l_m: l,
-            theta_deg: theta.clone(),
-            f_hz: f.clone(),
-            y: vec![vec![num_complex::Complex64::new(0.0, 0.0); f.len()]; theta.len()],
-        })
-        .collect();
-    let y = tirevib::identify::belt::model_mobilities(tyre, &sets, nmax).unwrap();
+    let grid = MeasurementGrid::radial(positions, &theta, &f, nmax);
+    // Position-major, then angle, then frequency: every f.len()-th point has one frequency.
+    let points = synthetic_mobilities(tyre, &grid, 0.0, 0).unwrap();
     let mut csv = String::from("f_hz,theta_deg,l_m,force,response,re,im\n");
-    for (k, fk) in f.iter().enumerate() {
-        for (s, ys) in sets.iter().zip(&y) {
-            for (j, th) in theta.iter().enumerate() {
-                csv += &format!(
-                    "{fk},{th},{},radial,radial,{:e},{:e}\n",
-                    s.l_m, ys[j][k].re, ys[j][k].im
-                );
-            }
+    for k in 0..f.len() {
+        for p in points.iter().skip(k).step_by(f.len()) {
+            csv += &format!(
+                "{},{},{},radial,radial,{:e},{:e}\n",
+                p.f_hz, p.theta_deg, p.l_m, p.y.re, p.y.im
+            );
         }
     }
     std::fs::write(path, csv).unwrap();

@@ -92,29 +92,19 @@ fn truth() -> Truth {
 /// Radial/radial mobilities of `wrangler-fig13` with a22 = 23e6 N/m and b22 = 14 N m
 /// (the preset: 20e6, 16) on the grid given.
 fn truth_on(theta: Vec<f64>, ls: Vec<f64>, f: Vec<f64>) -> Truth {
-    use tirevib::identify::fourier::MeasuredSet;
+    use tirevib::identify::synthetic::{synthetic_mobilities, MeasurementGrid};
     let start = tirevib::tyre::preset("wrangler-fig13").unwrap().tyre;
     let tyre = tirevib::identify::params::set(&start, &["belt.a22", "belt.b22"], &[23e6, 14.0]).unwrap();
-    let sets: Vec<MeasuredSet> = ls
-        .iter()
-        .map(|&l| MeasuredSet {
-            force: Component::Radial,
-            force_l_m: 0.0,
-            response: Component::Radial,
-            l_m: l,
-            theta_deg: theta.clone(),
-            f_hz: f.clone(),
-            y: vec![vec![C64::new(0.0, 0.0); f.len()]; theta.len()],
-        })
-        .collect();
-    let y = tirevib::identify::belt::model_mobilities(&tyre, &sets, 18).unwrap();
-    let y = y
-        .into_iter()
+    let grid = MeasurementGrid::radial(&ls, &theta, &f, 18);
+    // Position-major, then angle, then frequency: y[position][angle][frequency].
+    let points = synthetic_mobilities(&tyre, &grid, 0.0, 0).unwrap();
+    let y = points
+        .chunks(theta.len() * f.len())
         .map(|s| {
-            s.into_iter()
+            s.chunks(f.len())
                 .map(|row| {
-                    row.into_iter()
-                        .map(|z| C64::new(digits12(z.re), digits12(z.im)))
+                    row.iter()
+                        .map(|p| C64::new(digits12(p.y.re), digits12(p.y.im)))
                         .collect()
                 })
                 .collect()
