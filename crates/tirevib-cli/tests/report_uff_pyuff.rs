@@ -3,9 +3,10 @@
 //! next to them, to 1e-9 relative; the mode-shape files of `ring shape` and `shell shape
 //! --format uff55` (datasets 2411 and 55) are read back and their node coordinates, nodal
 //! displacements and frequency compared with the CSV/JSON of the same command, to 1e-9 of the
-//! radius and of the shape's peak. pyuff is installed from PyPI into a virtual environment
-//! cached under `target/tmp/pyuff-venv`. Skipped (with a message) only when Python itself is
-//! missing.
+//! radius and of the shape's peak. pyuff comes from the Python of `TIREVIB_PYUFF_PYTHON` when
+//! that is set (`.ci/run` points it at the venv `.ci/python --venv` made beside the build), else
+//! it is installed from PyPI into a virtual environment cached under `target/tmp/pyuff-venv`.
+//! Skipped (with a message) only when Python itself is missing.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -13,7 +14,8 @@ use tirevib::output::uff::Ordinate;
 use tirevib::C64;
 use tirevib_report::{Ctx, FrfCurve};
 
-/// The venv's python with pyuff importable, or `None` when there is no python3 at all.
+/// A python with pyuff importable: `TIREVIB_PYUFF_PYTHON` if set (it must import pyuff), else
+/// the cached venv's; `None` when there is no python3 at all.
 ///
 /// The tests of this file run as threads of one process: the first to get here creates the
 /// venv and the others wait for it (two `python3 -m venv` on one directory race and fail with
@@ -24,19 +26,21 @@ pub(crate) fn pyuff_python() -> Option<PathBuf> {
 }
 
 fn make_pyuff_venv() -> Option<PathBuf> {
+    if let Some(py) = std::env::var_os("TIREVIB_PYUFF_PYTHON") {
+        let py = PathBuf::from(py);
+        assert!(
+            has_pyuff(&py),
+            "TIREVIB_PYUFF_PYTHON={} cannot import pyuff",
+            py.display()
+        );
+        return Some(py);
+    }
     if Command::new("python3").arg("--version").output().is_err() {
         eprintln!("SKIPPED UFF58 pyuff round trip: python3 is not installed");
         return None;
     }
     let venv = Path::new(env!("CARGO_TARGET_TMPDIR")).join("pyuff-venv");
     let py = venv.join("bin/python");
-    let has_pyuff = |py: &Path| {
-        Command::new(py)
-            .args(["-c", "import pyuff"])
-            .output()
-            .map(|o| o.status.success())
-            .unwrap_or(false)
-    };
     if !has_pyuff(&py) {
         let st = Command::new("python3")
             .arg("-m")
@@ -64,6 +68,15 @@ fn make_pyuff_venv() -> Option<PathBuf> {
         assert!(has_pyuff(&py), "pyuff installed but not importable");
     }
     Some(py)
+}
+
+/// Whether `py` runs and imports pyuff.
+fn has_pyuff(py: &Path) -> bool {
+    Command::new(py)
+        .args(["-c", "import pyuff"])
+        .output()
+        .map(|o| o.status.success())
+        .unwrap_or(false)
 }
 
 const READER: &str = r#"
