@@ -17,8 +17,9 @@
 
 use flate2::write::ZlibEncoder;
 use flate2::Compression;
-use std::collections::BTreeSet;
+use std::collections::{BTreeSet, HashMap};
 use std::io::Write;
+use std::sync::{Arc, Mutex, OnceLock};
 
 fn u16_at(d: &[u8], o: usize) -> Option<u16> {
     Some(u16::from_be_bytes(d.get(o..o + 2)?.try_into().ok()?))
@@ -188,6 +189,50 @@ pub fn subset_sfnt(font: &[u8], text: &str) -> Option<Vec<u8>> {
     Some(out)
 }
 
+/// A WOFF table's stored form: zlib-compressed (best level) when that makes it smaller, else
+/// the table itself.
+fn compress(data: &[u8]) -> Option<Vec<u8>> {
+    let mut z = ZlibEncoder::new(Vec::new(), Compression::best());
+    z.write_all(data).ok()?;
+    let packed = z.finish().ok()?;
+    Some(if packed.len() < data.len() {
+        packed
+    } else {
+        data.to_vec()
+    })
+}
+
+/// The stored form of one table content, computed once ([`pack`]).
+type PackedTable = Arc<OnceLock<Option<Arc<Vec<u8>>>>>;
+
+/// At most this many tables are remembered (a report of the crate's font needs about 30:
+/// the ≈ 17 tables that every subset copies unchanged, and its subsets' `glyf`, `loca` and
+/// `head`).
+const PACKED_LIMIT: usize = 256;
+
+/// [`compress`], remembered by content: the tables a subset copies unchanged (`GPOS`, `hmtx`,
+/// `kern`, `name`, `cmap`, …, ≈ 125 KB of DejaVu Sans) are the same in every SVG of a report,
+/// and compressing them at the best level was most of the cost of a subset. Each content is
+/// compressed once, also when several threads ask for it at the same time (the others wait
+/// for it). The bytes are exactly those of [`compress`]; the memory is bounded by
+/// [`PACKED_LIMIT`] (the memo is emptied when full).
+fn pack(data: &[u8]) -> Option<Arc<Vec<u8>>> {
+    static PACKED: OnceLock<Mutex<HashMap<Vec<u8>, PackedTable>>> = OnceLock::new();
+    let cell = {
+        let mut memo = PACKED.get_or_init(Default::default).lock().ok()?;
+        match memo.get(data) {
+            Some(cell) => Arc::clone(cell),
+            None => {
+                if memo.len() >= PACKED_LIMIT {
+                    memo.clear();
+                }
+                Arc::clone(memo.entry(data.to_vec()).or_default())
+            }
+        }
+    };
+    cell.get_or_init(|| compress(data).map(Arc::new)).clone()
+}
+
 /// Pack a TrueType (sfnt) file as WOFF 1.0: the same tables, each zlib-compressed when that
 /// makes it smaller.
 pub fn woff(sfnt: &[u8]) -> Option<Vec<u8>> {
@@ -199,15 +244,7 @@ pub fn woff(sfnt: &[u8]) -> Option<Vec<u8>> {
         let sum = u32_at(sfnt, r + 4)?;
         let (off, len) = (u32_at(sfnt, r + 8)? as usize, u32_at(sfnt, r + 12)? as usize);
         let data = sfnt.get(off..off + len)?;
-        let mut z = ZlibEncoder::new(Vec::new(), Compression::best());
-        z.write_all(data).ok()?;
-        let packed = z.finish().ok()?;
-        let stored = if packed.len() < data.len() {
-            packed
-        } else {
-            data.to_vec()
-        };
-        entries.push((tag, sum, len, stored));
+        entries.push((tag, sum, len, pack(data)?));
     }
     let mut body = Vec::new();
     let mut dir = Vec::new();
@@ -307,6 +344,23 @@ mod tests {
         }
         assert!(count.0 >= 3, "e (2 contours) + accent: {} contours", count.0);
         assert!(b.y_max > 1500, "accent above the x-height: {b:?}");
+    }
+
+    #[test]
+    fn packed_tables_are_the_compressed_tables_whatever_was_packed_before() {
+        let tables: [&[u8]; 3] = [
+            &[7; 4000],
+            b"abc",
+            &[1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 7, 7, 7, 7, 7, 7, 7, 7],
+        ];
+        for _ in 0..2 {
+            for t in tables {
+                assert_eq!(*pack(t).unwrap(), compress(t).unwrap());
+            }
+        }
+        // Compressed when smaller, stored as it is when not.
+        assert!(pack(tables[0]).unwrap().len() < 100);
+        assert_eq!(*pack(b"abc").unwrap(), b"abc".to_vec());
     }
 
     #[test]
