@@ -954,14 +954,16 @@ pub fn svg_texts(svg: &str) -> Vec<String> {
     out
 }
 
-/// Encode an RGB8 buffer as PNG.
+/// Encode an RGB8 buffer as PNG: adaptive filters and the fast deflate (`fdeflate`). The best
+/// deflate level made the five PNGs of the default report 187 KB instead of 290 KB, but cost a
+/// quarter of the whole report's instructions; the pixels are the same.
 fn encode_png(rgb: &[u8], w: u32, h: u32) -> Result<Vec<u8>, String> {
     let mut out = Vec::new();
     {
         let mut enc = png::Encoder::new(&mut out, w, h);
         enc.set_color(png::ColorType::Rgb);
         enc.set_depth(png::BitDepth::Eight);
-        enc.set_compression(png::Compression::Best);
+        enc.set_compression(png::Compression::Fast);
         enc.set_filter(png::FilterType::Paeth);
         enc.set_adaptive_filter(png::AdaptiveFilterType::Adaptive);
         let mut writer = enc.write_header().map_err(|x| x.to_string())?;
