@@ -213,8 +213,9 @@ pub fn build(tyre: &Tyre, ctx: &mut Ctx) -> crate::Result<Option<Built>> {
     ));
     blocks.push(bending_branch(b, ctx)?);
     let model = BeltModel::new(b, s, 0.0)?;
-    blocks.push(wavenumber_map(&model, b, ctx)?);
-    blocks.push(theta_mobilities(tyre, &model, ctx)?);
+    let solved = Solved::new(&model)?;
+    blocks.push(wavenumber_map(&model, &solved, b, ctx)?);
+    blocks.push(theta_mobilities(tyre, &model, &solved, ctx)?);
     blocks.push(azimuthal_mobility(tyre, b, s, ctx)?);
     Ok(Some(Built {
         section: Section {
@@ -337,12 +338,63 @@ const NMAX: u32 = 48;
 /// Highest frequency of the map and the mobilities \[Hz\].
 const FMAX: f64 = 400.0;
 
-fn wavenumber_map(model: &BeltModel, b: &BeltParams, ctx: &mut Ctx) -> crate::Result<Block> {
-    let df = 2.0;
+/// Step of the θ mobilities' frequencies \[Hz\].
+const DF_MOBILITY: f64 = 1.0;
+/// Step of the wavenumber map's frequencies \[Hz\], a multiple of [`DF_MOBILITY`].
+const DF_MAP: f64 = 2.0;
+
+/// The solves behind the wavenumber map and the θ mobilities, done once: the orders of the θ
+/// synthesis ([`sweep::synthesis_orders`]: n = 0…NMAX at rest, the map's orders) on the
+/// mobilities' frequencies, of which the map's are every other one.
+struct Solved {
+    ns: Vec<i64>,
+    f_hz: Vec<f64>,
+    values: Vec<Vec<C64>>,
+    pivots: Vec<Vec<f64>>,
+}
+
+impl Solved {
+    fn new(model: &BeltModel) -> crate::Result<Self> {
+        let ns = sweep::synthesis_orders(model, NMAX);
+        let f_hz = sweep::frequency_grid(FMAX, DF_MOBILITY);
+        let (values, pivots) = sweep::map_with_pivots(model, &RADIAL_CENTRE, &ns, &f_hz, None)?;
+        Ok(Solved {
+            ns,
+            f_hz,
+            values,
+            pivots,
+        })
+    }
+
+    /// The map (values and pivot ratios) of the orders `ns` on the frequencies `f_hz`, all of
+    /// which were solved (the same numbers as solving them on their own: every solve depends
+    /// only on its own n and f).
+    #[allow(clippy::type_complexity)]
+    fn select(&self, ns: &[i64], f_hz: &[f64]) -> (Vec<Vec<C64>>, Vec<Vec<f64>>) {
+        let cols: Vec<usize> = f_hz
+            .iter()
+            .filter_map(|f| self.f_hz.iter().position(|g| g == f))
+            .collect();
+        let rows: Vec<usize> = ns.iter().filter_map(|n| self.ns.iter().position(|m| m == n)).collect();
+        let pick = |grid: &[Vec<C64>]| -> Vec<Vec<C64>> {
+            rows.iter()
+                .map(|&i| cols.iter().map(|&k| grid[i][k]).collect())
+                .collect()
+        };
+        let pivots = rows
+            .iter()
+            .map(|&i| cols.iter().map(|&k| self.pivots[i][k]).collect())
+            .collect();
+        (pick(&self.values), pivots)
+    }
+}
+
+fn wavenumber_map(model: &BeltModel, solved: &Solved, b: &BeltParams, ctx: &mut Ctx) -> crate::Result<Block> {
+    let df = DF_MAP;
     let f = sweep::frequency_grid(FMAX, df);
     let ns: Vec<i64> = (0..=i64::from(NMAX)).collect();
-    let (m, warnings) = sweep::map_checked(model, &RADIAL_CENTRE, &ns, &f, None)?;
-    ctx.warn(&warnings);
+    let (m, pivots) = solved.select(&ns, &f);
+    ctx.warn(&sweep::pivot_warnings(model, &ns, &f, &pivots));
     // Rows = n, columns = f: log10 |Y|.
     let values: Vec<f64> = m.iter().flat_map(|row| row.iter().map(|y| y.norm().log10())).collect();
     let t_i = tension(b);
@@ -404,12 +456,12 @@ fn wavenumber_map(model: &BeltModel, b: &BeltParams, ctx: &mut Ctx) -> crate::Re
     )
 }
 
-fn theta_mobilities(tyre: &Tyre, model: &BeltModel, ctx: &mut Ctx) -> crate::Result<Block> {
-    let f = sweep::frequency_grid(FMAX, 1.0);
+fn theta_mobilities(tyre: &Tyre, model: &BeltModel, solved: &Solved, ctx: &mut Ctx) -> crate::Result<Block> {
+    let f = &solved.f_hz;
     let angles = [0.0, 45.0, 90.0, 180.0];
     let th: Vec<f64> = angles.iter().map(|&a| sweep::deg(a)).collect();
-    let (y, warnings) = sweep::theta_mobility_checked(model, &RADIAL_CENTRE, NMAX, &th, &f, None)?;
-    ctx.warn(&warnings);
+    let y = sweep::theta_mobility_of_map(model, &RADIAL_CENTRE, NMAX, &th, &solved.values)?;
+    ctx.warn(&sweep::pivot_warnings(model, &solved.ns, f, &solved.pivots));
     let curves: Vec<FrfCurve> = angles
         .iter()
         .zip(&y.mobility)

@@ -9,6 +9,7 @@
 use super::junction::Component;
 use super::response::{check_position, solve, FrequencyContext};
 use super::{BeltError, BeltModel};
+use crate::input::validate::count_in_range;
 use crate::numerics::diagnostics::{pivot_ratio_limit, Warning, WarningKind};
 use crate::numerics::C64;
 use crate::progress::Progress;
@@ -216,8 +217,30 @@ pub fn theta_mobility_with_pivots(
     Ok((synthesise(model, probe, &ns, &m, nmax, theta_rad, f_hz.len()), pivots))
 }
 
+/// [`theta_mobility`] from a map already solved: `m[i][k]` = iω ĝ(n_i, l_r, 2π f_k) for the
+/// orders n_i of [`synthesis_orders`]`(model, nmax)`, in that order, all rows on the same
+/// frequencies (as [`map`] returns them for those orders). For a caller that needs the map
+/// itself too and would otherwise solve it twice (the report's wavenumber map and θ
+/// mobilities). The values are exactly those of [`theta_mobility`] on the same frequencies.
+pub fn theta_mobility_of_map(
+    model: &BeltModel,
+    probe: &Probe,
+    nmax: u32,
+    theta_rad: &[f64],
+    m: &[Vec<C64>],
+) -> Result<ThetaMobility, BeltError> {
+    let ns = synthesis_orders(model, nmax);
+    count_in_range("map rows", m.len(), ns.len(), ns.len())?;
+    let nf = m.first().map_or(0, Vec::len);
+    for row in m {
+        count_in_range("map row length", row.len(), nf, nf)?;
+    }
+    Ok(synthesise(model, probe, &ns, m, nmax, theta_rad, nf))
+}
+
 /// The θ sums of [`theta_mobility`] from the map rows `m[i]` of the orders `ns` (those of
-/// `synthesis_orders(model, nmax)`, in that order) on `nf` frequencies.
+/// `synthesis_orders(model, nmax)`, in that order) on `nf` frequencies. The phasors e^{±inθ}
+/// are computed once per angle and order, not per frequency (the same values).
 pub(crate) fn synthesise(
     model: &BeltModel,
     probe: &Probe,
@@ -230,28 +253,37 @@ pub(crate) fn synthesise(
     let parity = probe.force.parity() * probe.response.parity();
     let at_rest = model.belt.speed == 0.0;
     let half = (nmax / 2) as i64;
-    let synth = |limit: i64, theta: f64, k: usize| -> C64 {
+    // (e^{inθ}, e^{−inθ}) of every order at one angle.
+    let phasors = |theta: f64| -> Vec<(C64, C64)> {
+        ns.iter()
+            .map(|&n| {
+                (
+                    C64::from_polar(1.0, n as f64 * theta),
+                    C64::from_polar(1.0, -(n as f64) * theta),
+                )
+            })
+            .collect()
+    };
+    let synth = |limit: i64, e: &[(C64, C64)], k: usize| -> C64 {
         let mut s = C64::new(0.0, 0.0);
         for (i, &n) in ns.iter().enumerate() {
             if n.abs() > limit {
                 continue;
             }
             let y = m[i][k];
-            s += y * C64::from_polar(1.0, n as f64 * theta);
+            s += y * e[i].0;
             if at_rest && n != 0 {
-                s += y * parity * C64::from_polar(1.0, -(n as f64) * theta);
+                s += y * parity * e[i].1;
             }
         }
         s / TAU
     };
-    let full = theta_rad
+    let e: Vec<Vec<(C64, C64)>> = theta_rad.iter().map(|&t| phasors(t)).collect();
+    let full = e
         .iter()
-        .map(|&t| (0..nf).map(|k| synth(nmax as i64, t, k)).collect())
+        .map(|e| (0..nf).map(|k| synth(nmax as i64, e, k)).collect())
         .collect();
-    let halfm = theta_rad
-        .iter()
-        .map(|&t| (0..nf).map(|k| synth(half, t, k)).collect())
-        .collect();
+    let halfm = e.iter().map(|e| (0..nf).map(|k| synth(half, e, k)).collect()).collect();
     ThetaMobility {
         mobility: full,
         mobility_half: halfm,
