@@ -207,15 +207,17 @@ impl Ctx {
             "x_name": names[0], "y_name": names[1], "z_name": names[2],
             "x": xs, "y": ys, "z": rows,
         }?;
+        // Formatted in place (writing to a String cannot fail).
+        use std::fmt::Write as _;
         let mut csv = format!("{} \\ {}", names[1], names[0]);
         for x in xs {
-            csv.push_str(&format!(",{x}"));
+            let _ = write!(csv, ",{x}");
         }
         csv.push('\n');
         for (y, r) in ys.iter().zip(&rows) {
-            csv.push_str(&y.to_string());
+            let _ = write!(csv, "{y}");
             for v in r.iter() {
-                csv.push_str(&format!(",{v}"));
+                let _ = write!(csv, ",{v}");
             }
             csv.push('\n');
         }
@@ -459,17 +461,27 @@ fn build(
     if let Some(p) = progress {
         p.start(jobs.len());
     }
-    let built: Vec<crate::Result<JobOutput>> = jobs
-        .par_iter()
-        .map(|&(t, kind)| {
-            let mut ctx = Ctx::new(out, &dirs[t]);
-            let b = (kind.build)(&tyres[t].0, &mut ctx)?;
-            if let Some(p) = progress {
-                p.advance(1);
-            }
-            Ok((t, b, ctx.files, ctx.warnings))
-        })
-        .collect();
+    // The sections and the FE part are independent: all run at once.
+    let (built, fe) = rayon::join(
+        || -> Vec<crate::Result<JobOutput>> {
+            jobs.par_iter()
+                .map(|&(t, kind)| {
+                    let mut ctx = Ctx::new(out, &dirs[t]);
+                    let b = (kind.build)(&tyres[t].0, &mut ctx)?;
+                    if let Some(p) = progress {
+                        p.advance(1);
+                    }
+                    Ok((t, b, ctx.files, ctx.warnings))
+                })
+                .collect()
+        },
+        || -> Option<crate::Result<(html::Section, Vec<String>)>> {
+            options.fe_comparison.then(|| {
+                let mut ctx = Ctx::new(out, sections::fe::DIR);
+                Ok((sections::fe::build(&mut ctx)?, ctx.files))
+            })
+        },
+    );
     let mut parts: Vec<html::TyrePart> = Vec::new();
     let mut files: Vec<String> = Vec::new();
     let mut per_tyre: Vec<(Vec<html::Section>, Vec<InputRow>)> = (0..tyres.len()).map(|_| Default::default()).collect();
@@ -514,10 +526,10 @@ fn build(
         });
     }
     let mut extra = Vec::new();
-    if options.fe_comparison {
-        let mut ctx = Ctx::new(out, sections::fe::DIR);
-        extra.push(sections::fe::build(&mut ctx)?);
-        files.extend(ctx.files);
+    if let Some(fe) = fe {
+        let (section, fe_files) = fe?;
+        extra.push(section);
+        files.extend(fe_files);
         n_sections += 1;
     }
     let elapsed = start.elapsed();
