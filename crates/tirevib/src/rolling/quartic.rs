@@ -11,6 +11,7 @@
 //! other.
 
 use super::RollingParams;
+use crate::numerics::complex::modulus;
 use crate::numerics::{poly, NumericsError, C64};
 
 /// Ascending coefficients of (3.6) at angular frequency ω and speed Ω (rad/s).
@@ -34,18 +35,19 @@ pub fn roots(p: &RollingParams, omega: f64, speed: f64) -> Result<[C64; 4], Nume
 /// The roots of (3.6) refined from nearby roots `guess` (for example those at a neighbouring
 /// frequency) by simultaneous Aberth–Ehrlich steps; `None` when the iteration does not settle
 /// within a few steps or two roots come closer than 10⁻⁶ of their size (then use [`roots`]).
-/// About three times cheaper than a cold start; the roots' order follows `guess`.
+/// About three times cheaper than a cold start; the roots' order follows `guess`. Moduli by
+/// `numerics::complex::modulus` (from the squares, no `hypot`: it was half the cost).
 pub fn roots_near(p: &RollingParams, omega: f64, speed: f64, guess: &[C64; 4]) -> Option<[C64; 4]> {
     let c = coefficients(p, omega, speed);
     let lead = c[4];
     let c: [C64; 5] = std::array::from_fn(|k| c[k] / lead);
     let mut z = *guess;
-    let size = 1.0 + z.iter().map(|x| x.norm()).fold(0.0, f64::max);
+    let size = 1.0 + z.iter().map(|&x| modulus(x)).fold(0.0, f64::max);
     for _ in 0..8 {
         let mut biggest = 0.0f64;
         for i in 0..4 {
             let (v, dv) = poly::eval_with_derivative(&c, z[i]);
-            if dv.norm() == 0.0 {
+            if modulus(dv) == 0.0 {
                 return None;
             }
             let w = v / dv;
@@ -53,7 +55,7 @@ pub fn roots_near(p: &RollingParams, omega: f64, speed: f64, guess: &[C64; 4]) -
             for j in 0..4 {
                 if j != i {
                     let d = z[i] - z[j];
-                    if d.norm() < 1e-6 * size {
+                    if modulus(d) < 1e-6 * size {
                         return None;
                     }
                     sum += 1.0 / d;
@@ -61,7 +63,7 @@ pub fn roots_near(p: &RollingParams, omega: f64, speed: f64, guess: &[C64; 4]) -
             }
             let step = w / (1.0 - w * sum);
             z[i] -= step;
-            biggest = biggest.max(step.norm());
+            biggest = biggest.max(modulus(step));
         }
         if !biggest.is_finite() {
             return None;
