@@ -391,6 +391,33 @@ mod tests {
     }
 
     #[test]
+    fn theta_mobility_of_a_solved_map_is_theta_mobility() {
+        let (b, s) = crate::belt::test_support::fig13();
+        let p = Probe {
+            force: Component::Radial,
+            force_at: 0.02,
+            response: Component::Circumferential,
+            response_at: -0.04,
+        };
+        let (f, th) = ([35.0, 240.0, 410.0], [0.0, 0.3, 2.0]);
+        for speed in [0.0, 20.0] {
+            let model = BeltModel::new(&b, &s, speed).unwrap();
+            let m = map(&model, &p, &synthesis_orders(&model, 6), &f, None).unwrap();
+            let direct = theta_mobility(&model, &p, 6, &th, &f, None).unwrap();
+            assert_eq!(theta_mobility_of_map(&model, &p, 6, &th, &m).unwrap(), direct);
+            // A map of other orders, or with rows of unequal length, is refused.
+            let err = theta_mobility_of_map(&model, &p, 5, &th, &m).unwrap_err().to_string();
+            assert!(err.contains("map rows"), "{err}");
+            let mut short = m.clone();
+            short[1].pop();
+            let err = theta_mobility_of_map(&model, &p, 6, &th, &short)
+                .unwrap_err()
+                .to_string();
+            assert!(err.contains("map row length"), "{err}");
+        }
+    }
+
+    #[test]
     fn grid_excludes_zero_and_includes_fmax() {
         let g = frequency_grid(1000.0, 1.0);
         assert_eq!(g.len(), 1000);
