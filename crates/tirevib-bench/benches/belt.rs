@@ -1,5 +1,9 @@
-//! Belt + sidewall model: one coupled solve, and the full frequency–wavenumber map
-//! n = 0..36 × 1..1000 Hz at 1 Hz (37 000 coupled solves).
+//! Belt + sidewall model: one coupled solve, the kernels it is made of (as far as they are
+//! public: the coefficients, the quartic in λ² and its closed-form roots, a null vector, the
+//! eight modes, the sidewall condensation; the three 4×4 solves and the exponentials are
+//! crate-private and counted with callgrind instead, README "Performance, issue 16 round 2"),
+//! and the full frequency–wavenumber map n = 0..36 × 1..1000 Hz at 1 Hz (37 000 coupled
+//! solves).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
@@ -33,6 +37,9 @@ fn bench(c: &mut Criterion) {
                 .displacement(Component::Radial, 0.0)
         })
     });
+    g.bench_function("coefficients_n12_450hz", |b| {
+        b.iter(|| m.coefficients(black_box(12.0), black_box(w)))
+    });
     let cf = m.coefficients(12.0, w);
     g.bench_function("belt_modes_n12_450hz", |b| {
         b.iter(|| tirevib::belt::modes::modes(black_box(&cf)).unwrap())
@@ -40,6 +47,12 @@ fn bench(c: &mut Criterion) {
     let q = tirevib::belt::modes::characteristic_quartic(&cf);
     g.bench_function("characteristic_quartic", |b| {
         b.iter(|| tirevib::belt::modes::characteristic_quartic(black_box(&cf)))
+    });
+    // The closed-form quartic (Ferrari, Newton polish, backward-error check) on the balanced
+    // quartic in λ²; includes `characteristic_quartic` (timed above), whose time is to be
+    // subtracted for the roots alone.
+    g.bench_function("closed_form_quartic_roots", |b| {
+        b.iter(|| tirevib::belt::modes::characteristic_roots(black_box(&cf)).unwrap())
     });
     g.bench_function("null_vector", |b| {
         b.iter(|| tirevib::belt::modes::null_vector(black_box(&cf), black_box(q[0])))
