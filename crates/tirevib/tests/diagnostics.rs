@@ -1,7 +1,7 @@
 //! Numerical health (issue 13): every model's result carries its warnings; the presets give
 //! none, and genuinely untrustworthy cases are flagged.
 
-use crate::support::bisect;
+use crate::support::{bisect, max_significant_digits};
 use tirevib::diagnostics::{pivot_ratio_limit, WarningKind, TARGET_ACCURACY};
 use tirevib::{belt, ring, rolling, shell, tyre};
 
@@ -475,6 +475,19 @@ fn fit_warnings_flag_iterations_and_correlation() {
     assert_eq!((w[0].value, w[0].limit), (0.995, tirevib::diagnostics::MAX_CORRELATION));
     let w = fit_warnings(&params, &bounds, &corr(0.0), "iterations", 100, 100);
     assert_eq!(kinds(&w), [WarningKind::NotConverged]);
+    // At a bound: the message shows four significant digits, the fields the full values.
+    let mut at = param("ring.youngs_modulus");
+    (at.fitted, at.at_bound) = (64550000000.000046, true);
+    let w = fit_warnings(&[at], &[(6.455e8, 6.455e10)], &[vec![1.0]], "cost", 12, 100);
+    assert_eq!(kinds(&w), [WarningKind::IllDetermined]);
+    assert_eq!((w[0].value, w[0].limit), (64550000000.000046, 6.455e10));
+    assert!(
+        w[0].message
+            .contains("ring.youngs_modulus = 6.455e10 Pa ended at the bound 6.455e10 of its range"),
+        "{}",
+        w[0].message
+    );
+    assert!(max_significant_digits(&w[0].message) <= 4, "{}", w[0].message);
 }
 
 #[test]

@@ -3,6 +3,7 @@
 //! complex noise; predictions at positions that were not measured; stages against their
 //! closed forms; bad data.
 
+use crate::support::max_significant_digits;
 use num_complex::Complex64 as C64;
 use tirevib::belt::Component;
 use tirevib::identify::belt::{identify_belt, model_mobilities, BeltData, Stages};
@@ -321,6 +322,19 @@ fn poorly_determined_stage_features_are_warned() {
     );
     assert!(r.warnings.iter().all(|w| w.kind.as_str() == "ill-determined"));
     assert!(!has("stage loss_factors", ""), "{msgs:#?}");
+    // Messages show four significant digits; the numbers keep full precision in the fields.
+    for m in &msgs {
+        assert!(max_significant_digits(m) <= 4, "{m}");
+    }
+    let edge = r
+        .warnings
+        .iter()
+        .find(|w| w.message.contains("stage breathing"))
+        .unwrap();
+    let f = edge.f_hz.unwrap();
+    assert_eq!((edge.value, edge.limit), (f, 380.0));
+    let shown = format!("at {} Hz", tirevib::input::Sig(f));
+    assert!(edge.message.contains(&shown), "{shown}: {}", edge.message);
 }
 
 #[test]

@@ -44,7 +44,7 @@ use super::params::{get, parse_list, set, FitParam};
 use crate::belt::closed_form::{AzimuthalBelt, BreathingBelt};
 use crate::belt::peaks::{find_peaks, Peak};
 use crate::belt::{solve, BeltModel, Component, FrequencyContext};
-use crate::input::{InputError, Num};
+use crate::input::{InputError, Num, Sig};
 use crate::numerics::diagnostics::{Warning, WarningKind};
 use crate::numerics::lsq::LsqOptions;
 use crate::numerics::C64;
@@ -470,9 +470,9 @@ impl Pipeline<'_> {
                 stage,
                 format!(
                     "the {what} at {} Hz lies within 1.5 frequency steps (step {} Hz) of the edge {} Hz of the measured band: its frequency and width are not determined",
-                    Num(pk.f_hz),
-                    Num(df),
-                    Num(edge)
+                    Sig(pk.f_hz),
+                    Sig(df),
+                    Sig(edge)
                 ),
                 pk.f_hz,
                 edge,
@@ -485,9 +485,9 @@ impl Pipeline<'_> {
                 stage,
                 format!(
                     "the {what} at {} Hz has a half-power bandwidth {} Hz narrower than the frequency step {} Hz: its loss factor is not resolved",
-                    Num(pk.f_hz),
-                    Num(bw),
-                    Num(df)
+                    Sig(pk.f_hz),
+                    Sig(bw),
+                    Sig(df)
                 ),
                 bw,
                 df,
@@ -519,8 +519,8 @@ impl Pipeline<'_> {
                 stage,
                 format!(
                     "only {inside} measured frequencies within [{}, {}] Hz (fewer than {MIN_STAGE_FREQUENCIES}): the fit of {names} is poorly determined",
-                    Num(flo),
-                    Num(fhi)
+                    Sig(flo),
+                    Sig(fhi)
                 ),
                 inside as f64,
                 MIN_STAGE_FREQUENCIES as f64,

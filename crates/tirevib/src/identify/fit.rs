@@ -3,7 +3,7 @@
 //! fitted values with standard errors and correlations out.
 
 use super::params::{set, FitParam};
-use crate::input::InputError;
+use crate::input::{InputError, Sig};
 use crate::numerics::diagnostics::{Warning, WarningKind, MAX_CORRELATION};
 use crate::numerics::lsq::{self, LsqError, LsqOptions};
 use crate::tyre::Tyre;
@@ -91,8 +91,11 @@ pub fn fit_warnings(
             out.push(Warning::new(
                 WarningKind::IllDetermined,
                 format!(
-                    "identify: {} = {} {} ended at the bound {bound} of its range: the optimum may lie beyond it, its standard error means little",
-                    p.name, p.fitted, p.unit
+                    "identify: {} = {} {} ended at the bound {} of its range: the optimum may lie beyond it, its standard error means little",
+                    p.name,
+                    Sig(p.fitted),
+                    p.unit,
+                    Sig(bound)
                 ),
                 p.fitted,
                 bound,

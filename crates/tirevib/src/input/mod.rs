@@ -187,14 +187,45 @@ impl std::fmt::Display for Approx {
         if v.abs() < 1e6 && v == v.round() {
             return write!(f, "{v}");
         }
-        let s = format!("{v:.2e}");
-        let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
-        let m = if m.contains('.') {
-            m.trim_end_matches('0').trim_end_matches('.')
-        } else {
-            m
-        };
-        write!(f, "{m}e{e}")
+        f.write_str(&exponent_form(v, 2))
+    }
+}
+
+/// A computed value as warnings show it: four significant digits, trailing zeros dropped
+/// (`378.5`, `0.02`, `6.455e10`, `1.409e-12`); exponent form outside [1e-3, 1e6). The full
+/// value belongs in a number field beside the message (`Warning::value`, `limit`, `f_hz`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sig(pub f64);
+
+impl std::fmt::Display for Sig {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let v = self.0;
+        let a = v.abs();
+        if v == 0.0 || !v.is_finite() {
+            return write!(f, "{v}");
+        }
+        if !(1e-3..1e6).contains(&a) {
+            return f.write_str(&exponent_form(v, 3));
+        }
+        let decimals = (3 - a.log10().floor() as i32).max(0) as usize;
+        f.write_str(trim_zeros(&format!("{v:.decimals$}")))
+    }
+}
+
+/// `v` as `mantissa e exponent` with `decimals` decimals of the mantissa, trailing zeros
+/// dropped (`4.1e12`).
+fn exponent_form(v: f64, decimals: usize) -> String {
+    let s = format!("{v:.decimals$e}");
+    let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
+    format!("{}e{e}", trim_zeros(m))
+}
+
+/// A decimal without trailing zeros after its point (`2.50` → `2.5`, `3.0` → `3`).
+fn trim_zeros(s: &str) -> &str {
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        s
     }
 }
 
@@ -275,6 +306,23 @@ mod tests {
         assert_eq!(Approx(3.8552602903505774e11).to_string(), "3.86e11");
         assert_eq!(Approx(1e7).to_string(), "1e7");
         assert_eq!(Approx(52000.0).to_string(), "52000");
+    }
+
+    #[test]
+    fn sig_keeps_four_significant_digits() {
+        for (v, text) in [
+            (378.49999999, "378.5"),
+            (64550000000.000046, "6.455e10"),
+            (1.40910e-12, "1.409e-12"),
+            (0.02, "0.02"),
+            (-0.0123456, "-0.01235"),
+            (6.0, "6"),
+            (999.96, "1000"),
+            (123456.7, "123457"),
+            (0.0, "0"),
+        ] {
+            assert_eq!(Sig(v).to_string(), text, "{v}");
+        }
     }
 
     #[test]
