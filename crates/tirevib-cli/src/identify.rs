@@ -5,10 +5,12 @@ use clap::{Args, Subcommand};
 use serde::Serialize;
 use std::path::PathBuf;
 use tirevib::identify::belt::{identify_belt, BeltData, Stages};
+use tirevib::identify::compare::compare;
 use tirevib::identify::csv::{read_frequency_csv, read_mobility_csv};
 use tirevib::identify::frequencies::{self, default_fit, fit_frequencies, FrequencyFit, FrequencyModel};
 use tirevib::identify::params::{parse_list, to_toml};
 use tirevib::identify::uff::{is_uff, read_mobility_uff, TyreAxis, UffOptions};
+use tirevib::input::Sig;
 use tirevib::labels::Frame;
 use tirevib::output::{render_rows, Format};
 use tirevib::ring::RingModel;
@@ -42,6 +44,9 @@ pub struct CommonArgs {
     /// Output format of the fit report (stdout).
     #[arg(long, value_parser = choice::<Format>(), default_value_t = Format::Table)]
     pub format: Format,
+    /// Also write an HTML report (index.html with figures and CSV/JSON) into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub report: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]
@@ -90,6 +95,9 @@ fn run_fit(a: &CommonArgs, model: FrequencyModel, default_preset: &str, rolling:
         start = frequencies::rolling_linear_start(&start, &data)?;
     }
     let params = parse_list(&start, a.fit.as_deref().unwrap_or(default_fit(model)))?;
+    if let Some(dir) = &a.report {
+        tirevib_report::check_out(dir, "--report")?;
+    }
     let t0 = std::time::Instant::now();
     let fit = fit_frequencies(&start, &params, &data, model, &origin)?;
     let seconds = t0.elapsed().as_secs_f64();
@@ -98,9 +106,28 @@ fn run_fit(a: &CommonArgs, model: FrequencyModel, default_preset: &str, rolling:
         tyre.description = Some(describe(&start.origin, &origin, &fit));
         tirevib::output::write_atomic(path, to_toml(&tyre)?.as_bytes())?;
     }
+    if let Some(dir) = &a.report {
+        let about = tirevib_report::identify::About {
+            command: match model {
+                FrequencyModel::Ring { .. } => "identify ring",
+                FrequencyModel::Shell { .. } => "identify shell",
+                FrequencyModel::Rolling => "identify rolling",
+            }
+            .into(),
+            measured: origin.clone(),
+            start: start.origin.clone(),
+            summary: describe(&start.origin, &origin, &fit),
+        };
+        report_written(&tirevib_report::identify::frequencies(dir, &fit, &about)?);
+    }
     emit(&render(&fit, a, seconds)?, None)?;
     print_warnings(&fit.fitted.warnings);
     Ok(())
+}
+
+/// The report's line on stderr (stdout holds the fit's table or JSON).
+fn report_written(s: &tirevib_report::Summary) {
+    eprintln!("report: {} ({} files)", s.index.display(), s.files.len());
 }
 
 /// The fitted tyre's description: where it came from.
@@ -140,6 +167,9 @@ fn render(fit: &FrequencyFit, a: &CommonArgs, seconds: f64) -> crate::Result<Str
             }
             if let Some(p) = &a.out {
                 extra["out"] = serde_json::Value::String(p.display().to_string());
+            }
+            if let Some(p) = &a.report {
+                extra["report"] = serde_json::Value::String(p.display().to_string());
             }
             render_rows(fit.params(), "parameters", Some(extra), Format::Json)?
         }
@@ -209,6 +239,10 @@ pub struct BeltArgs {
     /// Output format of the fit report (stdout).
     #[arg(long, value_parser = choice::<Format>(), default_value_t = Format::Table)]
     pub format: Format,
+    /// Also write an HTML report into this folder: measured vs start vs fitted Fourier
+    /// components and mobilities, the residual per stage, the fitted parameters.
+    #[arg(long, value_name = "DIR")]
+    pub report: Option<PathBuf>,
 }
 
 #[derive(Serialize)]
@@ -260,6 +294,9 @@ fn belt_cmd(a: &BeltArgs) -> crate::Result<()> {
         "coupled solves of the fit, about 200 model evaluations",
         "--nmax or the measured data",
     )?;
+    if let Some(dir) = &a.report {
+        tirevib_report::check_out(dir, "--report")?;
+    }
     let t0 = std::time::Instant::now();
     let r = identify_belt(&start, &data, a.fit.as_deref(), a.stages, a.nmax)?;
     let list: Vec<&str> = r.global.params.iter().map(|p| p.name.as_str()).collect();
@@ -268,12 +305,36 @@ fn belt_cmd(a: &BeltArgs) -> crate::Result<()> {
     if let Some(path) = &a.out {
         let mut tyre = r.tyre.clone();
         tyre.description = Some(format!(
-            "fitted by tirevib identify belt (stages {}) from {} to {}: {} (RMS of ln(Y_model/Y_measured) {:.4} -> {:.4})",
-            a.stages, start.origin, origin, list, r.start_residual_rms, r.final_residual_rms
+            "fitted by tirevib identify belt (stages {}) from {} to {}: {} (RMS of ln(Y_model/Y_measured) {} -> {})",
+            a.stages,
+            start.origin,
+            origin,
+            list,
+            Sig(r.start_residual_rms),
+            Sig(r.final_residual_rms)
         ));
         tirevib::output::write_atomic(path, to_toml(&tyre)?.as_bytes())?;
     }
     let g = &r.global;
+    if let Some(dir) = &a.report {
+        let cmp = compare(&start, &r.tyre, &data, a.nmax)?;
+        let about = tirevib_report::identify::About {
+            command: "identify belt".into(),
+            measured: origin.clone(),
+            start: start.origin.clone(),
+            summary: format!(
+                "--stages {}, global fit of {list}: RMS of ln(Y_model/Y_measured) {} -> {} over {} measured values (synthesis n = -{}..{}), {:.2} s.",
+                a.stages,
+                Sig(r.start_residual_rms),
+                Sig(r.final_residual_rms),
+                data.len(),
+                a.nmax,
+                a.nmax,
+                seconds
+            ),
+        };
+        report_written(&tirevib_report::identify::belt(dir, &r, &cmp, &about)?);
+    }
     let text = match a.format {
         Format::Json => {
             let mut extra = tirevib::json_object! {
@@ -292,6 +353,9 @@ fn belt_cmd(a: &BeltArgs) -> crate::Result<()> {
             }?;
             if let Some(p) = &a.out {
                 extra["out"] = serde_json::Value::String(p.display().to_string());
+            }
+            if let Some(p) = &a.report {
+                extra["report"] = serde_json::Value::String(p.display().to_string());
             }
             render_rows(&g.params, "parameters", Some(extra), Format::Json)?
         }

@@ -25,7 +25,7 @@ fn report(args: &[&str], dir: &Path) -> (String, String) {
 }
 
 /// Every src/href of the page exists under `dir` and is not empty; returns the targets.
-fn check_references(html: &str, dir: &Path) -> Vec<String> {
+pub(crate) fn check_references(html: &str, dir: &Path) -> Vec<String> {
     let refs = references(html);
     assert!(!refs.is_empty());
     for r in &refs {
@@ -39,7 +39,7 @@ fn check_references(html: &str, dir: &Path) -> Vec<String> {
 
 /// No network resource of any kind: no URL scheme other than relative paths, no script, no
 /// external stylesheet or font.
-fn check_self_contained(html: &str) {
+pub(crate) fn check_self_contained(html: &str) {
     let lower = html.to_lowercase();
     for bad in ["http:", "https:", "ftp:", "//", "<script", "<link", "@import", "url("] {
         let hits: Vec<usize> = lower.match_indices(bad).map(|(i, _)| i).collect();

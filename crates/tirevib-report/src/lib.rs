@@ -6,6 +6,7 @@
 //! * [`html`] — the self-contained page (inline CSS, no script, no external URL).
 //! * [`sections`] — one file per model; each turns a tyre's section into tables and figures.
 //!   Adding a model to the report is one line in [`SECTIONS`].
+//! * [`identify`] — the page of `tirevib identify … --report DIR` (measured against fitted).
 //!
 //! The runner ([`run`]) builds every (tyre, model) section in parallel, each writing its files
 //! atomically under `DIR/<tyre>/`, then writes `DIR/index.html`. A progress bar is drawn on
@@ -14,6 +15,7 @@
 pub mod bitmap_text;
 pub mod font;
 pub mod html;
+pub mod identify;
 pub mod plot;
 pub mod sections;
 
@@ -37,8 +39,13 @@ pub enum Error {
     #[error("figure '{figure}': {message}")]
     Plot { figure: String, message: String },
     /// The output folder holds something other than a previous report.
-    #[error("report: {} exists and is not a tirevib report ({why}); choose another --out, or empty or remove it", path.display())]
-    NotAReport { path: PathBuf, why: String },
+    #[error("report: {} exists and is not a tirevib report ({why}); choose another {option}, or empty or remove it", path.display())]
+    NotAReport {
+        path: PathBuf,
+        why: String,
+        /// The option that named the folder (`--out`, `--report`).
+        option: &'static str,
+    },
     /// A tyre has no section the report knows how to show.
     #[error("{origin} has no model section the report can show (known: {known})")]
     NothingToReport { origin: String, known: String },
@@ -346,10 +353,11 @@ pub fn slug(text: &str) -> String {
 /// Whether `dir` may be replaced by a new report: absent, an empty folder, or a folder whose
 /// `index.html` was written by tirevib. Anything else is refused, so that `--out ~` never
 /// deletes a user's files.
-fn check_replaceable(dir: &Path) -> crate::Result<()> {
+fn check_replaceable(dir: &Path, option: &'static str) -> crate::Result<()> {
     let not = |why: &str| Error::NotAReport {
         path: dir.to_path_buf(),
         why: why.into(),
+        option,
     };
     let meta = match std::fs::metadata(dir) {
         Ok(m) => m,
@@ -374,6 +382,19 @@ fn check_replaceable(dir: &Path) -> crate::Result<()> {
         Ok(t) if t.contains(GENERATOR_MARK) => Ok(()),
         _ => Err(not("it is not empty and has no index.html written by tirevib")),
     }
+}
+
+/// Whether a report may be written to `out` (symlinks followed): refuses a file, a folder
+/// that is neither empty nor a previous tirevib report, and a path that cannot be read. A
+/// command that computes for long before it writes its report calls this first; `option`
+/// names the folder's option in the error.
+pub fn check_out(out: &Path, option: &'static str) -> crate::Result<()> {
+    let target = tirevib::output::write::resolve_links(out).map_err(|source| tirevib::Error::Io {
+        action: "cannot resolve",
+        path: out.to_path_buf(),
+        source,
+    })?;
+    check_replaceable(&target, option)
 }
 
 /// Text of every report's footer, by which a previous report is recognised.
@@ -409,8 +430,18 @@ pub fn run_with(
     progress: Option<&dyn Progress>,
     options: Options,
 ) -> crate::Result<Summary> {
-    use tirevib::output::write::{parent_dir, replace_dir, resolve_links, sibling, Temporary};
     let start = Instant::now();
+    let mut summary = staged(out, "--out", |dir| build(tyres, dir, progress, options))?;
+    summary.index = out.join("index.html");
+    summary.elapsed = start.elapsed();
+    Ok(summary)
+}
+
+/// Build a report folder with `build` in a hidden temporary folder next to `out` and rename
+/// it into place (see [`run_with`]); `out` may be replaced only if it is empty or a previous
+/// tirevib report (else the error names `option`).
+fn staged<T>(out: &Path, option: &'static str, build: impl FnOnce(&Path) -> crate::Result<T>) -> crate::Result<T> {
+    use tirevib::output::write::{parent_dir, replace_dir, resolve_links, sibling, Temporary};
     let io_err = |action: &'static str| {
         move |source| tirevib::Error::Io {
             action,
@@ -419,18 +450,16 @@ pub fn run_with(
         }
     };
     let target = resolve_links(out).map_err(io_err("cannot resolve"))?;
-    check_replaceable(&target)?;
+    check_replaceable(&target, option)?;
     std::fs::create_dir_all(parent_dir(&target)).map_err(io_err("cannot create the folder of"))?;
     let staging_path = sibling(&target, "tmp");
     if std::fs::symlink_metadata(&staging_path).is_ok() {
         let _ = std::fs::remove_dir_all(&staging_path);
     }
     let staging = Temporary::create_dir(staging_path).map_err(io_err("cannot create a temporary folder for"))?;
-    let mut summary = build(tyres, staging.path(), progress, options)?;
+    let built = build(staging.path())?;
     replace_dir(staging, &target).map_err(io_err("cannot move the finished report to"))?;
-    summary.index = out.join("index.html");
-    summary.elapsed = start.elapsed();
-    Ok(summary)
+    Ok(built)
 }
 
 fn build(

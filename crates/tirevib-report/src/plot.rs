@@ -325,11 +325,13 @@ fn draw_series<'a, DB: DrawingBackend + 'a>(
     Ok(())
 }
 
-/// Legend sample of a line: three segments, contiguous for solid lines, separated otherwise.
+/// Legend sample of a line: three segments, contiguous for solid lines, dashes for dashed
+/// lines, dots for dotted ones.
 fn legend_segments(dash: Dash) -> [(i32, i32); 3] {
     match dash {
         Dash::Solid => [(0, 8), (8, 16), (16, 24)],
-        _ => [(0, 6), (10, 16), (20, 24)],
+        Dash::Dashed => [(0, 6), (10, 16), (20, 24)],
+        Dash::Dotted => [(2, 4), (11, 13), (20, 22)],
     }
 }
 

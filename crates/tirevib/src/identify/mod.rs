@@ -10,6 +10,8 @@
 //!   (`numerics::lsq`) with standard errors and correlations;
 //! * [`belt`] — the belt + sidewall fit to measured mobilities: the paper's Section 4.2
 //!   stages and a global fit on log-magnitude and phase;
+//! * [`compare`] — what `identify belt --report` draws: measured Fourier components and
+//!   mobilities next to the start and the fitted model's;
 //! * [`synthetic`] — synthetic measurements: model mobilities on a measurement grid with
 //!   seeded relative complex noise (tests, examples, trying the fit without a rig);
 //! * [`frequencies`] — ring (K, H of Tielking's Eq 26), shell and rolling fits to natural
@@ -19,6 +21,7 @@
 //! model uses it.
 
 pub mod belt;
+pub mod compare;
 pub mod csv;
 pub mod fit;
 pub mod fourier;
