@@ -418,40 +418,18 @@ fn nmax_selection(sel: &belt::NmaxSelection) -> Result<serde_json::Value, tirevi
     }
 }
 
-/// UFF58 direction code of a force or response direction: axial +X, circumferential +Y,
-/// radial +Z.
-fn uff_direction(d: tirevib::belt::Component) -> i32 {
-    match d {
-        tirevib::belt::Component::Axial => 1,
-        tirevib::belt::Component::Circumferential => 2,
-        tirevib::belt::Component::Radial => 3,
-    }
-}
-
-/// One dataset 58 per angle: node 1 is the forcing point (θ = 0), node k + 1 the k-th angle.
+/// The file of `--format uff58`: the geometry and one dataset 58 per angle
+/// (`output::uff::belt_mobility_file`).
 fn mobility_uff58(s: &Setup, theta_deg: &[f64], mobility: &Grid<C64>) -> crate::Result<String> {
-    let date = tirevib::output::uff::uff_date_now();
-    let mut text = String::new();
-    for (k, (t, y)) in theta_deg.iter().zip(mobility.rows()).enumerate() {
-        let frf = tirevib::output::uff::Frf58 {
-            description: format!(
-                "{:?} mobility at theta = {t} deg, l = {} m, force {:?} at l = {} m",
-                s.probe.response, s.probe.response_at, s.probe.force, s.probe.force_at
-            ),
-            id2: "tirevib belt mobility".into(),
-            date: date.clone(),
-            function_id: k as i32 + 1,
-            response_node: k as i32 + 1,
-            response_direction: uff_direction(s.probe.response),
-            reference_node: 1,
-            reference_direction: uff_direction(s.probe.force),
-            ordinate: tirevib::output::uff::Ordinate::Mobility,
-            frequencies_hz: &s.f_hz,
-            values: y,
-        };
-        text.push_str(&tirevib::output::uff::dataset58(&frf)?);
-    }
-    Ok(text)
+    let rows: Vec<&[C64]> = mobility.rows().collect();
+    Ok(tirevib::output::uff::belt_mobility_file(
+        s.tyre.belt.radius,
+        &s.probe,
+        theta_deg,
+        &s.f_hz,
+        &rows,
+        &tirevib::output::uff::uff_date_now(),
+    )?)
 }
 
 fn run_peaks(a: &PeaksArgs) -> crate::Result<()> {

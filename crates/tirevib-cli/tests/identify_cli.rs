@@ -759,3 +759,91 @@ fn ring_report_shows_the_frequencies_of_its_json() {
         )
     );
 }
+
+/// `belt mobility --format uff58` writes the geometry that `identify belt --measured` reads:
+/// the file gives the points of `--format csv` (angles, positions, directions, values to the
+/// 13 digits of the file), and a fit from the tyre that made it starts at that residual.
+#[test]
+fn belt_mobility_uff58_reads_back_in_identify() {
+    use tirevib::belt::Component;
+    use tirevib::identify::uff::{read_mobility_uff, UffOptions};
+    let dir = tempfile::tempdir().unwrap();
+    let start = tirevib::tyre::preset("wrangler-fig13").unwrap().tyre;
+    let (belt, _) = start.belt().unwrap();
+    let opts = UffOptions {
+        axis: None,
+        belt_radius_m: Some(belt.radius),
+        belt_width_m: Some(belt.width),
+    };
+    for (force, response, force_at, response_at) in [
+        (Component::Radial, Component::Radial, 0.0, 0.03),
+        (Component::Radial, Component::Circumferential, 0.02, -0.03),
+        (Component::Axial, Component::Axial, 0.0, 0.0),
+    ] {
+        let (fa, ra) = (force_at.to_string(), response_at.to_string());
+        let (fs, rs) = (force.to_string(), response.to_string());
+        let run = |format: &str, out: &Path| {
+            tirevib()
+                .args(["belt", "mobility", "--preset", "wrangler-fig13", "--nmax", "18"])
+                .args(["--theta", "0,30,60,90,120,150,180", "--fmax", "120", "--df", "4"])
+                .args([
+                    "--force",
+                    &fs,
+                    "--response",
+                    &rs,
+                    "--force-at",
+                    &fa,
+                    "--response-at",
+                    &ra,
+                ])
+                .args(["--format", format, "--out"])
+                .arg(out)
+                .assert()
+                .success();
+        };
+        let (uff, csv) = (dir.path().join("m.uff"), dir.path().join("m.csv"));
+        run("uff58", &uff);
+        run("csv", &csv);
+        let points = read_mobility_uff(&std::fs::read_to_string(&uff).unwrap(), "m.uff", &opts).unwrap();
+        let mut rdr = csv::Reader::from_path(&csv).unwrap();
+        let rows: Vec<[f64; 4]> = rdr
+            .records()
+            .map(|r| {
+                let r = r.unwrap();
+                [0, 1, 2, 3].map(|c| r[c].parse::<f64>().unwrap())
+            })
+            .collect();
+        assert_eq!(points.len(), rows.len());
+        assert_eq!(points.len(), 7 * 30);
+        for (p, r) in points.iter().zip(&rows) {
+            assert_eq!(
+                (p.theta_deg, p.f_hz, p.l_m, p.force_l_m),
+                (r[0], r[1], response_at, force_at)
+            );
+            assert_eq!((p.force, p.response), (force, response));
+            let y = num_complex::Complex64::new(r[2], r[3]);
+            assert!(
+                (p.y - y).norm() <= 1e-12 * y.norm(),
+                "{force}/{response} {r:?}: {}",
+                p.y
+            );
+        }
+        let v = run_json(&[
+            "identify",
+            "belt",
+            "--measured",
+            s(&uff),
+            "--fit",
+            "belt.a22",
+            "--stages",
+            "global",
+            "--nmax",
+            "18",
+        ]);
+        let rms = v["start_residual_rms"].as_f64().unwrap();
+        assert!(rms < 1e-11, "{force}/{response}: start residual {rms}");
+        let a22 = param(&v, "belt.a22");
+        let (fitted, was) = (a22["fitted"].as_f64().unwrap(), a22["start"].as_f64().unwrap());
+        assert!((fitted - was).abs() <= 1e-9 * was, "{fitted} {was}");
+    }
+}

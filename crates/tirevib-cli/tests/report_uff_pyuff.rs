@@ -240,6 +240,36 @@ fn uff58_files_load_in_pyuff_with_the_csv_values() {
     }
 }
 
+/// Reads a belt mobility file with pyuff: the coordinate system (2420), the nodes (2411) and
+/// the FRFs (58) as JSON.
+const READER_BELT: &str = r#"
+import json, sys
+import numpy as np
+import pyuff
+out = []
+for s in pyuff.UFF(sys.argv[1]).read_sets():
+    d = {'type': s['type']}
+    if s['type'] == 2420:
+        d['labels'] = s['CS_sys_labels']
+        d['types'] = s['CS_types']
+        d['matrix'] = np.asarray(s['CS_matrices'][0]).tolist()
+    elif s['type'] == 2411:
+        for k in ['node_nums', 'def_cs', 'disp_cs', 'x', 'y', 'z']:
+            d[k] = np.asarray(s[k]).tolist()
+    else:
+        for k in ['rsp_node', 'rsp_dir', 'ref_node', 'ref_dir']:
+            d[k] = int(s[k])
+        d['x'] = s['x'].tolist()
+        d['re'] = s['data'].real.tolist()
+        d['im'] = s['data'].imag.tolist()
+    out.append(d)
+print(json.dumps(out))
+"#;
+
+/// `tirevib belt mobility --format uff58` read by pyuff: the tyre's cylindrical system about
+/// the global X axis (2420), the force node and one node per angle at the belt radius and the
+/// axial positions (2411, in that system), and per angle an FRF with the radial direction 1
+/// of that system whose values are those of `--format csv`.
 #[test]
 fn belt_mobility_format_uff58_loads_in_pyuff_with_the_csv_values() {
     let Some(py) = pyuff_python() else { return };
@@ -256,6 +286,10 @@ fn belt_mobility_format_uff58_loads_in_pyuff_with_the_csv_values() {
                 "120",
                 "--df",
                 "0.5",
+                "--force-at",
+                "0.02",
+                "--response-at",
+                "-0.03",
             ])
             .args(["--theta", "0,45,180", "--format", format, "--out"])
             .arg(out)
@@ -266,10 +300,31 @@ fn belt_mobility_format_uff58_loads_in_pyuff_with_the_csv_values() {
     let (uff, csvp) = (dir.path().join("m.uff"), dir.path().join("m.csv"));
     run("uff58", &uff);
     run("csv", &csvp);
-    let out = Command::new(&py).arg("-c").arg(READER).arg(&uff).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let sets: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(sets.len(), 3);
+    let sets = read_with(&py, READER_BELT, &uff);
+    assert_eq!(sets.len(), 2 + 3);
+    assert_eq!((&sets[0]["type"], &sets[1]["type"]), (&2420.into(), &2411.into()));
+    assert_eq!(
+        (&sets[0]["labels"][0], &sets[0]["types"][0]),
+        (&2.into(), &1.into()),
+        "cylindrical"
+    );
+    let m: Vec<Vec<f64>> = serde_json::from_value(sets[0]["matrix"].clone()).unwrap();
+    assert_eq!(m, [[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 0.0, 0.0]]);
+    let radius = tirevib::tyre::preset("wrangler-fig13")
+        .unwrap()
+        .tyre
+        .belt()
+        .unwrap()
+        .0
+        .radius;
+    let g = &sets[1];
+    // pyuff gives the integer fields of 2411 as floats.
+    let col = |k: &str| -> Vec<f64> { serde_json::from_value(g[k].clone()).unwrap() };
+    assert_eq!(col("node_nums"), [1.0, 2.0, 3.0, 4.0]);
+    assert_eq!((col("def_cs"), col("disp_cs")), (vec![2.0; 4], vec![2.0; 4]));
+    assert_eq!(col("x"), [radius; 4], "r");
+    assert_eq!(col("y"), [0.0, 0.0, 45.0, 180.0], "θ [deg]");
+    assert_eq!(col("z"), [0.02, -0.03, -0.03, -0.03], "l");
     let mut rdr = csv::Reader::from_path(&csvp).unwrap();
     let hdr = rdr.headers().unwrap().clone();
     let col = |name: &str| hdr.iter().position(|h| h == name).unwrap();
@@ -281,12 +336,12 @@ fn belt_mobility_format_uff58_loads_in_pyuff_with_the_csv_values() {
             [ct, cf, cr, ci].map(|c| r[c].parse::<f64>().unwrap())
         })
         .collect();
-    for (k, (s, theta)) in sets.iter().zip([0.0, 45.0, 180.0]).enumerate() {
+    for (k, (s, theta)) in sets[2..].iter().zip([0.0, 45.0, 180.0]).enumerate() {
         assert_eq!(
             (s["rsp_node"].clone(), s["rsp_dir"].clone()),
-            ((k + 1).into(), 3.into())
+            ((k + 2).into(), 1.into())
         );
-        assert_eq!((s["ref_node"].clone(), s["ref_dir"].clone()), (1.into(), 3.into()));
+        assert_eq!((s["ref_node"].clone(), s["ref_dir"].clone()), (1.into(), 1.into()));
         let mine: Vec<&[f64; 4]> = rows.iter().filter(|r| r[0] == theta).collect();
         let x: Vec<f64> = serde_json::from_value(s["x"].clone()).unwrap();
         let re: Vec<f64> = serde_json::from_value(s["re"].clone()).unwrap();

@@ -286,16 +286,6 @@ fn real_grid<'py>(py: Python<'py>, rows: &[Vec<f64>], cols: usize) -> PyResult<B
     Ok(PyArray1::from_vec(py, flat).reshape([rows.len(), cols])?.into_any())
 }
 
-/// UFF58 direction code of a force or response direction: axial +X, circumferential +Y,
-/// radial +Z (as `tirevib belt mobility --format uff58`).
-fn uff_direction(d: Component) -> i32 {
-    match d {
-        Component::Axial => 1,
-        Component::Circumferential => 2,
-        Component::Radial => 3,
-    }
-}
-
 macro_rules! options {
     ($nmax:ident, $fmax_hz:ident, $df_hz:ident, $speed_rad_s:ident, $force:ident, $response:ident, $force_at_m:ident, $response_at_m:ident) => {
         Options {
@@ -463,10 +453,12 @@ impl Belt {
         result(py, d)
     }
 
-    /// The transfer mobilities of `mobility(...)` written as UFF dataset 58 records to `path`
-    /// (atomically; `tirevib belt mobility --format uff58`): node 1 is the forcing point, node
-    /// k + 1 the k-th angle; axial +X, circumferential +Y, radial +Z. nmax=None chooses N as
-    /// `mobility` does (with its notes as warnings).
+    /// The transfer mobilities of `mobility(...)` written as a Universal File to `path`
+    /// (atomically; the file of `tirevib belt mobility --format uff58`): the geometry in a
+    /// cylindrical system about the tyre axis (datasets 2420, 2411: node 1 the forcing point,
+    /// node k + 1 the k-th angle) and one dataset 58 per angle with the directions radial 1,
+    /// circumferential 2, axial 3. nmax=None chooses N as `mobility` does (with its notes as
+    /// warnings).
     #[pyo3(signature = (path, theta_deg = None, nmax = None, fmax_hz = 1000.0, df_hz = 1.0, speed_rad_s = 0.0, force = "radial", response = None, force_at_m = 0.0, response_at_m = 0.0, nmax_tolerance = None, nmax_cap = None))]
     #[allow(clippy::too_many_arguments)]
     fn mobility_uff58(
@@ -508,29 +500,16 @@ impl Belt {
             }
             None => grid_rows(&Belt::auto_mobility(py, &s, &th, nmax_tolerance, nmax_cap)?.mobility),
         };
-        let date = tirevib::output::uff::uff_date_now();
-        let frfs: Vec<tirevib::output::uff::Frf58> = th
-            .iter()
-            .zip(&mobility)
-            .enumerate()
-            .map(|(k, (t, y))| tirevib::output::uff::Frf58 {
-                description: format!(
-                    "{:?} mobility at theta = {t} deg, l = {} m, force {:?} at l = {} m",
-                    s.probe.response, s.probe.response_at, s.probe.force, s.probe.force_at
-                ),
-                id2: "tirevib belt mobility".into(),
-                date: date.clone(),
-                function_id: k as i32 + 1,
-                response_node: k as i32 + 1,
-                response_direction: uff_direction(s.probe.response),
-                reference_node: 1,
-                reference_direction: uff_direction(s.probe.force),
-                ordinate: tirevib::output::uff::Ordinate::Mobility,
-                frequencies_hz: &s.f_hz,
-                values: y,
-            })
-            .collect();
-        tirevib::output::uff::write58(&path, &frfs).map_err(py_err)
+        let text = tirevib::output::uff::belt_mobility_file(
+            s.tyre.belt.radius,
+            &s.probe,
+            &th,
+            &s.f_hz,
+            &mobility,
+            &tirevib::output::uff::uff_date_now(),
+        )
+        .map_err(py_err)?;
+        tirevib::output::write_atomic(&path, text.as_bytes()).map_err(py_err)
     }
 
     /// Resonance peaks of the Fourier components `n` (`tirevib belt peaks`): frequency,

@@ -18,11 +18,33 @@
 //! "    -1"
 //! ```
 //!
-//! Directions: 1 = +X, 2 = +Y, 3 = +Z, negative for the opposite sense. The abscissa is stored
-//! as minimum and increment in E13.5 (six significant digits), so the writer refuses grids
-//! whose start or step are not exactly representable there instead of silently shifting the
-//! frequencies.
+//! Directions: 1 = +X, 2 = +Y, 3 = +Z of the node's displacement coordinate system (the global
+//! Cartesian one unless a dataset 2411 says otherwise), negative for the opposite sense. The
+//! abscissa is stored as minimum and increment in E13.5 (six significant digits), so the writer
+//! refuses grids whose start or step are not exactly representable there instead of silently
+//! shifting the frequencies.
+//!
+//! ## Belt mobility files ([`belt_mobility_file`], `tirevib belt mobility --format uff58`)
+//!
+//! The FRFs come with their geometry, as a test system exports them and as
+//! `tirevib identify belt --measured` reads them back:
+//!
+//! ```text
+//! dataset 2420   coordinate system 2 "tyre", cylindrical: local Z = global X (the tyre axis,
+//!                as in the mode-shape files of `uff55`), local X = global Y, local Y = global
+//!                Z (θ from +Y towards +Z), origin at the belt centre
+//! dataset 2411   node 1: the force point (r = belt radius, θ = 0, z = force position l);
+//!                node k + 1: the k-th response angle (r, θ_k [deg], z = response position l);
+//!                every node in system 2 (coordinates and directions)
+//! dataset 58     one per angle: response node k + 1, reference node 1
+//! ```
+//!
+//! Directions are those of the cylindrical system at the node, a right-handed frame:
+//! 1 = radial (outwards), 2 = circumferential (towards +θ), 3 = axial (towards +l)
+//! ([`belt_direction`]).
 
+use super::uff55::{dataset2411_in, dataset2420, CoordinateSystem, Node};
+use crate::belt::{sweep::Probe, Component};
 use crate::numerics::C64;
 use thiserror::Error;
 
@@ -67,20 +89,21 @@ pub enum UffError {
         /// Index of the first non-finite value.
         index: usize,
     },
-    /// NaN or infinity in a field of a dataset 2411 or 55 (node geometry or data at nodes).
+    /// NaN or infinity in a field of a dataset 2411, 2420 or 55 (node geometry, coordinate
+    /// systems or data at nodes).
     #[error("UFF{dataset}: {field} = {value} is not a finite number; nothing was written")]
     NonFiniteField {
-        /// The dataset number (2411 or 55).
+        /// The dataset number (2411, 2420 or 55).
         dataset: u32,
         /// The field, with the node it belongs to (`"x of node 3"`, `"f_hz"`).
         field: String,
         /// The offending value.
         value: f64,
     },
-    /// A value of a dataset 2411 or 55 outside its allowed range.
+    /// A value of a dataset 2411, 2420 or 55 outside its allowed range.
     #[error("UFF{dataset}: {field} = {value} is invalid: {allowed}")]
     OutOfRange {
-        /// The dataset number (2411 or 55).
+        /// The dataset number (2411, 2420 or 55).
         dataset: u32,
         /// The field (`"radius_m"`, `"node id"`).
         field: String,
@@ -96,6 +119,14 @@ pub enum UffError {
         nodes: usize,
         /// Number of nodal values.
         values: usize,
+    },
+    /// A belt mobility file with a different number of angles and FRFs.
+    #[error("UFF58: {angles} angles but {frfs} FRFs")]
+    AngleCountMismatch {
+        /// Number of angles.
+        angles: usize,
+        /// Number of FRFs.
+        frfs: usize,
     },
     /// Two nodes have the same number.
     #[error("UFF2411: node number {id} is used twice")]
@@ -273,6 +304,74 @@ pub fn dataset58(frf: &Frf58) -> Result<String, UffError> {
     Ok(o)
 }
 
+/// The direction code of a belt force or response direction in the tyre's cylindrical
+/// coordinate system (module docs): radial 1, circumferential 2, axial 3.
+pub fn belt_direction(c: Component) -> i32 {
+    match c {
+        Component::Radial => 1,
+        Component::Circumferential => 2,
+        Component::Axial => 3,
+    }
+}
+
+/// The label of the tyre's cylindrical coordinate system in a belt mobility file.
+const TYRE_CS: i32 = 2;
+
+/// The transfer mobilities `rows` (one per angle of `theta_deg`, over `f_hz`) of `probe` on a
+/// belt of radius `belt_radius_m` as one Universal File: the geometry (datasets 2420 and
+/// 2411) and one dataset 58 per angle (module docs), with the creation `date` in ID line 3.
+pub fn belt_mobility_file<R: AsRef<[C64]>>(
+    belt_radius_m: f64,
+    probe: &Probe,
+    theta_deg: &[f64],
+    f_hz: &[f64],
+    rows: &[R],
+    date: &str,
+) -> Result<String, UffError> {
+    if rows.len() != theta_deg.len() {
+        return Err(UffError::AngleCountMismatch {
+            angles: theta_deg.len(),
+            frfs: rows.len(),
+        });
+    }
+    let tyre = CoordinateSystem {
+        label: TYRE_CS,
+        cylindrical: true,
+        name: "tyre".into(),
+        axes: [[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]],
+        origin: [0.0; 3],
+    };
+    let mut nodes = vec![Node {
+        id: 1,
+        xyz: [belt_radius_m, 0.0, probe.force_at],
+    }];
+    nodes.extend(theta_deg.iter().enumerate().map(|(k, &t)| Node {
+        id: k as i32 + 2,
+        xyz: [belt_radius_m, t, probe.response_at],
+    }));
+    let mut text = dataset2420("tyre", &tyre)?;
+    text.push_str(&dataset2411_in(&nodes, TYRE_CS)?);
+    for (k, (t, y)) in theta_deg.iter().zip(rows).enumerate() {
+        text.push_str(&dataset58(&Frf58 {
+            description: format!(
+                "{:?} mobility at theta = {t} deg, l = {} m, force {:?} at l = {} m",
+                probe.response, probe.response_at, probe.force, probe.force_at
+            ),
+            id2: "tirevib belt mobility".into(),
+            date: date.into(),
+            function_id: k as i32 + 1,
+            response_node: k as i32 + 2,
+            response_direction: belt_direction(probe.response),
+            reference_node: 1,
+            reference_direction: belt_direction(probe.force),
+            ordinate: Ordinate::Mobility,
+            frequencies_hz: f_hz,
+            values: y.as_ref(),
+        })?);
+    }
+    Ok(text)
+}
+
 /// Several datasets 58 in one file, written atomically.
 pub fn write58(path: &std::path::Path, frfs: &[Frf58]) -> Result<(), super::OutputError> {
     let mut text = String::new();
@@ -330,6 +429,89 @@ mod tests {
                 C64::new(0.0, w) / C64::new(4.0e5 - 10.0 * w * w, 30.0 * w)
             })
             .collect()
+    }
+
+    /// A belt mobility file holds the geometry in the tyre's cylindrical system and reads back
+    /// (`identify::uff`) as the same points: angles from the force node, positions, the
+    /// right-handed direction codes and the values to the 13 digits of E20.12.
+    #[test]
+    fn belt_mobility_files_carry_their_geometry_and_read_back() {
+        use crate::identify::uff::{read_mobility_uff, UffOptions};
+        let f: Vec<f64> = (1..=6).map(|k| 20.0 * k as f64).collect();
+        let theta = [10.0, 90.0, 200.0];
+        let rows: Vec<Vec<C64>> = theta
+            .iter()
+            .map(|t| {
+                sdof(&f)
+                    .into_iter()
+                    .map(|y| y * C64::from_polar(1.0, t / 50.0))
+                    .collect()
+            })
+            .collect();
+        for (force, response) in [
+            (Component::Radial, Component::Circumferential),
+            (Component::Axial, Component::Radial),
+        ] {
+            let probe = Probe {
+                force,
+                force_at: 0.02,
+                response,
+                response_at: -0.03,
+            };
+            let text = belt_mobility_file(0.3, &probe, &theta, &f, &rows, &uff_date(0)).unwrap();
+            let lines: Vec<&str> = text.lines().collect();
+            assert_eq!((lines[1], lines[4]), ("  2420", "         2         1         1"));
+            assert_eq!(&lines[6][25..50], "   1.0000000000000000D+00", "local X = global Y");
+            assert_eq!(&lines[7][50..75], "   1.0000000000000000D+00", "local Y = global Z");
+            assert_eq!(&lines[8][..25], "   1.0000000000000000D+00", "local Z = global X");
+            assert_eq!(lines[12], "  2411");
+            assert_eq!(lines[13], "         1         2         2        11");
+            assert_eq!(lines[19], "         4         2         2        11");
+            let node4: Vec<f64> = (0..3)
+                .map(|k| {
+                    lines[20][25 * k..25 * (k + 1)]
+                        .trim()
+                        .replace('D', "E")
+                        .parse()
+                        .unwrap()
+                })
+                .collect();
+            assert_eq!(node4, [0.3, 200.0, -0.03]);
+            let r6: Vec<&str> = lines.iter().filter(|l| l.starts_with("    4")).copied().collect();
+            assert_eq!(r6.len(), 3);
+            assert_eq!(
+                r6[2][41..55].split_whitespace().collect::<Vec<_>>(),
+                ["4", &belt_direction(response).to_string()]
+            );
+            assert_eq!(
+                r6[2][66..80].split_whitespace().collect::<Vec<_>>(),
+                ["1", &belt_direction(force).to_string()]
+            );
+            let opts = UffOptions {
+                axis: None,
+                belt_radius_m: Some(0.3),
+                belt_width_m: Some(0.2),
+            };
+            let points = read_mobility_uff(&text, "m.uff", &opts).unwrap();
+            assert_eq!(points.len(), 3 * 6);
+            for (p, (j, k)) in points.iter().zip((0..3).flat_map(|j| (0..6).map(move |k| (j, k)))) {
+                assert_eq!((p.theta_deg, p.l_m, p.force_l_m, p.f_hz), (theta[j], -0.03, 0.02, f[k]));
+                assert_eq!((p.force, p.response), (force, response));
+                let y = rows[j][k];
+                assert!((p.y - y).norm() <= 1e-12 * y.norm(), "{} vs {y}", p.y);
+            }
+        }
+        let two = [rows[0].clone(), rows[1].clone()];
+        let probe = Probe {
+            force: Component::Radial,
+            force_at: 0.0,
+            response: Component::Radial,
+            response_at: 0.0,
+        };
+        assert_eq!(
+            belt_mobility_file(0.3, &probe, &theta, &f, &two, "").unwrap_err(),
+            UffError::AngleCountMismatch { angles: 3, frfs: 2 }
+        );
     }
 
     #[test]

@@ -69,8 +69,72 @@ use std::f64::consts::PI;
 pub struct Node {
     /// Node label, ≥ 1.
     pub id: i32,
-    /// Position (X, Y, Z) \[m\] in the global Cartesian system of the module docs.
+    /// Position (X, Y, Z) \[m\] in the global Cartesian system of the module docs; with
+    /// [`dataset2411_in`] the coordinates in that system ((r \[m\], θ \[deg\], z \[m\]) in a
+    /// cylindrical one).
     pub xyz: [f64; 3],
+}
+
+/// A coordinate system of dataset 2420, given in the global Cartesian system.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CoordinateSystem {
+    /// Label, ≥ 2 (0 and 1 are the global system).
+    pub label: i32,
+    /// Cylindrical (r, θ \[deg\], z about the local Z axis, θ from the local X towards the
+    /// local Y axis) or Cartesian.
+    pub cylindrical: bool,
+    /// Name (up to 40 characters).
+    pub name: String,
+    /// The unit vectors of the local X, Y and Z axes (orthonormal, right-handed).
+    pub axes: [[f64; 3]; 3],
+    /// The origin \[m\].
+    pub origin: [f64; 3],
+}
+
+/// Dataset 2420 (coordinate systems) of one part as text, with its delimiters:
+///
+/// ```text
+/// record 1   I10          part UID 1
+/// record 2   40A1         part name
+/// record 3   3I10         label, type (0 Cartesian, 1 cylindrical), colour 1
+/// record 4   40A1         name
+/// records 5-8 1P3D25.16   the local X, Y, Z axes and the origin, in global coordinates
+/// ```
+pub fn dataset2420(part: &str, cs: &CoordinateSystem) -> Result<String, UffError> {
+    if cs.label < 2 {
+        return Err(UffError::OutOfRange {
+            dataset: 2420,
+            field: "coordinate system label".into(),
+            value: cs.label.to_string(),
+            allowed: "labels are integers >= 2 (0 and 1 are the global system)",
+        });
+    }
+    let rows = [cs.axes[0], cs.axes[1], cs.axes[2], cs.origin];
+    for (r, row) in rows.iter().enumerate() {
+        for (c, &v) in row.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(non_finite(2420, format!("matrix row {} column {}", r + 1, c + 1), v));
+            }
+        }
+    }
+    let name40 = |s: &str| id_line(s).chars().take(40).collect::<String>();
+    let mut o = String::from("    -1\n  2420\n");
+    o.push_str(&format!("{:10}\n{:<40}\n", 1, name40(part)));
+    o.push_str(&format!(
+        "{:10}{:10}{:10}\n{:<40}\n",
+        cs.label,
+        i32::from(cs.cylindrical),
+        1,
+        name40(&cs.name)
+    ));
+    for row in rows {
+        for v in row {
+            o.push_str(&e_format(v, 25, 16).replace('E', "D"));
+        }
+        o.push('\n');
+    }
+    o.push_str("    -1\n");
+    Ok(o)
 }
 
 /// The displacement vector (u_X, u_Y, u_Z) at each node, in the order of the nodes.
@@ -167,9 +231,16 @@ fn non_finite(dataset: u32, field: String, value: f64) -> UffError {
     UffError::NonFiniteField { dataset, field, value }
 }
 
-/// Dataset 2411 (nodes, double precision) as text, with its delimiters. Labels must be ≥ 1
-/// and distinct, coordinates finite.
+/// Dataset 2411 (nodes, double precision) as text, with its delimiters, every node in the
+/// global Cartesian system 1. Labels must be ≥ 1 and distinct, coordinates finite.
 pub fn dataset2411(nodes: &[Node]) -> Result<String, UffError> {
+    dataset2411_in(nodes, 1)
+}
+
+/// Dataset 2411 with coordinate system `cs` (a 2420 of the same file, or 1 = global) as every
+/// node's export and displacement system: the coordinates are in `cs`, and so are the
+/// directions 1, 2, 3 of datasets 58 and 55 at the node.
+pub fn dataset2411_in(nodes: &[Node], cs: i32) -> Result<String, UffError> {
     if nodes.is_empty() {
         return Err(UffError::OutOfRange {
             dataset: 2411,
@@ -200,7 +271,7 @@ pub fn dataset2411(nodes: &[Node]) -> Result<String, UffError> {
     let mut o = String::with_capacity(16 + nodes.len() * 118);
     o.push_str("    -1\n  2411\n");
     for n in nodes {
-        o.push_str(&format!("{:10}{:10}{:10}{:10}\n", n.id, 1, 1, 11));
+        o.push_str(&format!("{:10}{:10}{:10}{:10}\n", n.id, cs, cs, 11));
         for v in n.xyz {
             o.push_str(&e_format(v, 25, 16).replace('E', "D"));
         }
@@ -521,6 +592,28 @@ mod tests {
         let zero = [Node { id: 0, xyz: [0.0; 3] }];
         assert!(matches!(dataset2411(&zero), Err(UffError::OutOfRange { .. })));
         assert!(matches!(dataset2411(&[]), Err(UffError::OutOfRange { .. })));
+    }
+
+    #[test]
+    fn dataset_2420_refuses_the_global_labels_and_non_finite_axes() {
+        let mut cs = CoordinateSystem {
+            label: 1,
+            cylindrical: true,
+            name: "tyre".into(),
+            axes: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            origin: [0.0; 3],
+        };
+        assert!(matches!(
+            dataset2420("p", &cs),
+            Err(UffError::OutOfRange { dataset: 2420, .. })
+        ));
+        cs.label = 5;
+        cs.origin[1] = f64::NAN;
+        let e = dataset2420("p", &cs).unwrap_err();
+        assert!(e.to_string().contains("matrix row 4 column 2 = NaN"), "{e}");
+        cs.origin[1] = 0.0;
+        let t = dataset2420("p", &cs).unwrap();
+        assert_eq!(t.lines().nth(4), Some("         5         1         1"));
     }
 
     fn two_nodes() -> Vec<Node> {
