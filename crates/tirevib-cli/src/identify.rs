@@ -38,15 +38,43 @@ pub struct CommonArgs {
     /// Tyre-file fields to fit, comma-separated (`ring.youngs_modulus,ring.pressure`).
     #[arg(long, value_name = "LIST")]
     pub fit: Option<String>,
+    #[command(flatten)]
+    pub result: ResultArgs,
+}
+
+/// Where the results of an identification go (every identify command).
+#[derive(Debug, Args)]
+pub struct ResultArgs {
     /// Write the fitted tyre (the start tyre with the fitted values) to this TOML file.
     #[arg(long, value_name = "FILE.toml")]
     pub out: Option<PathBuf>,
     /// Output format of the fit report (stdout).
     #[arg(long, value_parser = choice::<Format>(), default_value_t = Format::Table)]
     pub format: Format,
-    /// Also write an HTML report (index.html with figures and CSV/JSON) into this folder.
+    /// Also write an HTML report into this folder (index.html: measured vs start vs fitted,
+    /// the residual per stage, the fitted parameters; CSV/JSON beside every figure).
     #[arg(long, value_name = "DIR")]
     pub report: Option<PathBuf>,
+}
+
+impl ResultArgs {
+    /// Refuse an unusable `--report` folder before the fit starts.
+    fn check_report(&self) -> crate::Result<()> {
+        if let Some(dir) = &self.report {
+            tirevib_report::check_out(dir, "--report")?;
+        }
+        Ok(())
+    }
+
+    /// The JSON's `out` and `report` fields, where given.
+    fn name_files(&self, extra: &mut serde_json::Value) {
+        if let Some(p) = &self.out {
+            extra["out"] = serde_json::Value::String(p.display().to_string());
+        }
+        if let Some(p) = &self.report {
+            extra["report"] = serde_json::Value::String(p.display().to_string());
+        }
+    }
 }
 
 #[derive(Debug, Args)]
@@ -95,18 +123,16 @@ fn run_fit(a: &CommonArgs, model: FrequencyModel, default_preset: &str, rolling:
         start = frequencies::rolling_linear_start(&start, &data)?;
     }
     let params = parse_list(&start, a.fit.as_deref().unwrap_or(default_fit(model)))?;
-    if let Some(dir) = &a.report {
-        tirevib_report::check_out(dir, "--report")?;
-    }
+    a.result.check_report()?;
     let t0 = std::time::Instant::now();
     let fit = fit_frequencies(&start, &params, &data, model, &origin)?;
     let seconds = t0.elapsed().as_secs_f64();
-    if let Some(path) = &a.out {
+    if let Some(path) = &a.result.out {
         let mut tyre = fit.fitted.tyre.clone();
         tyre.description = Some(describe(&start.origin, &origin, &fit));
         tirevib::output::write_atomic(path, to_toml(&tyre)?.as_bytes())?;
     }
-    if let Some(dir) = &a.report {
+    if let Some(dir) = &a.result.report {
         let about = tirevib_report::identify::About {
             command: match model {
                 FrequencyModel::Ring { .. } => "identify ring",
@@ -148,7 +174,7 @@ fn render(fit: &FrequencyFit, a: &CommonArgs, seconds: f64) -> crate::Result<Str
         evaluations: fit.fitted.evaluations,
         termination: fit.fitted.termination,
     };
-    Ok(match a.format {
+    Ok(match a.result.format {
         Format::Json => {
             let mut extra = tirevib::json_object! {
                 "residuals": fit.residuals,
@@ -165,12 +191,7 @@ fn render(fit: &FrequencyFit, a: &CommonArgs, seconds: f64) -> crate::Result<Str
             if !fit.derived.is_empty() {
                 extra["derived"] = tirevib::output::value("derived", &fit.derived)?;
             }
-            if let Some(p) = &a.out {
-                extra["out"] = serde_json::Value::String(p.display().to_string());
-            }
-            if let Some(p) = &a.report {
-                extra["report"] = serde_json::Value::String(p.display().to_string());
-            }
+            a.result.name_files(&mut extra);
             render_rows(fit.params(), "parameters", Some(extra), Format::Json)?
         }
         f => {
@@ -233,16 +254,8 @@ pub struct BeltArgs {
     /// Highest wave number of the model's synthesis in θ (n = −N..N).
     #[arg(long, default_value_t = 36)]
     pub nmax: u32,
-    /// Write the fitted tyre (the start tyre with the fitted values) to this TOML file.
-    #[arg(long, value_name = "FILE.toml")]
-    pub out: Option<PathBuf>,
-    /// Output format of the fit report (stdout).
-    #[arg(long, value_parser = choice::<Format>(), default_value_t = Format::Table)]
-    pub format: Format,
-    /// Also write an HTML report into this folder: measured vs start vs fitted Fourier
-    /// components and mobilities, the residual per stage, the fitted parameters.
-    #[arg(long, value_name = "DIR")]
-    pub report: Option<PathBuf>,
+    #[command(flatten)]
+    pub result: ResultArgs,
 }
 
 #[derive(Serialize)]
@@ -294,15 +307,13 @@ fn belt_cmd(a: &BeltArgs) -> crate::Result<()> {
         "coupled solves of the fit, about 200 model evaluations",
         "--nmax or the measured data",
     )?;
-    if let Some(dir) = &a.report {
-        tirevib_report::check_out(dir, "--report")?;
-    }
+    a.result.check_report()?;
     let t0 = std::time::Instant::now();
     let r = identify_belt(&start, &data, a.fit.as_deref(), a.stages, a.nmax)?;
     let list: Vec<&str> = r.global.params.iter().map(|p| p.name.as_str()).collect();
     let list = list.join(",");
     let seconds = t0.elapsed().as_secs_f64();
-    if let Some(path) = &a.out {
+    if let Some(path) = &a.result.out {
         let mut tyre = r.tyre.clone();
         tyre.description = Some(format!(
             "fitted by tirevib identify belt (stages {}) from {} to {}: {} (RMS of ln(Y_model/Y_measured) {} -> {})",
@@ -316,7 +327,7 @@ fn belt_cmd(a: &BeltArgs) -> crate::Result<()> {
         tirevib::output::write_atomic(path, to_toml(&tyre)?.as_bytes())?;
     }
     let g = &r.global;
-    if let Some(dir) = &a.report {
+    if let Some(dir) = &a.result.report {
         let cmp = compare(&start, &r.tyre, &data, a.nmax)?;
         let about = tirevib_report::identify::About {
             command: "identify belt".into(),
@@ -335,7 +346,7 @@ fn belt_cmd(a: &BeltArgs) -> crate::Result<()> {
         };
         report_written(&tirevib_report::identify::belt(dir, &r, &cmp, &about)?);
     }
-    let text = match a.format {
+    let text = match a.result.format {
         Format::Json => {
             let mut extra = tirevib::json_object! {
                 "stages": r.stages,
@@ -351,12 +362,7 @@ fn belt_cmd(a: &BeltArgs) -> crate::Result<()> {
                 "measured": origin,
                 "warnings": r.warnings,
             }?;
-            if let Some(p) = &a.out {
-                extra["out"] = serde_json::Value::String(p.display().to_string());
-            }
-            if let Some(p) = &a.report {
-                extra["report"] = serde_json::Value::String(p.display().to_string());
-            }
+            a.result.name_files(&mut extra);
             render_rows(&g.params, "parameters", Some(extra), Format::Json)?
         }
         f => {

@@ -11,15 +11,48 @@ fn tirevib() -> Command {
 }
 
 fn run_json(args: &[&str]) -> Value {
+    run_json_stderr(args).0
+}
+
+/// The JSON on stdout and the text on stderr of a successful run with `--format json`.
+fn run_json_stderr(args: &[&str]) -> (Value, String) {
     let out = tirevib()
         .args(args)
         .args(["--format", "json"])
         .assert()
         .success()
         .get_output()
-        .stdout
         .clone();
-    serde_json::from_slice(&out).unwrap()
+    (
+        serde_json::from_slice(&out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+/// `dir/NAME.csv`: the inextensible natural frequencies at rest (one per n of `n`) of
+/// ring-wrangler with `changes`, made by `tirevib ring modes`.
+fn ring_measured(dir: &Path, name: &str, changes: &[(&str, f64)], n: &str) -> std::path::PathBuf {
+    let truth = dir.join(format!("{name}.toml"));
+    std::fs::write(&truth, perturbed("ring-wrangler", changes)).unwrap();
+    let modes = run_json(&[
+        "ring",
+        "modes",
+        "--tire",
+        s(&truth),
+        "--speeds",
+        "0",
+        "--n",
+        n,
+        "--model",
+        "inextensible",
+    ]);
+    let mut csv = String::from("n,f_hz\n");
+    for m in modes["modes"].as_array().unwrap().iter().step_by(2) {
+        csv += &format!("{},{}\n", m["n"], m["f_rotating_hz"]);
+    }
+    let measured = dir.join(format!("{name}.csv"));
+    std::fs::write(&measured, csv).unwrap();
+    measured
 }
 
 fn failure(args: &[&str]) -> (i32, String) {
@@ -54,37 +87,16 @@ fn s(p: &Path) -> &str {
 #[test]
 fn ring_fit_recovers_e_and_k_and_writes_a_usable_tyre() {
     let dir = tempfile::tempdir().unwrap();
-    let truth = dir.path().join("truth.toml");
     // ring-wrangler: E = 6.455e9 Pa, k = 1.904e7 N/m^3; the truth differs by +15 % / -12 %.
-    std::fs::write(
-        &truth,
-        perturbed(
-            "ring-wrangler",
-            &[
-                ("ring.youngs_modulus", 7.42325e9),
-                ("ring.foundation_stiffness", 1.67552e7),
-            ],
-        ),
-    )
-    .unwrap();
-    let modes = run_json(&[
+    let measured = ring_measured(
+        dir.path(),
         "ring",
-        "modes",
-        "--tire",
-        s(&truth),
-        "--speeds",
-        "0",
-        "--n",
+        &[
+            ("ring.youngs_modulus", 7.42325e9),
+            ("ring.foundation_stiffness", 1.67552e7),
+        ],
         "2..8",
-        "--model",
-        "inextensible",
-    ]);
-    let mut csv = String::from("n,f_hz\n");
-    for m in modes["modes"].as_array().unwrap().iter().step_by(2) {
-        csv += &format!("{},{}\n", m["n"], m["f_rotating_hz"]);
-    }
-    let measured = dir.path().join("ring.csv");
-    std::fs::write(&measured, csv).unwrap();
+    );
     let fitted = dir.path().join("fitted.toml");
     let v = run_json(&[
         "identify",
@@ -126,16 +138,16 @@ fn ring_fit_recovers_e_and_k_and_writes_a_usable_tyre() {
         "--model",
         "inextensible",
     ]);
-    for (a, b) in again["modes"]
-        .as_array()
+    let measured_hz: Vec<f64> = std::fs::read_to_string(&measured)
         .unwrap()
-        .iter()
-        .zip(modes["modes"].as_array().unwrap())
-    {
-        let (fa, fb) = (
-            a["f_rotating_hz"].as_f64().unwrap(),
-            b["f_rotating_hz"].as_f64().unwrap(),
-        );
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(1).unwrap().parse().unwrap())
+        .collect();
+    let again = again["modes"].as_array().unwrap();
+    assert_eq!(again.len(), 2 * measured_hz.len());
+    for (a, &fb) in again.iter().step_by(2).zip(&measured_hz) {
+        let fa = a["f_rotating_hz"].as_f64().unwrap();
         assert!((fa / fb - 1.0).abs() < 1e-7, "{fa} vs {fb}");
     }
     // Table output names the sections.
@@ -405,33 +417,12 @@ fn belt_fit_from_a_measured_csv_writes_a_usable_tyre() {
 #[test]
 fn a_fit_at_its_bound_is_flagged() {
     let dir = tempfile::tempdir().unwrap();
-    let truth = dir.path().join("soft.toml");
-    std::fs::write(
-        &truth,
-        perturbed(
-            "ring-wrangler",
-            &[("ring.pressure", 0.0), ("ring.foundation_stiffness", 0.952e7)],
-        ),
-    )
-    .unwrap();
-    let modes = run_json(&[
-        "ring",
-        "modes",
-        "--tire",
-        s(&truth),
-        "--speeds",
-        "0",
-        "--n",
+    let measured = ring_measured(
+        dir.path(),
+        "soft",
+        &[("ring.pressure", 0.0), ("ring.foundation_stiffness", 0.952e7)],
         "2..6",
-        "--model",
-        "inextensible",
-    ]);
-    let mut csv = String::from("n,f_hz\n");
-    for m in modes["modes"].as_array().unwrap().iter().step_by(2) {
-        csv += &format!("{},{}\n", m["n"], m["f_rotating_hz"]);
-    }
-    let measured = dir.path().join("soft.csv");
-    std::fs::write(&measured, csv).unwrap();
+    );
     let args = [
         "identify",
         "ring",
@@ -503,15 +494,7 @@ fn belt_report_shows_the_fit_with_the_numbers_of_its_json() {
         "--report",
         s(&report),
     ];
-    let out = tirevib()
-        .args(args)
-        .args(["--format", "json"])
-        .assert()
-        .success()
-        .get_output()
-        .clone();
-    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
-    let err = String::from_utf8(out.stderr).unwrap();
+    let (v, err) = run_json_stderr(&args);
     assert!(
         err.contains(&format!("report: {} (", report.join("index.html").display())),
         "{err}"
@@ -696,22 +679,7 @@ fn ring_report_shows_the_frequencies_of_its_json() {
     let measured = dir.path().join("ring.csv");
     std::fs::write(&measured, "n,f_hz\n2,60\n3,75\n4,95\n5,120\n6,150\n").unwrap();
     let report = dir.path().join("rep");
-    let out = tirevib()
-        .args([
-            "identify",
-            "ring",
-            "--measured",
-            s(&measured),
-            "--report",
-            s(&report),
-            "--format",
-            "json",
-        ])
-        .assert()
-        .success()
-        .get_output()
-        .clone();
-    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = run_json(&["identify", "ring", "--measured", s(&measured), "--report", s(&report)]);
     assert_eq!(v["report"], s(&report));
     let refs = report_page(&report);
     for name in [
