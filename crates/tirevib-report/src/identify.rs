@@ -2,7 +2,7 @@
 //! with the measured data against the start and the fitted model, the residual after each
 //! stage and the fitted parameters; the numbers of every figure and table beside it as CSV and
 //! JSON. The folder is written like the main report: built in a hidden sibling folder and
-//! renamed into place ([`crate::staged`]), every file atomically.
+//! renamed into place (as [`crate::run_with`] does), every file atomically.
 
 use crate::html::{Block, Section, Table, TyrePart};
 use crate::plot::{self, Bode, ColourMap, Corner, LinePlot, Series};
