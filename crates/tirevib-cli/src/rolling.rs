@@ -175,7 +175,7 @@ fn modes(a: &ModesArgs) -> crate::Result<()> {
 fn special_point(a: &SpecialArgs) -> crate::Result<()> {
     let tyre = a.tyre.load(DEFAULT_PRESET)?;
     let p = tyre.rolling()?;
-    let s = special::special_point(p)?;
+    let (s, warnings) = special::special_point_checked(p)?;
     let text = match a.output.format {
         Format::Json => {
             let (al1, al2) = p.patch_edges();
@@ -205,14 +205,16 @@ fn special_point(a: &SpecialArgs) -> crate::Result<()> {
                 "fourfold_root_omega_rad_s": special::fourfold_root(p),
                 "remark4_opposite_pairs": pairs,
             }?;
-            tirevib::output::pretty_json(&v)?
+            tirevib::output::pretty_json(&with_warnings(v, &warnings)?)?
         }
         f => {
             let row = s.row(p);
             render_rows(&[row], "special_point", None, f)?
         }
     };
-    emit(&text, a.output.out.as_deref())
+    emit(&text, a.output.out.as_deref())?;
+    print_warnings(&warnings);
+    Ok(())
 }
 
 #[derive(Debug, Serialize, Default)]
@@ -227,7 +229,7 @@ fn discriminant(a: &DiscriminantArgs) -> crate::Result<()> {
     let settings = with_fmax(RollingSettings::default(), a.fmax)?
         .speeds_rad_s(&[a.speed])
         .map_err(|e| e.for_field("--speed"))?;
-    let zeros = rolling::discriminant(p, &settings)?;
+    let (zeros, warnings) = rolling::discriminant_checked(p, &settings)?;
     let rows: Vec<ZeroRow> = zeros
         .iter()
         .map(|&w| ZeroRow {
@@ -244,18 +246,22 @@ fn discriminant(a: &DiscriminantArgs) -> crate::Result<()> {
                 "zeros_hz": rows.iter().map(|r| r.f_hz).collect::<Vec<_>>(),
                 "coefficients_d0_to_d10": quartic::discriminant_coefficients(p, a.speed),
             }?;
-            tirevib::output::pretty_json(&v)?
+            tirevib::output::pretty_json(&with_warnings(v, &warnings)?)?
         }
         f => {
-            return emit_rows(&rows, "zeros", None, f, a.output.out.as_deref(), || {
+            emit_rows(&rows, "zeros", None, f, a.output.out.as_deref(), || {
                 format!(
                     "the discriminant has no zero below --fmax {} Hz at {} rad/s",
                     a.fmax, a.speed
                 )
-            })
+            })?;
+            print_warnings(&warnings);
+            return Ok(());
         }
     };
-    emit(&text, a.output.out.as_deref())
+    emit(&text, a.output.out.as_deref())?;
+    print_warnings(&warnings);
+    Ok(())
 }
 
 fn campbell_cmd(a: &CampbellArgs) -> crate::Result<()> {

@@ -188,3 +188,93 @@ fn closed_form_and_shape_warnings_reach_json_and_stderr() {
     assert_eq!(o.lines().count(), 6, "{o}");
     assert!(e.starts_with("warning: "), "{e}");
 }
+
+/// `rolling special-point` and `rolling discriminant`: Input I gives an empty `warnings` array;
+/// a contact angle 1e-3 short of 2π makes f1(x) of Eq (3.14) cancel, flagged in the JSON (with
+/// Ω* and f*) and as one stderr line in every format, the rows unchanged.
+#[test]
+fn special_point_and_discriminant_warnings() {
+    for args in [
+        &["rolling", "special-point"][..],
+        &["rolling", "discriminant", "--speed", "154", "--fmax", "200"],
+        &["rolling", "discriminant", "--speed", "0", "--fmax", "400"],
+    ] {
+        let (v, e) = json(args);
+        assert_eq!(v["warnings"].as_array().map(Vec::len), Some(0), "{args:?}: {v}");
+        assert!(!e.contains("warning: "), "{args:?}: {e}");
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let (preset, _) = run(&["presets", "--show", "input-i"]);
+    let angle = 2.0 * std::f64::consts::PI - 1e-3;
+    let text: String = preset
+        .lines()
+        .map(|l| {
+            if l.starts_with("contact_angle") {
+                format!("contact_angle = {angle}\n")
+            } else {
+                format!("{l}\n")
+            }
+        })
+        .collect();
+    assert!(text.contains(&format!("contact_angle = {angle}")), "{text}");
+    let file = dir.path().join("near-2pi.toml");
+    std::fs::write(&file, text).unwrap();
+    let file = file.to_str().unwrap();
+    let (v, e) = json(&["rolling", "special-point", "--tire", file]);
+    let w = v["warnings"].as_array().unwrap();
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert_eq!(w[0]["kind"], "cancellation");
+    assert_eq!(w[0]["speed_rad_s"], v["speed_rad_s"]);
+    assert_eq!(w[0]["f_hz"], v["f_hz"]);
+    assert!(w[0]["message"].as_str().unwrap().contains("Eq (3.14)"), "{}", w[0]);
+    assert_eq!(
+        e.lines()
+            .filter(|l| l.starts_with("warning: rolling special point"))
+            .count(),
+        1,
+        "{e}"
+    );
+    let (o, e) = run(&["rolling", "special-point", "--tire", file, "--format", "csv"]);
+    assert_eq!(o.lines().count(), 2, "{o}");
+    assert_eq!(e.lines().filter(|l| l.starts_with("warning: ")).count(), 1, "{e}");
+    // a2 = a0 (1 − 1e-11) with a0 < 0: a0 − a2 < 0, no special point. An input error (status 1)
+    // in one line naming the coefficients; with a2 = a0 (1 + 1e-11) a result whose ω* cancels.
+    let a0 = -8045.37f64;
+    for (a2, ok) in [(a0 * (1.0 - 1e-11), false), (a0 * (1.0 + 1e-11), true)] {
+        let text: String = preset
+            .lines()
+            .map(|l| {
+                if l.starts_with("a2 ") {
+                    format!("a2 = {a2}\n")
+                } else {
+                    format!("{l}\n")
+                }
+            })
+            .collect();
+        assert!(
+            text.contains(&format!("a2 = {a2}")) && text.contains("a0 = -8045.37"),
+            "{text}"
+        );
+        std::fs::write(dir.path().join("a2.toml"), text).unwrap();
+        let out = Command::cargo_bin("tirevib")
+            .unwrap()
+            .args(["rolling", "special-point", "--format", "json", "--tire"])
+            .arg(dir.path().join("a2.toml"))
+            .output()
+            .unwrap();
+        let e = String::from_utf8_lossy(&out.stderr);
+        if ok {
+            assert!(out.status.success(), "{e}");
+            let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+            assert_eq!(v["warnings"][0]["kind"], "cancellation", "{v}");
+            assert!(v["warnings"][0]["message"].as_str().unwrap().contains("a0 - a2"), "{v}");
+        } else {
+            assert_eq!(out.status.code(), Some(1), "{e}");
+            assert_eq!(e.lines().count(), 1, "{e}");
+            assert!(
+                e.starts_with("error: ") && e.contains("a0 = -8045.37") && e.contains("(a0 - a2)"),
+                "{e}"
+            );
+        }
+    }
+}

@@ -360,8 +360,8 @@ pub fn belt(data: &[u8]) {
 }
 
 /// The loaded rolling tyre: natural frequencies (loaded and unloaded), the shape of the first
-/// one, the special point and the discriminant's zeros, as `tirevib rolling modes / shape /
-/// special-point / discriminant`.
+/// one, the special point and the discriminant's zeros with their warnings, as `tirevib rolling
+/// modes / shape / special-point / discriminant`.
 pub fn rolling(data: &[u8]) {
     let mut b = Bytes::new(data);
     let Some(t) = model_tyre(&["input-i"], &mut b) else {
@@ -389,12 +389,15 @@ pub fn rolling(data: &[u8]) {
     }
     let un: Vec<f64> = unloaded::modes(&p, speed, om_max).iter().map(|m| m.omega).collect();
     finite("rolling::unloaded::modes", &un);
-    if let Some(sp) = outcome("rolling::special_point", special::special_point(&p).map(Wrap)) {
-        finite("SpecialPoint::row", &sp.0.row(&p));
+    if let Some(sp) = outcome(
+        "rolling::special_point_checked",
+        special::special_point_checked(&p).map(|(s, w)| (Wrap(s), w)),
+    ) {
+        finite("SpecialPoint::row", &sp.0 .0.row(&p));
     }
     outcome(
-        "rolling::discriminant_zeros",
-        rolling::quartic::discriminant_zeros(&p, speed, om_max),
+        "rolling::discriminant_zeros_checked",
+        rolling::quartic::discriminant_zeros_checked(&p, speed, om_max),
     );
 }
 

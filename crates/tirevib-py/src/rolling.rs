@@ -92,18 +92,19 @@ impl Rolling {
     /// The special point of two double roots of the quartic (3.6) (`tirevib rolling
     /// special-point`): ω*, Ω*, p1, p3 of Eqs (3.10)–(3.13) and Eq (3.14)'s f1 and f, whether
     /// a mode exists there, the fourfold root and Remark 4's opposite pairs. A dict with the
-    /// CLI's JSON fields.
+    /// CLI's JSON fields, `warnings` among them (README "Numerical health").
     fn special_point<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let p = *self.params()?;
         let (s, pairs, four) = py
             .detach(|| -> Result<_, RollingError> {
                 Ok((
-                    special::special_point(&p)?,
+                    special::special_point_checked(&p)?,
                     special::opposite_pairs(&p),
                     special::fourfold_root(&p),
                 ))
             })
             .map_err(py_err)?;
+        let (s, warnings) = s;
         let (al1, al2) = p.patch_edges();
         let pairs = pairs
             .iter()
@@ -131,6 +132,7 @@ impl Rolling {
             "alpha2_rad": al2,
             "fourfold_root_omega_rad_s": four,
             "remark4_opposite_pairs": pairs,
+            "warnings": warnings,
         }
         .map_err(py_err)?;
         py_value(py, &v)
@@ -138,7 +140,7 @@ impl Rolling {
 
     /// Zeros of the discriminant D(ω) of the quartic, Eq (3.6), at one speed (`tirevib rolling
     /// discriminant`): a dict with `tyre, speed_rad_s, fmax_hz, zeros_hz,
-    /// coefficients_d0_to_d10`.
+    /// coefficients_d0_to_d10, warnings`.
     #[pyo3(signature = (speed_rad_s = 152.55, fmax_hz = 200.0))]
     fn discriminant<'py>(&self, py: Python<'py>, speed_rad_s: f64, fmax_hz: f64) -> PyResult<Bound<'py, PyAny>> {
         let p = *self.params()?;
@@ -146,13 +148,16 @@ impl Rolling {
         let settings = settings
             .speeds_rad_s(&[float(speed_rad_s, "speed_rad_s")?])
             .map_err(|e| py_err(e.for_field("speed_rad_s")))?;
-        let zeros = py.detach(|| rolling::discriminant(&p, &settings)).map_err(py_err)?;
+        let (zeros, warnings) = py
+            .detach(|| rolling::discriminant_checked(&p, &settings))
+            .map_err(py_err)?;
         let v = tirevib::json_object! {
             "tyre": self.tyre.tyre.name,
             "speed_rad_s": speed_rad_s,
             "fmax_hz": fmax_hz,
             "zeros_hz": zeros.iter().map(|w| w / (2.0 * PI)).collect::<Vec<_>>(),
             "coefficients_d0_to_d10": quartic::discriminant_coefficients(&p, speed_rad_s),
+            "warnings": warnings,
         }
         .map_err(py_err)?;
         py_value(py, &v)

@@ -1,6 +1,8 @@
 """Every model of every preset: the Python result equals the CLI's JSON (same field names,
 numbers to 1e-12 relative)."""
 
+import math
+
 import numpy as np
 import pytest
 
@@ -106,7 +108,7 @@ def test_belt(preset):
                              "376", "--bending-n", "9,12"))
 
 
-def test_flagged_results_carry_the_cli_warnings():
+def test_flagged_results_carry_the_cli_warnings(tmp_path):
     """Results the diagnostics flag: the Python meta["warnings"] is the CLI JSON's, and the
     rolling shape's warning is also a Python warning (the CLI's stderr line)."""
     t = tirevib.Tyre.preset("input-i")
@@ -114,6 +116,15 @@ def test_flagged_results_carry_the_cli_warnings():
         py = t.rolling.shape(speed_rad_s=100.0, f_hz=50.0, points=7).to_json()
     cli = cli_json_warned("rolling", "shape", "--preset", "input-i", "--speed", "100", "--f", "50", "--points", "7",
                           expected=[("residual", None, 50.0)])
+    assert_same(py, cli)
+    # The special point of a contact angle 1e-3 short of 2 pi: f1(x) of Eq (3.14) cancels.
+    near = tirevib.Tyre.preset("input-i").with_values({"rolling.contact_angle": 2 * math.pi - 1e-3})
+    path = tmp_path / "near.toml"
+    path.write_text(near.to_toml())
+    py = near.rolling.special_point()
+    cli = cli_json_warned("rolling", "special-point", "--tire", str(path),
+                          expected=[("cancellation", None, py["f_hz"])])
+    assert "Eq (3.14)" in py["warnings"][0]["message"]
     assert_same(py, cli)
     t = tirevib.Tyre.preset("wrangler-fig13")
     py = t.belt.closed_form(phi_s_deg=0.001).to_json()
@@ -213,9 +224,9 @@ def test_rolling(preset, tmp_path):
     py = t.rolling.modes(speeds_kmh=[50, 120], fmax_hz=150.0, which="unloaded").to_json()
     assert_same(py, cli_json_warned("rolling", "modes", "--preset", preset, "--speeds-kmh", "50,120", "--fmax", "150",
                              "--which", "unloaded"))
-    assert_same(t.rolling.special_point(), cli_json("rolling", "special-point", "--preset", preset))
+    assert_same(t.rolling.special_point(), cli_json_warned("rolling", "special-point", "--preset", preset))
     assert_same(t.rolling.discriminant(speed_rad_s=150.0, fmax_hz=200.0),
-                cli_json("rolling", "discriminant", "--preset", preset, "--speed", "150", "--fmax", "200"))
+                cli_json_warned("rolling", "discriminant", "--preset", preset, "--speed", "150", "--fmax", "200"))
     assert_same(t.rolling.campbell(speed_range=(0, 200, 41), fmax_hz=150.0).to_json(),
                 cli_json_warned("rolling", "campbell", "--preset", preset, "--speed-range", "0:200:41", "--fmax", "150"))
     f = float(t.rolling.modes(speeds_rad_s=[100.0], which="loaded").f_hz[0])

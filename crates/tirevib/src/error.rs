@@ -97,9 +97,10 @@ impl Error {
             Error::Ring(crate::ring::RingError::WaveNumber { .. }) => ErrorKind::Input,
             Error::Numerics(_) | Error::NonFinite { .. } | Error::Ring(_) => ErrorKind::Numerical,
             Error::Rolling(e) => match e {
-                RollingError::TooFewFrequencies { .. } | RollingError::BadFrequency { .. } | RollingError::Input(_) => {
-                    ErrorKind::Input
-                }
+                RollingError::TooFewFrequencies { .. }
+                | RollingError::BadFrequency { .. }
+                | RollingError::NoSpecialPoint { .. }
+                | RollingError::Input(_) => ErrorKind::Input,
                 _ => ErrorKind::Numerical,
             },
             Error::Belt(e) => match e {

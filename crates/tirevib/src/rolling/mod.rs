@@ -45,7 +45,7 @@ pub use crate::labels::Direction;
 pub use campbell::{Campbell, CampbellPoint, Veering};
 pub use params::RollingParams;
 pub use settings::{RollingSettings, ShapeSettings, Which, MAX_FMAX_HZ, MAX_POINTS, MAX_SPEED_RAD_S};
-pub use special::special_point;
+pub use special::{special_point, special_point_checked};
 
 use crate::input::InputError;
 use crate::numerics::diagnostics::Warning;
@@ -65,9 +65,15 @@ pub enum RollingError {
         /// Rolling speed Ω \[rad/s\].
         speed: f64,
     },
-    /// The coefficients admit no real special point.
-    #[error("rolling: no real special point of two double roots: omega*^2 = {omega_sq:e}, Omega*^2 = {speed_sq:e} (both must be > 0)")]
+    /// The coefficients admit no real special point (Eq 3.10 gives ω*² or Ω*² not positive).
+    #[error("rolling: no real special point of two double roots for a0 = {a0}, a1 = {a1}, a2 = {a2}: omega*^2 = (a0 - a2)/(rho r^3) = {omega_sq:e} and Omega*^2 = a0 (3 a0 - a1 - a2)/(rho r^3 (a0 - a2)) = {speed_sq:e} must both be finite and > 0")]
     NoSpecialPoint {
+        /// The `a0` of the tyre \[N m\].
+        a0: f64,
+        /// The `a1` of the tyre \[N m\].
+        a1: f64,
+        /// The `a2` of the tyre \[N m\].
+        a2: f64,
         /// ω*² from the coefficients (Eq 3.10) \[rad²/s²\].
         omega_sq: f64,
         /// Ω*² from the coefficients (Eq 3.10) \[rad²/s²\].
@@ -197,6 +203,29 @@ pub fn campbell(params: &RollingParams, settings: &RollingSettings) -> Result<ca
 /// roots p of (3.6) coincide.
 pub fn discriminant(params: &RollingParams, settings: &RollingSettings) -> Result<Vec<f64>, RollingError> {
     Ok(quartic::discriminant_zeros(
+        params,
+        settings.get_speeds_rad_s()[0],
+        settings.get_omega_max_rad_s(),
+    )?)
+}
+
+/// [`discriminant`] and the warnings of its zeros' numerical health
+/// ([`quartic::discriminant_zeros_checked`]): empty when every zero is trustworthy. The
+/// `warnings` of `tirevib rolling discriminant`.
+///
+/// ```
+/// use tirevib::rolling::{self, RollingSettings};
+/// let params = *tirevib::tyre::preset("input-i")?.tyre.rolling()?;
+/// let settings = RollingSettings::default().speeds_rad_s(&[154.0])?.fmax_hz(200.0)?;
+/// let (zeros, warnings) = rolling::discriminant_checked(&params, &settings)?;
+/// assert!(!zeros.is_empty() && warnings.is_empty());
+/// # Ok::<(), tirevib::Error>(())
+/// ```
+pub fn discriminant_checked(
+    params: &RollingParams,
+    settings: &RollingSettings,
+) -> Result<(Vec<f64>, Vec<Warning>), RollingError> {
+    Ok(quartic::discriminant_zeros_checked(
         params,
         settings.get_speeds_rad_s()[0],
         settings.get_omega_max_rad_s(),

@@ -11,6 +11,7 @@
 //! other.
 
 use super::RollingParams;
+use crate::numerics::diagnostics::{Warning, WarningKind, TARGET_ACCURACY};
 use crate::numerics::{poly, NumericsError, C64};
 
 /// Ascending coefficients of (3.6) at angular frequency ω and speed Ω (rad/s).
@@ -182,6 +183,135 @@ pub fn discriminant_zeros(p: &RollingParams, speed: f64, omega_max: f64) -> Resu
     Ok(merged)
 }
 
+/// The numerical health of one zero ω of D at a speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ZeroHealth {
+    /// Estimated relative error of ω from the rounding of D's terms: with w = ω², T = Σ|D_k|w^k,
+    /// the smallest relative step δ at which a Taylor term of D exceeds the rounding εT,
+    /// min over k = 1, 2, 3 of (k! εT/|w^k D⁽ᵏ⁾(w)|)^(1/k) (a simple, double or triple zero),
+    /// halved for ω = √w. Large where D is flat: a multiple or nearly multiple zero.
+    pub error: f64,
+    /// min |p_i − p_j| / (1 + max |p_i|) over the roots of (3.6) at (ω, Ω): 0 at an exact zero of
+    /// D (two roots coincide).
+    pub separation: f64,
+    /// The relative distance |δω|/ω from ω to the frequency where the closest pair of roots
+    /// coincides, implied by their distance s = |p_i − p_j|. Two roots coinciding at (p*, ω*)
+    /// (Q = ∂Q/∂p = 0) split at ω* + δω as Q_ω δω + ½Q_pp δp² = 0, so s = 2|δp| =
+    /// 2√(2|Q_ω δω/Q_pp|) and |δω| = s²|Q_pp|/(8|Q_ω|) (Q_ω = ∂Q/∂ω, Q_pp = ∂²Q/∂p², taken at the
+    /// pair's midpoint): a residual of the double-root condition moves the roots by its square
+    /// root, and a separation is judged by its square. A zero of D located to 1e-14 gives about
+    /// 1e-14; a double zero of D, which its rounding locates only to about √ε (1e-8), gives
+    /// about 1e-8 from separations near 1e-3.
+    pub offset: f64,
+}
+
+/// The health of the zero `omega` of D at `speed` (see [`ZeroHealth`]).
+pub fn zero_health(p: &RollingParams, speed: f64, omega: f64) -> Result<ZeroHealth, NumericsError> {
+    let d = discriminant_coefficients(p, speed);
+    let w = omega * omega;
+    // T and the scaled derivatives w^k D^(k)(w)/k! for k = 1, 2, 3.
+    let mut terms = 0.0;
+    let mut derivs = [0.0f64; 3];
+    for (j, &c) in d.iter().enumerate() {
+        let cw = c * w.powi(j as i32);
+        terms += cw.abs();
+        for (k, dk) in derivs.iter_mut().enumerate() {
+            *dk += binomial(j, k + 1) * cw;
+        }
+    }
+    let eps_t = f64::EPSILON * terms;
+    let error = derivs
+        .iter()
+        .enumerate()
+        .map(|(k, dk)| (eps_t / dk.abs()).powf(1.0 / (k + 1) as f64))
+        .fold(f64::INFINITY, f64::min);
+    let r = roots(p, omega, speed)?;
+    let size = 1.0 + r.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let (i, j) = (0..4)
+        .flat_map(|i| (i + 1..4).map(move |j| (i, j)))
+        .min_by(|&(a, b), &(c, e)| (r[a] - r[b]).norm().total_cmp(&(r[c] - r[e]).norm()))
+        .unwrap_or((0, 1));
+    let gap = (r[i] - r[j]).norm();
+    let offset = if gap == 0.0 {
+        0.0
+    } else {
+        let (q_omega, q_pp) = pair_derivatives(p, omega, speed, 0.5 * (r[i] + r[j]));
+        gap * gap * q_pp.norm() / (8.0 * omega * q_omega.norm())
+    };
+    Ok(ZeroHealth {
+        error: 0.5 * error,
+        separation: gap / size,
+        offset,
+    })
+}
+
+/// The binomial coefficient C(j, k) as a float (0 for k > j).
+fn binomial(j: usize, k: usize) -> f64 {
+    (0..k).fold(1.0, |acc, i| acc * j.saturating_sub(i) as f64 / (i + 1) as f64)
+}
+
+/// ∂Q/∂ω and ∂²Q/∂p² of the quartic (3.6) at the root `z`.
+fn pair_derivatives(p: &RollingParams, omega: f64, speed: f64, z: C64) -> (C64, C64) {
+    let m = p.rho_r3();
+    // Q = a0 p⁴ + 2imΩω (p³ + p) + (a1 − mω²) p² + a2 + mω².
+    let z2 = z * z;
+    let q_omega = C64::new(0.0, 2.0 * m * speed) * (z2 * z + z) + 2.0 * m * omega * (1.0 - z2);
+    let c = coefficients(p, omega, speed);
+    let q_pp = 12.0 * c[4] * z2 + 6.0 * c[3] * z + 2.0 * c[2];
+    (q_omega, q_pp)
+}
+
+/// [`discriminant_zeros`] and the warnings of their numerical health (`tirevib rolling
+/// discriminant`). The zeros are the real positive roots of a quintic in ω² (no bracketing,
+/// so no refinement status); per zero:
+/// - `ill-conditioned`: its estimated relative error ([`ZeroHealth::error`]) is above
+///   [`TARGET_ACCURACY`]: D is flat there (a double or triple zero, or two zeros about to meet
+///   or to leave the real axis), so ω has fewer than six significant digits and the zero may
+///   be one, two or none;
+/// - `residual`: the closest pair of roots of (3.6) there is further apart than a frequency
+///   error of [`TARGET_ACCURACY`] explains ([`ZeroHealth::offset`] above it): the zero is not a
+///   multiple-root frequency to six digits.
+pub fn discriminant_zeros_checked(
+    p: &RollingParams,
+    speed: f64,
+    omega_max: f64,
+) -> Result<(Vec<f64>, Vec<Warning>), NumericsError> {
+    let zeros = discriminant_zeros(p, speed, omega_max)?;
+    let mut warnings = Vec::new();
+    for &om in &zeros {
+        warnings.extend(zero_warnings(zero_health(p, speed, om)?, speed, om));
+    }
+    Ok((zeros, warnings))
+}
+
+fn zero_warnings(h: ZeroHealth, speed: f64, omega: f64) -> Vec<Warning> {
+    let f_hz = omega / std::f64::consts::TAU;
+    let mut out = Vec::new();
+    if !(h.error <= TARGET_ACCURACY) {
+        out.push(Warning::new(
+            WarningKind::IllConditioned,
+            format!(
+                "rolling discriminant: the zero at {f_hz} Hz ({speed} rad/s) is ill-conditioned: D is flat there (estimated relative error {:.1e} from the rounding of its terms, limit {TARGET_ACCURACY:e}); it may be a double zero, two zeros or none",
+                h.error
+            ),
+            h.error,
+            TARGET_ACCURACY,
+        ));
+    }
+    if !(h.offset <= TARGET_ACCURACY) {
+        out.push(Warning::new(
+            WarningKind::Residual,
+            format!(
+                "rolling discriminant: the zero at {f_hz} Hz ({speed} rad/s) is not a frequency where two roots of the quartic (3.6) coincide: the closest pair ({:.1e} apart relative to 1 + max|p|) meets {:.1e} (relative) away in frequency, limit {TARGET_ACCURACY:e}",
+                h.separation, h.offset
+            ),
+            h.offset,
+            TARGET_ACCURACY,
+        ));
+    }
+    out.into_iter().map(|w| w.at(None, Some(speed), Some(f_hz))).collect()
+}
+
 /// Whether two close zeros w1 < w2 of D are one double zero: the sign of D between them equals
 /// the sign outside, or D there is at its rounding level.
 fn is_double(p: &RollingParams, speed: f64, w1: f64, w2: f64) -> bool {
@@ -273,6 +403,56 @@ mod tests {
         for w in z0.windows(2) {
             assert!(w[1] - w[0] > 1e-3, "{z0:?}");
         }
+    }
+
+    #[test]
+    fn discriminant_warnings_fire_only_on_doubtful_zeros() {
+        let p = input_i();
+        let om_max = 2.0 * std::f64::consts::PI * 400.0;
+        for speed in [0.0, 37.0, 100.0, 152.55, 154.0, 190.0, -80.0] {
+            let (z, w) = discriminant_zeros_checked(&p, speed, om_max).unwrap();
+            assert!(!z.is_empty() && w.is_empty(), "{speed}: {w:?}");
+        }
+        // Ω = 0: D = 16a0c0(c2² − 4a0c0)² has a double zero near 99 Hz, which the rounding of D
+        // locates only to about √ε: the closest pair is 1.4e-3 apart, an offset of about 3e-8
+        // in frequency (separations are judged by their square).
+        let (z, _) = discriminant_zeros_checked(&p, 0.0, om_max).unwrap();
+        let h = zero_health(&p, 0.0, z[1]).unwrap();
+        assert!(
+            h.separation > 1e-3 && h.offset < 1e-7 && h.error < TARGET_ACCURACY,
+            "{h:?}"
+        );
+        // Off a zero by a relative 1e-5 (and 1e-7): the offset measures it, and only the first is
+        // flagged, as a residual.
+        let (z, _) = discriminant_zeros_checked(&p, 154.0, om_max).unwrap();
+        for (e, flagged) in [(1e-5, true), (1e-7, false)] {
+            let h = zero_health(&p, 154.0, (1.0 + e) * z[0]).unwrap();
+            assert!((h.offset / e - 1.0).abs() < 0.05, "{e}: {h:?}");
+            let w = zero_warnings(h, 154.0, (1.0 + e) * z[0]);
+            assert_eq!(w.len(), usize::from(flagged), "{e}: {w:?}");
+            assert!(
+                w.iter().all(|w| w.kind == WarningKind::Residual && w.value == h.offset),
+                "{w:?}"
+            );
+        }
+        // Remark 3's fourfold root p = 0 (a2 = −a1, Ω = 0): D = 16a0 c0³ (c0 − 4a0)² with
+        // c0 = mω² − a1 has a triple zero at mω² = a1, which the rounding locates only to about
+        // ε^(1/3): flagged; its double zero at mω² = a1 + 4a0 is not.
+        let mut q = p;
+        q.a2 = -q.a1;
+        let m = q.rho_r3();
+        let (triple, double) = ((q.a1 / m).sqrt(), ((q.a1 + 4.0 * q.a0) / m).sqrt());
+        let (z, w) = discriminant_zeros_checked(&q, 0.0, om_max).unwrap();
+        assert_eq!(z.len(), 2, "{z:?}");
+        assert!(
+            (z[0] / double - 1.0).abs() < 1e-6 && (z[1] / triple - 1.0).abs() < 1e-4,
+            "{z:?}"
+        );
+        let at = |om: f64| w.iter().filter(move |x| x.f_hz == Some(om / std::f64::consts::TAU));
+        assert_eq!(at(z[0]).count(), 0, "{w:?}");
+        assert!(at(z[1]).any(|w| w.kind == WarningKind::IllConditioned), "{w:?}");
+        let h = zero_health(&q, 0.0, triple).unwrap();
+        assert!(h.error > TARGET_ACCURACY && h.error < 1e-3, "{h:?}");
     }
 
     #[test]

@@ -13,7 +13,8 @@
 //! Remark 4 (p3 = −p1): Ω = 0, mω² = a1 + 2a0 ± 2√(a0(a0 + a1 + a2)),
 //! p1² = 1 ± √(a0(a0 + a1 + a2))/a0; f = f1(2p1(Δα − 2π)) ≠ 0 since p1 ≠ 0: no mode either.
 
-use super::{RollingError, RollingParams};
+use super::{quartic, RollingError, RollingParams};
+use crate::numerics::diagnostics::{cancellation_error, Warning, WarningKind, TARGET_ACCURACY};
 use crate::numerics::{linalg, C64};
 use std::f64::consts::PI;
 
@@ -103,6 +104,9 @@ pub fn special_point(p: &RollingParams) -> Result<SpecialPoint, RollingError> {
     let o2 = a0 * (3.0 * a0 - a1 - a2) / (m * (a0 - a2));
     if !(w2 > 0.0 && o2 > 0.0 && w2.is_finite() && o2.is_finite()) {
         return Err(RollingError::NoSpecialPoint {
+            a0,
+            a1,
+            a2,
             omega_sq: w2,
             speed_sq: o2,
         });
@@ -125,6 +129,108 @@ pub fn special_point(p: &RollingParams) -> Result<SpecialPoint, RollingError> {
         f1: f1v,
         f: ((p1 + p3) * (al1 + al2 + 2.0 * PI)).exp() * f1v,
     })
+}
+
+/// The numerical health of the special point (a closed form: nothing is iterated).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpecialHealth {
+    /// Estimated relative error of ω* from the cancellation in a0 − a2 (half that of ω*²).
+    pub omega_error: f64,
+    /// Estimated relative error of Ω* from the cancellation in a0 − a2 and 3a0 − a1 − a2.
+    pub speed_error: f64,
+    /// The largest relative residual of the double-root conditions Q(p) = Q′(p) = 0 of the
+    /// quartic (3.6) at (ω*, Ω*) for p = p1 and p = p3: |Q(p)|/Σ|c_k||p|^k and
+    /// |Q′(p)|/Σk|c_k||p|^(k−1) (about ε when the two double roots are exact).
+    pub residual: f64,
+    /// Estimated relative error of f1(x) = x² + 2 − 2cosh x (Eq 3.14), which cancels as
+    /// −x⁴/12 for small x (a contact angle near 2π): it decides `mode_exists`.
+    pub f1_error: f64,
+}
+
+/// The health of the special point `s` of `p` (see [`SpecialHealth`]).
+pub fn special_health(p: &RollingParams, s: &SpecialPoint) -> SpecialHealth {
+    let (a0, a1, a2) = (p.a0, p.a1, p.a2);
+    let e_w2 = cancellation_error(a0.abs() + a2.abs(), a0 - a2);
+    let e_o2 = e_w2 + cancellation_error(3.0 * a0.abs() + a1.abs() + a2.abs(), 3.0 * a0 - a1 - a2);
+    let c = quartic::coefficients(p, s.omega, s.speed);
+    let mut residual = 0.0f64;
+    for z in [s.p1, s.p3] {
+        let (mut q, mut qs, mut d, mut ds) = (C64::new(0.0, 0.0), 0.0, C64::new(0.0, 0.0), 0.0);
+        for (k, ck) in c.iter().enumerate() {
+            q += ck * z.powi(k as i32);
+            qs += ck.norm() * z.norm().powi(k as i32);
+            if k > 0 {
+                d += ck * k as f64 * z.powi(k as i32 - 1);
+                ds += ck.norm() * k as f64 * z.norm().powi(k as i32 - 1);
+            }
+        }
+        residual = residual.max(q.norm() / qs).max(d.norm() / ds);
+    }
+    let x = s.x;
+    let f1_error = cancellation_error(x.norm_sqr() + 2.0 + 2.0 * x.cosh().norm(), s.f1.norm());
+    SpecialHealth {
+        omega_error: 0.5 * e_w2,
+        speed_error: 0.5 * e_o2,
+        residual,
+        f1_error,
+    }
+}
+
+/// [`special_point`] and the warnings of its numerical health (`tirevib rolling
+/// special-point`). Eq (3.10) is a closed form, so no root is refined; what can go wrong:
+/// - `cancellation`: ω* or Ω* has an estimated relative error above [`TARGET_ACCURACY`]
+///   (a0 ≈ a2, or 3a0 ≈ a1 + a2);
+/// - `residual`: the double-root conditions of (3.6) at (ω*, Ω*) hold only to more than
+///   [`TARGET_ACCURACY`] ([`SpecialHealth::residual`]);
+/// - `cancellation` of Eq (3.14): f1(x) has an estimated relative error above
+///   [`TARGET_ACCURACY`] (x small: a contact angle near 2π), so `eq_3_14_f1` and
+///   `mode_exists` are uncertain.
+pub fn special_point_checked(p: &RollingParams) -> Result<(SpecialPoint, Vec<Warning>), RollingError> {
+    let s = special_point(p)?;
+    let w = special_warnings(&s, special_health(p, &s));
+    Ok((s, w))
+}
+
+/// The warnings of [`special_point_checked`] for the special point `s` of health `h`.
+fn special_warnings(s: &SpecialPoint, h: SpecialHealth) -> Vec<Warning> {
+    let f_hz = s.omega / (2.0 * PI);
+    let mut w = Vec::new();
+    let worst = h.omega_error.max(h.speed_error);
+    if !(worst <= TARGET_ACCURACY) {
+        w.push(Warning::new(
+            WarningKind::Cancellation,
+            format!(
+                "rolling special point: omega* = {} rad/s and Omega* = {} rad/s cancel in a0 - a2 or 3a0 - a1 - a2 (estimated relative error {:.1e} of omega*, {:.1e} of Omega*; limit {TARGET_ACCURACY:e})",
+                s.omega, s.speed, h.omega_error, h.speed_error
+            ),
+            worst,
+            TARGET_ACCURACY,
+        ));
+    }
+    if !(h.residual <= TARGET_ACCURACY) {
+        w.push(Warning::new(
+            WarningKind::Residual,
+            format!(
+                "rolling special point: p1 and p3 are double roots of the quartic (3.6) at omega*, Omega* only to a relative residual of {:.1e} (limit {TARGET_ACCURACY:e})",
+                h.residual
+            ),
+            h.residual,
+            TARGET_ACCURACY,
+        ));
+    }
+    if !(h.f1_error <= TARGET_ACCURACY) {
+        w.push(Warning::new(
+            WarningKind::Cancellation,
+            format!(
+                "rolling special point: f1(x) = x^2 + 2 - 2 cosh x of Eq (3.14) cancels at |x| = {:.2e} (estimated relative error {:.1e}, limit {TARGET_ACCURACY:e}): eq_3_14_f1 and mode_exists are uncertain",
+                s.x.norm(),
+                h.f1_error
+            ),
+            h.f1_error,
+            TARGET_ACCURACY,
+        ));
+    }
+    w.into_iter().map(|w| w.at(None, Some(s.speed), Some(f_hz))).collect()
 }
 
 /// The 4×4 matrix of (3.12) for the confluent basis (3.11)
@@ -286,6 +392,63 @@ mod tests {
         let want = -((2.0 * (s.p1 + s.p3)) * a2).exp() * (s.p3 - s.p1).powi(4) * m;
         assert!((want - s.f).norm() < 1e-6 * s.f.norm(), "{want} vs {}", s.f);
         assert!(v.value.abs() > 1e-3 * frequency::char_value(&p, s.omega * 1.05, s.speed).unwrap().value.abs());
+    }
+
+    #[test]
+    fn special_point_warnings_fire_only_when_deserved() {
+        let p = input_i();
+        let (_, w) = special_point_checked(&p).unwrap();
+        assert!(w.is_empty(), "{w:?}");
+        let h = special_health(&p, &special_point(&p).unwrap());
+        assert!(
+            h.residual < 1e-12 && h.omega_error < 1e-14 && h.f1_error < 1e-14,
+            "{h:?}"
+        );
+        // a2 within 1e-11 of a0 (both negative), on the side where a0 − a2 > 0: ω*² = (a0 − a2)/m
+        // keeps about 5 digits. On the other side, and at a2 = a0, there is no special point: a
+        // typed error that names the coefficients.
+        let mut q = p;
+        for a2 in [q.a0 * (1.0 - 1e-11), q.a0] {
+            q.a2 = a2;
+            let e = special_point_checked(&q).unwrap_err();
+            assert!(
+                matches!(e, RollingError::NoSpecialPoint { omega_sq, .. } if !(omega_sq > 0.0)),
+                "{e}"
+            );
+            assert!(
+                e.to_string().contains("a0 = -8045.37") && e.to_string().contains("(a0 - a2)"),
+                "{e}"
+            );
+        }
+        q.a2 = q.a0 * (1.0 + 1e-11);
+        let (_, w) = special_point_checked(&q).unwrap();
+        assert_eq!(w.len(), 1, "{w:?}");
+        assert_eq!(w[0].kind, WarningKind::Cancellation);
+        assert!(w[0].message.contains("a0 - a2"), "{}", w[0].message);
+        assert!(w[0].value > 1e-6 && w[0].speed_rad_s.is_some() && w[0].f_hz.is_some());
+        // ω* moved by a relative 1e-5 (as a wrong closed form would): p1 and p3 are no longer
+        // double roots there; 1e-9 is within the limit.
+        let s = special_point(&p).unwrap();
+        for (e, flagged) in [(1e-5, true), (1e-9, false)] {
+            let moved = SpecialPoint {
+                omega: s.omega * (1.0 + e),
+                ..s
+            };
+            let h = special_health(&p, &moved);
+            let w = special_warnings(&moved, h);
+            assert_eq!(w.len(), usize::from(flagged), "{e}: {h:?} {w:?}");
+            assert!(
+                w.iter()
+                    .all(|w| w.kind == WarningKind::Residual && w.value == h.residual),
+                "{w:?}"
+            );
+        }
+        // A contact angle 1e-3 short of 2 pi: x is small and f1(x) ~ -x^4/12 cancels.
+        let mut q = p;
+        q.contact_angle = 2.0 * PI - 1e-3;
+        let (s, w) = special_point_checked(&q).unwrap();
+        assert_eq!(w.len(), 1, "{w:?}");
+        assert!(w[0].message.contains("Eq (3.14)"), "{} ({})", w[0].message, s.x);
     }
 
     #[test]
