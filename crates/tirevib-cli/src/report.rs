@@ -102,13 +102,8 @@ pub fn run(a: &ReportArgs) -> crate::Result<()> {
         s.files.len(),
         s.elapsed.as_secs_f64()
     );
-    for w in &s.warnings {
-        eprintln!(
-            "warning: {} / {}: {}",
-            w.tyre,
-            w.model,
-            tirevib::input::one_line(&w.warning.message)
-        );
+    for line in s.health_lines() {
+        eprintln!("warning: {}", tirevib::input::one_line(&line));
     }
     if a.open {
         open(&s.index);

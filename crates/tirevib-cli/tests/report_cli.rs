@@ -73,6 +73,9 @@ fn default_report_is_complete_and_self_contained() {
     // n = 6 standing-wave speed, where the fixed-frame frequency is 0 to round-off: a standing
     // wave, not a loss of digits).
     assert!(html.contains("<h2>Numerical health</h2><p>No warnings"), "{stderr}");
+    let health: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("warnings.json")).unwrap()).unwrap();
+    assert_eq!(health, serde_json::json!({ "warnings": [] }));
     let lines: Vec<&str> = stderr.lines().filter(|l| l.starts_with("warning: ")).collect();
     assert_eq!(html.matches("<li>").count(), lines.len(), "{stderr}");
     for l in &lines {
@@ -166,7 +169,12 @@ fn tyre_file_with_one_section_reports_only_that_model() {
     let (html, _) = report(&["--tire", file.to_str().unwrap()], &out);
     check_self_contained(&html);
     let refs = check_references(&html, &out);
-    assert!(refs.iter().all(|r| r.starts_with("steel-ring/")), "{refs:?}");
+    // The tyre's files, and the report's list of warnings.
+    assert!(
+        refs.iter()
+            .all(|r| r.starts_with("steel-ring/") || r == "warnings.json"),
+        "{refs:?}"
+    );
     assert!(html.contains("id=\"steel-ring-ring\""));
     assert_eq!(html.matches("<section class=\"model\"").count(), 1);
     // NAFEMS free steel ring: n = 2 at 53.38 Hz (inextensible 53.39, extensible 53.376).
@@ -353,6 +361,110 @@ fn fe_comparison_part_is_in_the_default_report_and_with_fe() {
         assert!(
             texts.iter().any(|t| t == label),
             "shell figure lacks {label:?}: {texts:?}"
+        );
+    }
+}
+
+/// `warnings.json` lists each warning of the page with its tyre, section, quantity and
+/// equivalent command: a rolling tyre whose contact angle is 1e-3 short of 2π, where f1(x) of
+/// Eq (3.14) cancels. Each entry's command, run on the tyre, reports the same warning.
+#[test]
+fn warnings_json_lists_the_warnings_of_the_page() {
+    let dir = tempfile::tempdir().unwrap();
+    let preset = tirevib()
+        .args(["presets", "--show", "input-i"])
+        .output()
+        .unwrap()
+        .stdout;
+    let angle = 2.0 * std::f64::consts::PI - 1e-3;
+    let text: String = String::from_utf8(preset)
+        .unwrap()
+        .lines()
+        .map(|l| {
+            if l.starts_with("contact_angle") {
+                format!("contact_angle = {angle}\n")
+            } else if l.starts_with("name") {
+                "name = \"near 2 pi\"\n".to_string()
+            } else {
+                format!("{l}\n")
+            }
+        })
+        .collect();
+    let file = dir.path().join("near.toml");
+    std::fs::write(&file, text).unwrap();
+    let out = dir.path().join("out");
+    let (html, stderr) = report(&["--tire", file.to_str().unwrap()], &out);
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("warnings.json")).unwrap()).unwrap();
+    let w = v["warnings"].as_array().unwrap();
+    let lines: Vec<&str> = stderr.lines().filter(|l| l.starts_with("warning: ")).collect();
+    // One page and stderr line per distinct warning of a section; one entry per result that
+    // raised it (the bracket lost at rest is in the natural-frequency table and the Campbell
+    // diagram).
+    let mut distinct: Vec<(&str, &str, &str)> = Vec::new();
+    for x in w {
+        let key = (
+            x["tyre"].as_str().unwrap(),
+            x["section"].as_str().unwrap(),
+            x["message"].as_str().unwrap(),
+        );
+        if !distinct.contains(&key) {
+            distinct.push(key);
+        }
+    }
+    assert!(!w.is_empty() && distinct.len() == lines.len(), "{v} {stderr}");
+    assert_eq!(html.matches("<li>").count(), lines.len());
+    assert!(
+        w.iter().any(|x| x["quantity"] == "rolling_natural_frequencies")
+            && w.iter().any(|x| x["quantity"] == "rolling_campbell")
+            && distinct.len() < w.len(),
+        "{v}"
+    );
+    let special: Vec<&serde_json::Value> = w.iter().filter(|x| x["quantity"] == "rolling_special_point").collect();
+    assert_eq!(special.len(), 1, "{v}");
+    let x = special[0];
+    assert_eq!(
+        (&x["tyre"], &x["section"], &x["kind"]),
+        (
+            &serde_json::json!("near 2 pi"),
+            &serde_json::json!("rolling"),
+            &serde_json::json!("cancellation")
+        )
+    );
+    assert!(
+        x["message"].as_str().unwrap().contains("Eq (3.14)")
+            && x["value"].as_f64().unwrap() > x["limit"].as_f64().unwrap(),
+        "{x}"
+    );
+    for x in w {
+        let line = format!(
+            "warning: {} / {}: {}",
+            x["tyre"].as_str().unwrap(),
+            x["section"].as_str().unwrap(),
+            x["message"].as_str().unwrap()
+        );
+        assert!(lines.contains(&line.as_str()), "{line} not on stderr: {stderr}");
+        let command: Vec<&str> = x["command"].as_str().unwrap().split(' ').collect();
+        assert_eq!(command[0], "tirevib", "{x}");
+        let run = tirevib()
+            .args(&command[1..])
+            .args(["--tire", file.to_str().unwrap(), "--format", "json"])
+            .output()
+            .unwrap();
+        assert!(
+            run.status.success(),
+            "{command:?}: {}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+        let same = |y: &serde_json::Value| {
+            ["kind", "message", "n", "speed_rad_s", "f_hz", "value", "limit"]
+                .iter()
+                .all(|k| y[k] == x[k])
+        };
+        assert!(
+            v["warnings"].as_array().unwrap().iter().any(same),
+            "{command:?} does not report {x}: {v}"
         );
     }
 }

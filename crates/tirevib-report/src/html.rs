@@ -189,7 +189,7 @@ pub fn page(parts: &[TyrePart], extra: &[Section], health: &[String], footer: &s
 }
 
 /// The "Numerical health" list: every warning of the report's results, or a line saying
-/// there are none (README "Numerical health").
+/// there are none (README "Numerical health"), and a link to `warnings.json`.
 fn health_html(health: &[String]) -> String {
     let mut o = String::from("<section class=\"health\" id=\"numerical-health\"><h2>Numerical health</h2>");
     if health.is_empty() {
@@ -204,6 +204,11 @@ fn health_html(health: &[String]) -> String {
         }
         o.push_str("</ul>");
     }
+    o.push_str(&format!(
+        "<p class=\"data\">The same list, machine-readable, with each warning's quantity and equivalent command: <a href=\"{}\">{}</a></p>",
+        crate::WARNINGS_FILE,
+        crate::WARNINGS_FILE
+    ));
     o.push_str("</section>\n");
     o
 }
@@ -272,6 +277,9 @@ mod tests {
         };
         let html = page(&[part], &[], &[], "f");
         assert!(html.contains("T &lt;1&gt;") && html.contains("<td>1.5</td>") && html.contains("class=\"l\">a<"));
-        assert_eq!(references(&html), vec!["t/a.svg", "t/inputs.csv", "t/a.json"]);
+        assert_eq!(
+            references(&html),
+            vec!["t/a.svg", "warnings.json", "t/inputs.csv", "t/a.json"]
+        );
     }
 }

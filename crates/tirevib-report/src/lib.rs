@@ -134,8 +134,12 @@ pub struct Ctx {
     root: PathBuf,
     dir: String,
     files: Vec<String>,
-    warnings: Vec<Warning>,
+    warnings: Vec<Raised>,
 }
+
+/// A warning recorded by a section: the quantity (data-file stem), the equivalent command and
+/// the warning.
+type Raised = (String, String, Warning);
 
 impl Ctx {
     /// A context writing under `root/dir/`.
@@ -149,17 +153,21 @@ impl Ctx {
     }
 
     /// Record the numerical-health warnings of a result shown in the section (README
-    /// "Numerical health"); the report lists them all, each once, at the top of the page.
-    pub fn warn(&mut self, warnings: &[Warning]) {
+    /// "Numerical health"); `quantity` names the result (the stem of its data file, e.g.
+    /// `ring_critical_speeds`), `command` the `tirevib` command that computes it and reports
+    /// the same warnings when given the tyre (`--preset NAME` or `--tire FILE`). The report
+    /// lists them all, each once, at the top of the page and in `warnings.json`.
+    pub fn warn(&mut self, quantity: &str, command: String, warnings: &[Warning]) {
         for w in warnings {
-            if !self.warnings.contains(w) {
-                self.warnings.push(w.clone());
+            let entry = (quantity.to_string(), command.clone(), w.clone());
+            if !self.warnings.contains(&entry) {
+                self.warnings.push(entry);
             }
         }
     }
 
-    /// The warnings recorded so far.
-    pub fn warnings(&self) -> &[Warning] {
+    /// The warnings recorded so far, each with its quantity and command.
+    pub fn warnings(&self) -> &[(String, String, Warning)] {
         &self.warnings
     }
 
@@ -272,17 +280,55 @@ impl Ctx {
 
 /// A finished job: tyre index, its section (if the tyre has that model), files written, and
 /// the warnings of its results.
-type JobOutput = (usize, Option<Built>, Vec<String>, Vec<Warning>);
+type JobOutput = (usize, Option<Built>, Vec<String>, Vec<Raised>);
 
-/// A numerical-health warning of one report section: the tyre, the model and the warning.
+/// A numerical-health warning of one report section: the tyre, the model, the quantity and
+/// the warning.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SectionWarning {
     /// The tyre's name.
     pub tyre: String,
     /// The model section (`ring`, `shell`, `belt`, `rolling`).
     pub model: &'static str,
+    /// The result it is about: the stem of its data file (`ring_critical_speeds`, …).
+    pub quantity: String,
+    /// The `tirevib` command that computes that result and reports the warning, without the
+    /// tyre (add `--preset NAME` or `--tire FILE`).
+    pub command: String,
     /// The warning.
     pub warning: Warning,
+}
+
+/// File of the report's warnings, in the report folder (README "The report").
+pub const WARNINGS_FILE: &str = "warnings.json";
+
+/// One entry of [`WARNINGS_FILE`]: a [`SectionWarning`] flattened.
+#[derive(Debug, Serialize)]
+struct WarningEntry<'a> {
+    tyre: &'a str,
+    section: &'a str,
+    quantity: &'a str,
+    command: &'a str,
+    #[serde(flatten)]
+    warning: &'a Warning,
+}
+
+/// `{"warnings": [{tyre, section, quantity, command, kind, message, n?, speed_rad_s?, f_hz?,
+/// value, limit}, …]}`, an empty list when there are none.
+fn warnings_json(warnings: &[SectionWarning]) -> crate::Result<String> {
+    let entries: Vec<WarningEntry> = warnings
+        .iter()
+        .map(|w| WarningEntry {
+            tyre: &w.tyre,
+            section: w.model,
+            quantity: &w.quantity,
+            command: &w.command,
+            warning: &w.warning,
+        })
+        .collect();
+    Ok(tirevib::output::pretty_json(
+        &tirevib::json_object! { "warnings": entries }?,
+    )?)
 }
 
 /// One FRF curve for [`Ctx::frf`].
@@ -318,9 +364,30 @@ pub struct Summary {
     pub tyres: usize,
     pub sections: usize,
     pub elapsed: Duration,
-    /// The numerical-health warnings of every section (listed on the page, "Numerical
-    /// health"; the command line prints each as a `warning:` line).
+    /// The numerical-health warnings of every section, one per result that raised it (the
+    /// entries of `warnings.json`).
     pub warnings: Vec<SectionWarning>,
+}
+
+impl Summary {
+    /// The lines of the page's "Numerical health" list, `TYRE / MODEL: message`: one per
+    /// distinct warning of a section (a warning two of its results raise, such as a root of
+    /// the rolling tyre at rest in its table and its Campbell diagram, is one line). The
+    /// command line prints each as a `warning:` line.
+    pub fn health_lines(&self) -> Vec<String> {
+        health_lines(&self.warnings)
+    }
+}
+
+fn health_lines(warnings: &[SectionWarning]) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    for w in warnings {
+        let line = format!("{} / {}: {}", w.tyre, w.model, w.warning.message);
+        if !lines.contains(&line) {
+            lines.push(line);
+        }
+    }
+    lines
 }
 
 /// A directory name from a preset name or file stem: `[a-z0-9-_]`, never empty.
@@ -477,9 +544,11 @@ fn build(
     for (r, &(_, kind)) in built.into_iter().zip(&jobs) {
         let (t, b, f, w) = r?;
         files.extend(f);
-        warnings.extend(w.into_iter().map(|warning| SectionWarning {
+        warnings.extend(w.into_iter().map(|(quantity, command, warning)| SectionWarning {
             tyre: tyres[t].0.name.clone(),
             model: kind.model,
+            quantity,
+            command,
             warning,
         }));
         if let Some(b) = b {
@@ -526,11 +595,10 @@ fn build(
         env!("CARGO_PKG_VERSION"),
         elapsed.as_secs_f64()
     );
-    let health: Vec<String> = warnings
-        .iter()
-        .map(|w| format!("{} / {}: {}", w.tyre, w.model, w.warning.message))
-        .collect();
+    let health = health_lines(&warnings);
     let page = html::page(&parts, &extra, &health, &footer);
+    write_atomic(&out.join(WARNINGS_FILE), warnings_json(&warnings)?.as_bytes())?;
+    files.push(WARNINGS_FILE.into());
     let index = out.join("index.html");
     write_atomic(&index, page.as_bytes())?;
     files.push("index.html".into());

@@ -188,7 +188,7 @@ pub fn build(tyre: &Tyre, ctx: &mut Ctx) -> crate::Result<Option<Built>> {
             .into(),
     )];
     let (rows, warnings) = closed_form::report_checked(b, s, &ReportOptions::default())?;
-    ctx.warn(&warnings);
+    ctx.warn("belt_closed_forms", "tirevib belt closed-form".into(), &warnings);
     let data = ctx.data(
         "belt_closed_forms",
         "quantities",
@@ -342,7 +342,11 @@ fn wavenumber_map(model: &BeltModel, b: &BeltParams, ctx: &mut Ctx) -> crate::Re
     let f = sweep::frequency_grid(FMAX, df);
     let ns: Vec<i64> = (0..=i64::from(NMAX)).collect();
     let (m, warnings) = sweep::map_checked(model, &RADIAL_CENTRE, &ns, &f, None)?;
-    ctx.warn(&warnings);
+    ctx.warn(
+        "belt_wavenumber_map",
+        format!("tirevib belt map --nmax {NMAX} --fmax {FMAX} --df {df}"),
+        &warnings,
+    );
     // Rows = n, columns = f: log10 |Y|.
     let values: Vec<f64> = m.iter().flat_map(|row| row.iter().map(|y| y.norm().log10())).collect();
     let t_i = tension(b);
@@ -409,7 +413,11 @@ fn theta_mobilities(tyre: &Tyre, model: &BeltModel, ctx: &mut Ctx) -> crate::Res
     let angles = [0.0, 45.0, 90.0, 180.0];
     let th: Vec<f64> = angles.iter().map(|&a| sweep::deg(a)).collect();
     let (y, warnings) = sweep::theta_mobility_checked(model, &RADIAL_CENTRE, NMAX, &th, &f, None)?;
-    ctx.warn(&warnings);
+    ctx.warn(
+        "belt_mobility",
+        format!("tirevib belt mobility --nmax {NMAX} --fmax {FMAX} --df 1 --theta 0,45,90,180"),
+        &warnings,
+    );
     let curves: Vec<FrfCurve> = angles
         .iter()
         .zip(&y.mobility)

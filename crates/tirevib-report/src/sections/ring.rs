@@ -189,7 +189,11 @@ fn rest_table(p: &RingParams, ctx: &mut Ctx) -> crate::Result<Block> {
 
 fn critical_table(p: &RingParams, ctx: &mut Ctx) -> crate::Result<Block> {
     let (rows, warnings) = ring::critical_speeds_checked(p, &RingSettings::default().n(2..=8)?);
-    ctx.warn(&warnings);
+    ctx.warn(
+        "ring_critical_speeds",
+        "tirevib ring critical-speeds --n 2..8".into(),
+        &warnings,
+    );
     let data = ctx.data("ring_critical_speeds", "critical_speeds", &rows, None)?;
     Ok(table(
         "Critical speeds: standing wave in space (backward wave at zero fixed-frame frequency) and p̄ = 0",
@@ -233,7 +237,15 @@ fn speed_table(
         .speeds_rad_s(&[speed])?
         .model(RingModel::Inextensible);
     let res = ring::modes(p, &settings)?;
-    ctx.warn(&res.warnings);
+    ctx.warn(
+        "ring_modes_at_speed",
+        format!(
+            "tirevib ring modes --model inextensible --n {}..{} --speeds {speed}",
+            TABLE_N.start(),
+            TABLE_N.end()
+        ),
+        &res.warnings,
+    );
     let data = ctx.data(
         "ring_modes_at_speed",
         "modes",
@@ -259,7 +271,19 @@ fn speed_table(
 fn campbell(p: &RingParams, speeds: &[f64], ctx: &mut Ctx) -> crate::Result<Vec<Block>> {
     let settings = RingSettings::default().n(CAMPBELL_N)?.speeds_rad_s(speeds)?;
     let c = ring::campbell(p, &settings)?;
-    ctx.warn(&c.warnings);
+    // No CLI command draws the Campbell diagram: `ring modes` at the warning's speed gives it.
+    for w in &c.warnings {
+        let speed = w.speed_rad_s.unwrap_or(0.0);
+        let n =
+            w.n.map_or(format!("{}..{}", CAMPBELL_N.start(), CAMPBELL_N.end()), |n| {
+                n.to_string()
+            });
+        ctx.warn(
+            "ring_campbell",
+            format!("tirevib ring modes --n {n} --speeds {speed}"),
+            std::slice::from_ref(w),
+        );
+    }
     let pts = c.points;
     // (n, forward, backward) curves in the rotating and the fixed frame; the points come two per
     // stable (n, speed), in the settings' order, and an unstable speed has none (a gap).
@@ -347,7 +371,11 @@ fn campbell(p: &RingParams, speeds: &[f64], ctx: &mut Ctx) -> crate::Result<Vec<
 
 fn models_figure(p: &RingParams, ctx: &mut Ctx) -> crate::Result<Block> {
     let res = ring::modes(p, &RingSettings::default().n(1..=12)?.speeds_rad_s(&[0.0])?)?;
-    ctx.warn(&res.warnings);
+    ctx.warn(
+        "ring_models_at_rest",
+        "tirevib ring modes --n 1..12 --speeds 0".into(),
+        &res.warnings,
+    );
     let pick = |model: &str| -> Vec<(f64, f64)> {
         let mut v: Vec<(f64, f64)> = res
             .modes

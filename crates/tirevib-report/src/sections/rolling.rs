@@ -91,7 +91,14 @@ pub fn build(tyre: &Tyre, ctx: &mut Ctx) -> crate::Result<Option<Built>> {
          f (3.9), which also vanishes at the discriminant zeros."
             .into(),
     )];
-    let sp = special::special_point(p).ok();
+    let sp = special::special_point_checked(p).ok().map(|(sp, warnings)| {
+        ctx.warn(
+            "rolling_special_point",
+            "tirevib rolling special-point".into(),
+            &warnings,
+        );
+        sp
+    });
     if let Some(sp) = &sp {
         let row = sp.row(p);
         let data = ctx.data(
@@ -146,7 +153,11 @@ fn natural_table(p: &RollingParams, special: Option<f64>, ctx: &mut Ctx) -> crat
     let mut rows = Vec::new();
     for &s in &speeds {
         let (roots, warnings) = frequency::natural_frequencies_checked(p, s, TAU * F_MAX_HZ)?;
-        ctx.warn(&warnings);
+        ctx.warn(
+            "rolling_natural_frequencies",
+            format!("tirevib rolling modes --which loaded --speeds {s} --fmax {F_MAX_HZ}"),
+            &warnings,
+        );
         for (i, w) in roots.into_iter().enumerate() {
             rows.push(NaturalRow {
                 speed_rad_s: s,
@@ -200,11 +211,14 @@ fn discriminant_figure(p: &RollingParams, speed: f64, ctx: &mut Ctx) -> crate::R
     let mut mags: Vec<f64> = pts.iter().map(|q| q.d.abs()).filter(|v| *v > 0.0).collect();
     mags.sort_by(f64::total_cmp);
     let scale = mags.get(mags.len() / 2).copied().unwrap_or(1.0).max(f64::MIN_POSITIVE) * 1e-3;
-    let zeros: Vec<(f64, f64)> = quartic::discriminant_zeros(p, speed, TAU * F_MAX_HZ)
-        .map_err(tirevib::rolling::RollingError::from)?
-        .into_iter()
-        .map(|w| (w / TAU, 0.0))
-        .collect();
+    let (zeros, warnings) =
+        quartic::discriminant_zeros_checked(p, speed, TAU * F_MAX_HZ).map_err(tirevib::rolling::RollingError::from)?;
+    ctx.warn(
+        "rolling_discriminant",
+        format!("tirevib rolling discriminant --speed {speed} --fmax {F_MAX_HZ}"),
+        &warnings,
+    );
+    let zeros: Vec<(f64, f64)> = zeros.into_iter().map(|w| (w / TAU, 0.0)).collect();
     let plot = LinePlot {
         title: format!("Discriminant D(ω) of the quartic (3.6) at Ω = {} rad/s", fmt_num(speed)),
         x_label: "frequency ω/2π [Hz]".into(),
@@ -244,7 +258,14 @@ fn zeros_figure(p: &RollingParams, sp: Option<special::SpecialPoint>, ctx: &mut 
     let mut pts = Vec::new();
     for k in 0..=100 {
         let s = SPEED_MAX * k as f64 / 100.0;
-        for w in quartic::discriminant_zeros(p, s, TAU * F_MAX_HZ).map_err(tirevib::rolling::RollingError::from)? {
+        let (zeros, warnings) =
+            quartic::discriminant_zeros_checked(p, s, TAU * F_MAX_HZ).map_err(tirevib::rolling::RollingError::from)?;
+        ctx.warn(
+            "rolling_discriminant_zeros",
+            format!("tirevib rolling discriminant --speed {s} --fmax {F_MAX_HZ}"),
+            &warnings,
+        );
+        for w in zeros {
             pts.push(ZeroPoint {
                 speed_rad_s: s,
                 f_hz: w / TAU,
@@ -293,7 +314,11 @@ fn campbell_figure(p: &RollingParams, ctx: &mut Ctx) -> crate::Result<Block> {
     let speeds: Vec<f64> = (0..=80).map(|k| SPEED_MAX * k as f64 / 80.0).collect();
     let settings = RollingSettings::default().speeds_rad_s(&speeds)?.fmax_hz(F_MAX_HZ)?;
     let c = tirevib::rolling::campbell(p, &settings)?;
-    ctx.warn(&c.warnings);
+    ctx.warn(
+        "rolling_campbell",
+        format!("tirevib rolling campbell --speed-range 0:{SPEED_MAX}:81 --fmax {F_MAX_HZ}"),
+        &c.warnings,
+    );
     let mut names: Vec<(String, bool)> = Vec::new();
     for q in &c.points {
         if !names.iter().any(|(n, _)| n == &q.branch) {

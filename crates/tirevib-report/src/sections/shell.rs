@@ -95,7 +95,15 @@ pub fn build(tyre: &Tyre, ctx: &mut Ctx) -> crate::Result<Option<Built>> {
     };
     let ns: Vec<u32> = NS.collect();
     let (modes, warnings) = shell::spectrum_checked(p, &ns, 0.0, F_MAX_HZ)?;
-    ctx.warn(&warnings);
+    ctx.warn(
+        "shell_modes",
+        format!(
+            "tirevib shell modes --speeds 0 --n {}..{} --fmax {F_MAX_HZ}",
+            NS.start(),
+            NS.end()
+        ),
+        &warnings,
+    );
     let data = ctx.data(
         "shell_modes",
         "modes",
@@ -158,7 +166,11 @@ fn campbell_figure(p: &ShellParams, ctx: &mut Ctx) -> crate::Result<Block> {
         .speeds_rad_s(&speeds)?
         .fmax_hz(F_MAX_HZ)?;
     let (pts, warnings) = shell::campbell_checked(p, &settings)?;
-    ctx.warn(&warnings);
+    ctx.warn(
+        "shell_campbell",
+        format!("tirevib shell campbell --speed-range 0:200:21 --n 1..5 --fmax {F_MAX_HZ}"),
+        &warnings,
+    );
     let om = speeds.last().copied().unwrap_or(1.0);
     // One panel per axial family (the branch's m at rest), so that each shows at most five
     // colours (n = 1…5), each with its forward (solid) and backward (dashed) branch.
