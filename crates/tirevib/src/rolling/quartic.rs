@@ -287,7 +287,7 @@ pub fn discriminant_zeros_checked(
 fn zero_warnings(h: ZeroHealth, speed: f64, omega: f64) -> Vec<Warning> {
     let f_hz = omega / std::f64::consts::TAU;
     let mut out = Vec::new();
-    if !(h.error <= TARGET_ACCURACY) {
+    if h.error.is_nan() || h.error > TARGET_ACCURACY {
         out.push(Warning::new(
             WarningKind::IllConditioned,
             format!(
@@ -298,7 +298,7 @@ fn zero_warnings(h: ZeroHealth, speed: f64, omega: f64) -> Vec<Warning> {
             TARGET_ACCURACY,
         ));
     }
-    if !(h.offset <= TARGET_ACCURACY) {
+    if h.offset.is_nan() || h.offset > TARGET_ACCURACY {
         out.push(Warning::new(
             WarningKind::Residual,
             format!(

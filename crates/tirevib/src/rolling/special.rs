@@ -196,7 +196,7 @@ fn special_warnings(s: &SpecialPoint, h: SpecialHealth) -> Vec<Warning> {
     let f_hz = s.omega / (2.0 * PI);
     let mut w = Vec::new();
     let worst = h.omega_error.max(h.speed_error);
-    if !(worst <= TARGET_ACCURACY) {
+    if worst.is_nan() || worst > TARGET_ACCURACY {
         w.push(Warning::new(
             WarningKind::Cancellation,
             format!(
@@ -207,7 +207,7 @@ fn special_warnings(s: &SpecialPoint, h: SpecialHealth) -> Vec<Warning> {
             TARGET_ACCURACY,
         ));
     }
-    if !(h.residual <= TARGET_ACCURACY) {
+    if h.residual.is_nan() || h.residual > TARGET_ACCURACY {
         w.push(Warning::new(
             WarningKind::Residual,
             format!(
@@ -218,7 +218,7 @@ fn special_warnings(s: &SpecialPoint, h: SpecialHealth) -> Vec<Warning> {
             TARGET_ACCURACY,
         ));
     }
-    if !(h.f1_error <= TARGET_ACCURACY) {
+    if h.f1_error.is_nan() || h.f1_error > TARGET_ACCURACY {
         w.push(Warning::new(
             WarningKind::Cancellation,
             format!(
@@ -412,7 +412,7 @@ mod tests {
             q.a2 = a2;
             let e = special_point_checked(&q).unwrap_err();
             assert!(
-                matches!(e, RollingError::NoSpecialPoint { omega_sq, .. } if !(omega_sq > 0.0)),
+                matches!(e, RollingError::NoSpecialPoint { omega_sq, .. } if omega_sq <= 0.0),
                 "{e}"
             );
             assert!(
