@@ -188,7 +188,7 @@ pub fn build(tyre: &Tyre, ctx: &mut Ctx) -> crate::Result<Option<Built>> {
             .into(),
     )];
     let (rows, warnings) = closed_form::report_checked(b, s, &ReportOptions::default())?;
-    ctx.warn(&warnings);
+    ctx.warn("belt_closed_forms", "tirevib belt closed-form".into(), &warnings);
     let data = ctx.data(
         "belt_closed_forms",
         "quantities",
@@ -394,7 +394,11 @@ fn wavenumber_map(model: &BeltModel, solved: &Solved, b: &BeltParams, ctx: &mut 
     let f = sweep::frequency_grid(FMAX, df);
     let ns: Vec<i64> = (0..=i64::from(NMAX)).collect();
     let (m, pivots) = solved.select(&ns, &f);
-    ctx.warn(&sweep::pivot_warnings(model, &ns, &f, &pivots));
+    ctx.warn(
+        "belt_wavenumber_map",
+        format!("tirevib belt map --nmax {NMAX} --fmax {FMAX} --df {df}"),
+        &sweep::pivot_warnings(model, &ns, &f, &pivots),
+    );
     // Rows = n, columns = f: log10 |Y|.
     let values: Vec<f64> = m.iter().flat_map(|row| row.iter().map(|y| y.norm().log10())).collect();
     let t_i = tension(b);
@@ -461,7 +465,11 @@ fn theta_mobilities(tyre: &Tyre, model: &BeltModel, solved: &Solved, ctx: &mut C
     let angles = [0.0, 45.0, 90.0, 180.0];
     let th: Vec<f64> = angles.iter().map(|&a| sweep::deg(a)).collect();
     let y = sweep::theta_mobility_of_map(model, &RADIAL_CENTRE, NMAX, &th, &solved.values)?;
-    ctx.warn(&sweep::pivot_warnings(model, &solved.ns, f, &solved.pivots));
+    ctx.warn(
+        "belt_mobility",
+        format!("tirevib belt mobility --nmax {NMAX} --fmax {FMAX} --df {DF_MOBILITY} --theta 0,45,90,180"),
+        &sweep::pivot_warnings(model, &solved.ns, f, &solved.pivots),
+    );
     let curves: Vec<FrfCurve> = angles
         .iter()
         .zip(&y.mobility)
