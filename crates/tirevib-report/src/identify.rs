@@ -381,8 +381,8 @@ pub fn belt(out: &Path, fit: &BeltFit, cmp: &BeltComparison, about: &About) -> c
 }
 
 /// Stage the report folder: `build` writes the figures and data under `identify/` and returns
-/// the parameter table and the sections; then `index.html`, then the folder is renamed into
-/// place.
+/// the parameter table and the sections; then `index.html` and `warnings.json` (the fit's
+/// warnings, section `identify`, quantity `parameters`), then the folder is renamed into place.
 fn write_report(
     out: &Path,
     about: &About,
@@ -401,8 +401,24 @@ fn write_report(
         let n_sections = sections.len();
         let html = page(&run, params, sections, warnings);
         tirevib::output::write_atomic(&root.join("index.html"), html.as_bytes())?;
+        // The page's health list links to the machine-readable list, as the main report's.
+        let raised: Vec<crate::SectionWarning> = warnings
+            .iter()
+            .map(|w| crate::SectionWarning {
+                tyre: about.start.clone(),
+                model: "identify",
+                quantity: "parameters".into(),
+                command: format!("tirevib {} --measured {}", about.command, about.measured),
+                warning: w.clone(),
+            })
+            .collect();
+        tirevib::output::write_atomic(
+            &root.join(crate::WARNINGS_FILE),
+            crate::warnings_json(&raised)?.as_bytes(),
+        )?;
         let mut files = ctx.files().to_vec();
         files.push("index.html".into());
+        files.push(crate::WARNINGS_FILE.into());
         Ok(Summary {
             index: out.join("index.html"),
             files,
