@@ -14,7 +14,7 @@
 //! p1² = 1 ± √(a0(a0 + a1 + a2))/a0; f = f1(2p1(Δα − 2π)) ≠ 0 since p1 ≠ 0: no mode either.
 
 use super::{quartic, RollingError, RollingParams};
-use crate::numerics::diagnostics::{cancellation_error, Warning, WarningKind, TARGET_ACCURACY};
+use crate::numerics::diagnostics::{cancellation_error, finite_or_max, Warning, WarningKind, TARGET_ACCURACY};
 use crate::numerics::{linalg, C64};
 use std::f64::consts::PI;
 
@@ -195,7 +195,8 @@ pub fn special_point_checked(p: &RollingParams) -> Result<(SpecialPoint, Vec<War
 fn special_warnings(s: &SpecialPoint, h: SpecialHealth) -> Vec<Warning> {
     let f_hz = s.omega / (2.0 * PI);
     let mut w = Vec::new();
-    let worst = h.omega_error.max(h.speed_error);
+    // f64::max drops a NaN; as f64::MAX it is the worst and raises the warning.
+    let worst = finite_or_max(h.omega_error).max(finite_or_max(h.speed_error));
     if worst.is_nan() || worst > TARGET_ACCURACY {
         w.push(Warning::new(
             WarningKind::Cancellation,
@@ -442,6 +443,22 @@ mod tests {
                     .all(|w| w.kind == WarningKind::Residual && w.value == h.residual),
                 "{w:?}"
             );
+        }
+        // An error estimate that is NaN (one of two) is the worst, not dropped by max.
+        let healthy = special_health(&p, &s);
+        for h in [
+            SpecialHealth {
+                omega_error: f64::NAN,
+                ..healthy
+            },
+            SpecialHealth {
+                speed_error: f64::NAN,
+                ..healthy
+            },
+        ] {
+            let w = special_warnings(&s, h);
+            assert_eq!(w.len(), 1, "{h:?} {w:?}");
+            assert_eq!((w[0].kind, w[0].value), (WarningKind::Cancellation, f64::MAX));
         }
         // A contact angle 1e-3 short of 2 pi: x is small and f1(x) ~ -x^4/12 cancels.
         let mut q = p;
