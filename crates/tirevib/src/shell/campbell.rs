@@ -2,7 +2,7 @@
 //! correlation (MAC between successive speeds), not by sorting, so branches keep their identity
 //! through crossings and veering.
 
-use super::spectrum::spectrum_checked_with_shapes;
+use super::spectrum::campbell_spectra;
 use super::{Direction, Kind, Parity, ShellError, ShellMode, ShellParams};
 use crate::numerics::diagnostics::Warning;
 use crate::numerics::mac::{greedy_pairs, mac};
@@ -81,16 +81,28 @@ pub fn campbell_checked(
     speeds: &[f64],
     fmax_hz: f64,
 ) -> Result<(Vec<CampbellPoint>, Vec<Warning>), ShellError> {
+    campbell_with(p, ns, speeds, fmax_hz, true)
+}
+
+/// [`campbell_checked`], with the continuation of the roots from speed to speed switched off
+/// when `continued` is false (see [`campbell_spectra`]).
+fn campbell_with(
+    p: &ShellParams,
+    ns: &[u32],
+    speeds: &[f64],
+    fmax_hz: f64,
+    continued: bool,
+) -> Result<(Vec<CampbellPoint>, Vec<Warning>), ShellError> {
     let sense = speeds
         .iter()
         .copied()
         .fold(0.0f64, |a, b| if b.abs() > a.abs() { b } else { a });
     let sense = if sense < 0.0 { -1.0 } else { 1.0 };
     type Speed = (Vec<Entry>, Vec<Warning>);
-    let per_speed: Vec<Result<Speed, ShellError>> = speeds
-        .par_iter()
-        .map(|&speed| {
-            let (modes, warnings) = spectrum_checked_with_shapes(p, ns, speed, fmax_hz)?;
+    let per_speed: Vec<Speed> = campbell_spectra(p, ns, speeds, fmax_hz, continued)?
+        .into_par_iter()
+        .zip(speeds.par_iter())
+        .map(|((modes, warnings), &speed)| {
             let mut out = Vec::new();
             for (mode, shape) in modes {
                 let sig: Vec<f64> = shape.sample(MAC_POINTS).iter().flat_map(|s| [s.u, s.v, s.w]).collect();
@@ -109,7 +121,7 @@ pub fn campbell_checked(
                     out.push(Entry { mode, sig });
                 }
             }
-            Ok((out, warnings))
+            (out, warnings)
         })
         .collect();
     let mut points: Vec<CampbellPoint> = Vec::new();
@@ -117,8 +129,7 @@ pub fn campbell_checked(
     let mut alive: Vec<(usize, usize, Vec<f64>)> = Vec::new();
     let mut next_id = 0;
     let mut warnings = Vec::new();
-    for step in per_speed {
-        let (entries, w) = step?;
+    for (entries, w) in per_speed {
         warnings.extend(w);
         let group = |m: &ShellMode| (m.n, m.parity, m.direction);
         let scores: Vec<Vec<f64>> = alive
@@ -169,4 +180,88 @@ pub fn campbell_checked(
     }
     points.sort_by(|a, b| a.branch.cmp(&b.branch).then(a.speed_rad_s.total_cmp(&b.speed_rad_s)));
     Ok((points, warnings))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shell::EdgeConditions;
+
+    /// The Campbell diagram with the roots continued from speed to speed equals the one
+    /// scanned on the full grid at every speed: the same rows and labels, and every number to
+    /// 1e-12 (f_fixed relative to f, the MAC absolutely).
+    fn continued_equals_full(p: &ShellParams, ns: &[u32], speeds: &[f64], fmax: f64) {
+        let (a, wa) = campbell_with(p, ns, speeds, fmax, false).unwrap();
+        let (b, wb) = campbell_with(p, ns, speeds, fmax, true).unwrap();
+        assert_eq!(wa, wb);
+        assert_eq!(a.len(), b.len());
+        let close = |x: f64, y: f64, scale: f64| (x - y).abs() <= 1e-12 * scale;
+        for (x, y) in a.iter().zip(&b) {
+            let labels = |q: &CampbellPoint| {
+                (
+                    q.branch,
+                    q.n,
+                    q.m,
+                    q.branch_m,
+                    q.parity,
+                    q.direction,
+                    q.kind,
+                    q.root_type,
+                )
+            };
+            assert_eq!(labels(x), labels(y), "{x:?}\n{y:?}");
+            assert_eq!(x.speed_rad_s, y.speed_rad_s);
+            let f = x.f_hz.abs().max(1e-300);
+            assert!(close(x.f_hz, y.f_hz, f), "{x:?}\n{y:?}");
+            assert!(close(x.omega_rad_s, y.omega_rad_s, x.omega_rad_s.abs()), "{x:?}\n{y:?}");
+            assert!(close(x.f_fixed_hz, y.f_fixed_hz, f), "{x:?}\n{y:?}");
+            assert!(close(x.mac, y.mac, 1.0), "{x:?}\n{y:?}");
+        }
+    }
+
+    /// The example shell (crossings of branches of different n and parity, the n = 1 tilt
+    /// near 2 Hz) over the benchmark's 41 speeds.
+    #[test]
+    fn continuation_matches_the_full_scan_for_the_example_shell() {
+        let p = *crate::tyre::preset("shell-example").unwrap().tyre.shell().unwrap();
+        let speeds: Vec<f64> = (0..41).map(|k| 5.0 * k as f64).collect();
+        continued_equals_full(&p, &(0..=16).collect::<Vec<_>>(), &speeds, 1500.0);
+    }
+
+    /// The tyre-like shell with every term (natural edges: self-adjoint, so continued), and
+    /// the same shell with the paper's edges (N_x,i ≠ 0: not self-adjoint, always scanned).
+    #[test]
+    fn continuation_matches_the_full_scan_for_the_tyre_like_shell() {
+        let speeds: Vec<f64> = (0..31).map(|k| 5.0 * k as f64).collect();
+        for edges in [EdgeConditions::Natural, EdgeConditions::Paper] {
+            continued_equals_full(
+                &ShellParams::tyre_like(edges),
+                &(0..=8).collect::<Vec<_>>(),
+                &speeds,
+                1000.0,
+            );
+        }
+    }
+
+    /// A close pair that veers (3.4 Hz apart near 1497 Hz at 162.8 rad/s, n = 1): the speeds
+    /// where both roots fall in one coarse cell are scanned on the full grid.
+    #[test]
+    fn continuation_matches_the_full_scan_through_a_close_pair() {
+        let p = ShellParams {
+            radius: 0.09456860605890538,
+            thickness: 0.002490781270718103,
+            length: 0.09977329776654065,
+            poisson_ratio: 0.4623954549932364,
+            density: 1200.0,
+            youngs_modulus: 0.5e9,
+            foundation_radial: 231828.53562448814,
+            foundation_tangential: 32271.09721685738,
+            pressure: 169081.70810222,
+            axial_tension: 47.07418560378818,
+            edge_conditions: EdgeConditions::Natural,
+            theory: Default::default(),
+        };
+        let speeds: Vec<f64> = (0..41).map(|k| 150.0 + 0.75 * k as f64).collect();
+        continued_equals_full(&p, &[1], &speeds, 1600.0);
+    }
 }

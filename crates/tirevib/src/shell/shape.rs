@@ -92,14 +92,33 @@ impl ModeShape {
     ) -> Result<Self, ShellError> {
         p.validate()?;
         let c = Coeffs::new(p, speed_rad_s);
-        // A rigid mode at ω = 0 is evaluated just above 0, where the root set is regular.
+        let roots = Self::roots_at(&c, n, omega_rad_s)?;
+        Self::from_roots(p.radius, c, n, parity, omega_rad_s, roots)
+    }
+
+    /// The root set the shape at ω = `omega_rad_s` is built from: at ω itself, except that a
+    /// rigid mode at ω = 0 is evaluated just above 0, where the root set is regular.
+    pub(crate) fn roots_at(c: &Coeffs, n: u32, omega_rad_s: f64) -> Result<RootSet, ShellError> {
         let wbar = omega_rad_s / c.omega_c;
         let wbar = if wbar.abs() < 1e-6 {
             1e-6_f64.copysign(wbar)
         } else {
             wbar
         };
-        let roots = RootSet::new(&c, n, Freq::real(&c, wbar))?;
+        RootSet::new(c, n, Freq::real(c, wbar))
+    }
+
+    /// [`ModeShape::new`] from the groups `c` of the shell (radius `radius` \[m\]) at its
+    /// speed and the root set [`ModeShape::roots_at`] gives (a caller that needs the root set
+    /// too computes it once).
+    pub(crate) fn from_roots(
+        radius: f64,
+        c: Coeffs,
+        n: u32,
+        parity: Parity,
+        omega_rad_s: f64,
+        roots: RootSet,
+    ) -> Result<Self, ShellError> {
         let b = boundary_matrix(&c, n, parity, &roots);
         // Equilibrate the rows (the conditions have very different magnitudes, W‴ ~ α³ W)
         // so that the null vector satisfies each condition to relative precision.
@@ -124,7 +143,7 @@ impl ModeShape {
             roots,
             scaling,
             coef,
-            radius: p.radius,
+            radius,
             energy: energy_shares(&c, n, &coef, &quad),
             omega_rad_s,
             boundary_conditioning: cond,

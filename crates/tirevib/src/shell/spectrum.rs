@@ -133,34 +133,56 @@ fn scan_freq(c: &Coeffs, n: u32, t: f64) -> Freq {
     }
 }
 
+/// What the scan of one wave number found: the roots in |w̄| ≤ w̄max, the sign changes that
+/// were not zeros (F has no poles, so each is a lost bracket), and every zero of F on the
+/// scan's range per parity (signed w̄, also those past w̄max; the even problems' standing
+/// roots as ±w̄; not the rigid double zeros): the predictions of the next speed of a Campbell
+/// diagram.
+struct Scanned {
+    roots: Vec<Root>,
+    lost: Lost,
+    found: [Vec<f64>; 2],
+}
+
 /// Signed w̄ of every zero of wave number n, both parities, in |w̄| ≤ wmax, and the sign
 /// changes that were not zeros (F has no poles, so each is a lost bracket).
 ///
 /// Both parities are scanned on one grid: the roots and null vectors at a grid point are
 /// computed once and serve both characteristic functions.
-fn roots_of(c: &Coeffs, n: u32, wmax: f64) -> Result<(Vec<Root>, Lost), ShellError> {
+fn roots_of(c: &Coeffs, n: u32, wmax: f64) -> Result<Scanned, ShellError> {
     roots_with(c, n, wmax, scan_options())
 }
 
 /// [`roots_of`] with the scan's options (tests shrink the iteration budget).
-fn roots_with(c: &Coeffs, n: u32, wmax: f64, opts: ScanOptions) -> Result<(Vec<Root>, Lost), ShellError> {
+fn roots_with(c: &Coeffs, n: u32, wmax: f64, opts: ScanOptions) -> Result<Scanned, ShellError> {
+    let grid = scan_grid(c, n, wmax)?;
+    let vals = grid_values(c, n, &grid);
+    let crossings = crossings(c, n, &grid, &vals, opts)?;
+    Ok(collect(c, n, wmax, crossings, grid.len().saturating_sub(1)))
+}
+
+/// The scan grid of wave number n: [`checked_points`] per unit of the range, which runs two
+/// cells past ±wmax, so that a close pair of zeros just inside the range still shows as a
+/// local minimum of |F| at an interior grid point (the hidden-pair test); zeros beyond wmax
+/// are dropped by [`collect`].
+fn scan_grid(c: &Coeffs, n: u32, wmax: f64) -> Result<Vec<f64>, ShellError> {
     let npts = checked_points(c, wmax)?;
-    let even = is_even(c, n);
-    let freq = |t: f64| scan_freq(c, n, t);
-    // The grid runs two cells past ±wmax, so that a close pair of zeros just inside the range
-    // still shows as a local minimum of |F| at an interior grid point (the hidden-pair test);
-    // zeros beyond wmax are dropped below.
     let reach = wmax * (1.0 + 2.0 / npts as f64);
-    let grid = if even {
+    Ok(if is_even(c, n) {
         bracket::linspace(RIGID_WBAR, reach, npts + 2)
     } else {
         // An even number of points keeps ω = 0 off the grid.
         bracket::linspace(-reach, reach, 2 * npts + 4)
-    };
+    })
+}
+
+/// F of both parities at the grid points (NaN where the roots fail, which the scan reports),
+/// the quartic's roots continued by Newton's method from the previous point.
+fn grid_values(c: &Coeffs, n: u32, grid: &[f64]) -> [Vec<f64>; 2] {
     let mut vals = [Vec::with_capacity(grid.len()), Vec::with_capacity(grid.len())];
     let mut guess: Option<[C64; 4]> = None;
-    for &t in &grid {
-        match RootSet::with_guess(c, n, freq(t), guess.as_ref()) {
+    for &t in grid {
+        match RootSet::with_guess(c, n, scan_freq(c, n, t), guess.as_ref()) {
             Ok(r) => {
                 for (v, f) in vals.iter_mut().zip(characteristics_of(c, n, &r)) {
                     v.push(f.re);
@@ -170,12 +192,37 @@ fn roots_with(c: &Coeffs, n: u32, wmax: f64, opts: ScanOptions) -> Result<(Vec<R
             Err(_) => vals.iter_mut().for_each(|v| v.push(f64::NAN)),
         }
     }
+    vals
+}
+
+/// The crossings of F of both parities on the grid ([`bracket::scan_values`]: sign changes
+/// refined by Brent's method, hidden pairs).
+fn crossings(
+    c: &Coeffs,
+    n: u32,
+    grid: &[f64],
+    vals: &[Vec<f64>; 2],
+    opts: ScanOptions,
+) -> Result<[Vec<Crossing>; 2], ShellError> {
+    let mut out = [Vec::new(), Vec::new()];
+    for ((out, vals), parity) in out.iter_mut().zip(vals).zip(PARITIES) {
+        let last = Cell::new(None);
+        let f = |t: f64| continued(c, n, parity, scan_freq(c, n, t), &last);
+        *out = bracket::scan_values(f, grid, vals, opts)?;
+    }
+    Ok(out)
+}
+
+/// The roots of wave number n from the crossings of a scan of `cells` cells, with the rigid
+/// double zeros added.
+fn collect(c: &Coeffs, n: u32, wmax: f64, crossings: [Vec<Crossing>; 2], cells: usize) -> Scanned {
+    let even = is_even(c, n);
     let mut out = Vec::new();
     let mut lost = Vec::new();
-    let cells = grid.len().saturating_sub(1);
-    for (vals, parity) in vals.iter().zip(PARITIES) {
+    let mut found = [Vec::new(), Vec::new()];
+    for ((crossings, parity), found) in crossings.into_iter().zip(PARITIES).zip(found.iter_mut()) {
         let last = Cell::new(None);
-        let f = |t: f64| continued(c, n, parity, freq(t), &last);
+        let f = |t: f64| continued(c, n, parity, scan_freq(c, n, t), &last);
         if even {
             let (fm, fp) = (f(-RIGID_WBAR), f(RIGID_WBAR));
             if fm.is_finite() && fp.is_finite() && fm * fp < 0.0 {
@@ -183,20 +230,29 @@ fn roots_with(c: &Coeffs, n: u32, wmax: f64, opts: ScanOptions) -> Result<(Vec<R
             }
         }
         let first = out.len();
-        for cr in bracket::scan_values(f, &grid, vals, opts)? {
+        for cr in crossings {
             match cr {
-                Crossing::Zero(z) if z.x.abs() <= wmax => out.push(Root {
-                    wbar: z.x,
-                    parity,
-                    at_zero: false,
-                    refinement: z.refinement,
-                    residual: z.residual,
-                    cells,
-                }),
+                Crossing::Zero(z) => {
+                    found.push(z.x);
+                    if even {
+                        found.push(-z.x);
+                    }
+                    if z.x.abs() <= wmax {
+                        out.push(Root {
+                            wbar: z.x,
+                            parity,
+                            at_zero: false,
+                            refinement: z.refinement,
+                            residual: z.residual,
+                            cells,
+                        });
+                    }
+                }
                 Crossing::Pole { x, residual } if x.abs() <= wmax => lost.push((x, parity, residual)),
                 _ => {}
             }
         }
+        found.sort_by(f64::total_cmp);
         // A motion fixed in space (ω = nΩ, e.g. the n = 1 rigid translation) is a double zero
         // at any speed: F ∝ (ω − nΩ)² without a sign change. Detect it by its quadratic growth.
         let t0 = n as f64 * c.o;
@@ -207,7 +263,121 @@ fn roots_with(c: &Coeffs, n: u32, wmax: f64, opts: ScanOptions) -> Result<(Vec<R
             }
         }
     }
-    Ok((out, lost))
+    Scanned {
+        roots: out,
+        lost,
+        found,
+    }
+}
+
+/// Grid cells of the scan per cell of the coarse grid of a continued scan ([`roots_predicted`]).
+const COARSE: usize = 4;
+/// Coarse cells below ±w̄max that a continued scan keeps at the full density (with the two
+/// cells past it), where roots enter and leave the range.
+const BAND: usize = 2;
+
+/// |w̄| below which a continued scan keeps the full grid: there Brent's tolerance (about
+/// 5e-15 in w̄, absolute) is more than 1e-13 of the root, so a root refined from another bracket can
+/// differ from the full scan's by more than 1e-12 relative (the n = 1 tilt at 2 Hz did).
+const LOW_WBAR: f64 = 0.05;
+
+/// The coarse grid of a continued scan: every [`COARSE`]-th point of the scan grid, and every
+/// point within [`BAND`] coarse cells of the range's ends or with |w̄| < [`LOW_WBAR`]; with,
+/// per cell, whether it is a coarse one.
+fn coarse_grid(fine: &[f64], wmax: f64) -> (Vec<f64>, Vec<bool>) {
+    let h = if fine.len() > 1 { fine[1] - fine[0] } else { 0.0 };
+    let band = wmax - (BAND * COARSE) as f64 * h;
+    let mut grid = Vec::with_capacity(fine.len() / COARSE + 4 * BAND * COARSE);
+    let mut coarse = Vec::with_capacity(grid.capacity());
+    let mut last = 0;
+    for (i, &x) in fine.iter().enumerate() {
+        if i == 0 || i % COARSE == 0 || x.abs() >= band || x.abs() < LOW_WBAR || i + 1 == fine.len() {
+            if i > 0 {
+                coarse.push(i - last > 1);
+            }
+            grid.push(x);
+            last = i;
+        }
+    }
+    (grid, coarse)
+}
+
+/// The roots of wave number n at one speed of a Campbell diagram, from the roots `predicted`
+/// (per parity, signed w̄, sorted) of the previous speeds: F is evaluated on the coarse grid
+/// ([`coarse_grid`]), and the scan is accepted only if every coarse cell holds as many
+/// predicted roots as it has sign changes (one or none, so a cell with two predicted roots is
+/// refused), no exact zero sits on a grid point, and the hidden-pair test finds nothing in
+/// the coarse cells; then its sign changes are refined as the full scan's are. `None` when the
+/// check fails: the caller scans on the full grid ([`roots_of`]), the safety net.
+fn roots_predicted(c: &Coeffs, n: u32, wmax: f64, predicted: &[Vec<f64>; 2]) -> Result<Option<Scanned>, ShellError> {
+    let fine = scan_grid(c, n, wmax)?;
+    let (grid, coarse) = coarse_grid(&fine, wmax);
+    let vals = grid_values(c, n, &grid);
+    let counts = |p: &[f64], a: f64, b: f64| p.partition_point(|&x| x < b) - p.partition_point(|&x| x < a);
+    for (vals, predicted) in vals.iter().zip(predicted) {
+        if vals.iter().any(|v| !v.is_finite() || *v == 0.0) {
+            return Ok(None);
+        }
+        for k in (0..coarse.len()).filter(|&k| coarse[k]) {
+            let sign_change = usize::from(vals[k] * vals[k + 1] < 0.0);
+            if counts(predicted, grid[k], grid[k + 1]) != sign_change {
+                return Ok(None);
+            }
+        }
+    }
+    let crossings = crossings(c, n, &grid, &vals, scan_options())?;
+    for (crossings, vals) in crossings.iter().zip(&vals) {
+        let changes = (0..coarse.len())
+            .filter(|&k| coarse[k] && vals[k] * vals[k + 1] < 0.0)
+            .count();
+        let mut zeros = 0;
+        for cr in crossings {
+            match cr {
+                Crossing::Pole { .. } => return Ok(None),
+                Crossing::Zero(z) => {
+                    let k = grid.partition_point(|&x| x <= z.x).saturating_sub(1);
+                    zeros += usize::from(coarse.get(k).copied().unwrap_or(false));
+                }
+            }
+        }
+        if zeros != changes {
+            return Ok(None);
+        }
+    }
+    Ok(Some(collect(c, n, wmax, crossings, grid.len().saturating_sub(1))))
+}
+
+/// The roots of the next speed predicted from those found at the previous speeds (`prev`,
+/// oldest first, at most two used): by the secant through a root's last two values where the
+/// two lists pair it unambiguously (each the other's nearest), else its last value. Sorted;
+/// for the even problems the scan variable t ≥ 0 only.
+fn predict(prev: &[(f64, [Vec<f64>; 2])], speed: f64, even: bool) -> [Vec<f64>; 2] {
+    let nearest = |list: &[f64], x: f64| {
+        list.iter()
+            .copied()
+            .min_by(|a, b| (a - x).abs().total_cmp(&(b - x).abs()))
+    };
+    let mut out = [Vec::new(), Vec::new()];
+    let Some((s1, last)) = prev.last() else {
+        return out;
+    };
+    let before = prev.len().checked_sub(2).map(|k| &prev[k]);
+    for (p, out) in out.iter_mut().enumerate() {
+        for &r1 in &last[p] {
+            let secant = before.and_then(|(s2, older)| {
+                let r2 = nearest(&older[p], r1)?;
+                let back = nearest(&last[p], r2)?;
+                let x = r1 + (r1 - r2) * (speed - s1) / (s1 - s2);
+                (back == r1 && x.is_finite()).then_some(x)
+            });
+            let x = secant.unwrap_or(r1);
+            if !even || x > 0.0 {
+                out.push(x);
+            }
+        }
+        out.sort_by(f64::total_cmp);
+    }
+    out
 }
 
 /// F at `f`, with the roots of the previous evaluation as Newton guesses (NaN on failure,
@@ -375,34 +545,123 @@ fn shapes(
     let wmax = 2.0 * PI * fmax_hz / c.omega_c;
     let per_job: Vec<Result<CheckedShapes, ShellError>> = ns
         .par_iter()
+        .map(|&n| described(p, &c, n, speed_rad_s, roots_of(&c, n, wmax)?, warn))
+        .collect();
+    assemble(per_job)
+}
+
+/// The spectra of a Campbell diagram: at each of `speeds`, the modes with their shapes and the
+/// warnings, as [`spectrum_checked_with_shapes`] gives them (the same roots to Brent's
+/// tolerance, 2ε relative), with the work of neighbouring speeds shared when `continued`: per
+/// wave number, each speed's roots are predicted from the previous two speeds' ([`predict`])
+/// and confirmed by a scan on a coarse grid ([`roots_predicted`]); where that check fails, and
+/// for the paper form with N_x,i ≠ 0 (not self-adjoint: real roots can meet and leave the real
+/// axis), the speed is scanned on the full grid. Without `continued` every speed is scanned
+/// on the full grid (the tests compare the two). The first error in the order speed, then
+/// wave number.
+pub(crate) fn campbell_spectra(
+    p: &ShellParams,
+    ns: &[u32],
+    speeds: &[f64],
+    fmax_hz: f64,
+    continued: bool,
+) -> Result<Vec<CheckedShapes>, ShellError> {
+    let self_adjoint = !(p.edge_conditions == super::EdgeConditions::Paper && p.axial_tension != 0.0);
+    let per_n: Vec<Vec<Result<CheckedShapes, ShellError>>> = ns
+        .par_iter()
         .map(|&n| {
-            let (roots, lost) = roots_of(&c, n, wmax)?;
-            let mut modes = Vec::with_capacity(roots.len());
-            let mut warnings = Vec::new();
-            for r in &roots {
-                let (m, s) = describe(p, &c, n, *r, speed_rad_s)?;
-                if warn {
-                    warnings.extend(root_warnings(&m, &s, r));
+            // The roots found at the last two speeds: (speed, per parity signed w̄).
+            let mut prev: Vec<(f64, [Vec<f64>; 2])> = Vec::new();
+            let mut out = Vec::with_capacity(speeds.len());
+            for &speed in speeds {
+                let r = campbell_step(p, n, speed, fmax_hz, continued && self_adjoint, &mut prev);
+                if r.is_err() {
+                    prev.clear();
                 }
-                modes.push((m, s));
+                out.push(r);
             }
-            for (wbar, parity, residual) in lost.into_iter().filter(|_| warn) {
-                let f_hz = (wbar * c.omega_c).abs() / (2.0 * PI);
-                warnings.push(
-                    Warning::new(
-                        WarningKind::BracketLost,
-                        format!(
-                            "shell n = {n} {parity} at {speed_rad_s} rad/s: a sign change of F near {f_hz:.6} Hz did not refine to a zero (|F| {residual:.1e} of its size over the bracket; F has no poles), a mode may be missing there"
-                        ),
-                        residual,
-                        1.0,
-                    )
-                    .at(Some(n as i64), Some(speed_rad_s), Some(f_hz)),
-                );
-            }
-            Ok((modes, warnings))
+            out
         })
         .collect();
+    let mut per_n: Vec<_> = per_n.into_iter().map(Vec::into_iter).collect();
+    let mut out = Vec::with_capacity(speeds.len());
+    for &speed in speeds {
+        check_inputs(p, ns, speed, fmax_hz)?;
+        let per_job: Vec<_> = per_n.iter_mut().filter_map(Iterator::next).collect();
+        out.push(assemble(per_job)?);
+    }
+    Ok(out)
+}
+
+/// One speed of wave number n in [`campbell_spectra`]: the roots predicted from `prev`
+/// (the roots of the last two speeds, oldest first) if `continued`, else or where the coarse
+/// check fails scanned on the full grid; `prev` then gets this speed's roots.
+fn campbell_step(
+    p: &ShellParams,
+    n: u32,
+    speed: f64,
+    fmax_hz: f64,
+    continued: bool,
+    prev: &mut Vec<(f64, [Vec<f64>; 2])>,
+) -> Result<CheckedShapes, ShellError> {
+    check_inputs(p, &[n], speed, fmax_hz)?;
+    let c = Coeffs::new(p, speed);
+    let wmax = 2.0 * PI * fmax_hz / c.omega_c;
+    let guessed = if continued && !prev.is_empty() {
+        roots_predicted(&c, n, wmax, &predict(prev, speed, is_even(&c, n)))?
+    } else {
+        None
+    };
+    let scanned = match guessed {
+        Some(s) => s,
+        None => roots_of(&c, n, wmax)?,
+    };
+    prev.push((speed, scanned.found.clone()));
+    if prev.len() > 2 {
+        prev.remove(0);
+    }
+    described(p, &c, n, speed, scanned, true)
+}
+
+/// The modes of wave number n (before the labels m) with their shapes from the roots of its
+/// scan, and with `warn` the warnings.
+fn described(
+    p: &ShellParams,
+    c: &Coeffs,
+    n: u32,
+    speed_rad_s: f64,
+    scanned: Scanned,
+    warn: bool,
+) -> Result<CheckedShapes, ShellError> {
+    let mut modes = Vec::with_capacity(scanned.roots.len());
+    let mut warnings = Vec::new();
+    for r in &scanned.roots {
+        let (m, s) = describe(p, c, n, *r, speed_rad_s)?;
+        if warn {
+            warnings.extend(root_warnings(&m, &s, r));
+        }
+        modes.push((m, s));
+    }
+    for (wbar, parity, residual) in scanned.lost.into_iter().filter(|_| warn) {
+        let f_hz = (wbar * c.omega_c).abs() / (2.0 * PI);
+        warnings.push(
+            Warning::new(
+                WarningKind::BracketLost,
+                format!(
+                    "shell n = {n} {parity} at {speed_rad_s} rad/s: a sign change of F near {f_hz:.6} Hz did not refine to a zero (|F| {residual:.1e} of its size over the bracket; F has no poles), a mode may be missing there"
+                ),
+                residual,
+                1.0,
+            )
+            .at(Some(n as i64), Some(speed_rad_s), Some(f_hz)),
+        );
+    }
+    Ok((modes, warnings))
+}
+
+/// The spectrum of one speed from its wave numbers' modes (in the order of the wave numbers):
+/// the first error, or the modes labelled m and sorted, and the warnings.
+fn assemble(per_job: Vec<Result<CheckedShapes, ShellError>>) -> Result<CheckedShapes, ShellError> {
     let mut all = Vec::new();
     let mut warnings = Vec::new();
     for r in per_job {
@@ -470,10 +729,16 @@ fn describe(p: &ShellParams, c: &Coeffs, n: u32, r: Root, speed: f64) -> Result<
     } else {
         Direction::Backward
     };
-    // Rigid double zeros sit on a degenerate root set (α = 0): classify just beside them.
-    let w_rt = if r.at_zero { r.wbar + RIGID_WBAR } else { r.wbar };
-    let root_type = RootSet::new(c, n, Freq::real(c, w_rt))?.root_type();
-    let shape = ModeShape::new(p, n, r.parity, speed, omega)?;
+    // The shape's root set serves the root type too (the shape takes it at ω/ω_c, which is
+    // w̄ to an ulp), except for the rigid double zeros: they sit on a degenerate root set
+    // (α = 0) and are classified just beside them.
+    let roots = ModeShape::roots_at(c, n, omega)?;
+    let root_type = if r.at_zero {
+        RootSet::new(c, n, Freq::real(c, r.wbar + RIGID_WBAR))?.root_type()
+    } else {
+        roots.root_type()
+    };
+    let shape = ModeShape::from_roots(p.radius, *c, n, r.parity, omega, roots)?;
     let e = shape.energy_shares();
     let f_fixed = (omega - n as f64 * speed).abs() / (2.0 * PI);
     // Rigid: no restoring force at all (zero strain energy and zero space-fixed frequency; a
@@ -572,10 +837,10 @@ mod tests {
         let mut starved = scan_options();
         starved.brent.max_iter = 1;
         for n in [2, 6] {
-            let (good, lost) = roots_of(&c, n, wmax).unwrap();
+            let Scanned { roots: good, lost, .. } = roots_of(&c, n, wmax).unwrap();
             assert!(lost.is_empty());
             assert!(good.iter().all(|r| r.refinement == Refinement::Converged));
-            let (bad, _) = roots_with(&c, n, wmax, starved).unwrap();
+            let bad = roots_with(&c, n, wmax, starved).unwrap().roots;
             assert_eq!(bad.len(), good.len(), "n = {n}");
             let mut flagged = 0;
             for r in bad.iter().filter(|r| !r.at_zero) {
@@ -598,7 +863,7 @@ mod tests {
     fn an_inexact_root_fails_the_edge_residual() {
         let p = example();
         let c = Coeffs::new(&p, 0.0);
-        let (roots, _) = roots_of(&c, 4, 2.0 * PI * 600.0 / c.omega_c).unwrap();
+        let roots = roots_of(&c, 4, 2.0 * PI * 600.0 / c.omega_c).unwrap().roots;
         let r = *roots.iter().find(|r| !r.at_zero).unwrap();
         let (m, s) = describe(&p, &c, 4, r, 0.0).unwrap();
         assert!(root_warnings(&m, &s, &r).is_empty());
@@ -614,5 +879,105 @@ mod tests {
             "{w:?}"
         );
         assert_eq!(w[0].n, Some(4));
+    }
+}
+
+#[cfg(test)]
+mod continuation_tests {
+    use super::*;
+    use crate::shell::EdgeConditions;
+
+    fn example() -> ShellParams {
+        *crate::tyre::preset("shell-example").unwrap().tyre.shell().unwrap()
+    }
+
+    /// The roots of one wave number as (parity, signed w̄), sorted.
+    fn signed(roots: &[Root]) -> Vec<(u8, f64)> {
+        let mut v: Vec<(u8, f64)> = roots.iter().map(|r| (r.parity as u8, r.wbar)).collect();
+        v.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        v
+    }
+
+    fn scanned_at(p: &ShellParams, n: u32, speed: f64, fmax: f64) -> (Coeffs, f64, Scanned) {
+        let c = Coeffs::new(p, speed);
+        let wmax = 2.0 * PI * fmax / c.omega_c;
+        let s = roots_of(&c, n, wmax).unwrap();
+        (c, wmax, s)
+    }
+
+    /// Predicted from the two previous speeds, the coarse scan is accepted for most wave
+    /// numbers of the example shell, and its roots are the full scan's to 1e-12.
+    #[test]
+    fn a_continued_scan_finds_the_full_scans_roots() {
+        let p = example();
+        let mut accepted = 0;
+        for n in 0..=16 {
+            let prev: Vec<(f64, [Vec<f64>; 2])> = [90.0, 95.0]
+                .iter()
+                .map(|&s| (s, scanned_at(&p, n, s, 1500.0).2.found))
+                .collect();
+            let (c, wmax, full) = scanned_at(&p, n, 100.0, 1500.0);
+            let Some(cont) = roots_predicted(&c, n, wmax, &predict(&prev, 100.0, is_even(&c, n))).unwrap() else {
+                continue;
+            };
+            accepted += 1;
+            let (a, b) = (signed(&full.roots), signed(&cont.roots));
+            assert_eq!(a.len(), b.len(), "n = {n}: {a:?} {b:?}");
+            for (x, y) in a.iter().zip(&b) {
+                assert_eq!(x.0, y.0, "n = {n}");
+                assert!((x.1 - y.1).abs() <= 1e-12 * x.1.abs(), "n = {n}: {x:?} {y:?}");
+            }
+            assert_eq!(full.found.map(|f| f.len()), cont.found.map(|f| f.len()), "n = {n}");
+        }
+        assert!(accepted >= 14, "accepted {accepted} of 17");
+    }
+
+    /// The safety net: a close pair of zeros (3.4 Hz apart, a scan cell is 8.2 Hz) has no sign
+    /// change across the coarse cell that holds it. Predicted (two roots in one coarse cell),
+    /// the check refuses the coarse scan; with one predicted root missing it refuses it too;
+    /// the full scan then runs. Without the check both would be accepted.
+    #[test]
+    fn the_coarse_check_refuses_a_close_pair_and_a_missing_prediction() {
+        let p = ShellParams {
+            radius: 0.09456860605890538,
+            thickness: 0.002490781270718103,
+            length: 0.09977329776654065,
+            poisson_ratio: 0.4623954549932364,
+            density: 1200.0,
+            youngs_modulus: 0.5e9,
+            foundation_radial: 231828.53562448814,
+            foundation_tangential: 32271.09721685738,
+            pressure: 169081.70810222,
+            axial_tension: 47.07418560378818,
+            edge_conditions: EdgeConditions::Natural,
+            theory: Default::default(),
+        };
+        let speed = 162.83244629700346;
+        let fmax = 1600.0;
+        let (c, wmax, full) = scanned_at(&p, 1, speed, fmax);
+        let pair: Vec<f64> = full
+            .roots
+            .iter()
+            .filter(|r| r.parity == Parity::Symmetric)
+            .map(|r| r.wbar * c.omega_c / (2.0 * PI))
+            .filter(|f| (f - 1497.0).abs() < 5.0)
+            .collect();
+        assert_eq!(pair.len(), 2, "{pair:?}");
+        let fine = scan_grid(&c, 1, wmax).unwrap();
+        let (grid, _) = coarse_grid(&fine, wmax);
+        let vals = grid_values(&c, 1, &grid);
+        let [lo, hi] = [pair[0], pair[1]].map(|f| f * 2.0 * PI / c.omega_c);
+        let k = grid.partition_point(|&x| x <= lo) - 1;
+        assert!(
+            grid[k + 1] > hi && vals[0][k] * vals[0][k + 1] > 0.0,
+            "{:?}",
+            &grid[k..k + 2]
+        );
+        // Predicted exactly (the full scan's roots), the cell holds two predicted roots: refused.
+        assert!(roots_predicted(&c, 1, wmax, &full.found).unwrap().is_none());
+        // A root of the other parity left out of the prediction: refused.
+        let mut missing = full.found.clone();
+        missing[1].remove(missing[1].len() / 2);
+        assert!(roots_predicted(&c, 1, wmax, &missing).unwrap().is_none());
     }
 }
