@@ -359,9 +359,10 @@ pub fn belt(data: &[u8]) {
     }
 }
 
-/// The loaded rolling tyre: natural frequencies (loaded and unloaded), the shape of the first
-/// one, the special point and the discriminant's zeros with their warnings, as `tirevib rolling
-/// modes / shape / special-point / discriminant`.
+/// The loaded rolling tyre, as `tirevib rolling modes / shape / special-point / discriminant`:
+/// one scan over 0..f_max chosen by the input (the loaded natural frequencies and the shape of
+/// the first, the unloaded ones, or the discriminant's zeros with their warnings), then the
+/// special point with its warnings.
 pub fn rolling(data: &[u8]) {
     let mut b = Bytes::new(data);
     let Some(t) = model_tyre(&["input-i"], &mut b) else {
@@ -372,33 +373,44 @@ pub fn rolling(data: &[u8]) {
     // One frequency-function evaluation per 0.5 Hz (the command line's estimate).
     let fmax = b.log_range(1e-3, ROLLING_FMAX_HZ);
     let om_max = std::f64::consts::TAU * fmax;
-    trace!("rolling speed = {speed} rad/s fmax = {fmax} Hz");
-    if let Some(ws) = outcome(
-        "rolling::natural_frequencies",
-        frequency::natural_frequencies(&p, speed, om_max),
-    ) {
-        if let Some(&w) = ws.first() {
-            if let Some(s) = outcome(
-                "rolling::mode_shape",
-                rolling::shape::mode_shape(&p, w, speed).map(Wrap),
+    // One of the three scans over 0..fmax per input (each is a full scan of its own), then the
+    // special point, which does not depend on the speed or fmax.
+    let scan = b.below(3);
+    trace!("rolling speed = {speed} rad/s fmax = {fmax} Hz scan {scan}");
+    match scan {
+        0 => {
+            if let Some(ws) = outcome(
+                "rolling::natural_frequencies",
+                frequency::natural_frequencies(&p, speed, om_max),
             ) {
-                finite("Shape::bc_residual", &s.0.bc_residual);
-                finite("Shape::sample", &s.0.sample(1 + b.below(64)));
+                if let Some(&w) = ws.first() {
+                    if let Some(s) = outcome(
+                        "rolling::mode_shape",
+                        rolling::shape::mode_shape(&p, w, speed).map(Wrap),
+                    ) {
+                        finite("Shape::bc_residual", &s.0.bc_residual);
+                        finite("Shape::sample", &s.0.sample(1 + b.below(64)));
+                    }
+                }
             }
         }
+        1 => {
+            let un: Vec<f64> = unloaded::modes(&p, speed, om_max).iter().map(|m| m.omega).collect();
+            finite("rolling::unloaded::modes", &un);
+        }
+        _ => {
+            outcome(
+                "rolling::discriminant_zeros_checked",
+                rolling::quartic::discriminant_zeros_checked(&p, speed, om_max),
+            );
+        }
     }
-    let un: Vec<f64> = unloaded::modes(&p, speed, om_max).iter().map(|m| m.omega).collect();
-    finite("rolling::unloaded::modes", &un);
     if let Some(sp) = outcome(
         "rolling::special_point_checked",
         special::special_point_checked(&p).map(|(s, w)| (Wrap(s), w)),
     ) {
         finite("SpecialPoint::row", &sp.0 .0.row(&p));
     }
-    outcome(
-        "rolling::discriminant_zeros_checked",
-        rolling::quartic::discriminant_zeros_checked(&p, speed, om_max),
-    );
 }
 
 /// The CSV of measured frequencies of `tirevib rolling identify` and the identification from
