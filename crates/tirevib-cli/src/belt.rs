@@ -198,6 +198,25 @@ fn json_text(v: &serde_json::Value) -> crate::Result<String> {
     Ok(tirevib::output::pretty_json(v)?)
 }
 
+/// The JSON of `belt map`: the fields of [`meta`], the map and the warnings, serialised
+/// directly (a 37 000-point map as a `serde_json::Value` cost a sixth of the command); the
+/// fields in sorted order, as `serde_json::Map` writes every other JSON object.
+#[derive(Serialize)]
+struct MapJson<'a> {
+    convention: &'static str,
+    f_hz: &'a [f64],
+    force: Component,
+    force_at_m: f64,
+    mobility: &'a Grid<C64>,
+    n: &'a [i64],
+    response: Component,
+    response_at_m: f64,
+    sidewall_form: belt::SidewallForm,
+    speed_rad_s: f64,
+    tyre: &'a str,
+    warnings: &'a [tirevib::diagnostics::Warning],
+}
+
 #[derive(Serialize)]
 struct MapRow {
     n: i64,
@@ -236,13 +255,20 @@ fn run_map(a: &MapArgs) -> crate::Result<()> {
     let m = belt::map(&s.tyre, &s.settings, pb.as_ref().map(|b| b as &dyn Progress))?;
     drop(pb);
     let text = match c.output.format {
-        Format::Json => json_text(&with_warnings(
-            merge(
-                meta(&s, c)?,
-                tirevib::json_object! { "f_hz": m.f_hz, "n": m.n, "mobility": m.mobility }?,
-            ),
-            &m.warnings,
-        )?)?,
+        Format::Json => tirevib::output::json_string(&MapJson {
+            convention: CONVENTION,
+            f_hz: &m.f_hz,
+            force: s.probe.force,
+            force_at_m: s.probe.force_at,
+            mobility: &m.mobility,
+            n: &m.n,
+            response: s.probe.response,
+            response_at_m: s.probe.response_at,
+            sidewall_form: s.model.sidewall.form,
+            speed_rad_s: c.speed,
+            tyre: &s.tyre_name,
+            warnings: &m.warnings,
+        })?,
         f => {
             let rows = flatten(&m.n, &m.f_hz, &m.mobility, |n, f_hz, y| MapRow {
                 n,

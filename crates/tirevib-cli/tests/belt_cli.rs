@@ -46,6 +46,54 @@ fn map_layout_is_n_by_f_of_re_im_pairs() {
     assert_eq!(ns, vec![-2, -1, 0, 1, 2]);
 }
 
+/// The map's JSON, serialised directly from the grid (not through a `serde_json::Value`), is
+/// the text its value pretty-prints to: every field, the keys sorted as in every other JSON
+/// output, two-space indentation and a final newline.
+#[test]
+fn map_json_is_the_text_of_its_value() {
+    let out = Command::cargo_bin("tirevib")
+        .unwrap()
+        .args([
+            "belt", "map", "--nmax", "2", "--fmax", "30", "--df", "10", "--speed", "20",
+        ])
+        .args(["--format", "json"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8(out.stdout).unwrap();
+    let v: Value = serde_json::from_str(&text).unwrap();
+    // serde_json's parser may round the last digit of a number; the layout must be the same.
+    let again = serde_json::to_string_pretty(&v).unwrap() + "\n";
+    assert!(text.ends_with("}\n"));
+    assert_eq!(text.lines().count(), again.lines().count());
+    for (a, b) in text.lines().zip(again.lines()) {
+        if a != b {
+            let num = |l: &str| l.trim().trim_end_matches(',').parse::<f64>().unwrap();
+            assert!((num(a) - num(b)).abs() <= 1e-15 * num(a).abs(), "{a} | {b}");
+        }
+    }
+    let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+    assert_eq!(
+        keys,
+        [
+            "convention",
+            "f_hz",
+            "force",
+            "force_at_m",
+            "mobility",
+            "n",
+            "response",
+            "response_at_m",
+            "sidewall_form",
+            "speed_rad_s",
+            "tyre",
+            "warnings"
+        ]
+    );
+    assert_eq!(v["speed_rad_s"], 20.0);
+    assert_eq!(v["mobility"].as_array().unwrap().len(), 5);
+}
+
 #[test]
 fn theta_mobility_is_the_inverse_dft_of_the_map() {
     let common = ["--nmax", "6", "--fmax", "300", "--df", "100", "--response-at", "0.03"];

@@ -264,6 +264,17 @@ pub fn pretty_json(value: &serde_json::Value) -> Result<String> {
     Ok(serde_json::to_string_pretty(value)? + "\n")
 }
 
+/// A typed value as pretty-printed JSON text with a final newline (the layout of
+/// [`pretty_json`]), refusing NaN and infinity before anything is rendered (the error names the
+/// path, `mobility[3][4][0]`). The value is serialised directly, without building a
+/// `serde_json::Value` first, which costs a tenth of it for a large grid. A struct's fields are
+/// written in declaration order, so a struct standing for one of the commands' JSON objects
+/// declares its fields in the sorted order of `serde_json::Map` to give the same text.
+pub fn json_string<T: Serialize + ?Sized>(value: &T) -> Result<String> {
+    ensure_finite(value)?;
+    Ok(serde_json::to_string_pretty(value)? + "\n")
+}
+
 /// Print to stdout, or write atomically to `out` when given.
 pub fn emit(text: &str, out: Option<&Path>) -> Result<()> {
     match out {
@@ -341,6 +352,34 @@ mod tests {
         assert!(e.contains("fit.rms_hz"), "{e}");
         let v = crate::json_object! { "a": 1.5, "inner": crate::json_object! { "b": [1, 2] }? }.unwrap();
         assert_eq!(v, serde_json::json!({ "a": 1.5, "inner": { "b": [1, 2] } }));
+    }
+
+    #[test]
+    fn typed_json_is_the_text_of_its_value_and_refuses_nan() {
+        #[derive(Serialize)]
+        struct Sorted<'a> {
+            f_hz: &'a [f64],
+            grid: &'a [[f64; 2]],
+            n: Vec<i64>,
+            tyre: &'a str,
+            warnings: [u8; 0],
+        }
+        let grid = [[0.5, -1.25e-17], [3.0, 4.0]];
+        let v = Sorted {
+            f_hz: &[1.0, 2.0],
+            grid: &grid,
+            n: vec![-1, 2],
+            tyre: "t",
+            warnings: [],
+        };
+        let value =
+            crate::json_object! { "tyre": "t", "n": [-1, 2], "f_hz": [1.0, 2.0], "grid": grid, "warnings": [0u8; 0] }
+                .unwrap();
+        assert_eq!(json_string(&v).unwrap(), pretty_json(&value).unwrap());
+        let mut bad = grid;
+        bad[1][0] = f64::NAN;
+        let e = json_string(&Sorted { grid: &bad, ..v }).unwrap_err().to_string();
+        assert!(e.contains("the result grid[1][0] is not a finite number"), "{e}");
     }
 
     #[derive(Serialize, Default)]
