@@ -200,7 +200,8 @@ fn json_text(v: &serde_json::Value) -> crate::Result<String> {
 
 /// The JSON of `belt map`: the fields of [`meta`], the map and the warnings, serialised
 /// directly (a 37 000-point map as a `serde_json::Value` cost a sixth of the command); the
-/// fields in sorted order, as `serde_json::Map` writes every other JSON object.
+/// fields in sorted order, as `serde_json::Map` writes every other JSON object. The warnings
+/// stay a `serde_json::Value` (as in every other command), so that their fields are sorted too.
 #[derive(Serialize)]
 struct MapJson<'a> {
     convention: &'static str,
@@ -214,7 +215,7 @@ struct MapJson<'a> {
     sidewall_form: belt::SidewallForm,
     speed_rad_s: f64,
     tyre: &'a str,
-    warnings: &'a [tirevib::diagnostics::Warning],
+    warnings: serde_json::Value,
 }
 
 #[derive(Serialize)]
@@ -267,7 +268,7 @@ fn run_map(a: &MapArgs) -> crate::Result<()> {
             sidewall_form: s.model.sidewall.form,
             speed_rad_s: c.speed,
             tyre: &s.tyre_name,
-            warnings: &m.warnings,
+            warnings: tirevib::output::value("warnings", &m.warnings)?,
         })?,
         f => {
             let rows = flatten(&m.n, &m.f_hz, &m.mobility, |n, f_hz, y| MapRow {

@@ -815,3 +815,79 @@ fn belt_mobility_uff58_reads_back_in_identify() {
         assert!((fitted - was).abs() <= 1e-9 * was, "{fitted} {was}");
     }
 }
+
+/// The report's belt UFF files are in the convention of `belt mobility --format uff58`, so
+/// `identify belt --measured` reads them back: the points of the report's CSV (θ, l, the
+/// directions and the values to their 13 digits), and `identify belt` fits them.
+#[test]
+fn report_belt_uff_reads_back_in_identify() {
+    use tirevib::belt::Component;
+    use tirevib::identify::uff::{read_mobility_uff, UffOptions};
+    let dir = tempfile::tempdir().unwrap();
+    let rep = dir.path().join("report");
+    tirevib()
+        .args(["report", "--preset", "wrangler-fig13", "--out"])
+        .arg(&rep)
+        .assert()
+        .success();
+    let tyre = tirevib::tyre::preset("wrangler-fig13").unwrap().tyre;
+    let (belt, _) = tyre.belt().unwrap();
+    let opts = UffOptions {
+        axis: None,
+        belt_radius_m: Some(belt.radius),
+        belt_width_m: Some(belt.width),
+    };
+    let l_t = 0.25 * belt.width;
+    for (file, component, places) in [
+        (
+            "belt_mobility",
+            Component::Radial,
+            vec![(0.0, 0.0), (45.0, 0.0), (90.0, 0.0), (180.0, 0.0)],
+        ),
+        (
+            "belt_azimuthal_mobility",
+            Component::Circumferential,
+            vec![(0.0, 0.0), (0.0, l_t)],
+        ),
+    ] {
+        let uff = rep.join(format!("wrangler-fig13/{file}.uff"));
+        let points = read_mobility_uff(&std::fs::read_to_string(&uff).unwrap(), "r.uff", &opts).unwrap();
+        let mut rdr = csv::Reader::from_path(uff.with_extension("csv")).unwrap();
+        let rows: Vec<[f64; 3]> = rdr
+            .records()
+            .map(|r| {
+                let r = r.unwrap();
+                [1, 2, 3].map(|c| r[c].parse::<f64>().unwrap())
+            })
+            .collect();
+        assert_eq!(points.len(), rows.len(), "{file}");
+        let per_curve = rows.len() / places.len();
+        for (k, (p, r)) in points.iter().zip(&rows).enumerate() {
+            let (theta, l) = places[k / per_curve];
+            assert_eq!(
+                (p.theta_deg, p.f_hz, p.l_m, p.force_l_m),
+                (theta, r[0], l, 0.0),
+                "{file}"
+            );
+            assert_eq!((p.force, p.response), (component, component), "{file}");
+            let y = num_complex::Complex64::new(r[1], r[2]);
+            assert!((p.y - y).norm() <= 1e-12 * y.norm(), "{file} {r:?}: {}", p.y);
+        }
+    }
+    let uff = rep.join("wrangler-fig13/belt_mobility.uff");
+    let v = run_json(&[
+        "identify",
+        "belt",
+        "--measured",
+        s(&uff),
+        "--fit",
+        "belt.a22",
+        "--stages",
+        "global",
+        "--nmax",
+        "2",
+    ]);
+    // Every value of the file is measured data (N = 48 would take 10^7 solves here: the
+    // residual of the report's own N is checked on `belt mobility` files above).
+    assert_eq!(v["measured_values"], 4 * 400, "{v}");
+}

@@ -10,6 +10,7 @@
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use tirevib::belt::Component;
 use tirevib::output::uff::Ordinate;
 use tirevib::C64;
 use tirevib_report::{Ctx, FrfCurve};
@@ -87,6 +88,8 @@ if isinstance(sets, dict):
     sets = [sets]
 out = []
 for s in sets:
+    if s['type'] != 58:
+        continue
     out.append({k: (s[k].tolist() if hasattr(s[k], 'tolist') else s[k]) for k in
                 ['type', 'func_type', 'rsp_node', 'rsp_dir', 'ref_node', 'ref_dir', 'ord_data_type',
                  'abscissa_spacing', 'ordinate_spec_data_type', 'orddenom_spec_data_type',
@@ -181,16 +184,18 @@ fn sdof_curves() -> Vec<FrfCurve> {
     vec![
         FrfCurve {
             label: "point mobility 0°".into(),
-            response: (1, 3),
-            reference: (1, 3),
+            theta_deg: 0.0,
+            response_at_m: 0.0,
+            response: Component::Radial,
             ordinate: Ordinate::Mobility,
             frequencies_hz: f.clone(),
             values: mob,
         },
         FrfCurve {
             label: "transfer receptance 90°".into(),
-            response: (4, -2),
-            reference: (1, 3),
+            theta_deg: 90.0,
+            response_at_m: 0.02,
+            response: Component::Circumferential,
             ordinate: Ordinate::Receptance,
             frequencies_hz: f,
             values: rec,
@@ -204,19 +209,24 @@ fn uff58_files_load_in_pyuff_with_the_csv_values() {
     // 1. The report's FRF writer on known curves (direction and unit fields checked too).
     let dir = tempfile::tempdir().unwrap();
     let mut ctx = Ctx::new(dir.path(), "t");
-    ctx.frf("frf", "synthetic", &sdof_curves()).unwrap();
+    ctx.frf("frf", "synthetic", 0.3, (Component::Radial, 0.0), &sdof_curves())
+        .unwrap();
     let uff = dir.path().join("t/frf.uff");
     assert_eq!(compare(&py, &uff, &dir.path().join("t/frf.csv")), 2);
     let out = Command::new(&py).arg("-c").arg(READER).arg(&uff).output().unwrap();
     let sets: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
+    // The convention of `belt mobility --format uff58`: node 1 the force, node k + 1 the k-th
+    // curve's response point; directions 1/2/3 = radial/circumferential/axial.
     assert_eq!(
-        (sets[0]["rsp_node"].clone(), sets[0]["rsp_dir"].clone()),
-        (1.into(), 3.into())
+        [0, 1].map(|k| ["rsp_node", "rsp_dir", "ref_node", "ref_dir"].map(|f| sets[k][f].as_i64().unwrap())),
+        [[2, 1, 1, 1], [3, 2, 1, 1]]
     );
-    assert_eq!(
-        (sets[1]["rsp_node"].clone(), sets[1]["rsp_dir"].clone()),
-        (4.into(), (-2).into())
-    );
+    let geometry = read_with(&py, READER_BELT, &uff);
+    assert_eq!(geometry[0]["type"], 2420);
+    assert_eq!(geometry[1]["type"], 2411);
+    assert_eq!(geometry[1]["node_nums"], serde_json::json!([1.0, 2.0, 3.0]));
+    assert_eq!(geometry[1]["y"], serde_json::json!([0.0, 0.0, 90.0]), "angles");
+    assert_eq!(geometry[1]["z"], serde_json::json!([0.0, 0.0, 0.02]), "axial positions");
     assert_eq!(sets[0]["ordinate_spec_data_type"], 11, "velocity");
     assert_eq!(sets[0]["ordinate_len_unit_exp"], 1);
     assert_eq!(sets[1]["ordinate_spec_data_type"], 8, "displacement");
@@ -241,6 +251,16 @@ fn uff58_files_load_in_pyuff_with_the_csv_values() {
             let f = f.unwrap().path();
             if f.extension().is_some_and(|e| e == "uff") {
                 checked += compare(&py, &f, &f.with_extension("csv"));
+                // Radial (1) for the θ mobilities, circumferential (2) for the n = 0 ones.
+                let sets = read_with(&py, READER_BELT, &f);
+                let dir = if f.ends_with("belt_mobility.uff") { 1 } else { 2 };
+                assert_eq!(sets[0]["type"], 2420, "{}", f.display());
+                for frf in sets.iter().filter(|s| s["type"] == 58) {
+                    assert_eq!(
+                        (&frf["rsp_dir"], &frf["ref_dir"], &frf["ref_node"]),
+                        (&dir.into(), &dir.into(), &1.into())
+                    );
+                }
             }
         }
     }

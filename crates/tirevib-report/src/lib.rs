@@ -218,10 +218,15 @@ impl Ctx {
         z: &[f64],
     ) -> crate::Result<Vec<(String, String)>> {
         let rows: Vec<&[f64]> = z.chunks(xs.len().max(1)).collect();
-        let json = tirevib::json_object! {
-            "x_name": names[0], "y_name": names[1], "z_name": names[2],
-            "x": xs, "y": ys, "z": rows,
-        }?;
+        let json = GridJson {
+            x: xs,
+            x_name: names[0],
+            y: ys,
+            y_name: names[1],
+            z: &rows,
+            z_name: names[2],
+        };
+        tirevib::output::ensure_finite(&json)?;
         // Formatted in place (writing to a String cannot fail).
         use std::fmt::Write as _;
         let mut csv = format!("{} \\ {}", names[1], names[0]);
@@ -243,13 +248,22 @@ impl Ctx {
         ])
     }
 
-    /// Write FRFs as `name.csv`/`name.json` (one row per curve and frequency) and `name.uff`
-    /// (one dataset 58 per curve); returns the links.
-    pub fn frf(&mut self, name: &str, tyre: &str, curves: &[FrfCurve]) -> crate::Result<Vec<(String, String)>> {
+    /// Write the FRFs of a point force (direction `force.0` at the axial position `force.1`,
+    /// θ = 0) on a belt of radius `belt_radius_m` as `name.csv`/`name.json` (one row per curve
+    /// and frequency) and `name.uff`: the geometry and one dataset 58 per curve, in the
+    /// convention of `tirevib belt mobility --format uff58`
+    /// ([`tirevib::output::uff::belt_frf_file`]); returns the links.
+    pub fn frf(
+        &mut self,
+        name: &str,
+        tyre: &str,
+        belt_radius_m: f64,
+        force: (tirevib::belt::Component, f64),
+        curves: &[FrfCurve],
+    ) -> crate::Result<Vec<(String, String)>> {
         let mut rows = Vec::new();
-        let date = uff::uff_date_now();
-        let mut sets = Vec::new();
-        for (k, c) in curves.iter().enumerate() {
+        let mut frfs = Vec::new();
+        for c in curves {
             rows.extend(c.frequencies_hz.iter().zip(&c.values).map(|(&f, v)| FrfRow {
                 curve: c.label.clone(),
                 f_hz: f,
@@ -258,24 +272,17 @@ impl Ctx {
                 magnitude: v.norm(),
                 phase_deg: v.arg().to_degrees(),
             }));
-            sets.push(uff::Frf58 {
+            frfs.push(uff::BeltFrf {
                 description: c.label.clone(),
-                id2: tyre.to_string(),
-                date: date.clone(),
-                function_id: k as i32 + 1,
-                response_node: c.response.0,
-                response_direction: c.response.1,
-                reference_node: c.reference.0,
-                reference_direction: c.reference.1,
+                theta_deg: c.theta_deg,
+                response_at_m: c.response_at_m,
+                response: c.response,
                 ordinate: c.ordinate,
                 frequencies_hz: &c.frequencies_hz,
                 values: &c.values,
             });
         }
-        let mut text = String::new();
-        for s in &sets {
-            text.push_str(&uff::dataset58(s)?);
-        }
+        let text = uff::belt_frf_file(belt_radius_m, force.0, force.1, &frfs, tyre, &uff::uff_date_now())?;
         let mut links = self.data(name, "frf", &rows, Some(tirevib::json_object! { "tyre": tyre }?))?;
         links.push(("UFF58".into(), self.write(&format!("{name}.uff"), text.as_bytes())?));
         Ok(links)
@@ -285,6 +292,18 @@ impl Ctx {
     pub fn files(&self) -> &[String] {
         &self.files
     }
+}
+
+/// The JSON of [`Ctx::grid`], serialised directly (not through a `serde_json::Value`): the
+/// fields in the sorted order of a `serde_json::Map`, so the text is that of the object.
+#[derive(Serialize)]
+struct GridJson<'a> {
+    x: &'a [f64],
+    x_name: &'a str,
+    y: &'a [f64],
+    y_name: &'a str,
+    z: &'a [&'a [f64]],
+    z_name: &'a str,
 }
 
 /// A finished job: tyre index, its section (if the tyre has that model), files written, and
@@ -340,13 +359,17 @@ fn warnings_json(warnings: &[SectionWarning]) -> crate::Result<String> {
     )?)
 }
 
-/// One FRF curve for [`Ctx::frf`].
+/// One FRF curve for [`Ctx::frf`]: the response point on the belt, its direction and the
+/// values.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrfCurve {
     pub label: String,
-    /// (node, direction) of the response and the reference (force); directions 1..3 = +X..+Z.
-    pub response: (i32, i32),
-    pub reference: (i32, i32),
+    /// Angle θ of the response point from the force \[deg\].
+    pub theta_deg: f64,
+    /// Axial position l of the response point \[m\].
+    pub response_at_m: f64,
+    /// Direction of the response.
+    pub response: tirevib::belt::Component,
     pub ordinate: uff::Ordinate,
     /// Evenly spaced, with start and step of at most 6 significant digits (UFF58's E13.5).
     pub frequencies_hz: Vec<f64>,

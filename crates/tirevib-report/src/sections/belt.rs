@@ -269,10 +269,6 @@ fn bending_branch(b: &BeltParams, ctx: &mut Ctx) -> crate::Result<Block> {
     )
 }
 
-/// Node numbers and directions of the UFF58 files: node 1 is the forcing point (θ = 0, l = l_d),
-/// node 2 the response point; direction 2 (+Y) is circumferential.
-const CIRCUMFERENTIAL: i32 = 2;
-
 fn azimuthal_mobility(tyre: &Tyre, b: &BeltParams, s: &SidewallParams, ctx: &mut Ctx) -> crate::Result<Block> {
     let ang = SidewallAngles::from_radius(s.radius, s.height, s.rim_offset)?;
     let s_i = closed_form::axial_tension(b.pressure, s.radius, ang.phi_b);
@@ -290,22 +286,30 @@ fn azimuthal_mobility(tyre: &Tyre, b: &BeltParams, s: &SidewallParams, ctx: &mut
     let curves = vec![
         FrfCurve {
             label: "n = 0 circumferential point mobility, l = l_d = 0".into(),
-            response: (1, CIRCUMFERENTIAL),
-            reference: (1, CIRCUMFERENTIAL),
+            theta_deg: 0.0,
+            response_at_m: 0.0,
+            response: Component::Circumferential,
             ordinate: Ordinate::Mobility,
             frequencies_hz: f.clone(),
             values: mobility(0.0),
         },
         FrfCurve {
             label: format!("n = 0 circumferential transfer mobility, l = {} m", fmt_num(l_t)),
-            response: (2, CIRCUMFERENTIAL),
-            reference: (1, CIRCUMFERENTIAL),
+            theta_deg: 0.0,
+            response_at_m: l_t,
+            response: Component::Circumferential,
             ordinate: Ordinate::Mobility,
             frequencies_hz: f.clone(),
             values: mobility(l_t),
         },
     ];
-    let data = ctx.frf("belt_azimuthal_mobility", &tyre.name, &curves)?;
+    let data = ctx.frf(
+        "belt_azimuthal_mobility",
+        &tyre.name,
+        b.radius,
+        (Component::Circumferential, 0.0),
+        &curves,
+    )?;
     let bode = Bode {
         title: "n = 0 circumferential mobility iω v̂ (Eq 77, sidewall condition Eq 68)".into(),
         magnitude_label: "|Y| [dB re 1 m/(N s)]".into(),
@@ -321,7 +325,8 @@ fn azimuthal_mobility(tyre: &Tyre, b: &BeltParams, s: &SidewallParams, ctx: &mut
         "Closed-form axisymmetric (n = 0) circumferential mobility of the belt at rest for a circumferential \
          impulse at the belt centre, with the loss factors of Eq (74): the first peak is the rigid rotation on \
          the sidewalls (Eq 86), the next ones the symmetric modes of Eq (85). v̂ is the transform of Eq (25) \
-         (no 1/2π). The UFF58 file holds both curves (node 1 = forcing point, direction 2 = circumferential).",
+         (no 1/2π). The UFF58 file holds both curves with their geometry (node 1 = forcing point, nodes 2, 3 = \
+         the response points at l = 0 and l_t; direction 2 = circumferential).",
         data,
     )
 }
@@ -480,8 +485,9 @@ fn theta_mobilities(tyre: &Tyre, model: &BeltModel, solved: &Solved, ctx: &mut C
             } else {
                 format!("radial transfer mobility, theta = {a} deg")
             },
-            response: (k as i32 + 1, 3),
-            reference: (1, 3),
+            theta_deg: *a,
+            response_at_m: RADIAL_CENTRE.response_at,
+            response: RADIAL_CENTRE.response,
             ordinate: Ordinate::Mobility,
             frequencies_hz: f.clone(),
             values: vals.clone(),
@@ -493,7 +499,13 @@ fn theta_mobilities(tyre: &Tyre, model: &BeltModel, solved: &Solved, ctx: &mut C
         .zip(&y.mobility_half)
         .map(|(a, h)| sweep::truncation_change(a, h))
         .collect();
-    let data = ctx.frf("belt_mobility", &tyre.name, &curves)?;
+    let data = ctx.frf(
+        "belt_mobility",
+        &tyre.name,
+        model.belt.radius,
+        (RADIAL_CENTRE.force, RADIAL_CENTRE.force_at),
+        &curves,
+    )?;
     let bode = Bode {
         title: "Radial point and transfer mobilities at θ = 0°, 45°, 90°, 180° (l = 0)".into(),
         magnitude_label: "|Y| [dB re 1 m/(N s)]".into(),
@@ -510,8 +522,9 @@ fn theta_mobilities(tyre: &Tyre, model: &BeltModel, solved: &Solved, ctx: &mut C
         &format!(
             "Radial mobilities of the belt + sidewall model at rest for a radial point force at θ = 0, l = 0, by \
              the inverse DFT over n = −{NMAX}…{NMAX}. Truncation effect (largest change when N is halved, relative \
-             to the peak): {}. The UFF58 file holds the four FRFs (node 1 = forcing point, nodes 2–4 = 45°, 90°, \
-             180°; direction 3 = radial).",
+             to the peak): {}. The UFF58 file holds the four FRFs with their geometry, as `tirevib belt mobility \
+             --format uff58` writes them (node 1 = forcing point, nodes 2–5 = 0°, 45°, 90°, 180°; direction 1 = \
+             radial).",
             angles
                 .iter()
                 .zip(&truncation)

@@ -268,8 +268,9 @@ pub fn pretty_json(value: &serde_json::Value) -> Result<String> {
 /// [`pretty_json`]), refusing NaN and infinity before anything is rendered (the error names the
 /// path, `mobility[3][4][0]`). The value is serialised directly, without building a
 /// `serde_json::Value` first, which costs a tenth of it for a large grid. A struct's fields are
-/// written in declaration order, so a struct standing for one of the commands' JSON objects
-/// declares its fields in the sorted order of `serde_json::Map` to give the same text.
+/// written in declaration order (a `serde_json::Value` sorts them), so a struct standing for
+/// one of the commands' JSON objects declares its fields in sorted order, and holds nested
+/// structs as `serde_json::Value` ([`value`]), to give the same text.
 pub fn json_string<T: Serialize + ?Sized>(value: &T) -> Result<String> {
     ensure_finite(value)?;
     Ok(serde_json::to_string_pretty(value)? + "\n")

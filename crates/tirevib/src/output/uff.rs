@@ -24,7 +24,7 @@
 //! refuses grids whose start or step are not exactly representable there instead of silently
 //! shifting the frequencies.
 //!
-//! ## Belt mobility files ([`belt_mobility_file`], `tirevib belt mobility --format uff58`)
+//! ## Belt mobility files ([`belt_mobility_file`], `tirevib belt mobility --format uff58`; [`belt_frf_file`], the report's belt files)
 //!
 //! The FRFs come with their geometry, as a test system exports them and as
 //! `tirevib identify belt --measured` reads them back:
@@ -317,9 +317,78 @@ pub fn belt_direction(c: Component) -> i32 {
 /// The label of the tyre's cylindrical coordinate system in a belt mobility file.
 const TYRE_CS: i32 = 2;
 
+/// One FRF of a belt file ([`belt_frf_file`]): the response point on the belt and its
+/// direction, with the values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BeltFrf<'a> {
+    /// ID line 1: what the function is.
+    pub description: String,
+    /// Angle θ of the response point from the force \[deg\].
+    pub theta_deg: f64,
+    /// Axial position l of the response point \[m\].
+    pub response_at_m: f64,
+    /// Direction of the response.
+    pub response: Component,
+    /// What the ordinate is: mobility or receptance.
+    pub ordinate: Ordinate,
+    /// Frequencies \[Hz\], evenly spaced.
+    pub frequencies_hz: &'a [f64],
+    /// The FRF at each frequency.
+    pub values: &'a [C64],
+}
+
+/// FRFs of a point force in direction `force` at the axial position `force_at_m` (θ = 0) on a
+/// belt of radius `belt_radius_m`, as one Universal File with their geometry (module docs):
+/// datasets 2420 and 2411 (node 1 the force point, node k + 1 the response point of the k-th
+/// FRF) and one dataset 58 per FRF, with `id2` in ID line 2 and the creation `date` in ID
+/// line 3.
+pub fn belt_frf_file(
+    belt_radius_m: f64,
+    force: Component,
+    force_at_m: f64,
+    frfs: &[BeltFrf],
+    id2: &str,
+    date: &str,
+) -> Result<String, UffError> {
+    let tyre = CoordinateSystem {
+        label: TYRE_CS,
+        cylindrical: true,
+        name: "tyre".into(),
+        axes: [[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]],
+        origin: [0.0; 3],
+    };
+    let mut nodes = vec![Node {
+        id: 1,
+        xyz: [belt_radius_m, 0.0, force_at_m],
+    }];
+    nodes.extend(frfs.iter().enumerate().map(|(k, frf)| Node {
+        id: k as i32 + 2,
+        xyz: [belt_radius_m, frf.theta_deg, frf.response_at_m],
+    }));
+    let mut text = dataset2420("tyre", &tyre)?;
+    text.push_str(&dataset2411_in(&nodes, TYRE_CS)?);
+    for (k, frf) in frfs.iter().enumerate() {
+        text.push_str(&dataset58(&Frf58 {
+            description: frf.description.clone(),
+            id2: id2.into(),
+            date: date.into(),
+            function_id: k as i32 + 1,
+            response_node: k as i32 + 2,
+            response_direction: belt_direction(frf.response),
+            reference_node: 1,
+            reference_direction: belt_direction(force),
+            ordinate: frf.ordinate,
+            frequencies_hz: frf.frequencies_hz,
+            values: frf.values,
+        })?);
+    }
+    Ok(text)
+}
+
 /// The transfer mobilities `rows` (one per angle of `theta_deg`, over `f_hz`) of `probe` on a
 /// belt of radius `belt_radius_m` as one Universal File: the geometry (datasets 2420 and
-/// 2411) and one dataset 58 per angle (module docs), with the creation `date` in ID line 3.
+/// 2411) and one dataset 58 per angle (module docs, [`belt_frf_file`]), with the creation
+/// `date` in ID line 3.
 pub fn belt_mobility_file<R: AsRef<[C64]>>(
     belt_radius_m: f64,
     probe: &Probe,
@@ -334,42 +403,30 @@ pub fn belt_mobility_file<R: AsRef<[C64]>>(
             frfs: rows.len(),
         });
     }
-    let tyre = CoordinateSystem {
-        label: TYRE_CS,
-        cylindrical: true,
-        name: "tyre".into(),
-        axes: [[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]],
-        origin: [0.0; 3],
-    };
-    let mut nodes = vec![Node {
-        id: 1,
-        xyz: [belt_radius_m, 0.0, probe.force_at],
-    }];
-    nodes.extend(theta_deg.iter().enumerate().map(|(k, &t)| Node {
-        id: k as i32 + 2,
-        xyz: [belt_radius_m, t, probe.response_at],
-    }));
-    let mut text = dataset2420("tyre", &tyre)?;
-    text.push_str(&dataset2411_in(&nodes, TYRE_CS)?);
-    for (k, (t, y)) in theta_deg.iter().zip(rows).enumerate() {
-        text.push_str(&dataset58(&Frf58 {
+    let frfs: Vec<BeltFrf> = theta_deg
+        .iter()
+        .zip(rows)
+        .map(|(t, y)| BeltFrf {
             description: format!(
                 "{:?} mobility at theta = {t} deg, l = {} m, force {:?} at l = {} m",
                 probe.response, probe.response_at, probe.force, probe.force_at
             ),
-            id2: "tirevib belt mobility".into(),
-            date: date.into(),
-            function_id: k as i32 + 1,
-            response_node: k as i32 + 2,
-            response_direction: belt_direction(probe.response),
-            reference_node: 1,
-            reference_direction: belt_direction(probe.force),
+            theta_deg: *t,
+            response_at_m: probe.response_at,
+            response: probe.response,
             ordinate: Ordinate::Mobility,
             frequencies_hz: f_hz,
             values: y.as_ref(),
-        })?);
-    }
-    Ok(text)
+        })
+        .collect();
+    belt_frf_file(
+        belt_radius_m,
+        probe.force,
+        probe.force_at,
+        &frfs,
+        "tirevib belt mobility",
+        date,
+    )
 }
 
 /// Several datasets 58 in one file, written atomically.
