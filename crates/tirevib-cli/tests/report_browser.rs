@@ -175,8 +175,9 @@ fn visit(port: u16, session: &str, file: &Path) -> PageState {
     )
     .unwrap();
     assert!(v["value"].is_null(), "navigation failed: {v}");
-    // Wait until every image has finished (loaded or failed).
-    let script = "return Array.from(document.images).map(i => [i.getAttribute('src'), i.complete, i.naturalWidth]);";
+    // Wait until the document is parsed and every image has finished (loaded or failed): under
+    // load the first answers can come before the parser has reached the last images.
+    let script = "return document.readyState !== 'complete' ? null : Array.from(document.images).map(i => [i.getAttribute('src'), i.complete, i.naturalWidth]);";
     let t0 = Instant::now();
     let images = loop {
         let v = http(
@@ -186,9 +187,13 @@ fn visit(port: u16, session: &str, file: &Path) -> PageState {
             Some(&json!({ "script": script, "args": [] })),
         )
         .unwrap();
+        if v["value"].is_null() && t0.elapsed() <= Duration::from_secs(20) {
+            std::thread::sleep(Duration::from_millis(100));
+            continue;
+        }
         let imgs: Vec<(String, bool, u64)> = v["value"]
             .as_array()
-            .unwrap_or_else(|| panic!("script failed: {v}"))
+            .unwrap_or_else(|| panic!("script failed or the page never finished loading: {v}"))
             .iter()
             .map(|i| {
                 (
