@@ -247,20 +247,7 @@ mod tests {
     /// where both roots fall in one coarse cell are scanned on the full grid.
     #[test]
     fn continuation_matches_the_full_scan_through_a_close_pair() {
-        let p = ShellParams {
-            radius: 0.09456860605890538,
-            thickness: 0.002490781270718103,
-            length: 0.09977329776654065,
-            poisson_ratio: 0.4623954549932364,
-            density: 1200.0,
-            youngs_modulus: 0.5e9,
-            foundation_radial: 231828.53562448814,
-            foundation_tangential: 32271.09721685738,
-            pressure: 169081.70810222,
-            axial_tension: 47.07418560378818,
-            edge_conditions: EdgeConditions::Natural,
-            theory: Default::default(),
-        };
+        let p = super::super::spectrum::continuation_tests::close_pair_shell();
         let speeds: Vec<f64> = (0..41).map(|k| 150.0 + 0.75 * k as f64).collect();
         continued_equals_full(&p, &[1], &speeds, 1600.0);
     }

@@ -883,12 +883,31 @@ mod tests {
 }
 
 #[cfg(test)]
-mod continuation_tests {
+pub(super) mod continuation_tests {
     use super::*;
     use crate::shell::EdgeConditions;
 
     fn example() -> ShellParams {
         *crate::tyre::preset("shell-example").unwrap().tyre.shell().unwrap()
+    }
+
+    /// A shell with a pair of n = 1 zeros 3.4 Hz apart near 1497 Hz at 162.8 rad/s, closer
+    /// than a scan cell (also in `tests/shell_completeness.rs`, which cannot reach this).
+    pub(in crate::shell) fn close_pair_shell() -> ShellParams {
+        ShellParams {
+            radius: 0.09456860605890538,
+            thickness: 0.002490781270718103,
+            length: 0.09977329776654065,
+            poisson_ratio: 0.4623954549932364,
+            density: 1200.0,
+            youngs_modulus: 0.5e9,
+            foundation_radial: 231828.53562448814,
+            foundation_tangential: 32271.09721685738,
+            pressure: 169081.70810222,
+            axial_tension: 47.07418560378818,
+            edge_conditions: EdgeConditions::Natural,
+            theory: Default::default(),
+        }
     }
 
     /// The roots of one wave number as (parity, signed w̄), sorted.
@@ -938,20 +957,7 @@ mod continuation_tests {
     /// the full scan then runs. Without the check both would be accepted.
     #[test]
     fn the_coarse_check_refuses_a_close_pair_and_a_missing_prediction() {
-        let p = ShellParams {
-            radius: 0.09456860605890538,
-            thickness: 0.002490781270718103,
-            length: 0.09977329776654065,
-            poisson_ratio: 0.4623954549932364,
-            density: 1200.0,
-            youngs_modulus: 0.5e9,
-            foundation_radial: 231828.53562448814,
-            foundation_tangential: 32271.09721685738,
-            pressure: 169081.70810222,
-            axial_tension: 47.07418560378818,
-            edge_conditions: EdgeConditions::Natural,
-            theory: Default::default(),
-        };
+        let p = close_pair_shell();
         let speed = 162.83244629700346;
         let fmax = 1600.0;
         let (c, wmax, full) = scanned_at(&p, 1, speed, fmax);
