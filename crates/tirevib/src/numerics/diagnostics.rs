@@ -201,6 +201,12 @@ impl Warning {
         }
     }
 
+    /// A warning when `value` exceeds `limit` or is NaN (a NaN estimate is the worst), with
+    /// the message built only then; `None` otherwise.
+    pub fn above(kind: WarningKind, value: f64, limit: f64, message: impl FnOnce() -> String) -> Option<Self> {
+        (value.is_nan() || value > limit).then(|| Self::new(kind, message(), value, limit))
+    }
+
     /// The same warning located at (n, Ω, f); `None` leaves a field out. Non-finite numbers
     /// are clamped to ±f64::MAX so that a warning never carries NaN or infinity.
     pub fn at(mut self, n: Option<i64>, speed_rad_s: Option<f64>, f_hz: Option<f64>) -> Self {

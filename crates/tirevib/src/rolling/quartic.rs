@@ -289,28 +289,18 @@ pub fn discriminant_zeros_checked(
 fn zero_warnings(h: ZeroHealth, speed: f64, omega: f64) -> Vec<Warning> {
     let f_hz = omega / std::f64::consts::TAU;
     let mut out = Vec::new();
-    if h.error.is_nan() || h.error > TARGET_ACCURACY {
-        out.push(Warning::new(
-            WarningKind::IllConditioned,
-            format!(
-                "rolling discriminant: the zero at {f_hz} Hz ({speed} rad/s) is ill-conditioned: D is flat there (estimated relative error {:.1e} from the rounding of its terms, limit {TARGET_ACCURACY:e}); it may be a double zero, two zeros or none",
-                h.error
-            ),
-            h.error,
-            TARGET_ACCURACY,
-        ));
-    }
-    if h.offset.is_nan() || h.offset > TARGET_ACCURACY {
-        out.push(Warning::new(
-            WarningKind::Residual,
-            format!(
-                "rolling discriminant: the zero at {f_hz} Hz ({speed} rad/s) is not a frequency where two roots of the quartic (3.6) coincide: the closest pair ({:.1e} apart relative to 1 + max|p|) meets {:.1e} (relative) away in frequency, limit {TARGET_ACCURACY:e}",
-                h.separation, h.offset
-            ),
-            h.offset,
-            TARGET_ACCURACY,
-        ));
-    }
+    out.extend(Warning::above(WarningKind::IllConditioned, h.error, TARGET_ACCURACY, || {
+        format!(
+            "rolling discriminant: the zero at {f_hz} Hz ({speed} rad/s) is ill-conditioned: D is flat there (estimated relative error {:.1e} from the rounding of its terms, limit {TARGET_ACCURACY:e}); it may be a double zero, two zeros or none",
+            h.error
+        )
+    }));
+    out.extend(Warning::above(WarningKind::Residual, h.offset, TARGET_ACCURACY, || {
+        format!(
+            "rolling discriminant: the zero at {f_hz} Hz ({speed} rad/s) is not a frequency where two roots of the quartic (3.6) coincide: the closest pair ({:.1e} apart relative to 1 + max|p|) meets {:.1e} (relative) away in frequency, limit {TARGET_ACCURACY:e}",
+            h.separation, h.offset
+        )
+    }));
     out.into_iter().map(|w| w.at(None, Some(speed), Some(f_hz))).collect()
 }
 

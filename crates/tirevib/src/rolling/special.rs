@@ -197,40 +197,25 @@ fn special_warnings(s: &SpecialPoint, h: SpecialHealth) -> Vec<Warning> {
     let mut w = Vec::new();
     // f64::max drops a NaN; as f64::MAX it is the worst and raises the warning.
     let worst = finite_or_max(h.omega_error).max(finite_or_max(h.speed_error));
-    if worst.is_nan() || worst > TARGET_ACCURACY {
-        w.push(Warning::new(
-            WarningKind::Cancellation,
-            format!(
-                "rolling special point: omega* = {} rad/s and Omega* = {} rad/s cancel in a0 - a2 or 3a0 - a1 - a2 (estimated relative error {:.1e} of omega*, {:.1e} of Omega*; limit {TARGET_ACCURACY:e})",
-                s.omega, s.speed, h.omega_error, h.speed_error
-            ),
-            worst,
-            TARGET_ACCURACY,
-        ));
-    }
-    if h.residual.is_nan() || h.residual > TARGET_ACCURACY {
-        w.push(Warning::new(
-            WarningKind::Residual,
-            format!(
-                "rolling special point: p1 and p3 are double roots of the quartic (3.6) at omega*, Omega* only to a relative residual of {:.1e} (limit {TARGET_ACCURACY:e})",
-                h.residual
-            ),
-            h.residual,
-            TARGET_ACCURACY,
-        ));
-    }
-    if h.f1_error.is_nan() || h.f1_error > TARGET_ACCURACY {
-        w.push(Warning::new(
-            WarningKind::Cancellation,
-            format!(
-                "rolling special point: f1(x) = x^2 + 2 - 2 cosh x of Eq (3.14) cancels at |x| = {:.2e} (estimated relative error {:.1e}, limit {TARGET_ACCURACY:e}): eq_3_14_f1 and mode_exists are uncertain",
-                s.x.norm(),
-                h.f1_error
-            ),
-            h.f1_error,
-            TARGET_ACCURACY,
-        ));
-    }
+    w.extend(Warning::above(WarningKind::Cancellation, worst, TARGET_ACCURACY, || {
+        format!(
+            "rolling special point: omega* = {} rad/s and Omega* = {} rad/s cancel in a0 - a2 or 3a0 - a1 - a2 (estimated relative error {:.1e} of omega*, {:.1e} of Omega*; limit {TARGET_ACCURACY:e})",
+            s.omega, s.speed, h.omega_error, h.speed_error
+        )
+    }));
+    w.extend(Warning::above(WarningKind::Residual, h.residual, TARGET_ACCURACY, || {
+        format!(
+            "rolling special point: p1 and p3 are double roots of the quartic (3.6) at omega*, Omega* only to a relative residual of {:.1e} (limit {TARGET_ACCURACY:e})",
+            h.residual
+        )
+    }));
+    w.extend(Warning::above(WarningKind::Cancellation, h.f1_error, TARGET_ACCURACY, || {
+        format!(
+            "rolling special point: f1(x) = x^2 + 2 - 2 cosh x of Eq (3.14) cancels at |x| = {:.2e} (estimated relative error {:.1e}, limit {TARGET_ACCURACY:e}): eq_3_14_f1 and mode_exists are uncertain",
+            s.x.norm(),
+            h.f1_error
+        )
+    }));
     w.into_iter().map(|w| w.at(None, Some(s.speed), Some(f_hz))).collect()
 }
 
