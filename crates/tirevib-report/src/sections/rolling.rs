@@ -196,6 +196,19 @@ fn markers(label: &str, pts: &[(f64, f64)], colour: usize) -> Series {
     }
 }
 
+/// The zeros of the discriminant below `F_MAX_HZ` at `speed` [rad/s], in Hz, with their warnings
+/// recorded under `quantity` and the equivalent `tirevib rolling discriminant` command.
+fn discriminant_zeros_hz(p: &RollingParams, speed: f64, quantity: &str, ctx: &mut Ctx) -> crate::Result<Vec<f64>> {
+    let (zeros, warnings) =
+        quartic::discriminant_zeros_checked(p, speed, TAU * F_MAX_HZ).map_err(tirevib::rolling::RollingError::from)?;
+    ctx.warn(
+        quantity,
+        format!("tirevib rolling discriminant --speed {speed} --fmax {F_MAX_HZ}"),
+        &warnings,
+    );
+    Ok(zeros.into_iter().map(|w| w / TAU).collect())
+}
+
 fn discriminant_figure(p: &RollingParams, speed: f64, ctx: &mut Ctx) -> crate::Result<Block> {
     let n = 801;
     let pts: Vec<DiscriminantPoint> = (0..n)
@@ -211,14 +224,10 @@ fn discriminant_figure(p: &RollingParams, speed: f64, ctx: &mut Ctx) -> crate::R
     let mut mags: Vec<f64> = pts.iter().map(|q| q.d.abs()).filter(|v| *v > 0.0).collect();
     mags.sort_by(f64::total_cmp);
     let scale = mags.get(mags.len() / 2).copied().unwrap_or(1.0).max(f64::MIN_POSITIVE) * 1e-3;
-    let (zeros, warnings) =
-        quartic::discriminant_zeros_checked(p, speed, TAU * F_MAX_HZ).map_err(tirevib::rolling::RollingError::from)?;
-    ctx.warn(
-        "rolling_discriminant",
-        format!("tirevib rolling discriminant --speed {speed} --fmax {F_MAX_HZ}"),
-        &warnings,
-    );
-    let zeros: Vec<(f64, f64)> = zeros.into_iter().map(|w| (w / TAU, 0.0)).collect();
+    let zeros: Vec<(f64, f64)> = discriminant_zeros_hz(p, speed, "rolling_discriminant", ctx)?
+        .into_iter()
+        .map(|f| (f, 0.0))
+        .collect();
     let plot = LinePlot {
         title: format!("Discriminant D(ω) of the quartic (3.6) at Ω = {} rad/s", fmt_num(speed)),
         x_label: "frequency ω/2π [Hz]".into(),
@@ -258,18 +267,8 @@ fn zeros_figure(p: &RollingParams, sp: Option<special::SpecialPoint>, ctx: &mut 
     let mut pts = Vec::new();
     for k in 0..=100 {
         let s = SPEED_MAX * k as f64 / 100.0;
-        let (zeros, warnings) =
-            quartic::discriminant_zeros_checked(p, s, TAU * F_MAX_HZ).map_err(tirevib::rolling::RollingError::from)?;
-        ctx.warn(
-            "rolling_discriminant_zeros",
-            format!("tirevib rolling discriminant --speed {s} --fmax {F_MAX_HZ}"),
-            &warnings,
-        );
-        for w in zeros {
-            pts.push(ZeroPoint {
-                speed_rad_s: s,
-                f_hz: w / TAU,
-            });
+        for f_hz in discriminant_zeros_hz(p, s, "rolling_discriminant_zeros", ctx)? {
+            pts.push(ZeroPoint { speed_rad_s: s, f_hz });
         }
     }
     let mut series = vec![markers(
