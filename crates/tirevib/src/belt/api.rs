@@ -348,16 +348,14 @@ pub fn peaks_of_map_checked(
             }
             let limit = pivot_ratio_limit(8);
             let ratio = peak_pivot_ratio(model, probe, n, p.f_hz);
-            if ratio.is_nan() || ratio < limit {
-                warnings.push(at(Warning::new(
-                    WarningKind::IllConditioned,
+            warnings.extend(
+                Warning::below(WarningKind::IllConditioned, ratio, limit, || {
                     format!(
                         "{what}: the coupled 8x8 edge system at the peak is ill-conditioned (pivot ratio {ratio:.1e}, limit {limit:.1e}): the height and the half-power band may have fewer than 6 significant digits (an undamped resonance?)"
-                    ),
-                    ratio,
-                    limit,
-                )));
-            }
+                    )
+                })
+                .map(at),
+            );
             rows.push(PeakRow::new(n, p));
         }
     }

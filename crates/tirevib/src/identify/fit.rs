@@ -105,17 +105,12 @@ pub fn fit_warnings(
     for i in 0..params.len() {
         for j in i + 1..params.len() {
             let c = correlation[i][j];
-            if c.is_nan() || c.abs() > MAX_CORRELATION {
-                out.push(Warning::new(
-                    WarningKind::IllDetermined,
-                    format!(
-                        "identify: {} and {} are correlated {c:.4} (limit |r| <= {MAX_CORRELATION}): the data determine only a combination of them; fix one or add measurements",
-                        params[i].name, params[j].name
-                    ),
-                    c.abs(),
-                    MAX_CORRELATION,
-                ));
-            }
+            out.extend(Warning::above(WarningKind::IllDetermined, c.abs(), MAX_CORRELATION, || {
+                format!(
+                    "identify: {} and {} are correlated {c:.4} (limit |r| <= {MAX_CORRELATION}): the data determine only a combination of them; fix one or add measurements",
+                    params[i].name, params[j].name
+                )
+            }));
         }
     }
     out

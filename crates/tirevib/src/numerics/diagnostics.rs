@@ -207,6 +207,12 @@ impl Warning {
         (value.is_nan() || value > limit).then(|| Self::new(kind, message(), value, limit))
     }
 
+    /// A warning when `value` is below `limit` or is NaN (for ratios where small is bad), with
+    /// the message built only then; `None` otherwise.
+    pub fn below(kind: WarningKind, value: f64, limit: f64, message: impl FnOnce() -> String) -> Option<Self> {
+        (value.is_nan() || value < limit).then(|| Self::new(kind, message(), value, limit))
+    }
+
     /// The same warning located at (n, Ω, f); `None` leaves a field out. Non-finite numbers
     /// are clamped to ±f64::MAX so that a warning never carries NaN or infinity.
     pub fn at(mut self, n: Option<i64>, speed_rad_s: Option<f64>, f_hz: Option<f64>) -> Self {
@@ -293,5 +299,26 @@ mod tests {
         let v = serde_json::to_value(&w).unwrap();
         assert_eq!(v["kind"], "residual");
         assert!(v.get("f_hz").is_none());
+    }
+
+    #[test]
+    fn above_and_below_warn_beyond_the_limit_and_on_nan_only() {
+        let kind = WarningKind::Residual;
+        let built = std::cell::Cell::new(0);
+        let msg = || {
+            built.set(built.get() + 1);
+            "m".to_string()
+        };
+        assert!(Warning::above(kind, 1.0, 1.0, msg).is_none());
+        assert!(Warning::below(kind, 1.0, 1.0, msg).is_none());
+        assert_eq!(built.get(), 0, "no message is built without a warning");
+        let w = Warning::above(kind, 2.0, 1.0, msg).unwrap();
+        assert_eq!((w.value, w.limit, w.message.as_str()), (2.0, 1.0, "m"));
+        assert_eq!(Warning::below(kind, 0.5, 1.0, msg).unwrap().value, 0.5);
+        assert!(Warning::above(kind, 0.5, 1.0, msg).is_none());
+        assert!(Warning::below(kind, 2.0, 1.0, msg).is_none());
+        assert_eq!(Warning::above(kind, f64::NAN, 1.0, msg).unwrap().value, f64::MAX);
+        assert_eq!(Warning::below(kind, f64::NAN, 1.0, msg).unwrap().value, f64::MAX);
+        assert_eq!(built.get(), 4);
     }
 }

@@ -462,20 +462,13 @@ pub fn critical_speeds_checked(params: &RingParams, settings: &RingSettings) -> 
         ] {
             let Some(omega) = speed else { continue };
             let c = critical_speed_correction(params, r.n, omega, standing);
-            if c.is_nan() || c > limit {
-                warnings.push(
-                    Warning::new(
-                        WarningKind::Residual,
-                        format!(
-                            "ring n = {}: the {what} {omega} rad/s does not solve its equation (relative Newton correction {c:.1e}, limit {limit:.0e})",
-                            r.n
-                        ),
-                        c,
-                        limit,
-                    )
-                    .at(Some(r.n as i64), Some(omega), None),
-                );
-            }
+            let w = Warning::above(WarningKind::Residual, c, limit, || {
+                format!(
+                    "ring n = {}: the {what} {omega} rad/s does not solve its equation (relative Newton correction {c:.1e}, limit {limit:.0e})",
+                    r.n
+                )
+            });
+            warnings.extend(w.map(|w| w.at(Some(r.n as i64), Some(omega), None)));
         }
     }
     (rows, warnings)

@@ -156,16 +156,11 @@ pub fn identify(data: &[Measured], rho_r3: f64) -> Result<Identified, RollingErr
     let diag = [r[0][0], r[1][1], r[2][2]];
     let ratio = diag.iter().copied().fold(f64::INFINITY, f64::min) / diag.iter().copied().fold(0.0, f64::max);
     let limit = lsq_ratio_limit(3);
-    if ratio.is_nan() || ratio < limit {
-        warnings.push(Warning::new(
-            WarningKind::IllConditioned,
-            format!(
-                "rolling identify: the least-squares problem for a0, a1, a2 is ill-conditioned (min/max R_jj {ratio:.1e}, limit {limit:.1e}): the measured wave numbers hardly separate the coefficients, which may have fewer than 6 significant digits"
-            ),
-            ratio,
-            limit,
-        ));
-    }
+    warnings.extend(Warning::below(WarningKind::IllConditioned, ratio, limit, || {
+        format!(
+            "rolling identify: the least-squares problem for a0, a1, a2 is ill-conditioned (min/max R_jj {ratio:.1e}, limit {limit:.1e}): the measured wave numbers hardly separate the coefficients, which may have fewer than 6 significant digits"
+        )
+    }));
     for (res, d) in residuals.iter().zip(data) {
         if res.f_fitted_hz == 0.0 {
             let n2 = (d.n as f64).powi(2);

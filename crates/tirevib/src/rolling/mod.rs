@@ -252,21 +252,13 @@ pub fn shape_checked(
     let s = shape(params, settings)?;
     let (speed, f_hz) = (settings.get_speed_rad_s(), settings.get_f_hz());
     let r = s.bc_residual;
-    let mut warnings = Vec::new();
-    if r.is_nan() || r > MAX_SHAPE_RESIDUAL {
-        warnings.push(
-            Warning::new(
-                WarningKind::Residual,
-                format!(
-                    "{f_hz} Hz is not a natural frequency at {speed} rad/s (boundary-condition residual {r:.3e}); the shape is the best approximate solution"
-                ),
-                r,
-                MAX_SHAPE_RESIDUAL,
-            )
-            .at(None, Some(speed), Some(f_hz)),
-        );
-    }
-    Ok((s, warnings))
+    let warnings = Warning::above(WarningKind::Residual, r, MAX_SHAPE_RESIDUAL, || {
+        format!(
+            "{f_hz} Hz is not a natural frequency at {speed} rad/s (boundary-condition residual {r:.3e}); the shape is the best approximate solution"
+        )
+    })
+    .map(|w| w.at(None, Some(speed), Some(f_hz)));
+    Ok((s, warnings.into_iter().collect()))
 }
 
 /// The paper's Input I (the `input-i` preset), for tests.

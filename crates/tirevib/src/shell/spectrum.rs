@@ -688,18 +688,17 @@ fn root_warnings(m: &ShellMode, s: &ModeShape, r: &Root) -> Vec<Warning> {
     let mut out = diagnostics::root_warnings(&what, r.refinement, r.residual, r.cells);
     if !r.at_zero {
         let e = s.edge_residual();
-        // A NaN residual counts as too large.
-        if e.is_nan() || e > diagnostics::MAX_EDGE_RESIDUAL {
-            out.push(Warning::new(
-                WarningKind::Residual,
+        out.extend(Warning::above(
+            WarningKind::Residual,
+            e,
+            diagnostics::MAX_EDGE_RESIDUAL,
+            || {
                 format!(
                     "{what}: the free-edge conditions hold only to {e:.1e} relative (limit {:.0e})",
                     diagnostics::MAX_EDGE_RESIDUAL
-                ),
-                e,
-                diagnostics::MAX_EDGE_RESIDUAL,
-            ));
-        }
+                )
+            },
+        ));
         let gap = s.null_space_gap;
         if gap < diagnostics::MIN_NULL_GAP {
             out.push(Warning::new(

@@ -145,17 +145,12 @@ pub fn report_checked(
     ];
     let mut warnings = Vec::new();
     for (key, err, what) in measures {
-        if err.is_nan() || err > limit {
+        warnings.extend(Warning::above(WarningKind::Cancellation, err, limit, || {
             let value = rows.iter().find(|r| r.key == key).map_or(f64::NAN, |r| r.value);
-            warnings.push(Warning::new(
-                WarningKind::Cancellation,
-                format!(
-                    "belt closed form {key} = {value}: {what} cancels (estimated relative error {err:.1e}, limit {limit:.0e}); fewer than 6 significant digits"
-                ),
-                err,
-                limit,
-            ));
-        }
+            format!(
+                "belt closed form {key} = {value}: {what} cancels (estimated relative error {err:.1e}, limit {limit:.0e}); fewer than 6 significant digits"
+            )
+        }));
     }
     Ok((rows, warnings))
 }
