@@ -23,7 +23,11 @@ LONG_CALLS = {
 def test_ctrl_c_interrupts(name):
     code = textwrap.dedent(
         f"""
-        import sys, tirevib
+        import signal, sys, tirevib
+        # Python turns SIGINT into KeyboardInterrupt only if SIGINT was not ignored when it
+        # started; a shell script's background job (`cmd &`) or nohup ignores it, and the child
+        # inherits that. Install the handler, so the test checks tirevib, not how it was started.
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         t = tirevib.Tyre.preset("wrangler-fig13")
         s = tirevib.Tyre.preset("shell-example")
         print("started", flush=True)
