@@ -12,6 +12,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use tirevib::belt::Component;
 use tirevib::output::uff::Ordinate;
+use tirevib::output::write::StagedFolder;
 use tirevib::C64;
 use tirevib_report::{Ctx, FrfCurve};
 
@@ -208,11 +209,14 @@ fn uff58_files_load_in_pyuff_with_the_csv_values() {
     let Some(py) = pyuff_python() else { return };
     // 1. The report's FRF writer on known curves (direction and unit fields checked too).
     let dir = tempfile::tempdir().unwrap();
-    let mut ctx = Ctx::new(dir.path(), "t");
+    let written = dir.path().join("written");
+    let staged = StagedFolder::create(&written).unwrap();
+    let mut ctx = Ctx::new(&staged, "t");
     ctx.frf("frf", "synthetic", 0.3, (Component::Radial, 0.0), &sdof_curves())
         .unwrap();
-    let uff = dir.path().join("t/frf.uff");
-    assert_eq!(compare(&py, &uff, &dir.path().join("t/frf.csv")), 2);
+    staged.commit(&written).unwrap();
+    let uff = written.join("t/frf.uff");
+    assert_eq!(compare(&py, &uff, &written.join("t/frf.csv")), 2);
     let out = Command::new(&py).arg("-c").arg(READER).arg(&uff).output().unwrap();
     let sets: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
     // The convention of `belt mobility --format uff58`: node 1 the force, node k + 1 the k-th

@@ -395,12 +395,12 @@ fn write_report(
         t0: Instant::now(),
     };
     plot::register_font();
-    let mut summary = crate::staged(out, "--report", |root| {
-        let mut ctx = Ctx::new(root, DIR);
+    let mut summary = crate::staged(out, "--report", |staging| {
+        let mut ctx = Ctx::new(staging, DIR);
         let (params, sections) = build(&mut ctx)?;
         let n_sections = sections.len();
         let html = page(&run, params, sections, warnings);
-        tirevib::output::write_atomic(&root.join("index.html"), html.as_bytes())?;
+        staging.write("index.html", html.as_bytes())?;
         // The page's health list links to the machine-readable list, as the main report's.
         let raised: Vec<crate::SectionWarning> = warnings
             .iter()
@@ -412,10 +412,7 @@ fn write_report(
                 warning: w.clone(),
             })
             .collect();
-        tirevib::output::write_atomic(
-            &root.join(crate::WARNINGS_FILE),
-            crate::warnings_json(&raised)?.as_bytes(),
-        )?;
+        staging.write(crate::WARNINGS_FILE, crate::warnings_json(&raised)?.as_bytes())?;
         let mut files = ctx.files().to_vec();
         files.push("index.html".into());
         files.push(crate::WARNINGS_FILE.into());

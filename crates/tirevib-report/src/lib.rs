@@ -25,7 +25,8 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 use thiserror::Error;
 use tirevib::diagnostics::Warning;
-use tirevib::output::{render_rows, uff, write_atomic, Format};
+use tirevib::output::write::StagedFolder;
+use tirevib::output::{render_rows, uff, Format};
 use tirevib::progress::Progress;
 use tirevib::tyre::Tyre;
 
@@ -136,9 +137,10 @@ pub struct Built {
     pub inputs: Vec<InputRow>,
 }
 
-/// Where a section writes its files: `root/dir/…`; keeps the list of files written.
-pub struct Ctx {
-    root: PathBuf,
+/// Where a section writes its files: `dir/…` in the report's staging folder; keeps the list of
+/// files written.
+pub struct Ctx<'a> {
+    staging: &'a StagedFolder,
     dir: String,
     files: Vec<String>,
     warnings: Vec<Raised>,
@@ -148,11 +150,11 @@ pub struct Ctx {
 /// the warning.
 type Raised = (String, String, Warning);
 
-impl Ctx {
-    /// A context writing under `root/dir/`.
-    pub fn new(root: &Path, dir: &str) -> Self {
+impl<'a> Ctx<'a> {
+    /// A context writing under `dir/` of the staging folder.
+    pub fn new(staging: &'a StagedFolder, dir: &str) -> Self {
         Ctx {
-            root: root.to_path_buf(),
+            staging,
             dir: dir.to_string(),
             files: Vec::new(),
             warnings: Vec::new(),
@@ -186,7 +188,7 @@ impl Ctx {
     /// Write `bytes` to `dir/name` atomically; returns the path relative to the report root.
     pub fn write(&mut self, name: &str, bytes: &[u8]) -> crate::Result<String> {
         let rel = format!("{}/{}", self.dir, name);
-        write_atomic(&self.root.join(&rel), bytes)?;
+        self.staging.write(&rel, bytes)?;
         self.files.push(rel.clone());
         Ok(rel)
     }
@@ -523,7 +525,7 @@ pub fn run_with(
     options: Options,
 ) -> crate::Result<Summary> {
     let start = Instant::now();
-    let mut summary = staged(out, "--out", |dir| build(tyres, dir, progress, options))?;
+    let mut summary = staged(out, "--out", |staging| build(tyres, staging, progress, options))?;
     summary.index = out.join("index.html");
     summary.elapsed = start.elapsed();
     Ok(summary)
@@ -532,8 +534,12 @@ pub fn run_with(
 /// Build a report folder with `build` in a hidden temporary folder next to `out` and rename
 /// it into place (see [`run_with`]); `out` may be replaced only if it is empty or a previous
 /// tirevib report (else the error names `option`).
-fn staged<T>(out: &Path, option: &'static str, build: impl FnOnce(&Path) -> crate::Result<T>) -> crate::Result<T> {
-    use tirevib::output::write::{parent_dir, replace_dir, resolve_links, sibling, Temporary};
+fn staged<T>(
+    out: &Path,
+    option: &'static str,
+    build: impl FnOnce(&StagedFolder) -> crate::Result<T>,
+) -> crate::Result<T> {
+    use tirevib::output::write::{parent_dir, resolve_links};
     let io_err = |action: &'static str| {
         move |source| tirevib::Error::Io {
             action,
@@ -544,19 +550,15 @@ fn staged<T>(out: &Path, option: &'static str, build: impl FnOnce(&Path) -> crat
     let target = resolve_links(out).map_err(io_err("cannot resolve"))?;
     check_replaceable(&target, option)?;
     std::fs::create_dir_all(parent_dir(&target)).map_err(io_err("cannot create the folder of"))?;
-    let staging_path = sibling(&target, "tmp");
-    if std::fs::symlink_metadata(&staging_path).is_ok() {
-        let _ = std::fs::remove_dir_all(&staging_path);
-    }
-    let staging = Temporary::create_dir(staging_path).map_err(io_err("cannot create a temporary folder for"))?;
-    let built = build(staging.path())?;
-    replace_dir(staging, &target).map_err(io_err("cannot move the finished report to"))?;
+    let staging = StagedFolder::create(&target).map_err(io_err("cannot create a temporary folder for"))?;
+    let built = build(&staging)?;
+    staging.commit(&target)?;
     Ok(built)
 }
 
 fn build(
     tyres: &[(Tyre, String)],
-    out: &Path,
+    staging: &StagedFolder,
     progress: Option<&dyn Progress>,
     options: Options,
 ) -> crate::Result<Summary> {
@@ -585,7 +587,7 @@ fn build(
         || -> Vec<crate::Result<JobOutput>> {
             jobs.par_iter()
                 .map(|&(t, kind)| {
-                    let mut ctx = Ctx::new(out, &dirs[t]);
+                    let mut ctx = Ctx::new(staging, &dirs[t]);
                     let b = (kind.build)(&tyres[t].0, &mut ctx)?;
                     if let Some(p) = progress {
                         p.advance(1);
@@ -596,7 +598,7 @@ fn build(
         },
         || -> Option<crate::Result<(html::Section, Vec<String>)>> {
             options.fe_comparison.then(|| {
-                let mut ctx = Ctx::new(out, sections::fe::DIR);
+                let mut ctx = Ctx::new(staging, sections::fe::DIR);
                 Ok((sections::fe::build(&mut ctx)?, ctx.files))
             })
         },
@@ -629,7 +631,7 @@ fn build(
             });
         }
         n_sections += secs.len();
-        let mut ctx = Ctx::new(out, &dirs[t]);
+        let mut ctx = Ctx::new(staging, &dirs[t]);
         let data = ctx.data(
             "inputs",
             "inputs",
@@ -661,10 +663,10 @@ fn build(
     );
     let health = health_lines(&warnings);
     let page = html::page(&parts, &extra, &health, &footer);
-    write_atomic(&out.join(WARNINGS_FILE), warnings_json(&warnings)?.as_bytes())?;
+    staging.write(WARNINGS_FILE, warnings_json(&warnings)?.as_bytes())?;
     files.push(WARNINGS_FILE.into());
-    let index = out.join("index.html");
-    write_atomic(&index, page.as_bytes())?;
+    let index = staging.path().join("index.html");
+    staging.write("index.html", page.as_bytes())?;
     files.push("index.html".into());
     Ok(Summary {
         index,

@@ -18,12 +18,18 @@
 //! handler that calls [`remove_temporaries_and_block`] and exits, so an interrupted run leaves
 //! no debris. SIGKILL cannot be caught: it can leave one `.NAME.tmp-PID` file (or a
 //! `.DIR.tmp-PID` folder of a report) next to the target, never a partial target.
+//!
+//! A folder of results (the report) is built as a [`StagedFolder`]: its files are written into
+//! a hidden temporary folder, synced to disk by background threads while the caller goes on
+//! computing, and the folder is renamed into place whole once every file is synced
+//! ([`StagedFolder::commit`]).
 
 use super::{OutputError, Result};
 use std::fs::{self, File, OpenOptions};
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
-use std::sync::{Mutex, MutexGuard};
+use std::sync::{mpsc, Arc, Mutex, MutexGuard};
+use std::thread::JoinHandle;
 
 /// Paths of the temporaries that exist now (files and folders).
 static TEMPORARIES: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
@@ -143,6 +149,159 @@ pub fn replace_dir(staging: Temporary, target: &Path) -> io::Result<()> {
         drop(Temporary { path: o, armed: true });
     }
     Ok(())
+}
+
+/// Threads that sync a [`StagedFolder`]'s files. A sync (`fsync`) waits for the disk; with
+/// several in flight the file system commits them together, and the computing threads never
+/// wait for one.
+const SYNC_THREADS: usize = 4;
+
+/// A folder built in a hidden temporary folder next to its target and renamed into place whole
+/// ([`StagedFolder::commit`]), so the target is at every moment absent, the old folder or the
+/// whole new one. [`StagedFolder::write`] writes a file into it and hands the file to background
+/// threads that sync it to disk; `commit` waits for those syncs before the rename, so a crash
+/// after the rename cannot leave a file of the new folder unwritten. Dropped without `commit`
+/// (an error while building), the temporary folder is removed. Shared by reference between
+/// threads.
+#[derive(Debug)]
+pub struct StagedFolder {
+    // Declared first, so it is dropped (its threads joined) before the folder is removed.
+    syncs: SyncQueue,
+    dir: Temporary,
+}
+
+/// The background syncing of a [`StagedFolder`]: open files sent to [`SYNC_THREADS`] threads,
+/// and the first failure.
+#[derive(Debug)]
+struct SyncQueue {
+    sender: Option<mpsc::Sender<(PathBuf, File)>>,
+    threads: Vec<JoinHandle<()>>,
+    failed: Arc<Mutex<Option<(PathBuf, io::Error)>>>,
+}
+
+impl SyncQueue {
+    fn start() -> io::Result<SyncQueue> {
+        let (sender, receiver) = mpsc::channel::<(PathBuf, File)>();
+        let receiver = Arc::new(Mutex::new(receiver));
+        let failed: Arc<Mutex<Option<(PathBuf, io::Error)>>> = Arc::default();
+        let mut threads = Vec::with_capacity(SYNC_THREADS);
+        for k in 0..SYNC_THREADS {
+            let receiver = Arc::clone(&receiver);
+            let failed = Arc::clone(&failed);
+            let thread = std::thread::Builder::new()
+                .name(format!("tirevib-sync-{k}"))
+                .spawn(move || loop {
+                    // The lock is held only while taking the next file, not while syncing it.
+                    let next = receiver.lock().unwrap_or_else(|e| e.into_inner()).recv();
+                    let Ok((path, file)) = next else { return };
+                    if let Err(e) = file.sync_all() {
+                        failed
+                            .lock()
+                            .unwrap_or_else(|e| e.into_inner())
+                            .get_or_insert((path, e));
+                    }
+                })?;
+            threads.push(thread);
+        }
+        Ok(SyncQueue {
+            sender: Some(sender),
+            threads,
+            failed,
+        })
+    }
+
+    fn push(&self, path: PathBuf, file: File) -> io::Result<()> {
+        let Some(sender) = &self.sender else {
+            return Err(io::Error::other("the folder is already committed"));
+        };
+        match sender.send((path, file)) {
+            Ok(()) => Ok(()),
+            // No sync thread is left (they end only when the queue is finished): sync here.
+            Err(mpsc::SendError((_, file))) => file.sync_all(),
+        }
+    }
+
+    /// Wait for every queued sync; the first failure, if any.
+    fn finish(&mut self) -> std::result::Result<(), (PathBuf, io::Error)> {
+        drop(self.sender.take());
+        for t in self.threads.drain(..) {
+            let _ = t.join();
+        }
+        match self.failed.lock().unwrap_or_else(|e| e.into_inner()).take() {
+            Some(f) => Err(f),
+            None => Ok(()),
+        }
+    }
+}
+
+impl Drop for SyncQueue {
+    fn drop(&mut self) {
+        let _ = self.finish();
+    }
+}
+
+impl StagedFolder {
+    /// Create the hidden temporary folder for `target` (`.NAME.tmp-PID` next to it, replacing a
+    /// stale one of a killed process with the same PID) and start the sync threads.
+    pub fn create(target: &Path) -> io::Result<StagedFolder> {
+        let path = sibling(target, "tmp");
+        if fs::symlink_metadata(&path).is_ok() {
+            remove_path(&path);
+        }
+        let dir = Temporary::create_dir(path)?;
+        Ok(StagedFolder {
+            syncs: SyncQueue::start()?,
+            dir,
+        })
+    }
+
+    /// The temporary folder.
+    pub fn path(&self) -> &Path {
+        self.dir.path()
+    }
+
+    /// Write `bytes` to the new file `rel` (a path relative to the folder; its folders are
+    /// created) and queue its sync. Writing the same file twice is an error.
+    pub fn write(&self, rel: &str, bytes: &[u8]) -> Result<()> {
+        let path = self.path().join(rel);
+        let err = |source| OutputError::Io {
+            action: "cannot write",
+            path: path.clone(),
+            source,
+        };
+        // Folders and file are created while the registry is locked, as by
+        // [`Temporary::create_file`]: a signal handler removing the folder never sees it
+        // recreated (a file written after the removal is unlinked with it).
+        let mut f = {
+            let _reg = registry();
+            fs::create_dir_all(parent_dir(&path)).map_err(err)?;
+            OpenOptions::new()
+                .write(true)
+                .create_new(true)
+                .open(&path)
+                .map_err(err)?
+        };
+        f.write_all(bytes).map_err(err)?;
+        self.syncs.push(path.clone(), f).map_err(err)
+    }
+
+    /// Wait until every written file is synced, then put the folder in place of `target` by
+    /// [`replace_dir`]. An error names the file that could not be synced, or `target`.
+    pub fn commit(mut self, target: &Path) -> Result<()> {
+        if let Err((path, source)) = self.syncs.finish() {
+            return Err(OutputError::Io {
+                action: "cannot write",
+                path,
+                source,
+            });
+        }
+        let StagedFolder { dir, .. } = self;
+        replace_dir(dir, target).map_err(|source| OutputError::Io {
+            action: "cannot move the finished folder to",
+            path: target.to_path_buf(),
+            source,
+        })
+    }
 }
 
 /// A hidden sibling of `target`: `.NAME.SUFFIX-PID` in the same folder.
@@ -358,6 +517,56 @@ mod tests {
             assert_eq!(fs::read_to_string(target.join("index.html")).unwrap(), round);
             assert_eq!(names(dir.path()), vec!["report"]);
         }
+    }
+
+    #[test]
+    fn a_staged_folder_replaces_the_target_whole_once_committed() {
+        use rayon::prelude::*;
+        let dir = tempfile::tempdir().unwrap();
+        let target = dir.path().join("report");
+        fs::create_dir(&target).unwrap();
+        fs::write(target.join("old.txt"), "old").unwrap();
+        let staged = StagedFolder::create(&target).unwrap();
+        assert_eq!(staged.path(), sibling(&target, "tmp"));
+        // Written from several threads at once, into new sub-folders.
+        (0..40).into_par_iter().for_each(|k| {
+            staged
+                .write(&format!("sub{}/f{k}.txt", k % 3), format!("file {k}").as_bytes())
+                .unwrap()
+        });
+        // Until the commit the target is the old folder.
+        assert_eq!(names(&target), vec!["old.txt"]);
+        staged.commit(&target).unwrap();
+        assert_eq!(names(&target), vec!["sub0", "sub1", "sub2"]);
+        for k in 0..40 {
+            let text = fs::read_to_string(target.join(format!("sub{}/f{k}.txt", k % 3))).unwrap();
+            assert_eq!(text, format!("file {k}"));
+        }
+        assert_eq!(names(dir.path()), vec!["report"]);
+        assert!(!registry().iter().any(|p| p.starts_with(dir.path())));
+    }
+
+    #[test]
+    fn a_staged_file_written_twice_is_an_error_naming_it() {
+        let dir = tempfile::tempdir().unwrap();
+        let staged = StagedFolder::create(&dir.path().join("out")).unwrap();
+        staged.write("a/x.csv", b"1").unwrap();
+        let e = staged.write("a/x.csv", b"2").unwrap_err().to_string();
+        assert!(e.contains("cannot write") && e.contains("x.csv"), "{e}");
+        assert_eq!(fs::read_to_string(staged.path().join("a/x.csv")).unwrap(), "1");
+    }
+
+    #[test]
+    fn a_staged_folder_dropped_without_commit_is_removed() {
+        let dir = tempfile::tempdir().unwrap();
+        let target = dir.path().join("out");
+        {
+            let staged = StagedFolder::create(&target).unwrap();
+            staged.write("x.csv", b"1").unwrap();
+            assert!(registry().contains(&staged.path().to_path_buf()));
+        }
+        assert!(names(dir.path()).is_empty());
+        assert!(!registry().iter().any(|p| p.starts_with(dir.path())));
     }
 
     #[test]
