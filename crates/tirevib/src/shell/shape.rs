@@ -7,7 +7,8 @@ use super::{Parity, ShellError, ShellParams};
 use crate::numerics::{linalg, C64, ZERO};
 use serde::Serialize;
 
-/// Points used for normalisation and energy quadrature along the length.
+/// Points used for normalisation and energy quadrature along the length (odd: the middle one is
+/// ξ = 0).
 const QUAD_POINTS: usize = 51;
 /// Points along the length at which the force level of a mode is taken (see
 /// [`ModeShape::edge_residual`]).
@@ -130,12 +131,12 @@ impl ModeShape {
         let m = linalg::mat_from_fn(4, 4, |i, j| b[i][j] * row_max[i]);
         let (v, cond, gap) = linalg::null_vector_with_gap(&m)?;
         let scaling = roots.alpha.map(|a| Scaling::new(a, c.half_len));
-        // The root-pair columns at the quadrature points serve the normalisation and the
-        // energy shares.
-        let quad: Vec<[[C64; 8]; 4]> = grid(c.half_len, QUAD_POINTS)
+        // The root-pair columns at the quadrature points ξ ≥ 0 serve the normalisation and the
+        // energy shares (those at −ξ are the same up to signs, [`mirror_signs`]).
+        let quad: Vec<[[C64; 8]; 4]> = half_grid(c.half_len)
             .map(|xi| columns(&roots, &scaling, parity, xi))
             .collect();
-        let coef = normalised(std::array::from_fn(|j| v[j]), &quad);
+        let coef = normalised(std::array::from_fn(|j| v[j]), &quad, mirror_signs(parity));
         Ok(ModeShape {
             c,
             n,
@@ -281,6 +282,25 @@ fn grid(l: f64, npts: usize) -> impl Iterator<Item = f64> {
     (0..npts).map(move |k| -l + 2.0 * l * k as f64 / (npts - 1) as f64)
 }
 
+/// The points ξ = 0, h, 2h, …, ℓ (h = 2ℓ/(QUAD_POINTS − 1)): the half ξ ≥ 0 of the quadrature
+/// grid of [`QUAD_POINTS`] equally spaced points over [−ℓ, ℓ].
+fn half_grid(l: f64) -> impl Iterator<Item = f64> {
+    let half = QUAD_POINTS / 2;
+    (0..=half).map(move |j| l * j as f64 / half as f64)
+}
+
+/// The signs that take the state (U, U′, V, V′, W, W′, W″, W‴) at ξ to the state at −ξ: a mode
+/// of one parity has W, V even and U odd in ξ (symmetric) or the opposite (antisymmetric), and
+/// each derivative flips the parity. Exact in floating point: the scaled hyperbolics at −ξ are
+/// those at ξ with the two exponentials swapped ([`Scaling::cosh_sinh`]).
+fn mirror_signs(parity: Parity) -> [f64; 8] {
+    let s = [-1.0, 1.0, 1.0, -1.0, 1.0, -1.0, 1.0, -1.0];
+    match parity {
+        Parity::Symmetric => s,
+        Parity::Antisymmetric => s.map(|x| -x),
+    }
+}
+
 /// The four root-pair columns at ξ (see [`ModeShape::state`]).
 fn columns(roots: &RootSet, scaling: &[Scaling; 4], parity: Parity, xi: f64) -> [[C64; 8]; 4] {
     std::array::from_fn(|r| {
@@ -301,15 +321,20 @@ fn combine(coef: &[C64; 4], cols: &[[C64; 8]; 4]) -> [C64; 8] {
 }
 
 /// The coefficients scaled so that max_x √(U²+V²+W²) = 1 over the quadrature points and the
-/// largest component is real and positive.
-fn normalised(coef: [C64; 4], quad: &[[[C64; 8]; 4]]) -> [C64; 4] {
+/// largest component is real and positive. `quad` holds the columns at the points ξ ≥ 0
+/// ([`half_grid`]) and `signs` take a state to −ξ ([`mirror_signs`]); the points are visited
+/// from ξ = −ℓ upwards, and the first component of the largest modulus is the one made real, so
+/// a tie between ±ξ goes to −ξ.
+fn normalised(coef: [C64; 4], quad: &[[[C64; 8]; 4]], signs: [f64; 8]) -> [C64; 4] {
     let mut best = C64::new(0.0, 0.0);
     let mut max_norm = 0.0f64;
-    for cols in quad {
+    // Values at +ξ have the moduli of those at −ξ, seen before them: they cannot win.
+    for cols in quad.iter().rev() {
         let st = combine(&coef, cols);
         let nrm = (st[0].norm_sqr() + st[2].norm_sqr() + st[4].norm_sqr()).sqrt();
         max_norm = max_norm.max(nrm);
-        for z in [st[0], st[2], st[4]] {
+        for k in [0, 2, 4] {
+            let z = st[k] * signs[k];
             if z.norm() > best.norm() {
                 best = z;
             }
@@ -323,13 +348,16 @@ fn normalised(coef: [C64; 4], quad: &[[[C64; 8]; 4]]) -> [C64; 4] {
     }
 }
 
-/// Kinetic and strain energy shares by trapezoidal quadrature over the points `quad` (the
-/// root-pair columns at [`QUAD_POINTS`] equally spaced ξ).
+/// Kinetic and strain energy shares by trapezoidal quadrature over the [`QUAD_POINTS`] equally
+/// spaced ξ in [−ℓ, ℓ], from the root-pair columns `quad` at the points ξ ≥ 0 ([`half_grid`]):
+/// every integrand is a sum of squared moduli of even or odd functions of ξ, so even, and the
+/// points −ξ count by doubling the weights of ξ > 0.
 fn energy_shares(c: &Coeffs, n: u32, coef: &[C64; 4], quad: &[[[C64; 8]; 4]]) -> EnergyShares {
     let (mu, b, nn) = (c.mu, c.beta, n as f64);
     let (mut t, mut em, mut eb) = ([0.0f64; 3], 0.0f64, 0.0f64);
     for (k, cols) in quad.iter().enumerate() {
-        let wgt = if k == 0 || k == quad.len() - 1 { 0.5 } else { 1.0 };
+        // ξ = 0 once; 0 < ξ < ℓ twice; ξ = ±ℓ with the trapezoid's end weight ½, twice.
+        let wgt = if k == 0 || k == quad.len() - 1 { 1.0 } else { 2.0 };
         let s = combine(coef, cols);
         let (u, du, v, dv, w, dw, ddw) = (s[0], s[1], s[2], s[3], s[4], s[5], s[6]);
         t[0] += wgt * u.norm_sqr();
