@@ -178,9 +178,28 @@ impl ModeShape {
         }
     }
 
-    /// `npts` equally spaced samples from −L/2 to L/2.
+    /// `npts` equally spaced samples from −L/2 to L/2. The shape is evaluated at the points
+    /// x ≥ 0 of the grid; each point x < 0 takes the state of its mirror image with the signs of
+    /// the parity ([`mirror_signs`]).
     pub fn sample(&self, npts: usize) -> Vec<ShapePoint> {
-        self.grid(npts.max(2)).map(|xi| self.at(xi * self.radius)).collect()
+        let xs: Vec<f64> = self.grid(npts.max(2)).map(|xi| xi * self.radius).collect();
+        let below = xs.len() / 2;
+        let upper: Vec<[C64; 8]> = xs[below..].iter().map(|&x| self.state(x / self.radius)).collect();
+        let signs = mirror_signs(self.parity);
+        let point = |x_m: f64, st: &[C64; 8], sign: [f64; 8]| ShapePoint {
+            x_m,
+            u: st[0].re * sign[0],
+            v: st[2].re * sign[2],
+            w: st[4].re * sign[4],
+        };
+        let last = xs.len() - 1;
+        xs.iter()
+            .enumerate()
+            .map(|(k, &x)| match k.checked_sub(below) {
+                Some(j) => point(x, &upper[j], [1.0; 8]),
+                None => point(x, &upper[last - k - below], signs),
+            })
+            .collect()
     }
 
     /// The field u, v, w(x, φ, t) = (U cos, V sin, W cos)(nφ + ωt) on a grid of `nx` axial
@@ -238,8 +257,10 @@ impl ModeShape {
         // the length (they all vanish at a free edge). Where every resultant vanishes
         // identically (the α = 0 torsion mode V = const at n = 0), the membrane force K|u|/a of
         // the displacement amplitude sets the scale.
+        // The term magnitudes are the same at ±ξ (the components are even or odd in ξ), so the
+        // points ξ ≥ 0 of the grid serve.
         let mut largest_force = 0.0f64;
-        for xi in self.grid(FORCE_POINTS) {
+        for xi in self.grid(FORCE_POINTS).skip(FORCE_POINTS / 2) {
             let st = self.state(xi);
             let terms = term_magnitudes(&abs_c, self.n, &st.map(|z| C64::new(z.norm(), 0.0)));
             let amplitude = [st[0], st[2], st[4]].iter().map(|z| z.norm()).fold(0.0, f64::max);
@@ -247,25 +268,25 @@ impl ModeShape {
                 .map(|k| weight[k] * terms[k])
                 .fold(largest_force.max(amplitude), f64::max);
         }
-        let mut worst = 0.0f64;
-        for xi in [-l, l] {
-            let cols = self.columns(xi);
-            let st = combine(&self.coef, &cols);
-            let r = edge_resultants(&self.c, self.n, &st);
-            let mut pairs = [0.0f64; 4];
-            for (col, &ck) in cols.iter().zip(&self.coef) {
-                let col = col.map(|z| z * ck);
-                for (acc, z) in pairs.iter_mut().zip(edge_resultants(&self.c, self.n, &col)) {
-                    *acc += z.norm();
-                }
+        // The edge ξ = ℓ serves for both: at −ℓ every resultant and every root-pair term is the
+        // same up to its sign (each resultant combines components of one parity in ξ, and the
+        // columns at −ℓ are those at ℓ up to the signs of [`mirror_signs`], exactly).
+        let cols = self.columns(l);
+        let st = combine(&self.coef, &cols);
+        let r = edge_resultants(&self.c, self.n, &st);
+        let mut pairs = [0.0f64; 4];
+        for (col, &ck) in cols.iter().zip(&self.coef) {
+            let col = col.map(|z| z * ck);
+            for (acc, z) in pairs.iter_mut().zip(edge_resultants(&self.c, self.n, &col)) {
+                *acc += z.norm();
             }
-            let terms = term_magnitudes(&abs_c, self.n, &st.map(|z| C64::new(z.norm(), 0.0)));
-            let size: [f64; 4] = std::array::from_fn(|k| terms[k].max(pairs[k]));
-            for k in 0..4 {
-                let s = size[k].max(1e-3 * largest_force / weight[k]);
-                if s > 0.0 {
-                    worst = worst.max(r[k].norm() / s);
-                }
+        }
+        let terms = term_magnitudes(&abs_c, self.n, &st.map(|z| C64::new(z.norm(), 0.0)));
+        let mut worst = 0.0f64;
+        for k in 0..4 {
+            let s = terms[k].max(pairs[k]).max(1e-3 * largest_force / weight[k]);
+            if s > 0.0 {
+                worst = worst.max(r[k].norm() / s);
             }
         }
         worst
@@ -436,5 +457,56 @@ mod tests {
                 assert!(s.edge_residual() > 1e-8, "{m:?}: perturbed {}", s.edge_residual());
             }
         }
+    }
+
+    /// The mirror images: `sample` (which evaluates the points x ≥ 0 and mirrors the others by
+    /// the parity's signs), the half-grid normalisation and the one-edge residual agree with
+    /// direct evaluation at every point, for both parities, n = 0, 3 and 9, at rest and
+    /// rotating, with an odd and an even number of points.
+    #[test]
+    fn mirrored_samples_and_residuals_match_direct_evaluation() {
+        let p = ShellParams::tyre_like(EdgeConditions::Natural);
+        let mut seen = [false; 2];
+        for (n, speed) in [(0u32, 0.0), (3, 80.0), (9, 0.0)] {
+            for m in spectrum(&p, &[n], speed, 900.0).unwrap() {
+                let s = ModeShape::new(&p, n, m.parity, speed, m.omega_rad_s).unwrap();
+                seen[m.parity as usize] = true;
+                for npts in [2, 4, 11, 41] {
+                    let samples = s.sample(npts);
+                    let amp = samples
+                        .iter()
+                        .map(|q| q.u.abs().max(q.v.abs()).max(q.w.abs()))
+                        .fold(0.0, f64::max);
+                    for q in &samples {
+                        let d = s.at(q.x_m);
+                        for (a, b) in [(q.u, d.u), (q.v, d.v), (q.w, d.w)] {
+                            assert!(
+                                (a - b).abs() <= 1e-12 * amp,
+                                "{m:?} npts {npts} x {}: {a} vs {b}",
+                                q.x_m
+                            );
+                        }
+                    }
+                }
+                // The normalisation over the half grid gives max √(U²+V²+W²) = 1 on the full grid.
+                let top = grid(s.c.half_len, QUAD_POINTS)
+                    .map(|xi| {
+                        let st = s.state(xi);
+                        (st[0].norm_sqr() + st[2].norm_sqr() + st[4].norm_sqr()).sqrt()
+                    })
+                    .fold(0.0, f64::max);
+                assert!((top - 1.0).abs() < 1e-12, "{m:?}: {top}");
+                // The residual at −ℓ is the one at ℓ.
+                let at_edge = |xi: f64| edge_resultants(&s.c, n, &s.state(xi)).map(|z| z.norm());
+                let (lo, hi) = (at_edge(-s.c.half_len), at_edge(s.c.half_len));
+                for k in 0..4 {
+                    assert!(
+                        (lo[k] - hi[k]).abs() <= 1e-12 * lo[k].max(hi[k]).max(1e-300),
+                        "{m:?}: {lo:?} vs {hi:?}"
+                    );
+                }
+            }
+        }
+        assert_eq!(seen, [true, true]);
     }
 }
