@@ -179,8 +179,8 @@ impl ModeShape {
     }
 
     /// `npts` equally spaced samples from −L/2 to L/2. The shape is evaluated at the points
-    /// x ≥ 0 of the grid; each point x < 0 takes the state of its mirror image with the signs of
-    /// the parity ([`mirror_signs`]).
+    /// x ≥ 0 of the grid; each point x < 0 takes the values of its mirror image, U with the
+    /// opposite sign for a symmetric mode, V and W for an antisymmetric one.
     pub fn sample(&self, npts: usize) -> Vec<ShapePoint> {
         let xs: Vec<f64> = self.grid(npts.max(2)).map(|xi| xi * self.radius).collect();
         let below = xs.len() / 2;
