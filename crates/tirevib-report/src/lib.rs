@@ -185,7 +185,8 @@ impl<'a> Ctx<'a> {
         &self.dir
     }
 
-    /// Write `bytes` to `dir/name` atomically; returns the path relative to the report root.
+    /// Write `bytes` to `dir/name` in the staging folder (synced before the folder is renamed
+    /// into place, [`StagedFolder::commit`]); returns the path relative to the report root.
     pub fn write(&mut self, name: &str, bytes: &[u8]) -> crate::Result<String> {
         let rel = format!("{}/{}", self.dir, name);
         self.staging.write(&rel, bytes)?;

@@ -122,10 +122,7 @@ pub fn replace_dir(staging: Temporary, target: &Path) -> io::Result<()> {
     let old = {
         let mut reg = registry();
         let old = if fs::symlink_metadata(target).is_ok() {
-            let old = sibling(target, "old");
-            if fs::symlink_metadata(&old).is_ok() {
-                remove_path(&old);
-            }
+            let old = fresh_sibling(target, "old");
             fs::rename(target, &old)?;
             reg.push(old.clone());
             Some(old)
@@ -244,11 +241,7 @@ impl StagedFolder {
     /// Create the hidden temporary folder for `target` (`.NAME.tmp-PID` next to it, replacing a
     /// stale one of a killed process with the same PID) and start the sync threads.
     pub fn create(target: &Path) -> io::Result<StagedFolder> {
-        let path = sibling(target, "tmp");
-        if fs::symlink_metadata(&path).is_ok() {
-            remove_path(&path);
-        }
-        let dir = Temporary::create_dir(path)?;
+        let dir = Temporary::create_dir(fresh_sibling(target, "tmp"))?;
         Ok(StagedFolder {
             syncs: SyncQueue::start()?,
             dir,
@@ -312,6 +305,14 @@ pub fn sibling(target: &Path, suffix: &str) -> PathBuf {
         .unwrap_or_else(|| "out".into());
     let dir = parent_dir(target);
     dir.join(format!(".{name}.{suffix}-{}", std::process::id()))
+}
+
+/// [`sibling`], with whatever is there removed first: a stale temporary of a killed process with
+/// our PID (PIDs are reused) is ours to replace.
+fn fresh_sibling(target: &Path, suffix: &str) -> PathBuf {
+    let p = sibling(target, suffix);
+    remove_path(&p);
+    p
 }
 
 /// The folder that holds `p` (`.` for a bare name).
@@ -399,13 +400,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         }
         Target::Replace(real) => {
             let keep_mode = fs::metadata(&real).ok().map(|m| m.permissions());
-            let tmp_path = sibling(&real, "tmp");
-            // A stale temporary of a killed process with our PID (PIDs are reused) is ours to
-            // replace.
-            if fs::symlink_metadata(&tmp_path).is_ok() {
-                remove_path(&tmp_path);
-            }
-            let (tmp, mut f) = Temporary::create_file(tmp_path).map_err(io_err("cannot write"))?;
+            let (tmp, mut f) = Temporary::create_file(fresh_sibling(&real, "tmp")).map_err(io_err("cannot write"))?;
             (|| {
                 f.write_all(bytes)?;
                 if let Some(perm) = keep_mode {
