@@ -290,35 +290,63 @@ pub fn characteristic_of(c: &Coeffs, n: u32, parity: Parity, r: &RootSet) -> C64
 /// F of both parities, `[symmetric, antisymmetric]` ([`PARITIES`]), from one root set: each
 /// equal to [`characteristic_of`] of its parity, with the edge hyperbolics shared.
 pub fn characteristics_of(c: &Coeffs, n: u32, r: &RootSet) -> [C64; 2] {
-    let b = boundary_matrices(c, n, r);
-    [0, 1].map(|p| det4(b[p]) / det4(initial_matrix(PARITIES[p], r)))
+    let [sym, anti] = boundary_matrices(c, n, r);
+    [
+        det4(sym) / det4(initial_matrix(PARITIES[0], r)),
+        det4(anti) / det4(initial_matrix(PARITIES[1], r)),
+    ]
 }
 
-/// Determinant of a 4×4 complex matrix (Gaussian elimination, partial pivoting).
+/// Determinant of a 4×4 complex matrix (Gaussian elimination, partial pivoting; of equal
+/// pivot candidates the last row).
 pub fn det4(mut a: [[C64; 4]; 4]) -> C64 {
     let mut det = C64::new(1.0, 0.0);
-    for k in 0..4 {
-        let p = (k..4)
-            .max_by(|&i, &j| a[i][k].norm_sqr().total_cmp(&a[j][k].norm_sqr()))
-            .unwrap_or(k);
-        if a[p][k].norm_sqr() == 0.0 {
-            return ZERO;
-        }
-        if p != k {
-            a.swap(p, k);
-            det = -det;
-        }
-        det *= a[k][k];
-        // Column k below the pivot is never read again: update the columns right of it only.
-        for i in k + 1..4 {
-            let f = a[i][k] / a[k][k];
-            for j in k + 1..4 {
-                let t = a[k][j];
-                a[i][j] -= f * t;
-            }
+    if !eliminate::<0>(&mut a, &mut det) || !eliminate::<1>(&mut a, &mut det) || !eliminate::<2>(&mut a, &mut det) {
+        return ZERO;
+    }
+    if a[3][3].norm_sqr() == 0.0 {
+        return ZERO;
+    }
+    det *= a[3][3];
+    det
+}
+
+/// Step K of [`det4`]: pivot in column K, multiply it into `det`, eliminate below it; `false`
+/// if the column is zero from row K down (the determinant is 0). One step per constant K, so
+/// every loop below has a fixed length and unrolls. Column K below the pivot and the columns
+/// left of K are never read again: only the columns right of K are updated (and swapped).
+#[inline(always)]
+fn eliminate<const K: usize>(a: &mut [[C64; 4]; 4], det: &mut C64) -> bool {
+    let mut p = K;
+    let mut best = a[K][K].norm_sqr();
+    for i in K + 1..4 {
+        let m = a[i][K].norm_sqr();
+        if m.total_cmp(&best).is_ge() {
+            p = i;
+            best = m;
         }
     }
-    det
+    if best == 0.0 {
+        return false;
+    }
+    if p != K {
+        for j in K..4 {
+            let t = a[p][j];
+            a[p][j] = a[K][j];
+            a[K][j] = t;
+        }
+        *det = -*det;
+    }
+    let pivot = a[K][K];
+    *det *= pivot;
+    for i in K + 1..4 {
+        let f = a[i][K] / pivot;
+        for j in K + 1..4 {
+            let t = a[K][j];
+            a[i][j] -= f * t;
+        }
+    }
+    true
 }
 
 #[cfg(test)]
@@ -337,6 +365,53 @@ mod tests {
         let m = crate::numerics::linalg::mat_from_fn(4, 4, |i, j| a[i][j]);
         let expected = crate::numerics::linalg::det(&m);
         assert!((det4(a) - expected).norm() < 1e-12 * expected.norm());
+    }
+
+    /// Against faer's determinant: pseudo-random matrices, a first column of four entries of
+    /// equal modulus (tied pivot candidates), row permutations (the sign), and
+    /// exactly 0 for a zero column and for two equal rows (a zero pivot after elimination).
+    #[test]
+    fn det4_matches_faer_with_ties_permutations_and_zero_pivots() {
+        let c = |re: f64, im: f64| C64::new(re, im);
+        let reference = |a: &[[C64; 4]; 4]| {
+            crate::numerics::linalg::det(&crate::numerics::linalg::mat_from_fn(4, 4, |i, j| a[i][j]))
+        };
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for case in 0..200 {
+            let mut a = [[ZERO; 4]; 4];
+            for row in a.iter_mut() {
+                for z in row.iter_mut() {
+                    *z = c(next(), next());
+                }
+            }
+            if case % 2 == 0 {
+                for (row, z) in a.iter_mut().zip([c(1.0, 0.0), c(0.0, 1.0), c(-1.0, 0.0), c(0.0, -1.0)]) {
+                    row[0] = z;
+                }
+            }
+            let expected = reference(&a);
+            assert!((det4(a) - expected).norm() <= 1e-13 * expected.norm(), "case {case}");
+            let mut swapped = a;
+            swapped.swap(0, 3);
+            assert!(
+                (det4(swapped) + expected).norm() <= 1e-13 * expected.norm(),
+                "case {case}"
+            );
+        }
+        let mut a = [[c(1.0, 2.0), c(3.0, 0.0), c(0.0, 1.0), c(2.0, -1.0)]; 4];
+        a[1] = [c(0.0, 1.0), c(1.0, 1.0), c(2.0, 0.0), c(1.0, 0.0)];
+        a[2] = [c(4.0, 0.0), c(0.0, 0.0), c(1.0, 3.0), c(0.0, 2.0)];
+        assert_eq!(det4(a), ZERO, "two equal rows");
+        for row in a.iter_mut() {
+            row[2] = ZERO;
+        }
+        assert_eq!(det4(a), ZERO, "a zero column");
     }
 
     #[test]
