@@ -207,14 +207,15 @@ impl SyncQueue {
         })
     }
 
+    /// Queue the sync of `file`, or sync it here when no sync thread takes it (the queue is
+    /// finished only by `commit`, which consumes the folder, and on drop).
     fn push(&self, path: PathBuf, file: File) -> io::Result<()> {
-        let Some(sender) = &self.sender else {
-            return Err(io::Error::other("the folder is already committed"));
-        };
-        match sender.send((path, file)) {
-            Ok(()) => Ok(()),
-            // No sync thread is left (they end only when the queue is finished): sync here.
-            Err(mpsc::SendError((_, file))) => file.sync_all(),
+        match &self.sender {
+            Some(sender) => match sender.send((path, file)) {
+                Ok(()) => Ok(()),
+                Err(mpsc::SendError((_, file))) => file.sync_all(),
+            },
+            None => file.sync_all(),
         }
     }
 

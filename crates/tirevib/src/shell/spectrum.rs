@@ -699,18 +699,19 @@ fn root_warnings(m: &ShellMode, s: &ModeShape, r: &Root) -> Vec<Warning> {
                 )
             },
         ));
+        // Below the limit, or NaN (an SVD of non-finite entries): flagged either way.
         let gap = s.null_space_gap;
-        if gap < diagnostics::MIN_NULL_GAP {
-            out.push(Warning::new(
-                WarningKind::IllConditioned,
+        out.extend(Warning::below(
+            WarningKind::IllConditioned,
+            gap,
+            diagnostics::MIN_NULL_GAP,
+            || {
                 format!(
                     "{what}: the boundary matrix has a two-dimensional null space (sigma3/sigma1 = {gap:.1e}, limit {:.1e}): two modes share this frequency, the shape and the labels m and kind are not determined",
                     diagnostics::MIN_NULL_GAP
-                ),
-                gap,
-                diagnostics::MIN_NULL_GAP,
-            ));
-        }
+                )
+            },
+        ));
     }
     out.into_iter()
         .map(|w| w.at(Some(m.n as i64), Some(m.speed_rad_s), Some(m.f_hz)))
@@ -878,6 +879,28 @@ mod tests {
             "{w:?}"
         );
         assert_eq!(w[0].n, Some(4));
+    }
+
+    /// A null-space gap below the limit is flagged as ill-conditioned, and so is a NaN one (an
+    /// SVD of non-finite entries), with a finite value in the warning.
+    #[test]
+    fn a_small_or_nan_null_space_gap_is_flagged() {
+        let p = example();
+        let c = Coeffs::new(&p, 0.0);
+        let roots = roots_of(&c, 4, 2.0 * PI * 600.0 / c.omega_c).unwrap().roots;
+        let r = *roots.iter().find(|r| !r.at_zero).unwrap();
+        let (m, mut s) = describe(&p, &c, 4, r, 0.0).unwrap();
+        assert!(s.null_space_gap >= diagnostics::MIN_NULL_GAP);
+        for gap in [0.5 * diagnostics::MIN_NULL_GAP, f64::NAN] {
+            s.null_space_gap = gap;
+            let w = root_warnings(&m, &s, &r);
+            assert_eq!(
+                w.iter().map(|w| w.kind).collect::<Vec<_>>(),
+                [WarningKind::IllConditioned],
+                "{gap}: {w:?}"
+            );
+            assert!(w[0].value.is_finite() && w[0].message.contains("two-dimensional null space"));
+        }
     }
 }
 
