@@ -45,13 +45,35 @@ pub fn null_vector(a: &Mat<C64>) -> Result<(Vec<C64>, f64), NumericsError> {
 /// largest: small when the null space is (nearly) two-dimensional, so that the null vector is
 /// not determined (1 for a 1×1 matrix, 0 for a zero matrix).
 pub fn null_vector_with_gap(a: &Mat<C64>) -> Result<(Vec<C64>, f64, f64), NumericsError> {
-    let n = a.ncols();
-    let svd = a.svd().map_err(|_| NumericsError::EigenFailed { n })?;
-    let s = svd.S().column_vector();
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::linalg::svd::{self, ComputeSvdVectors};
+    let (m, n) = a.shape();
+    // faer's `Mat::svd` without the left singular vectors, which are not needed here.
+    let par = faer::get_global_parallelism();
+    let mut s = faer::diag::Diag::<C64>::zeros(m.min(n));
+    let mut v = Mat::<C64>::zeros(n, n);
+    let scratch = svd::svd_scratch::<C64>(
+        m,
+        n,
+        ComputeSvdVectors::No,
+        ComputeSvdVectors::Full,
+        par,
+        Default::default(),
+    );
+    svd::svd(
+        a.as_ref(),
+        s.as_mut(),
+        None,
+        Some(v.as_mut()),
+        par,
+        MemStack::new(&mut MemBuffer::new(scratch)),
+        Default::default(),
+    )
+    .map_err(|_| NumericsError::EigenFailed { n })?;
+    let s = s.column_vector();
     let smax = s[0].re;
     let smin = s[n - 1].re;
     let snext = if n >= 2 { s[n - 2].re } else { smax };
-    let v = svd.V();
     let out = (0..n).map(|i| v[(i, n - 1)]).collect();
     let rel = |x: f64| if smax > 0.0 { x / smax } else { 0.0 };
     Ok((out, rel(smin), rel(snext)))
@@ -103,5 +125,27 @@ mod tests {
         }
         let nrm: f64 = v.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
         assert!((nrm - 1.0).abs() < 1e-14);
+    }
+
+    /// Without the left singular vectors, the right ones and the singular values are those of
+    /// faer's full `Mat::svd`, bit for bit (the shell's mode shapes rely on it staying so).
+    #[test]
+    fn null_vector_and_gap_are_those_of_the_full_svd() {
+        for k in 0..4 {
+            let a = mat_from_fn(4, 4, |i, j| {
+                let t = (1 + i + 4 * j + 16 * k) as f64;
+                c((0.7 * t).sin(), (1.3 * t).cos()) * if k == 3 && i == 3 { 1e-9 } else { 1.0 }
+            });
+            let (v, cond, gap) = null_vector_with_gap(&a).unwrap();
+            let svd = a.svd().unwrap();
+            let s = svd.S().column_vector();
+            let bits = |z: C64| (z.re.to_bits(), z.im.to_bits());
+            assert_eq!(
+                v.iter().map(|&z| bits(z)).collect::<Vec<_>>(),
+                (0..4).map(|i| bits(svd.V()[(i, 3)])).collect::<Vec<_>>()
+            );
+            assert_eq!(cond.to_bits(), (s[3].re / s[0].re).to_bits());
+            assert_eq!(gap.to_bits(), (s[2].re / s[0].re).to_bits());
+        }
     }
 }

@@ -347,7 +347,7 @@ fn combine(coef: &[C64; 4], cols: &[[C64; 8]; 4]) -> [C64; 8] {
 /// from ξ = −ℓ upwards, and the first component of the largest modulus is the one made real, so
 /// a tie between ±ξ goes to −ξ.
 fn normalised(coef: [C64; 4], quad: &[[[C64; 8]; 4]], signs: [f64; 8]) -> [C64; 4] {
-    let mut best = C64::new(0.0, 0.0);
+    let (mut best, mut best_norm) = (C64::new(0.0, 0.0), 0.0f64);
     let mut max_norm = 0.0f64;
     // Values at +ξ have the moduli of those at −ξ, seen before them: they cannot win.
     for cols in quad.iter().rev() {
@@ -356,13 +356,14 @@ fn normalised(coef: [C64; 4], quad: &[[[C64; 8]; 4]], signs: [f64; 8]) -> [C64; 
         max_norm = max_norm.max(nrm);
         for k in [0, 2, 4] {
             let z = st[k] * signs[k];
-            if z.norm() > best.norm() {
-                best = z;
+            let z_norm = z.norm();
+            if z_norm > best_norm {
+                (best, best_norm) = (z, z_norm);
             }
         }
     }
-    if max_norm > 0.0 && best.norm() > 0.0 {
-        let f = best.conj() / best.norm() / max_norm;
+    if max_norm > 0.0 && best_norm > 0.0 {
+        let f = best.conj() / best_norm / max_norm;
         coef.map(|z| z * f)
     } else {
         coef
