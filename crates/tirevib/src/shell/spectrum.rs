@@ -857,14 +857,20 @@ mod tests {
         }
     }
 
-    /// A frequency 1e-7 off a natural frequency (converged as far as the scan knows) fails the
-    /// edge conditions and is flagged; the exact one is not.
-    #[test]
-    fn an_inexact_root_fails_the_edge_residual() {
+    /// The example shell at rest and an n = 4 root of it below 600 Hz (not a rigid double zero).
+    fn an_n4_root_at_rest() -> (ShellParams, Coeffs, Root) {
         let p = example();
         let c = Coeffs::new(&p, 0.0);
         let roots = roots_of(&c, 4, 2.0 * PI * 600.0 / c.omega_c).unwrap().roots;
         let r = *roots.iter().find(|r| !r.at_zero).unwrap();
+        (p, c, r)
+    }
+
+    /// A frequency 1e-7 off a natural frequency (converged as far as the scan knows) fails the
+    /// edge conditions and is flagged; the exact one is not.
+    #[test]
+    fn an_inexact_root_fails_the_edge_residual() {
+        let (p, c, r) = an_n4_root_at_rest();
         let (m, s) = describe(&p, &c, 4, r, 0.0).unwrap();
         assert!(root_warnings(&m, &s, &r).is_empty());
         let off = Root {
@@ -885,10 +891,7 @@ mod tests {
     /// SVD of non-finite entries), with a finite value in the warning.
     #[test]
     fn a_small_or_nan_null_space_gap_is_flagged() {
-        let p = example();
-        let c = Coeffs::new(&p, 0.0);
-        let roots = roots_of(&c, 4, 2.0 * PI * 600.0 / c.omega_c).unwrap().roots;
-        let r = *roots.iter().find(|r| !r.at_zero).unwrap();
+        let (p, c, r) = an_n4_root_at_rest();
         let (m, mut s) = describe(&p, &c, 4, r, 0.0).unwrap();
         assert!(s.null_space_gap >= diagnostics::MIN_NULL_GAP);
         for gap in [0.5 * diagnostics::MIN_NULL_GAP, f64::NAN] {
