@@ -301,14 +301,15 @@ pub fn characteristics_of(c: &Coeffs, n: u32, r: &RootSet) -> [C64; 2] {
 /// pivot candidates the last row).
 pub fn det4(mut a: [[C64; 4]; 4]) -> C64 {
     let mut det = C64::new(1.0, 0.0);
-    if !eliminate::<0>(&mut a, &mut det) || !eliminate::<1>(&mut a, &mut det) || !eliminate::<2>(&mut a, &mut det) {
-        return ZERO;
+    let nonzero = eliminate::<0>(&mut a, &mut det)
+        && eliminate::<1>(&mut a, &mut det)
+        && eliminate::<2>(&mut a, &mut det)
+        && eliminate::<3>(&mut a, &mut det);
+    if nonzero {
+        det
+    } else {
+        ZERO
     }
-    if a[3][3].norm_sqr() == 0.0 {
-        return ZERO;
-    }
-    det *= a[3][3];
-    det
 }
 
 /// Step K of [`det4`]: pivot in column K, multiply it into `det`, eliminate below it; `false`
@@ -353,6 +354,11 @@ fn eliminate<const K: usize>(a: &mut [[C64; 4]; 4], det: &mut C64) -> bool {
 mod tests {
     use super::*;
 
+    /// faer's determinant of the same matrix (the reference of the `det4` tests).
+    fn faer_det(a: &[[C64; 4]; 4]) -> C64 {
+        crate::numerics::linalg::det(&crate::numerics::linalg::mat_from_fn(4, 4, |i, j| a[i][j]))
+    }
+
     #[test]
     fn det4_matches_a_known_value() {
         let c = |re: f64, im: f64| C64::new(re, im);
@@ -362,8 +368,7 @@ mod tests {
             [c(0.0, 0.0), c(1.0, 0.0), c(4.0, 0.0), c(0.0, 0.0)],
             [c(0.0, 2.0), c(0.0, 0.0), c(0.0, 0.0), c(1.0, 0.0)],
         ];
-        let m = crate::numerics::linalg::mat_from_fn(4, 4, |i, j| a[i][j]);
-        let expected = crate::numerics::linalg::det(&m);
+        let expected = faer_det(&a);
         assert!((det4(a) - expected).norm() < 1e-12 * expected.norm());
     }
 
@@ -373,9 +378,6 @@ mod tests {
     #[test]
     fn det4_matches_faer_with_ties_permutations_and_zero_pivots() {
         let c = |re: f64, im: f64| C64::new(re, im);
-        let reference = |a: &[[C64; 4]; 4]| {
-            crate::numerics::linalg::det(&crate::numerics::linalg::mat_from_fn(4, 4, |i, j| a[i][j]))
-        };
         let mut seed = 0x2545_f491_4f6c_dd1du64;
         let mut next = || {
             seed ^= seed << 13;
@@ -395,7 +397,7 @@ mod tests {
                     row[0] = z;
                 }
             }
-            let expected = reference(&a);
+            let expected = faer_det(&a);
             assert!((det4(a) - expected).norm() <= 1e-13 * expected.norm(), "case {case}");
             let mut swapped = a;
             swapped.swap(0, 3);
