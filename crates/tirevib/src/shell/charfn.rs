@@ -88,27 +88,37 @@ impl RootSet {
 }
 
 /// Newton's method on the quartic from four guesses; `None` unless all converge to distinct
-/// roots.
+/// roots. The four iterations are interleaved (one step of each unconverged root per sweep):
+/// each root takes the same steps as it would alone, and the four independent chains overlap
+/// in the processor.
 fn polish_all(p: &[C64; 5], guess: &[C64; 4]) -> Option<[C64; 4]> {
     let mut out = *guess;
-    for z in out.iter_mut() {
-        let mut converged = false;
-        for _ in 0..8 {
+    let mut converged = [false; 4];
+    for _ in 0..8 {
+        for (z, done) in out.iter_mut().zip(converged.iter_mut()) {
+            if *done {
+                continue;
+            }
             let (v, d) = poly::eval_with_derivative(p, *z);
             if d.norm_sqr() == 0.0 {
                 return None;
             }
             let step = v / d;
             *z -= step;
-            if step.norm_sqr() <= 1e-28 * z.norm_sqr().max(1e-300) {
-                converged = true;
-                break;
-            }
+            *done = step.norm_sqr() <= 1e-28 * z.norm_sqr().max(1e-300);
         }
+        if converged.iter().all(|&d| d) {
+            break;
+        }
+    }
+    if !converged.iter().all(|&d| d) {
+        return None;
+    }
+    for z in &out {
         // |·|₁ is within √2 of the modulus: ample for this acceptance test.
         let az = complex::abs1(*z);
         let scale: f64 = p.iter().rev().fold(0.0, |acc, c| acc * az + complex::abs1(*c));
-        if !converged || complex::abs1(poly::eval(p, *z)) > 1e-11 * scale {
+        if complex::abs1(poly::eval(p, *z)) > 1e-11 * scale {
             return None;
         }
     }
