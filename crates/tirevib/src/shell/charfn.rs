@@ -59,11 +59,17 @@ impl RootSet {
         Ok(RootSet { s, alpha, vec })
     }
 
-    /// Root type 1–8 of Table 1 (0 if the combination is not in the table).
+    /// Root type 1–8 of Table 1 (0 if the combination is not in the table). A root s = 0 to
+    /// round-off (|s| ≤ 1e-10 of the largest |s_r|: the n = 0 torsion mode V = const held by
+    /// the foundation sits exactly on it) counts as s < 0, an oscillating solution of zero wave
+    /// number, whatever the sign its round-off takes.
     pub fn root_type(&self) -> u8 {
+        let big = self.s.iter().map(|z| z.norm()).fold(0.0, f64::max);
         let (mut pos, mut neg, mut cplx) = (0, 0, 0);
         for z in &self.s {
-            if z.im.abs() <= 1e-7 * z.norm().max(1e-300) {
+            if z.norm() <= 1e-10 * big {
+                neg += 1;
+            } else if z.im.abs() <= 1e-7 * z.norm().max(1e-300) {
                 if z.re >= 0.0 {
                     pos += 1;
                 } else {
@@ -424,6 +430,22 @@ mod tests {
             row[2] = ZERO;
         }
         assert_eq!(det4(a), ZERO, "a zero column");
+    }
+
+    /// A root s = 0 to round-off counts as s < 0 whichever sign it has; a small but real
+    /// positive root still counts as positive.
+    #[test]
+    fn a_zero_root_counts_as_negative_in_the_root_type() {
+        let c = |re: f64, im: f64| C64::new(re, im);
+        let set = |s0: C64| RootSet {
+            s: [s0, c(-3.0, 0.0), c(1.0, 2.0), c(1.0, -2.0)],
+            alpha: [ZERO; 4],
+            vec: [[ZERO; 3]; 4],
+        };
+        assert_eq!(set(c(1e-18, 0.0)).root_type(), 8);
+        assert_eq!(set(c(-1e-18, 1e-19)).root_type(), 8);
+        assert_eq!(set(c(1e-6, 0.0)).root_type(), 1);
+        assert_eq!(set(c(-1e-6, 0.0)).root_type(), 8);
     }
 
     #[test]

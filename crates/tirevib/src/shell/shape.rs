@@ -70,12 +70,19 @@ pub struct FieldPoint {
     pub w: f64,
 }
 
+/// Strain/kinetic energy ratio (units of ω_c²) below which a shape has no strain energy (the
+/// strain energy is round-off): rigid motions and the n = 0 torsion V = const held only by the
+/// foundation.
+pub(crate) const STRAIN_FREE: f64 = 1e-9;
+
 /// Energy shares of a shape (time and circumference averaged, per unit ρh).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EnergyShares {
     /// Kinetic shares of u, v, w (sum 1).
     pub kinetic: [f64; 3],
-    /// Bending strain energy / (bending + membrane) (Love strain measures).
+    /// Bending strain energy / (bending + membrane) (Love strain measures); 0 for a shape
+    /// without strain energy (strain/kinetic below 1e-9 ω_c²), whose share would be a ratio
+    /// of round-off.
     pub bending: f64,
     /// (membrane + bending strain energy)/kinetic energy, in units of ω_c²: ~0 for rigid motion.
     pub strain_per_kinetic: f64,
@@ -400,10 +407,11 @@ fn energy_shares(c: &Coeffs, n: u32, coef: &[C64; 4], quad: &[[[C64; 8]; 4]]) ->
     }
     let tt = t.iter().sum::<f64>().max(f64::MIN_POSITIVE);
     let strain = em + eb;
+    let strain_per_kinetic = strain / tt;
     EnergyShares {
         kinetic: t.map(|x| x / tt),
-        bending: if strain > 0.0 { eb / strain } else { 0.0 },
-        strain_per_kinetic: strain / tt,
+        bending: if strain_per_kinetic >= STRAIN_FREE { eb / strain } else { 0.0 },
+        strain_per_kinetic,
     }
 }
 

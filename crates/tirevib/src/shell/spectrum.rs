@@ -3,7 +3,7 @@
 
 use super::charfn::{characteristic, characteristic_with_guess, characteristics_of, RootSet, PARITIES};
 use super::coeffs::{Coeffs, Freq};
-use super::shape::ModeShape;
+use super::shape::{ModeShape, STRAIN_FREE};
 use super::{Direction, Kind, Parity, ShellError, ShellMode, ShellParams};
 use crate::numerics::bracket::{self, BrentOptions, Crossing, ScanOptions};
 use crate::numerics::diagnostics::{self, Refinement, Warning, WarningKind};
@@ -68,8 +68,6 @@ fn checked_points(c: &Coeffs, wmax: f64) -> Result<usize, ShellError> {
 }
 /// |w̄| below which a zero is a rigid-body mode at ω = 0 (≈ 1e-5 ω_c).
 const RIGID_WBAR: f64 = 1e-5;
-/// Strain/kinetic energy ratio (units of ω_c²) below which a mode is rigid.
-const RIGID_STRAIN: f64 = 1e-9;
 
 /// A natural frequency before labelling: signed w̄, parity, whether it is a rigid double zero
 /// (at ω = 0, or at ω = nΩ when rotating), and how its refinement went (the residual ratio
@@ -743,7 +741,7 @@ fn describe(p: &ShellParams, c: &Coeffs, n: u32, r: Root, speed: f64) -> Result<
     let f_fixed = (omega - n as f64 * speed).abs() / (2.0 * PI);
     // Rigid: no restoring force at all (zero strain energy and zero space-fixed frequency; a
     // torsion mode held only by k_φ has no strain energy but a finite frequency).
-    let rigid = r.at_zero || (e.strain_per_kinetic < RIGID_STRAIN && f_fixed * 2.0 * PI < 1e-6 * c.omega_c);
+    let rigid = r.at_zero || (e.strain_per_kinetic < STRAIN_FREE && f_fixed * 2.0 * PI < 1e-6 * c.omega_c);
     let kind = if rigid {
         Kind::Rigid
     } else if in_plane(n, &e) {
@@ -825,6 +823,36 @@ mod tests {
 
     fn example() -> ShellParams {
         *crate::tyre::preset("shell-example").unwrap().tyre.shell().unwrap()
+    }
+
+    /// The modes without strain energy report a bending share of exactly 0 (the rigid modes of
+    /// the example shell at rest and rotating, and the n = 0 torsion V = const of the tyre-like
+    /// shell, held by its tangential foundation and the pressure at √((k_φ + p₀/a)/ρh)/2π ≈
+    /// 49.56 Hz), while every other
+    /// mode keeps a share in (0, 1). The torsion mode sits on α = 0 (s = 0 to round-off):
+    /// its root type counts that root as s < 0, type 8, not 1.
+    #[test]
+    fn strain_free_modes_have_a_zero_bending_share_and_a_fixed_root_type() {
+        for speed in [0.0, 100.0] {
+            let modes = spectrum(&example(), &(0..=4).collect::<Vec<_>>(), speed, 1500.0).unwrap();
+            let rigid: Vec<_> = modes.iter().filter(|m| m.kind == Kind::Rigid).collect();
+            assert_eq!(rigid.len(), 3, "{speed}: {rigid:?}");
+            assert!(rigid.iter().all(|m| m.bending_share == 0.0), "{rigid:?}");
+            let others = modes.iter().filter(|m| m.kind != Kind::Rigid);
+            assert!(others.clone().count() > 40);
+            assert!(others.clone().all(|m| m.bending_share > 0.0 && m.bending_share < 1.0));
+        }
+        let p = ShellParams::tyre_like(super::super::EdgeConditions::Natural);
+        let torsion = spectrum(&p, &[0], 0.0, 60.0)
+            .unwrap()
+            .into_iter()
+            .find(|m| m.kind != Kind::Rigid)
+            .unwrap();
+        let stiffness = p.foundation_tangential + p.pressure / p.radius;
+        let expected = (stiffness / (p.density * p.thickness)).sqrt() / (2.0 * PI);
+        assert!((torsion.f_hz - expected).abs() < 1e-9 * expected, "{torsion:?} vs {expected}");
+        assert_eq!(torsion.bending_share, 0.0, "{torsion:?}");
+        assert_eq!(torsion.root_type, 8, "{torsion:?}");
     }
 
     /// A refinement stopped by a tiny iteration budget keeps its roots, marked, and every one
