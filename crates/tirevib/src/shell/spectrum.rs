@@ -110,10 +110,14 @@ fn is_even(c: &Coeffs, n: u32) -> bool {
 fn scan_options() -> ScanOptions {
     ScanOptions {
         // Converge to round-off: mode shapes are built at these frequencies, and the edge
-        // residual of near-torsion n = 0 modes is sensitive to ω at the 1e-15 level.
+        // residual of near-torsion n = 0 modes is sensitive to ω at the 1e-15 level. The
+        // absolute floor (1e-17 in w̄) is below the relative tolerance 4ε|w̄| wherever
+        // |w̄| > 0.01, so a root's digits do not depend on the bracket it was refined from or on
+        // the round-off of F. (With the floor 1e-14 used until 2026-12-24, the roots below a few
+        // hertz of the example shell moved by up to 5e-12 relative when F's arithmetic changed.)
         brent: BrentOptions {
             rel_tol: 2.0 * f64::EPSILON,
-            abs_tol: 1e-14,
+            abs_tol: 1e-17,
             max_iter: 200,
         },
         ..ScanOptions::default()
@@ -274,9 +278,10 @@ const COARSE: usize = 4;
 /// cells past it), where roots enter and leave the range.
 const BAND: usize = 2;
 
-/// |w̄| below which a continued scan keeps the full grid: there Brent's tolerance (about
-/// 5e-15 in w̄, absolute) is more than 1e-13 of the root, so a root refined from another bracket can
-/// differ from the full scan's by more than 1e-12 relative (the n = 1 tilt at 2 Hz did).
+/// |w̄| below which a continued scan keeps the full grid. Chosen when Brent's absolute floor
+/// was 5e-15 in w̄ (more than 1e-13 of a root there), so that a root refined from another
+/// bracket could differ from the full scan's by more than 1e-12 relative (the n = 1 tilt at
+/// 2 Hz did); the floor is now 1e-17 ([`scan_options`]), and the band is kept.
 const LOW_WBAR: f64 = 0.05;
 
 /// The coarse grid of a continued scan: every [`COARSE`]-th point of the scan grid, and every
