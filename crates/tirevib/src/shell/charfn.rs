@@ -48,15 +48,21 @@ impl RootSet {
     /// four distinct roots, which are then the complete set; otherwise the general root finder
     /// runs. The characteristic function does not depend on the order of the roots.
     pub fn with_guess(c: &Coeffs, n: u32, f: Freq, guess: Option<&[C64; 4]>) -> Result<Self, ShellError> {
+        Self::continued(c, n, f, guess).map(|(r, _)| r)
+    }
+
+    /// [`RootSet::with_guess`], and whether the guesses were accepted (`false`: the general
+    /// root finder ran, and the roots are in its order, not the guesses').
+    pub(crate) fn continued(c: &Coeffs, n: u32, f: Freq, guess: Option<&[C64; 4]>) -> Result<(Self, bool), ShellError> {
         let m = MatrixPoly::new(c, n, f);
         let p = m.determinant_poly();
-        let s = match guess.and_then(|g| polish_all(&p, g)) {
-            Some(s) => s,
-            None => poly::quartic_roots(&p)?,
+        let (s, polished) = match guess.and_then(|g| polish_all(&p, g)) {
+            Some(s) => (s, true),
+            None => (poly::quartic_roots(&p)?, false),
         };
         let alpha = s.map(complex::sqrt);
         let vec = alpha.map(|a| null_vector(&m.at(a)));
-        Ok(RootSet { s, alpha, vec })
+        Ok((RootSet { s, alpha, vec }, polished))
     }
 
     /// Root type 1–8 of Table 1 (0 if the combination is not in the table). A root s = 0 to

@@ -179,19 +179,37 @@ fn scan_grid(c: &Coeffs, n: u32, wmax: f64) -> Result<Vec<f64>, ShellError> {
 }
 
 /// F of both parities at the grid points (NaN where the roots fail, which the scan reports),
-/// the quartic's roots continued by Newton's method from the previous point.
+/// the quartic's roots continued by Newton's method from the previous points: the guesses
+/// extrapolate the roots of the last three points by the parabola through them (the grid is
+/// equally spaced in t), or of the last two by a line, so that Newton's method starts about
+/// h³ instead of h from the roots. After a point where the general root finder ran (the
+/// roots in another order) or the roots failed, the history restarts there.
 fn grid_values(c: &Coeffs, n: u32, grid: &[f64]) -> [Vec<f64>; 2] {
     let mut vals = [Vec::with_capacity(grid.len()), Vec::with_capacity(grid.len())];
-    let mut guess: Option<[C64; 4]> = None;
+    // The roots of the last points, newest first, in one consistent order.
+    let mut hist: Vec<[C64; 4]> = Vec::with_capacity(4);
     for &t in grid {
-        match RootSet::with_guess(c, n, scan_freq(c, n, t), guess.as_ref()) {
-            Ok(r) => {
+        let guess: Option<[C64; 4]> = match hist[..] {
+            [] => None,
+            [a] => Some(a),
+            [a, b] => Some(std::array::from_fn(|k| a[k] * 2.0 - b[k])),
+            [a, b, c, ..] => Some(std::array::from_fn(|k| (a[k] - b[k]) * 3.0 + c[k])),
+        };
+        match RootSet::continued(c, n, scan_freq(c, n, t), guess.as_ref()) {
+            Ok((r, polished)) => {
                 for (v, f) in vals.iter_mut().zip(characteristics_of(c, n, &r)) {
                     v.push(f.re);
                 }
-                guess = Some(r.s);
+                if !polished {
+                    hist.clear();
+                }
+                hist.insert(0, r.s);
+                hist.truncate(3);
             }
-            Err(_) => vals.iter_mut().for_each(|v| v.push(f64::NAN)),
+            Err(_) => {
+                hist.clear();
+                vals.iter_mut().for_each(|v| v.push(f64::NAN));
+            }
         }
     }
     vals
