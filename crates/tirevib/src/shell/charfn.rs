@@ -103,11 +103,17 @@ impl RootSet {
 /// roots. The four iterations are interleaved (one step of each unconverged root per sweep):
 /// each root takes the same steps as it would alone, and the four independent chains overlap
 /// in the processor.
+///
+/// A root has converged when its step is below 1e-14 of it, or when the quadratic convergence
+/// of the last two steps δ₁, δ₂ predicts the next one, |δ₂|³/|δ₁|², below 1e-16 of it (and
+/// δ₂ is below 1e-7 of it, deep in that regime): from guesses a grid step h³ away that saves
+/// the last iteration, whose step is at the round-off level anyway.
 fn polish_all(p: &[C64; 5], guess: &[C64; 4]) -> Option<[C64; 4]> {
     let mut out = *guess;
     let mut converged = [false; 4];
+    let mut last_step = [f64::INFINITY; 4];
     for _ in 0..8 {
-        for (z, done) in out.iter_mut().zip(converged.iter_mut()) {
+        for ((z, done), last) in out.iter_mut().zip(converged.iter_mut()).zip(last_step.iter_mut()) {
             if *done {
                 continue;
             }
@@ -117,7 +123,9 @@ fn polish_all(p: &[C64; 5], guess: &[C64; 4]) -> Option<[C64; 4]> {
             }
             let step = v / d;
             *z -= step;
-            *done = step.norm_sqr() <= 1e-28 * z.norm_sqr().max(1e-300);
+            let (s2, z2) = (step.norm_sqr(), z.norm_sqr().max(1e-300));
+            *done = s2 <= 1e-28 * z2 || (s2 <= 1e-14 * z2 && s2 * s2 * s2 <= 1e-32 * z2 * *last * *last);
+            *last = s2;
         }
         if converged.iter().all(|&d| d) {
             break;
