@@ -100,20 +100,27 @@ impl ModeShape {
     ) -> Result<Self, ShellError> {
         p.validate()?;
         let c = Coeffs::new(p, speed_rad_s);
-        let roots = Self::roots_at(&c, n, omega_rad_s)?;
+        let roots = Self::roots_at(&c, n, omega_rad_s, None)?;
         Self::from_roots(p.radius, c, n, parity, omega_rad_s, roots)
     }
 
     /// The root set the shape at ω = `omega_rad_s` is built from: at ω itself, except that a
-    /// rigid mode at ω = 0 is evaluated just above 0, where the root set is regular.
-    pub(crate) fn roots_at(c: &Coeffs, n: u32, omega_rad_s: f64) -> Result<RootSet, ShellError> {
+    /// rigid mode at ω = 0 is evaluated just above 0, where the root set is regular; with
+    /// `guess` (the roots of a nearby frequency) as Newton's starting point
+    /// ([`RootSet::with_guess`]).
+    pub(crate) fn roots_at(
+        c: &Coeffs,
+        n: u32,
+        omega_rad_s: f64,
+        guess: Option<&[C64; 4]>,
+    ) -> Result<RootSet, ShellError> {
         let wbar = omega_rad_s / c.omega_c;
         let wbar = if wbar.abs() < 1e-6 {
             1e-6_f64.copysign(wbar)
         } else {
             wbar
         };
-        RootSet::new(c, n, Freq::real(c, wbar))
+        RootSet::with_guess(c, n, Freq::real(c, wbar), guess)
     }
 
     /// [`ModeShape::new`] from the groups `c` of the shell (radius `radius` \[m\]) at its

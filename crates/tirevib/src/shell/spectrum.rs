@@ -70,8 +70,9 @@ fn checked_points(c: &Coeffs, wmax: f64) -> Result<usize, ShellError> {
 const RIGID_WBAR: f64 = 1e-5;
 
 /// A natural frequency before labelling: signed w̄, parity, whether it is a rigid double zero
-/// (at ω = 0, or at ω = nΩ when rotating), and how its refinement went (the residual ratio
-/// of F over its bracket, and the number of cells of the scan that found it).
+/// (at ω = 0, or at ω = nΩ when rotating), how its refinement went (the residual ratio of F
+/// over its bracket, and the number of cells of the scan that found it), and the roots s_r of
+/// the scan point nearest to it (Newton's starting point for the roots of its shape).
 #[derive(Debug, Clone, Copy)]
 struct Root {
     wbar: f64,
@@ -80,6 +81,7 @@ struct Root {
     refinement: Refinement,
     residual: f64,
     cells: usize,
+    guess: Option<[C64; 4]>,
 }
 
 impl Root {
@@ -92,7 +94,45 @@ impl Root {
             refinement: Refinement::Converged,
             residual: 0.0,
             cells: 1,
+            guess: None,
         }
+    }
+
+    /// The root with the roots s_r of a nearby scan point as the shape's starting point.
+    fn near(self, guess: Option<(f64, [C64; 4])>) -> Self {
+        Root {
+            guess: guess.map(|(_, s)| s),
+            ..self
+        }
+    }
+}
+
+/// The roots s_r of the quartic at the points t of a scan grid (`None` where they failed):
+/// the starting points of Newton's method for the refinements of the scan's sign changes and
+/// for the mode shapes at its zeros, instead of the general root finder.
+struct GridRoots {
+    t: Vec<f64>,
+    s: Vec<Option<[C64; 4]>>,
+}
+
+impl GridRoots {
+    /// The grid point nearest to t (of two equally near, the lower) and its roots, if they
+    /// did not fail.
+    fn near(&self, t: f64) -> Option<(f64, [C64; 4])> {
+        let k = self.t.partition_point(|&x| x < t);
+        let pick = match (k.checked_sub(1), self.t.get(k)) {
+            (Some(a), Some(&b)) => {
+                if t - self.t[a] <= b - t {
+                    a
+                } else {
+                    k
+                }
+            }
+            (Some(a), None) => a,
+            (None, Some(_)) => k,
+            (None, None) => return None,
+        };
+        self.s[pick].map(|s| (self.t[pick], s))
     }
 }
 
@@ -158,9 +198,10 @@ fn roots_of(c: &Coeffs, n: u32, wmax: f64) -> Result<Scanned, ShellError> {
 /// [`roots_of`] with the scan's options (tests shrink the iteration budget).
 fn roots_with(c: &Coeffs, n: u32, wmax: f64, opts: ScanOptions) -> Result<Scanned, ShellError> {
     let grid = scan_grid(c, n, wmax)?;
-    let vals = grid_values(c, n, &grid);
+    let (vals, roots) = grid_values(c, n, &grid);
+    let grid = GridRoots { t: grid, s: roots };
     let crossings = crossings(c, n, &grid, &vals, opts)?;
-    Ok(collect(c, n, wmax, crossings, grid.len().saturating_sub(1)))
+    Ok(collect(c, n, wmax, crossings, &grid))
 }
 
 /// The scan grid of wave number n: [`checked_points`] per unit of the range, which runs two
@@ -183,9 +224,11 @@ fn scan_grid(c: &Coeffs, n: u32, wmax: f64) -> Result<Vec<f64>, ShellError> {
 /// extrapolate the roots of the last three points by the parabola through them (the grid is
 /// equally spaced in t), or of the last two by a line, so that Newton's method starts about
 /// h³ instead of h from the roots. After a point where the general root finder ran (the
-/// roots in another order) or the roots failed, the history restarts there.
-fn grid_values(c: &Coeffs, n: u32, grid: &[f64]) -> [Vec<f64>; 2] {
+/// roots in another order) or the roots failed, the history restarts there. With the roots
+/// s_r of every point (`None` where they failed).
+fn grid_values(c: &Coeffs, n: u32, grid: &[f64]) -> ([Vec<f64>; 2], Vec<Option<[C64; 4]>>) {
     let mut vals = [Vec::with_capacity(grid.len()), Vec::with_capacity(grid.len())];
+    let mut roots = Vec::with_capacity(grid.len());
     // The roots of the last points, newest first, in one consistent order.
     let mut hist: Vec<[C64; 4]> = Vec::with_capacity(4);
     for &t in grid {
@@ -205,14 +248,16 @@ fn grid_values(c: &Coeffs, n: u32, grid: &[f64]) -> [Vec<f64>; 2] {
                 }
                 hist.insert(0, r.s);
                 hist.truncate(3);
+                roots.push(Some(r.s));
             }
             Err(_) => {
                 hist.clear();
                 vals.iter_mut().for_each(|v| v.push(f64::NAN));
+                roots.push(None);
             }
         }
     }
-    vals
+    (vals, roots)
 }
 
 /// The crossings of F of both parities on the grid ([`bracket::scan_values`]: sign changes
@@ -220,33 +265,34 @@ fn grid_values(c: &Coeffs, n: u32, grid: &[f64]) -> [Vec<f64>; 2] {
 fn crossings(
     c: &Coeffs,
     n: u32,
-    grid: &[f64],
+    grid: &GridRoots,
     vals: &[Vec<f64>; 2],
     opts: ScanOptions,
 ) -> Result<[Vec<Crossing>; 2], ShellError> {
     let mut out = [Vec::new(), Vec::new()];
     for ((out, vals), parity) in out.iter_mut().zip(vals).zip(PARITIES) {
         let last = Cell::new(None);
-        let f = |t: f64| continued(c, n, parity, scan_freq(c, n, t), &last);
-        *out = bracket::scan_values(f, grid, vals, opts)?;
+        let f = |t: f64| continued(c, n, parity, t, &last, Some(grid));
+        *out = bracket::scan_values(f, &grid.t, vals, opts)?;
     }
     Ok(out)
 }
 
-/// The roots of wave number n from the crossings of a scan of `cells` cells, with the rigid
-/// double zeros added.
-fn collect(c: &Coeffs, n: u32, wmax: f64, crossings: [Vec<Crossing>; 2], cells: usize) -> Scanned {
+/// The roots of wave number n from the crossings of a scan on `grid`, with the rigid double
+/// zeros added.
+fn collect(c: &Coeffs, n: u32, wmax: f64, crossings: [Vec<Crossing>; 2], grid: &GridRoots) -> Scanned {
+    let cells = grid.t.len().saturating_sub(1);
     let even = is_even(c, n);
     let mut out = Vec::new();
     let mut lost = Vec::new();
     let mut found = [Vec::new(), Vec::new()];
     for ((crossings, parity), found) in crossings.into_iter().zip(PARITIES).zip(found.iter_mut()) {
         let last = Cell::new(None);
-        let f = |t: f64| continued(c, n, parity, scan_freq(c, n, t), &last);
+        let f = |t: f64| continued(c, n, parity, t, &last, Some(grid));
         if even {
             let (fm, fp) = (f(-RIGID_WBAR), f(RIGID_WBAR));
             if fm.is_finite() && fp.is_finite() && fm * fp < 0.0 {
-                out.push(Root::exact(0.0, parity, true));
+                out.push(Root::exact(0.0, parity, true).near(grid.near(RIGID_WBAR)));
             }
         }
         let first = out.len();
@@ -265,6 +311,7 @@ fn collect(c: &Coeffs, n: u32, wmax: f64, crossings: [Vec<Crossing>; 2], cells: 
                             refinement: z.refinement,
                             residual: z.residual,
                             cells,
+                            guess: grid.near(z.x).map(|(_, s)| s),
                         });
                     }
                 }
@@ -279,7 +326,7 @@ fn collect(c: &Coeffs, n: u32, wmax: f64, crossings: [Vec<Crossing>; 2], cells: 
         if !even && t0.abs() <= wmax && out[first..].iter().all(|r| (r.wbar - t0).abs() > 1e-6 * t0.abs()) {
             let (f1, f2, f3) = (f(t0 * (1.0 + 1e-4)), f(t0 * (1.0 + 1e-3)), f(t0 * (1.0 - 1e-4)));
             if f1 != 0.0 && (80.0..120.0).contains(&(f2 / f1)) && (0.8..1.2).contains(&(f3 / f1)) {
-                out.push(Root::exact(t0, parity, true));
+                out.push(Root::exact(t0, parity, true).near(grid.near(t0)));
             }
         }
     }
@@ -333,7 +380,7 @@ fn coarse_grid(fine: &[f64], wmax: f64) -> (Vec<f64>, Vec<bool>) {
 fn roots_predicted(c: &Coeffs, n: u32, wmax: f64, predicted: &[Vec<f64>; 2]) -> Result<Option<Scanned>, ShellError> {
     let fine = scan_grid(c, n, wmax)?;
     let (grid, coarse) = coarse_grid(&fine, wmax);
-    let vals = grid_values(c, n, &grid);
+    let (vals, roots) = grid_values(c, n, &grid);
     let counts = |p: &[f64], a: f64, b: f64| p.partition_point(|&x| x < b) - p.partition_point(|&x| x < a);
     for (vals, predicted) in vals.iter().zip(predicted) {
         if vals.iter().any(|v| !v.is_finite() || *v == 0.0) {
@@ -346,6 +393,7 @@ fn roots_predicted(c: &Coeffs, n: u32, wmax: f64, predicted: &[Vec<f64>; 2]) -> 
             }
         }
     }
+    let grid = GridRoots { t: grid, s: roots };
     let crossings = crossings(c, n, &grid, &vals, scan_options())?;
     for (crossings, vals) in crossings.iter().zip(&vals) {
         let changes = (0..coarse.len())
@@ -356,7 +404,7 @@ fn roots_predicted(c: &Coeffs, n: u32, wmax: f64, predicted: &[Vec<f64>; 2]) -> 
             match cr {
                 Crossing::Pole { .. } => return Ok(None),
                 Crossing::Zero(z) => {
-                    let k = grid.partition_point(|&x| x <= z.x).saturating_sub(1);
+                    let k = grid.t.partition_point(|&x| x <= z.x).saturating_sub(1);
                     zeros += usize::from(coarse.get(k).copied().unwrap_or(false));
                 }
             }
@@ -365,7 +413,7 @@ fn roots_predicted(c: &Coeffs, n: u32, wmax: f64, predicted: &[Vec<f64>; 2]) -> 
             return Ok(None);
         }
     }
-    Ok(Some(collect(c, n, wmax, crossings, grid.len().saturating_sub(1))))
+    Ok(Some(collect(c, n, wmax, crossings, &grid)))
 }
 
 /// The roots of the next speed predicted from those found at the previous speeds (`prev`,
@@ -401,13 +449,24 @@ fn predict(prev: &[(f64, [Vec<f64>; 2])], speed: f64, even: bool) -> [Vec<f64>; 
     out
 }
 
-/// F at `f`, with the roots of the previous evaluation as Newton guesses (NaN on failure,
-/// which the scan reports).
-fn continued(c: &Coeffs, n: u32, parity: Parity, f: Freq, last: &Cell<Option<[C64; 4]>>) -> f64 {
-    let guess = last.get();
-    match characteristic_with_guess(c, n, parity, f, guess.as_ref()) {
+/// F at scan abscissa t, with Newton's guesses the roots of whichever is nearer to t: the
+/// previous evaluation (`last`: its t and roots) or the nearest point of the scan `grid`
+/// (NaN on failure, which the scan reports).
+fn continued(
+    c: &Coeffs,
+    n: u32,
+    parity: Parity,
+    t: f64,
+    last: &Cell<Option<(f64, [C64; 4])>>,
+    grid: Option<&GridRoots>,
+) -> f64 {
+    let guess = match (last.get(), grid.and_then(|g| g.near(t))) {
+        (Some(l), Some(g)) if (t - g.0).abs() < (t - l.0).abs() => Some(g.1),
+        (l, g) => l.or(g).map(|(_, s)| s),
+    };
+    match characteristic_with_guess(c, n, parity, scan_freq(c, n, t), guess.as_ref()) {
         Ok((v, r)) => {
-            last.set(Some(r.s));
+            last.set(Some((t, r.s)));
             v.re
         }
         Err(_) => f64::NAN,
@@ -427,7 +486,7 @@ pub(crate) fn zeros_near(c: &Coeffs, n: u32, parity: Parity, wbar0: f64, cells: 
         return Ok(Vec::new());
     }
     let last = Cell::new(None);
-    let f = |t: f64| continued(c, n, parity, scan_freq(c, n, t), &last);
+    let f = |t: f64| continued(c, n, parity, t, &last, None);
     let npts = ((hi - lo) * grid_per_unit(c) * LOCAL_GRID as f64) as usize;
     let grid = bracket::linspace(lo, hi, npts.clamp(MIN_GRID, 100_000));
     Ok(bracket::zeros(&bracket::scan(f, &grid, scan_options())?))
@@ -753,9 +812,9 @@ fn describe(p: &ShellParams, c: &Coeffs, n: u32, r: Root, speed: f64) -> Result<
     // The shape's root set serves the root type too (the shape takes it at ω/ω_c, which is
     // w̄ to an ulp), except for the rigid double zeros: they sit on a degenerate root set
     // (α = 0) and are classified just beside them.
-    let roots = ModeShape::roots_at(c, n, omega)?;
+    let roots = ModeShape::roots_at(c, n, omega, r.guess.as_ref())?;
     let root_type = if r.at_zero {
-        RootSet::new(c, n, Freq::real(c, r.wbar + RIGID_WBAR))?.root_type()
+        RootSet::with_guess(c, n, Freq::real(c, r.wbar + RIGID_WBAR), r.guess.as_ref())?.root_type()
     } else {
         roots.root_type()
     };
@@ -1047,7 +1106,7 @@ pub(super) mod continuation_tests {
         assert_eq!(pair.len(), 2, "{pair:?}");
         let fine = scan_grid(&c, 1, wmax).unwrap();
         let (grid, _) = coarse_grid(&fine, wmax);
-        let vals = grid_values(&c, 1, &grid);
+        let (vals, _) = grid_values(&c, 1, &grid);
         let [lo, hi] = [pair[0], pair[1]].map(|f| f * 2.0 * PI / c.omega_c);
         let k = grid.partition_point(|&x| x <= lo) - 1;
         assert!(
