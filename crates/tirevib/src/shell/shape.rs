@@ -147,8 +147,9 @@ impl ModeShape {
         let scaling = roots.alpha.map(|a| Scaling::new(a, c.half_len));
         // The root-pair columns at the quadrature points ξ ≥ 0 serve the normalisation and the
         // energy shares (those at −ξ are the same up to signs, [`mirror_signs`]).
-        let quad: Vec<[[C64; 8]; 4]> = half_grid(c.half_len)
-            .map(|xi| columns(&roots, &scaling, parity, xi))
+        let hyperbolics = roots.alpha.map(|a| half_grid_hyperbolics(a, c.half_len));
+        let quad: Vec<[[C64; 8]; 4]> = (0..=HALF)
+            .map(|j| std::array::from_fn(|r| column_from(hyperbolics[r][j], roots.alpha[r], &roots.vec[r], parity)))
             .collect();
         let coef = normalised(std::array::from_fn(|j| v[j]), &quad, mirror_signs(parity));
         Ok(ModeShape {
@@ -317,11 +318,34 @@ fn grid(l: f64, npts: usize) -> impl Iterator<Item = f64> {
     (0..npts).map(move |k| -l + 2.0 * l * k as f64 / (npts - 1) as f64)
 }
 
-/// The points ξ = 0, h, 2h, …, ℓ (h = 2ℓ/(QUAD_POINTS − 1)): the half ξ ≥ 0 of the quadrature
-/// grid of [`QUAD_POINTS`] equally spaced points over [−ℓ, ℓ].
-fn half_grid(l: f64) -> impl Iterator<Item = f64> {
-    let half = QUAD_POINTS / 2;
-    (0..=half).map(move |j| l * j as f64 / half as f64)
+/// Intervals of the half ξ ≥ 0 of the quadrature grid: its points are ξ_j = jℓ/HALF,
+/// j = 0..=HALF, the half of [`QUAD_POINTS`] equally spaced points over [−ℓ, ℓ].
+const HALF: usize = QUAD_POINTS / 2;
+
+/// The scaled hyperbolics (cosh, sinh)(αξ)/cosh(Re α ℓ) of root α ([`Scaling::cosh_sinh`]) at
+/// the points ξ_j = jℓ/[`HALF`] of the half quadrature grid, by recurrence: with
+/// q = e^{−αh} (h = ℓ/HALF, |q| ≤ 1 as Re α ≥ 0), e^{αξ_j − t} = e^{i Im α ℓ} q^{HALF−j} from the
+/// edge inwards and e^{−αξ_j − t} = e^{−t} q^j from the middle outwards (t = Re α ℓ): both
+/// shrink along their recurrence, so nothing overflows, and one complex product per point
+/// replaces a pair of exponentials and a `sin_cos`. The relative error grows by a few ulps
+/// per step (below 1e-14 over the 25 steps; tested).
+fn half_grid_hyperbolics(alpha: C64, l: f64) -> [(C64, C64); HALF + 1] {
+    let t = alpha.re * l;
+    let q = (-alpha * (l / HALF as f64)).exp();
+    let den = 1.0 + (-2.0 * t).exp();
+    let (s, c) = (alpha.im * l).sin_cos();
+    let mut up = [ZERO; HALF + 1];
+    up[HALF] = C64::new(c, s);
+    for j in (0..HALF).rev() {
+        up[j] = up[j + 1] * q;
+    }
+    let mut down = C64::new((-t).exp(), 0.0);
+    std::array::from_fn(|j| {
+        if j > 0 {
+            down *= q;
+        }
+        ((up[j] + down) / den, (up[j] - down) / den)
+    })
 }
 
 /// The signs that take the state (U, U′, V, V′, W, W′, W″, W‴) at ξ to the state at −ξ: a mode
@@ -357,7 +381,7 @@ fn combine(coef: &[C64; 4], cols: &[[C64; 8]; 4]) -> [C64; 8] {
 
 /// The coefficients scaled so that max_x √(U²+V²+W²) = 1 over the quadrature points and the
 /// largest component is real and positive. `quad` holds the columns at the points ξ ≥ 0
-/// ([`half_grid`]) and `signs` take a state to −ξ ([`mirror_signs`]); the points are visited
+/// ([`HALF`]) and `signs` take a state to −ξ ([`mirror_signs`]); the points are visited
 /// from ξ = −ℓ upwards, and the first component of the largest modulus is the one made real, so
 /// a tie between ±ξ goes to −ξ.
 fn normalised(coef: [C64; 4], quad: &[[[C64; 8]; 4]], signs: [f64; 8]) -> [C64; 4] {
@@ -385,7 +409,7 @@ fn normalised(coef: [C64; 4], quad: &[[[C64; 8]; 4]], signs: [f64; 8]) -> [C64; 
 }
 
 /// Kinetic and strain energy shares by trapezoidal quadrature over the [`QUAD_POINTS`] equally
-/// spaced ξ in [−ℓ, ℓ], from the root-pair columns `quad` at the points ξ ≥ 0 ([`half_grid`]):
+/// spaced ξ in [−ℓ, ℓ], from the root-pair columns `quad` at the points ξ ≥ 0 ([`HALF`]):
 /// every integrand is a sum of squared moduli of even or odd functions of ξ, so even, and the
 /// points −ξ count by doubling the weights of ξ > 0.
 fn energy_shares(c: &Coeffs, n: u32, coef: &[C64; 4], quad: &[[[C64; 8]; 4]]) -> EnergyShares {
@@ -417,7 +441,11 @@ fn energy_shares(c: &Coeffs, n: u32, coef: &[C64; 4], quad: &[[[C64; 8]; 4]]) ->
     let strain_per_kinetic = strain / tt;
     EnergyShares {
         kinetic: t.map(|x| x / tt),
-        bending: if strain_per_kinetic >= STRAIN_FREE { eb / strain } else { 0.0 },
+        bending: if strain_per_kinetic >= STRAIN_FREE {
+            eb / strain
+        } else {
+            0.0
+        },
         strain_per_kinetic,
     }
 }
@@ -450,6 +478,35 @@ fn term_magnitudes(c: &Coeffs, n: u32, st: &[C64; 8]) -> [f64; 4] {
 mod tests {
     use super::*;
     use crate::shell::{spectrum, EdgeConditions, Kind};
+
+    /// The hyperbolics of the half quadrature grid by recurrence agree with the direct scaled
+    /// form at every point to 1e-14 of the largest value, for oscillating, growing,
+    /// near-real and overflowing roots.
+    #[test]
+    fn recurrent_hyperbolics_match_the_direct_form() {
+        for (re, im, l) in [
+            (3.0, 2.0, 0.3),
+            (0.0, 7.5, 1.7),
+            (1e-9, -4.0, 0.25),
+            (900.0, 5.0, 1.0),
+            (0.37, 0.0, 2.0),
+            (40.0, -60.0, 1.0),
+        ] {
+            let alpha = C64::new(re, im);
+            let scaling = Scaling::new(alpha, l);
+            let rec = half_grid_hyperbolics(alpha, l);
+            let direct: Vec<(C64, C64)> = (0..=HALF)
+                .map(|j| scaling.cosh_sinh(alpha, l * j as f64 / HALF as f64))
+                .collect();
+            let big = direct.iter().map(|(c, s)| c.norm().max(s.norm())).fold(0.0, f64::max);
+            for (j, ((c1, s1), (c2, s2))) in rec.iter().zip(&direct).enumerate() {
+                assert!(
+                    (c1 - c2).norm() <= 1e-14 * big && (s1 - s2).norm() <= 1e-14 * big,
+                    "{alpha} {l} point {j}: {c1} {s1} vs {c2} {s2}"
+                );
+            }
+        }
+    }
 
     /// The residual measure is not blind: a shape 1e-7 away from the null vector of B (one
     /// root-pair coefficient perturbed) fails the 1e-8 bound that the exact shapes meet with

@@ -932,7 +932,10 @@ mod tests {
             .unwrap();
         let stiffness = p.foundation_tangential + p.pressure / p.radius;
         let expected = (stiffness / (p.density * p.thickness)).sqrt() / (2.0 * PI);
-        assert!((torsion.f_hz - expected).abs() < 1e-9 * expected, "{torsion:?} vs {expected}");
+        assert!(
+            (torsion.f_hz - expected).abs() < 1e-9 * expected,
+            "{torsion:?} vs {expected}"
+        );
         assert_eq!(torsion.bending_share, 0.0, "{torsion:?}");
         assert_eq!(torsion.root_type, 8, "{torsion:?}");
     }
