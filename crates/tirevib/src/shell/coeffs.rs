@@ -192,8 +192,8 @@ impl MatrixPoly {
         let k33 = pad(&self.k33);
         // det = k11 (k22 k33 − k23²) − k12² k33 + 2 k12 k13 k23 − k13² k22, with k12² = c12² s,
         // k12 k13 = c12 c13 s, k13² = c13² s.
-        let minor = sub(&mul(&k22, &k33), &mul(&k23, &k23));
-        let d = mul(&k11, &minor);
+        let minor = sub(&mul::<1, 2>(&k22, &k33), &mul::<1, 1>(&k23, &k23));
+        let d = mul::<1, 3>(&k11, &minor);
         let (c12, c13) = (self.c12, self.c13);
         let rest = add(
             &add(&scale(&k33, -c12 * c12), &scale(&k23, 2.0 * c12 * c13)),
@@ -250,11 +250,13 @@ fn pad<const N: usize>(p: &[C64; N]) -> Poly {
     std::array::from_fn(|k| if k < N { p[k] } else { C64::new(0.0, 0.0) })
 }
 
-/// Product; the callers' degrees add up to at most 4.
-fn mul(a: &Poly, b: &Poly) -> Poly {
+/// Product of polynomials of degrees ≤ DA and ≤ DB (DA + DB ≤ 4): only the terms that can be
+/// nonzero, each coefficient summed in order of the power of `a`.
+#[inline]
+fn mul<const DA: usize, const DB: usize>(a: &Poly, b: &Poly) -> Poly {
     let mut out = [C64::new(0.0, 0.0); 5];
-    for i in 0..5 {
-        for j in 0..5 - i {
+    for i in 0..=DA {
+        for j in 0..=DB {
             out[i + j] += a[i] * b[j];
         }
     }
