@@ -79,6 +79,74 @@ pub fn null_vector_with_gap(a: &Mat<C64>) -> Result<(Vec<C64>, f64, f64), Numeri
     Ok((out, rel(smin), rel(snext)))
 }
 
+/// Sweeps of [`null_vector_with_gap4`] before it gives up (4×4 matrices need about six).
+const JACOBI_SWEEPS: usize = 40;
+
+/// [`null_vector_with_gap`] of a 4×4 matrix (rows `a[i]`), by one-sided (Hestenes) Jacobi:
+/// the columns of A V are made orthogonal by plane rotations, V accumulating them; the column
+/// norms are then the singular values and V's columns the right singular vectors. Returns the
+/// unit right singular vector of the smallest singular value, σ_min/σ_max and
+/// σ_{n−1}/σ_max (0 for a zero matrix; NaN for non-finite entries, which no rotation touches).
+///
+/// Fixed-size and free of allocations: for the shell's 4×4 boundary matrices (one per mode
+/// shape) about a third of the work of faer's general SVD, which is made for large matrices,
+/// and as accurate (one-sided Jacobi determines even small singular values to high relative
+/// accuracy); tested against it.
+pub fn null_vector_with_gap4(a: &[[C64; 4]; 4]) -> Result<([C64; 4], f64, f64), NumericsError> {
+    let zero = C64::new(0.0, 0.0);
+    // col[j] is column j of A V, v[j] column j of V.
+    let mut col: [[C64; 4]; 4] = std::array::from_fn(|j| std::array::from_fn(|i| a[i][j]));
+    let mut v: [[C64; 4]; 4] =
+        std::array::from_fn(|j| std::array::from_fn(|i| if i == j { C64::new(1.0, 0.0) } else { zero }));
+    let norm2 = |x: &[C64; 4]| x.iter().map(|z| z.norm_sqr()).sum::<f64>();
+    let mut converged = false;
+    for _ in 0..JACOBI_SWEEPS {
+        let mut rotated = false;
+        for p in 0..3 {
+            for q in p + 1..4 {
+                let (alpha, beta) = (norm2(&col[p]), norm2(&col[q]));
+                let gamma: C64 = (0..4).map(|i| col[p][i].conj() * col[q][i]).sum();
+                let g = gamma.norm();
+                // Orthogonal to working precision (or a zero or non-finite column): no rotation.
+                if !(g > 4.0 * f64::EPSILON * (alpha * beta).sqrt()) {
+                    continue;
+                }
+                rotated = true;
+                // Column q times conj(γ)/|γ| makes the pair's inner product |γ|, real; then the
+                // real rotation (c, s) with t = s/c the smaller root of t² + 2ζt − 1 = 0.
+                let phase = (gamma / g).conj();
+                let zeta = (beta - alpha) / (2.0 * g);
+                let t = zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt());
+                let c = 1.0 / (1.0 + t * t).sqrt();
+                let s = c * t;
+                for x in [&mut col, &mut v] {
+                    for i in 0..4 {
+                        let (xp, xq) = (x[p][i], x[q][i] * phase);
+                        x[p][i] = xp * c - xq * s;
+                        x[q][i] = xp * s + xq * c;
+                    }
+                }
+            }
+        }
+        if !rotated {
+            converged = true;
+            break;
+        }
+    }
+    if !converged {
+        return Err(NumericsError::EigenFailed { n: 4 });
+    }
+    let sigma = col.map(|x| norm2(&x).sqrt());
+    if sigma.iter().any(|x| !x.is_finite()) {
+        return Ok((v[3], f64::NAN, f64::NAN));
+    }
+    let mut order = [0, 1, 2, 3];
+    order.sort_by(|&i, &j| sigma[j].total_cmp(&sigma[i]));
+    let (smax, snext, smin) = (sigma[order[0]], sigma[order[2]], sigma[order[3]]);
+    let rel = |x: f64| if smax > 0.0 { x / smax } else { 0.0 };
+    Ok((v[order[3]], rel(smin), rel(snext)))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -129,6 +197,70 @@ mod tests {
 
     /// Without the left singular vectors, the right ones and the singular values are those of
     /// faer's full `Mat::svd`, bit for bit (the shell's mode shapes rely on it staying so).
+    /// The 4×4 Jacobi form against faer's SVD: pseudo-random matrices, nearly singular ones
+    /// (a column replaced by a combination of the others plus 1e-13 of noise), ones with a
+    /// nearly two-dimensional null space, and the zero matrix. The null vectors agree up to
+    /// their phase where the gap determines them, and the ratios of singular values agree.
+    #[test]
+    fn jacobi_null_vector_matches_faers_svd() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for case in 0..300usize {
+            let scale = 10f64.powi((case % 5) as i32 - 2);
+            let mut a = [[c(0.0, 0.0); 4]; 4];
+            for row in a.iter_mut() {
+                for z in row.iter_mut() {
+                    *z = c(next(), next()) * scale;
+                }
+            }
+            // 0: generic; 1: column 3, 2: columns 2 and 3 a combination of columns 0 and 1 up
+            // to 1e-13 (one, or two, nearly null directions).
+            let deficient = case % 3;
+            for k in 4 - deficient..4 {
+                let w = [c(next(), next()), c(next(), next())];
+                for row in a.iter_mut() {
+                    row[k] = row[0] * w[0] + row[1] * w[1] + c(next(), next()) * (1e-13 * scale);
+                }
+            }
+            let (v, cond, gap) = null_vector_with_gap4(&a).unwrap();
+            let (vf, condf, gapf) = null_vector_with_gap(&mat_from_fn(4, 4, |i, j| a[i][j])).unwrap();
+            assert!(
+                (gap - gapf).abs() <= 1e-12 * gapf.max(1e-3),
+                "case {case}: gap {gap} vs {gapf}"
+            );
+            assert!(
+                (cond - condf).abs() <= 1e-12 * condf.max(1e-3),
+                "case {case}: cond {cond} vs {condf}"
+            );
+            if gapf > 1e-6 {
+                let overlap: C64 = (0..4).map(|i| v[i].conj() * vf[i]).sum();
+                assert!((overlap.norm() - 1.0).abs() < 1e-12, "case {case}: {overlap}");
+                // A null vector: |A v| is σ_min.
+                let smax = (0..4)
+                    .map(|i| (0..4).map(|j| a[i][j].norm_sqr()).sum::<f64>())
+                    .sum::<f64>()
+                    .sqrt();
+                let av: f64 = (0..4)
+                    .map(|i| (0..4).map(|j| a[i][j] * v[j]).sum::<C64>().norm_sqr())
+                    .sum::<f64>()
+                    .sqrt();
+                assert!(av <= 1e-12 * smax + 2.0 * cond * smax, "case {case}: |Av| {av}");
+            }
+        }
+        let (v, cond, gap) = null_vector_with_gap4(&[[c(0.0, 0.0); 4]; 4]).unwrap();
+        assert_eq!((cond, gap), (0.0, 0.0));
+        assert!((v.iter().map(|z| z.norm_sqr()).sum::<f64>() - 1.0).abs() < 1e-15);
+        let mut nan = [[c(1.0, 0.0); 4]; 4];
+        nan[2][1] = c(f64::NAN, 0.0);
+        let (_, cond, gap) = null_vector_with_gap4(&nan).unwrap();
+        assert!(cond.is_nan() && gap.is_nan());
+    }
+
     #[test]
     fn null_vector_and_gap_are_those_of_the_full_svd() {
         for k in 0..4 {

@@ -142,8 +142,8 @@ impl ModeShape {
         let row_abs = b.map(|r| r.iter().map(|z| z.norm()).fold(0.0, f64::max));
         let floor = 1e-6 * row_abs.iter().copied().fold(0.0, f64::max);
         let row_max = row_abs.map(|m| if m.max(floor) > 0.0 { 1.0 / m.max(floor) } else { 1.0 });
-        let m = linalg::mat_from_fn(4, 4, |i, j| b[i][j] * row_max[i]);
-        let (v, cond, gap) = linalg::null_vector_with_gap(&m)?;
+        let m: [[C64; 4]; 4] = std::array::from_fn(|i| b[i].map(|z| z * row_max[i]));
+        let (v, cond, gap) = linalg::null_vector_with_gap4(&m)?;
         let scaling = roots.alpha.map(|a| Scaling::new(a, c.half_len));
         // The root-pair columns at the quadrature points ξ ≥ 0 serve the normalisation and the
         // energy shares (those at −ξ are the same up to signs, [`mirror_signs`]).
