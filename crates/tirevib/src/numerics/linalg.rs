@@ -1,9 +1,11 @@
-//! Small dense complex linear algebra through `faer`.
+//! Small dense complex linear algebra through `faer`, and one fixed-size routine of our own.
 //!
 //! Matrices are `faer::Mat<C64>`. These wrappers turn faer's results into the crate's error
 //! type and add the few derived quantities the models need (null vectors with a conditioning
 //! measure). Hot loops may call faer
-//! directly with preallocated buffers.
+//! directly with preallocated buffers. The null vector of a 4×4 matrix (one per shell mode
+//! shape) is [`null_vector_with_gap4`], a one-sided Jacobi SVD on stack arrays: faer's general
+//! SVD sets up its workspace per call and costs three times as much at that size.
 
 use super::{NumericsError, C64};
 use faer::Mat;

@@ -111,7 +111,8 @@ impl RootSet {
 fn polish_all(p: &[C64; 5], guess: &[C64; 4]) -> Option<[C64; 4]> {
     let mut out = *guess;
     let mut converged = [false; 4];
-    let mut last_step = [f64::INFINITY; 4];
+    // |δ₁|² of the step before (NaN before the first: no prediction from one step).
+    let mut last_step = [f64::NAN; 4];
     for _ in 0..8 {
         for ((z, done), last) in out.iter_mut().zip(converged.iter_mut()).zip(last_step.iter_mut()) {
             if *done {
@@ -444,6 +445,21 @@ mod tests {
             row[2] = ZERO;
         }
         assert_eq!(det4(a), ZERO, "a zero column");
+    }
+
+    /// Newton's stop by prediction needs two steps: from guesses 9e-8 off the roots ±1, ±i of
+    /// s⁴ − 1, one step (below 1e-7 of the root, so inside the predicted regime) leaves an
+    /// error of about 1.5 δ² = 1.2e-14; the second step brings each root to round-off.
+    #[test]
+    fn newtons_predicted_stop_needs_two_steps() {
+        let one = C64::new(1.0, 0.0);
+        let p = [-one, ZERO, ZERO, ZERO, one];
+        let roots = [one, -one, C64::new(0.0, 1.0), C64::new(0.0, -1.0)];
+        let guess = roots.map(|r| r * (1.0 + 9e-8));
+        let found = polish_all(&p, &guess).expect("converges");
+        for (f, r) in found.iter().zip(&roots) {
+            assert!((f - r).norm() <= 1e-15, "{f} vs {r}");
+        }
     }
 
     /// A root s = 0 to round-off counts as s < 0 whichever sign it has; a small but real
