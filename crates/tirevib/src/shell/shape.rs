@@ -385,7 +385,7 @@ fn combine(coef: &[C64; 4], cols: &[[C64; 8]; 4]) -> [C64; 8] {
 /// from ξ = −ℓ upwards, and the first component of the largest modulus is the one made real, so
 /// a tie between ±ξ goes to −ξ.
 fn normalised(coef: [C64; 4], quad: &[[[C64; 8]; 4]], signs: [f64; 8]) -> [C64; 4] {
-    let (mut best, mut best_norm) = (C64::new(0.0, 0.0), 0.0f64);
+    let (mut best, mut best_sq) = (C64::new(0.0, 0.0), 0.0f64);
     let mut max_norm = 0.0f64;
     // Values at +ξ have the moduli of those at −ξ, seen before them: they cannot win.
     for cols in quad.iter().rev() {
@@ -394,12 +394,15 @@ fn normalised(coef: [C64; 4], quad: &[[[C64; 8]; 4]], signs: [f64; 8]) -> [C64; 
         max_norm = max_norm.max(nrm);
         for k in [0, 2, 4] {
             let z = st[k] * signs[k];
-            let z_norm = z.norm();
-            if z_norm > best_norm {
-                (best, best_norm) = (z, z_norm);
+            // Compared by squared modulus (the states are normalised null-vector combinations,
+            // far from overflow and underflow).
+            let z_sq = z.norm_sqr();
+            if z_sq > best_sq {
+                (best, best_sq) = (z, z_sq);
             }
         }
     }
+    let best_norm = best.norm();
     if max_norm > 0.0 && best_norm > 0.0 {
         let f = best.conj() / best_norm / max_norm;
         coef.map(|z| z * f)
