@@ -145,13 +145,17 @@ impl ModeShape {
         let m: [[C64; 4]; 4] = std::array::from_fn(|i| b[i].map(|z| z * row_max[i]));
         let (v, cond, gap) = linalg::null_vector_with_gap4(&m)?;
         let scaling = roots.alpha.map(|a| Scaling::new(a, c.half_len));
-        // The root-pair columns at the quadrature points ξ ≥ 0 serve the normalisation and the
-        // energy shares (those at −ξ are the same up to signs, [`mirror_signs`]).
+        // The states of the null vector's combination at the quadrature points ξ ≥ 0 serve the
+        // normalisation and the energy shares (those at −ξ are the same up to signs,
+        // [`mirror_signs`]; the shares are ratios, so the scale of the combination drops out).
         let hyperbolics = roots.alpha.map(|a| half_grid_hyperbolics(a, c.half_len));
-        let quad: Vec<[[C64; 8]; 4]> = (0..=HALF)
-            .map(|j| std::array::from_fn(|r| column_from(hyperbolics[r][j], roots.alpha[r], &roots.vec[r], parity)))
-            .collect();
-        let coef = normalised(std::array::from_fn(|j| v[j]), &quad, mirror_signs(parity));
+        let raw: [C64; 4] = std::array::from_fn(|j| v[j]);
+        let states: [[C64; 8]; HALF + 1] = std::array::from_fn(|j| {
+            let cols: [[C64; 8]; 4] =
+                std::array::from_fn(|r| column_from(hyperbolics[r][j], roots.alpha[r], &roots.vec[r], parity));
+            combine(&raw, &cols)
+        });
+        let coef = normalised(raw, &states, mirror_signs(parity));
         Ok(ModeShape {
             c,
             n,
@@ -160,7 +164,7 @@ impl ModeShape {
             scaling,
             coef,
             radius,
-            energy: energy_shares(&c, n, &coef, &quad),
+            energy: energy_shares(&c, n, &states),
             omega_rad_s,
             boundary_conditioning: cond,
             null_space_gap: gap,
@@ -380,16 +384,15 @@ fn combine(coef: &[C64; 4], cols: &[[C64; 8]; 4]) -> [C64; 8] {
 }
 
 /// The coefficients scaled so that max_x √(U²+V²+W²) = 1 over the quadrature points and the
-/// largest component is real and positive. `quad` holds the columns at the points ξ ≥ 0
+/// largest component is real and positive. `states` holds the states of `coef` at the points ξ ≥ 0
 /// ([`HALF`]) and `signs` take a state to −ξ ([`mirror_signs`]); the points are visited
 /// from ξ = −ℓ upwards, and the first component of the largest modulus is the one made real, so
 /// a tie between ±ξ goes to −ξ.
-fn normalised(coef: [C64; 4], quad: &[[[C64; 8]; 4]], signs: [f64; 8]) -> [C64; 4] {
+fn normalised(coef: [C64; 4], states: &[[C64; 8]], signs: [f64; 8]) -> [C64; 4] {
     let (mut best, mut best_sq) = (C64::new(0.0, 0.0), 0.0f64);
     let mut max_norm = 0.0f64;
     // Values at +ξ have the moduli of those at −ξ, seen before them: they cannot win.
-    for cols in quad.iter().rev() {
-        let st = combine(&coef, cols);
+    for st in states.iter().rev() {
         let nrm = (st[0].norm_sqr() + st[2].norm_sqr() + st[4].norm_sqr()).sqrt();
         max_norm = max_norm.max(nrm);
         for k in [0, 2, 4] {
@@ -412,16 +415,16 @@ fn normalised(coef: [C64; 4], quad: &[[[C64; 8]; 4]], signs: [f64; 8]) -> [C64; 
 }
 
 /// Kinetic and strain energy shares by trapezoidal quadrature over the [`QUAD_POINTS`] equally
-/// spaced ξ in [−ℓ, ℓ], from the root-pair columns `quad` at the points ξ ≥ 0 ([`HALF`]):
+/// spaced ξ in [−ℓ, ℓ], from the states `states` of a shape (at any scale: the shares are
+/// ratios) at the points ξ ≥ 0 ([`HALF`]):
 /// every integrand is a sum of squared moduli of even or odd functions of ξ, so even, and the
 /// points −ξ count by doubling the weights of ξ > 0.
-fn energy_shares(c: &Coeffs, n: u32, coef: &[C64; 4], quad: &[[[C64; 8]; 4]]) -> EnergyShares {
+fn energy_shares(c: &Coeffs, n: u32, states: &[[C64; 8]]) -> EnergyShares {
     let (mu, b, nn) = (c.mu, c.beta, n as f64);
     let (mut t, mut em, mut eb) = ([0.0f64; 3], 0.0f64, 0.0f64);
-    for (k, cols) in quad.iter().enumerate() {
+    for (k, s) in states.iter().enumerate() {
         // ξ = 0 once; 0 < ξ < ℓ twice; ξ = ±ℓ with the trapezoid's end weight ½, twice.
-        let wgt = if k == 0 || k == quad.len() - 1 { 1.0 } else { 2.0 };
-        let s = combine(coef, cols);
+        let wgt = if k == 0 || k == states.len() - 1 { 1.0 } else { 2.0 };
         let (u, du, v, dv, w, dw, ddw) = (s[0], s[1], s[2], s[3], s[4], s[5], s[6]);
         t[0] += wgt * u.norm_sqr();
         t[1] += wgt * v.norm_sqr();
