@@ -266,10 +266,11 @@ pub fn scan_values<F: Fn(f64) -> f64>(
         }
     }
     let mut out = Vec::new();
-    let mut cells: Vec<(f64, f64, f64, f64)> = Vec::new();
-    for k in 0..grid.len().saturating_sub(1) {
-        cells.push((grid[k], grid[k + 1], vals[k], vals[k + 1]));
-    }
+    // The sign-change cells, in order.
+    let mut cells: Vec<(f64, f64, f64, f64)> = (0..grid.len().saturating_sub(1))
+        .filter(|&k| vals[k] * vals[k + 1] < 0.0)
+        .map(|k| (grid[k], grid[k + 1], vals[k], vals[k + 1]))
+        .collect();
     // Exact zeros on grid points.
     for (k, v) in vals.iter().enumerate() {
         if *v == 0.0 {
@@ -293,7 +294,6 @@ pub fn scan_values<F: Fn(f64) -> f64>(
             }
         }
     }
-    cells.retain(|c| c.2 * c.3 < 0.0);
     cells.extend(extra);
     for (a, b, fa, fb) in cells {
         let z = brent_status(&f, a, b, fa, fb, opts.brent)?;

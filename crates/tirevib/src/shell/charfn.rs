@@ -264,9 +264,18 @@ pub fn boundary_matrix(c: &Coeffs, n: u32, parity: Parity, r: &RootSet) -> [[C64
 fn boundary_matrices(c: &Coeffs, n: u32, r: &RootSet) -> [[[C64; 4]; 4]; 2] {
     let mut b = [[[ZERO; 4]; 4]; 2];
     for k in 0..4 {
-        let edge = edge_cosh_sinh(r.alpha[k], c.half_len);
-        for (bp, parity) in b.iter_mut().zip(PARITIES) {
-            let res = edge_resultants(c, n, &column_from(edge, r.alpha[k], &r.vec[k], parity));
+        let (ch, sh) = edge_cosh_sinh(r.alpha[k], c.half_len);
+        // column_from of both parities with the products of the null vector and the powers of
+        // α formed once: the same operations in the same order, so the same values.
+        let alpha = r.alpha[k];
+        let [u, vv, w] = r.vec[k];
+        let a2 = alpha * alpha;
+        let (ua, va, wa, wa2) = (u * alpha, vv * alpha, w * alpha, w * a2);
+        let wa3 = wa2 * alpha;
+        let sym = [u * sh, ua * ch, vv * ch, va * sh, w * ch, wa * sh, wa2 * ch, wa3 * sh];
+        let anti = [u * ch, ua * sh, vv * sh, va * ch, w * sh, wa * ch, wa2 * sh, wa3 * ch];
+        for (bp, st) in b.iter_mut().zip([sym, anti]) {
+            let res = edge_resultants(c, n, &st);
             for i in 0..4 {
                 bp[i][k] = res[i];
             }
