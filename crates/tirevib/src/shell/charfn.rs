@@ -471,6 +471,31 @@ mod tests {
         }
     }
 
+    /// The boundary matrices of both parities (shared products) and F of both parities equal
+    /// the one-parity forms to the last bit, for the tyre-like shell (every term) at rest and
+    /// rotating, at n = 0, 3 and 9 and frequencies of several root types.
+    #[test]
+    fn both_parities_at_once_equal_each_parity_bit_for_bit() {
+        let p = crate::shell::ShellParams::tyre_like(crate::shell::EdgeConditions::Natural);
+        for speed in [0.0, 120.0] {
+            let c = Coeffs::new(&p, speed);
+            for n in [0u32, 3, 9] {
+                for wbar in [0.013, 0.21, 0.77, 1.9] {
+                    let r = RootSet::new(&c, n, Freq::real(&c, wbar)).unwrap();
+                    let both = boundary_matrices(&c, n, &r);
+                    let f = characteristics_of(&c, n, &r);
+                    for (k, parity) in PARITIES.into_iter().enumerate() {
+                        let one = boundary_matrix(&c, n, parity, &r);
+                        let bits = |m: &[[C64; 4]; 4]| m.map(|row| row.map(|z| (z.re.to_bits(), z.im.to_bits())));
+                        assert_eq!(bits(&both[k]), bits(&one), "n {n} w̄ {wbar} {parity}");
+                        let g = characteristic_of(&c, n, parity, &r);
+                        assert_eq!((f[k].re.to_bits(), f[k].im.to_bits()), (g.re.to_bits(), g.im.to_bits()));
+                    }
+                }
+            }
+        }
+    }
+
     /// A root s = 0 to round-off counts as s < 0 whichever sign it has; a small but real
     /// positive root still counts as positive.
     #[test]
