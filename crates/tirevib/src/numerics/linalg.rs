@@ -102,23 +102,33 @@ pub fn null_vector_with_gap4(a: &[[C64; 4]; 4]) -> Result<([C64; 4], f64, f64), 
         std::array::from_fn(|j| std::array::from_fn(|i| if i == j { C64::new(1.0, 0.0) } else { zero }));
     let norm2 = |x: &[C64; 4]| x.iter().map(|z| z.norm_sqr()).sum::<f64>();
     let mut converged = false;
+    // The largest |γ|/√(αβ) of the last sweep (the columns' remaining non-orthogonality).
+    let mut worst = 0.0f64;
     for _ in 0..JACOBI_SWEEPS {
         let mut rotated = false;
+        worst = 0.0;
         for p in 0..3 {
             for q in p + 1..4 {
                 let (alpha, beta) = (norm2(&col[p]), norm2(&col[q]));
                 let gamma: C64 = (0..4).map(|i| col[p][i].conj() * col[q][i]).sum();
                 let g = gamma.norm();
-                // Orthogonal to working precision (or a zero or non-finite column): no rotation.
-                if !(g > 4.0 * f64::EPSILON * (alpha * beta).sqrt()) {
+                // Orthogonal to working precision, or a column that is zero to working precision
+                // (its squared norm underflows: orthogonal to every other), or non-finite: no
+                // rotation.
+                if alpha == 0.0 || beta == 0.0 || !(g > 4.0 * f64::EPSILON * (alpha * beta).sqrt()) {
                     continue;
                 }
-                rotated = true;
                 // Column q times conj(γ)/|γ| makes the pair's inner product |γ|, real; then the
                 // real rotation (c, s) with t = s/c the smaller root of t² + 2ζt − 1 = 0.
                 let phase = (gamma / g).conj();
                 let zeta = (beta - alpha) / (2.0 * g);
                 let t = zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt());
+                if t == 0.0 {
+                    // A rotation below the resolution of the columns (|ζ| overflows).
+                    continue;
+                }
+                worst = worst.max(g / (alpha * beta).sqrt());
+                rotated = true;
                 let c = 1.0 / (1.0 + t * t).sqrt();
                 let s = c * t;
                 for x in [&mut col, &mut v] {
@@ -135,7 +145,9 @@ pub fn null_vector_with_gap4(a: &[[C64; 4]; 4]) -> Result<([C64; 4], f64, f64), 
             break;
         }
     }
-    if !converged {
+    // Rotations can go on in the round-off of the inner products (a pair whose |γ| stays
+    // about 4ε √(αβ)); columns orthogonal to 1e-12 are converged for every use here.
+    if !converged && !(worst <= 1e-12) {
         return Err(NumericsError::EigenFailed { n: 4 });
     }
     let sigma = col.map(|x| norm2(&x).sqrt());
@@ -205,13 +217,7 @@ mod tests {
     /// their phase where the gap determines them, and the ratios of singular values agree.
     #[test]
     fn jacobi_null_vector_matches_faers_svd() {
-        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut next = crate::numerics::test_sequence(0x9e37_79b9_7f4a_7c15u64);
         for case in 0..300usize {
             let scale = 10f64.powi((case % 5) as i32 - 2);
             let mut a = [[c(0.0, 0.0); 4]; 4];
@@ -254,6 +260,34 @@ mod tests {
                 assert!(av <= 1e-12 * smax + 2.0 * cond * smax, "case {case}: |Av| {av}");
             }
         }
+        // A decoupled boundary matrix of the shell (n = 0, μ = 0) whose near-null combination
+        // leaves entries of 1e-300: that column's squared norm underflows, it counts as zero
+        // (before, the rotations went on without effect and the SVD failed).
+        let z = c(0.0, 0.0);
+        let decoupled = [
+            [z, z, z, c(-1.9955173226016843e-255, -1.0)],
+            [
+                c(-1.0, 5.716564457991615e-301),
+                z,
+                c(0.7071067812279154, -7.76100442015482e-300),
+                z,
+            ],
+            [
+                c(-1.0, 6.039327123759985e-301),
+                z,
+                c(0.7071067812279154, -9.039079366906593e-300),
+                z,
+            ],
+            [z, c(1.0, -6.13272359381566e-250), z, z],
+        ];
+        let (v, cond, gap) = null_vector_with_gap4(&decoupled).unwrap();
+        let (vf, condf, gapf) = null_vector_with_gap(&mat_from_fn(4, 4, |i, j| decoupled[i][j])).unwrap();
+        assert!(
+            cond <= 1e-15 && condf <= 1e-15 && (gap - gapf).abs() <= 1e-12,
+            "{cond} {gap} vs {condf} {gapf}"
+        );
+        let overlap: C64 = (0..4).map(|i| v[i].conj() * vf[i]).sum();
+        assert!((overlap.norm() - 1.0).abs() < 1e-12, "{overlap}");
         let (v, cond, gap) = null_vector_with_gap4(&[[c(0.0, 0.0); 4]; 4]).unwrap();
         assert_eq!((cond, gap), (0.0, 0.0));
         assert!((v.iter().map(|z| z.norm_sqr()).sum::<f64>() - 1.0).abs() < 1e-15);

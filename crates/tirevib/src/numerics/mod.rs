@@ -31,6 +31,18 @@ pub mod quad;
 pub mod quartic;
 pub mod small;
 
+/// A reproducible pseudo-random sequence in [−1, 1) (xorshift64) for the tests of the small
+/// dense routines.
+#[cfg(test)]
+pub(crate) fn test_sequence(mut seed: u64) -> impl FnMut() -> f64 {
+    move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+}
+
 pub use num_complex::Complex64 as C64;
 
 /// The complex zero, for array initialisers and exact-zero tests.

@@ -196,6 +196,18 @@ pub fn edge_cosh_sinh(alpha: C64, half_len: f64) -> (C64, C64) {
     ((ep + em) / den, (ep - em) / den)
 }
 
+/// Roots α = re + i im and half lengths ℓ of the tests of the scaled hyperbolics: oscillating,
+/// growing, near-imaginary, overflowing (Re α ℓ = 900), real, and large both ways.
+#[cfg(test)]
+pub(crate) const TEST_ROOTS: [(f64, f64, f64); 6] = [
+    (3.0, 2.0, 0.3),
+    (0.0, 7.5, 1.7),
+    (1e-9, -4.0, 0.25),
+    (900.0, 5.0, 1.0),
+    (0.37, 0.0, 2.0),
+    (40.0, -60.0, 1.0),
+];
+
 /// State (U, U′, V, V′, W, W′, W″, W‴) at ξ of the solution of one root pair, scaled by
 /// 1/cosh(Re α ℓ), from the scaled hyperbolics (ch, sh) of α at ξ ([`Scaling::cosh_sinh`], or
 /// [`edge_cosh_sinh`] at ξ = ℓ).
@@ -418,13 +430,7 @@ mod tests {
     #[test]
     fn det4_matches_faer_with_ties_permutations_and_zero_pivots() {
         let c = |re: f64, im: f64| C64::new(re, im);
-        let mut seed = 0x2545_f491_4f6c_dd1du64;
-        let mut next = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut next = crate::numerics::test_sequence(0x2545_f491_4f6c_dd1du64);
         for case in 0..200 {
             let mut a = [[ZERO; 4]; 4];
             for row in a.iter_mut() {
@@ -528,13 +534,7 @@ mod tests {
     /// oscillating, growing and overflowing roots.
     #[test]
     fn edge_hyperbolics_equal_the_general_form_bit_for_bit() {
-        for (re, im, l) in [
-            (3.0, 2.0, 0.3),
-            (0.0, 7.5, 1.7),
-            (1e-9, -4.0, 0.25),
-            (900.0, 5.0, 1.0),
-            (0.37, 0.0, 2.0),
-        ] {
+        for (re, im, l) in TEST_ROOTS {
             let alpha = C64::new(re, im);
             let (ch, sh) = Scaling::new(alpha, l).cosh_sinh(alpha, l);
             let (ce, se) = edge_cosh_sinh(alpha, l);

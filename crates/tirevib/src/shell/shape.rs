@@ -490,14 +490,7 @@ mod tests {
     /// near-real and overflowing roots.
     #[test]
     fn recurrent_hyperbolics_match_the_direct_form() {
-        for (re, im, l) in [
-            (3.0, 2.0, 0.3),
-            (0.0, 7.5, 1.7),
-            (1e-9, -4.0, 0.25),
-            (900.0, 5.0, 1.0),
-            (0.37, 0.0, 2.0),
-            (40.0, -60.0, 1.0),
-        ] {
+        for (re, im, l) in super::super::charfn::TEST_ROOTS {
             let alpha = C64::new(re, im);
             let scaling = Scaling::new(alpha, l);
             let rec = half_grid_hyperbolics(alpha, l);
