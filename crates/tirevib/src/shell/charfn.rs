@@ -178,6 +178,18 @@ impl Scaling {
     #[inline]
     pub fn cosh_sinh(&self, alpha: C64, xi: f64) -> (C64, C64) {
         let (ep, em) = complex::exp_pair_scaled(alpha * xi, self.t);
+        self.from_exponentials(ep, em)
+    }
+
+    /// t = Re α ℓ.
+    #[inline]
+    pub fn t(&self) -> f64 {
+        self.t
+    }
+
+    /// The scaled (cosh, sinh) from the scaled exponentials e^{αξ−t} and e^{−αξ−t}.
+    #[inline]
+    pub fn from_exponentials(&self, ep: C64, em: C64) -> (C64, C64) {
         ((ep + em) / self.den, (ep - em) / self.den)
     }
 }
@@ -217,17 +229,38 @@ pub fn column_from((ch, sh): (C64, C64), alpha: C64, v: &[C64; 3], parity: Parit
         Parity::Symmetric => (ch, sh),
         Parity::Antisymmetric => (sh, ch),
     };
-    let [u, vv, w] = *v;
-    let a2 = alpha * alpha;
+    column_of(&ColumnFactors::new(alpha, v), even, odd)
+}
+
+/// The products of one root pair's null vector (U, V, W) and the powers of α that its state
+/// columns take (U, Uα, V, Vα, W, Wα, Wα², Wα³), the same for both parities.
+#[derive(Clone, Copy)]
+struct ColumnFactors([C64; 8]);
+
+impl ColumnFactors {
+    #[inline(always)]
+    fn new(alpha: C64, v: &[C64; 3]) -> Self {
+        let [u, vv, w] = *v;
+        let a2 = alpha * alpha;
+        let wa2 = w * a2;
+        ColumnFactors([u, u * alpha, vv, vv * alpha, w, w * alpha, wa2, wa2 * alpha])
+    }
+}
+
+/// The state column from its factors and the hyperbolic that is even (odd) in ξ for the
+/// parity: U odd, U′ even, V even, V′ odd, W even and its derivatives alternating.
+#[inline(always)]
+fn column_of(f: &ColumnFactors, even: C64, odd: C64) -> [C64; 8] {
+    let f = f.0;
     [
-        u * odd,
-        u * alpha * even,
-        vv * even,
-        vv * alpha * odd,
-        w * even,
-        w * alpha * odd,
-        w * a2 * even,
-        w * a2 * alpha * odd,
+        f[0] * odd,
+        f[1] * even,
+        f[2] * even,
+        f[3] * odd,
+        f[4] * even,
+        f[5] * odd,
+        f[6] * even,
+        f[7] * odd,
     ]
 }
 
@@ -277,16 +310,12 @@ fn boundary_matrices(c: &Coeffs, n: u32, r: &RootSet) -> [[[C64; 4]; 4]; 2] {
     let mut b = [[[ZERO; 4]; 4]; 2];
     for k in 0..4 {
         let (ch, sh) = edge_cosh_sinh(r.alpha[k], c.half_len);
-        // column_from of both parities with the products of the null vector and the powers of
-        // α formed once: the same operations in the same order, so the same values.
-        let alpha = r.alpha[k];
-        let [u, vv, w] = r.vec[k];
-        let a2 = alpha * alpha;
-        let (ua, va, wa, wa2) = (u * alpha, vv * alpha, w * alpha, w * a2);
-        let wa3 = wa2 * alpha;
-        let sym = [u * sh, ua * ch, vv * ch, va * sh, w * ch, wa * sh, wa2 * ch, wa3 * sh];
-        let anti = [u * ch, ua * sh, vv * sh, va * ch, w * sh, wa * ch, wa2 * sh, wa3 * ch];
-        for (bp, st) in b.iter_mut().zip([sym, anti]) {
+        // column_from of both parities with the factors formed once.
+        let factors = ColumnFactors::new(r.alpha[k], &r.vec[k]);
+        for (bp, st) in b
+            .iter_mut()
+            .zip([column_of(&factors, ch, sh), column_of(&factors, sh, ch)])
+        {
             let res = edge_resultants(c, n, &st);
             for i in 0..4 {
                 bp[i][k] = res[i];

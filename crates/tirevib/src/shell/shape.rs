@@ -148,7 +148,8 @@ impl ModeShape {
         // The states of the null vector's combination at the quadrature points ξ ≥ 0 serve the
         // normalisation and the energy shares (those at −ξ are the same up to signs,
         // [`mirror_signs`]; the shares are ratios, so the scale of the combination drops out).
-        let hyperbolics = roots.alpha.map(|a| half_grid_hyperbolics(a, c.half_len));
+        let hyperbolics: [_; 4] =
+            std::array::from_fn(|r| half_grid_hyperbolics(roots.alpha[r], &scaling[r], c.half_len));
         let raw: [C64; 4] = std::array::from_fn(|j| v[j]);
         let states: [[C64; 8]; HALF + 1] = std::array::from_fn(|j| {
             let cols: [[C64; 8]; 4] =
@@ -326,29 +327,28 @@ fn grid(l: f64, npts: usize) -> impl Iterator<Item = f64> {
 /// j = 0..=HALF, the half of [`QUAD_POINTS`] equally spaced points over [−ℓ, ℓ].
 const HALF: usize = QUAD_POINTS / 2;
 
-/// The scaled hyperbolics (cosh, sinh)(αξ)/cosh(Re α ℓ) of root α ([`Scaling::cosh_sinh`]) at
-/// the points ξ_j = jℓ/[`HALF`] of the half quadrature grid, by recurrence: with
+/// The scaled hyperbolics (cosh, sinh)(αξ)/cosh(Re α ℓ) of root α ([`Scaling::cosh_sinh`], with
+/// its factors `scaling`) at the points ξ_j = jℓ/[`HALF`] of the half quadrature grid, by
+/// recurrence: with
 /// q = e^{−αh} (h = ℓ/HALF, |q| ≤ 1 as Re α ≥ 0), e^{αξ_j − t} = e^{i Im α ℓ} q^{HALF−j} from the
 /// edge inwards and e^{−αξ_j − t} = e^{−t} q^j from the middle outwards (t = Re α ℓ): both
 /// shrink along their recurrence, so nothing overflows, and one complex product per point
 /// replaces a pair of exponentials and a `sin_cos`. The relative error grows by a few ulps
 /// per step (below 1e-14 over the 25 steps; tested).
-fn half_grid_hyperbolics(alpha: C64, l: f64) -> [(C64, C64); HALF + 1] {
-    let t = alpha.re * l;
+fn half_grid_hyperbolics(alpha: C64, scaling: &Scaling, l: f64) -> [(C64, C64); HALF + 1] {
     let q = (-alpha * (l / HALF as f64)).exp();
-    let den = 1.0 + (-2.0 * t).exp();
     let (s, c) = (alpha.im * l).sin_cos();
     let mut up = [ZERO; HALF + 1];
     up[HALF] = C64::new(c, s);
     for j in (0..HALF).rev() {
         up[j] = up[j + 1] * q;
     }
-    let mut down = C64::new((-t).exp(), 0.0);
+    let mut down = C64::new((-scaling.t()).exp(), 0.0);
     std::array::from_fn(|j| {
         if j > 0 {
             down *= q;
         }
-        ((up[j] + down) / den, (up[j] - down) / den)
+        scaling.from_exponentials(up[j], down)
     })
 }
 
@@ -493,7 +493,7 @@ mod tests {
         for (re, im, l) in super::super::charfn::TEST_ROOTS {
             let alpha = C64::new(re, im);
             let scaling = Scaling::new(alpha, l);
-            let rec = half_grid_hyperbolics(alpha, l);
+            let rec = half_grid_hyperbolics(alpha, &scaling, l);
             let direct: Vec<(C64, C64)> = (0..=HALF)
                 .map(|j| scaling.cosh_sinh(alpha, l * j as f64 / HALF as f64))
                 .collect();
