@@ -7,7 +7,7 @@
 //! shape) is [`null_vector_with_gap4`], a one-sided Jacobi SVD on stack arrays: faer's general
 //! SVD sets up its workspace per call and costs three times as much at that size.
 
-use super::{NumericsError, C64};
+use super::{NumericsError, C64, ZERO};
 use faer::Mat;
 
 /// Build an `n × m` matrix from a row-major closure.
@@ -95,11 +95,10 @@ const JACOBI_SWEEPS: usize = 40;
 /// and as accurate (one-sided Jacobi determines even small singular values to high relative
 /// accuracy); tested against it.
 pub fn null_vector_with_gap4(a: &[[C64; 4]; 4]) -> Result<([C64; 4], f64, f64), NumericsError> {
-    let zero = C64::new(0.0, 0.0);
     // col[j] is column j of A V, v[j] column j of V.
     let mut col: [[C64; 4]; 4] = std::array::from_fn(|j| std::array::from_fn(|i| a[i][j]));
     let mut v: [[C64; 4]; 4] =
-        std::array::from_fn(|j| std::array::from_fn(|i| if i == j { C64::new(1.0, 0.0) } else { zero }));
+        std::array::from_fn(|j| std::array::from_fn(|i| if i == j { C64::new(1.0, 0.0) } else { ZERO }));
     let norm2 = |x: &[C64; 4]| x.iter().map(|z| z.norm_sqr()).sum::<f64>();
     let mut converged = false;
     // The largest |γ|/√(αβ) of the last sweep (the columns' remaining non-orthogonality).
@@ -209,8 +208,6 @@ mod tests {
         assert!((nrm - 1.0).abs() < 1e-14);
     }
 
-    /// Without the left singular vectors, the right ones and the singular values are those of
-    /// faer's full `Mat::svd`, bit for bit (the shell's mode shapes rely on it staying so).
     /// The 4×4 Jacobi form against faer's SVD: pseudo-random matrices, nearly singular ones
     /// (a column replaced by a combination of the others plus 1e-13 of noise), ones with a
     /// nearly two-dimensional null space, and the zero matrix. The null vectors agree up to
@@ -297,6 +294,8 @@ mod tests {
         assert!(cond.is_nan() && gap.is_nan());
     }
 
+    /// Without the left singular vectors, the right ones and the singular values are those of
+    /// faer's full `Mat::svd`, bit for bit (the rolling model's mode shapes rely on it).
     #[test]
     fn null_vector_and_gap_are_those_of_the_full_svd() {
         for k in 0..4 {

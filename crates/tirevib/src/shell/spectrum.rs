@@ -99,11 +99,8 @@ impl Root {
     }
 
     /// The root with the roots s_r of a nearby scan point as the shape's starting point.
-    fn near(self, guess: Option<(f64, [C64; 4])>) -> Self {
-        Root {
-            guess: guess.map(|(_, s)| s),
-            ..self
-        }
+    fn near(self, guess: Option<[C64; 4]>) -> Self {
+        Root { guess, ..self }
     }
 }
 
@@ -133,6 +130,11 @@ impl GridRoots {
             (None, None) => return None,
         };
         self.s[pick].map(|s| (self.t[pick], s))
+    }
+
+    /// The roots of the grid point nearest to t ([`GridRoots::near`]) alone.
+    fn roots_near(&self, t: f64) -> Option<[C64; 4]> {
+        self.near(t).map(|(_, s)| s)
     }
 }
 
@@ -292,7 +294,7 @@ fn collect(c: &Coeffs, n: u32, wmax: f64, crossings: [Vec<Crossing>; 2], grid: &
         if even {
             let (fm, fp) = (f(-RIGID_WBAR), f(RIGID_WBAR));
             if fm.is_finite() && fp.is_finite() && fm * fp < 0.0 {
-                out.push(Root::exact(0.0, parity, true).near(grid.near(RIGID_WBAR)));
+                out.push(Root::exact(0.0, parity, true).near(grid.roots_near(RIGID_WBAR)));
             }
         }
         let first = out.len();
@@ -311,7 +313,7 @@ fn collect(c: &Coeffs, n: u32, wmax: f64, crossings: [Vec<Crossing>; 2], grid: &
                             refinement: z.refinement,
                             residual: z.residual,
                             cells,
-                            guess: grid.near(z.x).map(|(_, s)| s),
+                            guess: grid.roots_near(z.x),
                         });
                     }
                 }
@@ -326,7 +328,7 @@ fn collect(c: &Coeffs, n: u32, wmax: f64, crossings: [Vec<Crossing>; 2], grid: &
         if !even && t0.abs() <= wmax && out[first..].iter().all(|r| (r.wbar - t0).abs() > 1e-6 * t0.abs()) {
             let (f1, f2, f3) = (f(t0 * (1.0 + 1e-4)), f(t0 * (1.0 + 1e-3)), f(t0 * (1.0 - 1e-4)));
             if f1 != 0.0 && (80.0..120.0).contains(&(f2 / f1)) && (0.8..1.2).contains(&(f3 / f1)) {
-                out.push(Root::exact(t0, parity, true).near(grid.near(t0)));
+                out.push(Root::exact(t0, parity, true).near(grid.roots_near(t0)));
             }
         }
     }
@@ -910,9 +912,8 @@ mod tests {
     /// The modes without strain energy report a bending share of exactly 0 (the rigid modes of
     /// the example shell at rest and rotating, and the n = 0 torsion V = const of the tyre-like
     /// shell, held by its tangential foundation and the pressure at √((k_φ + p₀/a)/ρh)/2π ≈
-    /// 49.56 Hz), while every other
-    /// mode keeps a share in (0, 1). The torsion mode sits on α = 0 (s = 0 to round-off):
-    /// its root type counts that root as s < 0, type 8, not 1.
+    /// 49.56 Hz), while every other mode keeps a share in (0, 1). The torsion mode sits on
+    /// α = 0 (s = 0 to round-off): its root type counts that root as s < 0, type 8, not 1.
     #[test]
     fn strain_free_modes_have_a_zero_bending_share_and_a_fixed_root_type() {
         for speed in [0.0, 100.0] {
